@@ -1,0 +1,1 @@
+//! Host-side tooling for swirl: scenarios, runs, outputs.

@@ -1,0 +1,232 @@
+//! Contact laws as pure functions of the two bodies' states.
+//!
+//! Convention (PHYSICS.md §1, "contact ends when `xi = 0`"): the normal
+//! force is `F = k xi + gamma xi_dot` with overlap `xi > 0` and its rate
+//! `xi_dot`, **not** clamped at zero, so the force may turn slightly
+//! attractive at the end of a damped contact. The rebound then follows
+//! `eps = exp(-b pi / w_d)` exactly, and the contact lasts `t_c = pi / w_d`.
+//!
+//! All quantities are in the kernel's scaled units (lengths in `d`, masses
+//! in `m`, times in `dt`), but the functions do not depend on that choice.
+
+use crate::{Scalar, Vec2};
+
+/// The normal spring-dashpot law of one pair of bead kinds (or a kind and
+/// the wall).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct NormalLaw<S> {
+    /// Spring constant `k`.
+    pub k: S,
+    /// Dashpot coefficient `gamma = c(eps) sqrt(m_eff k)`.
+    pub gamma: S,
+}
+
+impl<S: Scalar> NormalLaw<S> {
+    /// Normal force magnitude `k xi + gamma xi_dot` (repulsive positive).
+    #[inline]
+    pub fn force(self, overlap: S, overlap_rate: S) -> S {
+        self.k * overlap + self.gamma * overlap_rate
+    }
+}
+
+/// Unit normal `delta / |delta|`, or `+x` when the centres coincide
+/// (`|delta| = 0`): a defined, deterministic fallback that still pushes the
+/// two bodies apart.
+#[inline]
+fn unit_or_x<S: Scalar>(delta: Vec2<S>, dist: S) -> Vec2<S> {
+    if dist > S::ZERO {
+        Vec2::new(delta.x / dist, delta.y / dist)
+    } else {
+        Vec2::new(S::ONE, S::ZERO)
+    }
+}
+
+/// Force on bead `i` from bead `j` (the force on `j` is its exact negation),
+/// or `None` when they do not overlap (`|p_i - p_j| >= r_i + r_j`).
+///
+/// `reach` is the contact distance `r_i + r_j`.
+///
+/// ```
+/// use swirl_kernel::{Vec2, contact::{bead_bead, NormalLaw}};
+/// let law = NormalLaw { k: 2.0_f64, gamma: 0.0 };
+/// let f = bead_bead(Vec2::new(0.0, 0.0), Vec2::new(1.5, 0.0), Vec2::ZERO, Vec2::ZERO, 2.0, law);
+/// assert_eq!(f, Some(Vec2::new(-1.0, 0.0))); // overlap 0.5, pushed to -x
+/// assert_eq!(bead_bead(Vec2::new(0.0, 0.0), Vec2::new(2.0, 0.0), Vec2::ZERO, Vec2::ZERO, 2.0, law), None);
+/// ```
+#[inline]
+pub fn bead_bead<S: Scalar>(
+    p_i: Vec2<S>,
+    p_j: Vec2<S>,
+    v_i: Vec2<S>,
+    v_j: Vec2<S>,
+    reach: S,
+    law: NormalLaw<S>,
+) -> Option<Vec2<S>> {
+    let delta = p_i - p_j;
+    let dist2 = delta.norm2();
+    if !(dist2 < reach * reach) {
+        return None;
+    }
+    let dist = dist2.sqrt();
+    let n = unit_or_x(delta, dist);
+    let overlap = reach - dist;
+    // Approaching (v_i - v_j against n) increases the overlap.
+    let overlap_rate = -(v_i - v_j).dot(n);
+    Some(n.scale(law.force(overlap, overlap_rate)))
+}
+
+/// The wall law of one bead kind.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct WallLaw<S> {
+    /// Normal spring-dashpot law with `m_eff` the bead's mass.
+    pub normal: NormalLaw<S>,
+    /// Viscous friction coefficient `mu_k m` (in scaled units `mu_k dt m`).
+    pub viscous: S,
+    /// Coulomb coefficient `mu_C`.
+    pub coulomb: S,
+}
+
+/// Force of the plate wall on a bead.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct WallForce<S> {
+    /// Normal part, `-(k xi + gamma xi_dot) n` with `n` the outward normal.
+    pub normal: Vec2<S>,
+    /// Friction, `-min(mu_k m |v_t|, mu_C |F_n|) v_t / |v_t|`.
+    pub friction: Vec2<S>,
+}
+
+impl<S: Scalar> WallForce<S> {
+    /// Normal plus friction.
+    #[inline]
+    pub fn total(self) -> Vec2<S> {
+        self.normal + self.friction
+    }
+}
+
+/// Force of the static circular wall of radius `plate_radius` (centred at
+/// the origin) on a bead of radius `radius` at `p` moving with `v`, or
+/// `None` when the bead does not touch it.
+///
+/// The friction opposes the tangential velocity `v_t` and is at most
+/// `viscous |v_t|`; with `viscous / m < 1` (validated at set-up as
+/// `mu_k dt < 1`) one step's friction impulse can never reverse `v_t`.
+///
+/// ```
+/// use swirl_kernel::{Vec2, contact::{bead_wall, NormalLaw, WallLaw}};
+/// let law = WallLaw { normal: NormalLaw { k: 1.0_f64, gamma: 0.0 }, viscous: 0.5, coulomb: 0.5 };
+/// // Overlap 0.5 on the +x axis, sliding along +y.
+/// let f = bead_wall(Vec2::new(9.5, 0.0), Vec2::new(0.0, 1.0), 1.0, 10.0, law).unwrap();
+/// assert_eq!(f.normal, Vec2::new(-0.5, 0.0));
+/// assert_eq!(f.friction, Vec2::new(0.0, -0.25)); // Coulomb: 0.5 * 0.5
+/// ```
+#[inline]
+pub fn bead_wall<S: Scalar>(
+    p: Vec2<S>,
+    v: Vec2<S>,
+    radius: S,
+    plate_radius: S,
+    law: WallLaw<S>,
+) -> Option<WallForce<S>> {
+    let free = plate_radius - radius;
+    let dist2 = p.norm2();
+    if !(dist2 > free * free) || free < S::ZERO {
+        return None;
+    }
+    let dist = dist2.sqrt();
+    let n = unit_or_x(p, dist);
+    let overlap = dist - free;
+    let v_n = v.dot(n);
+    let f_n = law.normal.force(overlap, v_n);
+    let normal = n.scale(-f_n);
+    let v_t = v - n.scale(v_n);
+    let speed2 = v_t.norm2();
+    let friction = if speed2 > S::ZERO {
+        let speed = speed2.sqrt();
+        let limit = (law.viscous * speed).min(law.coulomb * f_n.abs());
+        v_t.scale(-(limit / speed))
+    } else {
+        Vec2::ZERO
+    };
+    Some(WallForce { normal, friction })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const LAW: NormalLaw<f64> = NormalLaw { k: 3.0, gamma: 0.7 };
+
+    #[test]
+    fn bead_bead_matches_spring_dashpot() {
+        // Overlap 0.2 along +x, approaching at 0.5.
+        let f = bead_bead(
+            Vec2::new(0.0, 0.0),
+            Vec2::new(1.8, 0.0),
+            Vec2::new(0.5, 0.0),
+            Vec2::ZERO,
+            2.0,
+            LAW,
+        )
+        .unwrap();
+        let want = -(3.0 * 0.2 + 0.7 * 0.5);
+        assert!((f.x - want).abs() < 1e-15 && f.y == 0.0);
+    }
+
+    #[test]
+    fn newton_third_law_is_bit_exact() {
+        let (a, b) = (Vec2::new(0.3_f32, -0.1), Vec2::new(1.1_f32, 1.2));
+        let (va, vb) = (Vec2::new(0.01_f32, 0.2), Vec2::new(-0.3_f32, 0.05));
+        let law = NormalLaw {
+            k: 0.01_f32,
+            gamma: 0.002,
+        };
+        let fab = bead_bead(a, b, va, vb, 2.0, law).unwrap();
+        let fba = bead_bead(b, a, vb, va, 2.0, law).unwrap();
+        assert_eq!(fab, -fba);
+    }
+
+    #[test]
+    fn coincident_centres_push_along_x() {
+        let f = bead_bead(Vec2::ZERO, Vec2::ZERO, Vec2::ZERO, Vec2::ZERO, 2.0, LAW).unwrap();
+        assert_eq!(f, Vec2::new(6.0, 0.0));
+        let w = WallLaw {
+            normal: LAW,
+            viscous: 0.0,
+            coulomb: 0.0,
+        };
+        // A bead as large as the plate, at its centre: defined and finite.
+        let f = bead_wall(Vec2::ZERO, Vec2::ZERO, 1.0, 1.0, w);
+        assert_eq!(f, None);
+    }
+
+    #[test]
+    fn wall_friction_is_the_smaller_branch() {
+        let mk = |viscous, coulomb| WallLaw {
+            normal: NormalLaw {
+                k: 1.0_f64,
+                gamma: 0.0,
+            },
+            viscous,
+            coulomb,
+        };
+        let (p, v) = (Vec2::new(0.0, 9.9), Vec2::new(2.0, 0.0));
+        // Viscous branch: 0.01 * 2 = 0.02 < 0.5 * 0.9.
+        let f = bead_wall(p, v, 1.0, 10.0, mk(0.01, 0.5)).unwrap();
+        assert!((f.friction.x + 0.02).abs() < 1e-15);
+        // Coulomb branch: 0.5 * 0.9 = 0.45 < 0.9 * 2.
+        let f = bead_wall(p, v, 1.0, 10.0, mk(0.9, 0.5)).unwrap();
+        assert!((f.friction.x + 0.45).abs() < 1e-12);
+        assert!(f.normal.y < 0.0 && f.normal.x == 0.0);
+    }
+
+    #[test]
+    fn no_force_when_apart() {
+        let w = WallLaw {
+            normal: LAW,
+            viscous: 0.1,
+            coulomb: 0.5,
+        };
+        assert_eq!(bead_wall(Vec2::new(8.99, 0.0), Vec2::ZERO, 1.0, 10.0, w), None);
+        assert!(bead_wall(Vec2::new(9.01, 0.0), Vec2::ZERO, 1.0, 10.0, w).is_some());
+    }
+}

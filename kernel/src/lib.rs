@@ -1,0 +1,44 @@
+//! # swirl-kernel
+//!
+//! A `#![no_std]`, allocation-free discrete-element kernel of the
+//! *horizontal Brazil nut effect*: 2D beads in a circular plate whose centre
+//! moves on a circle (a swirling drive), with linear spring-dashpot contacts
+//! and wall friction `min(mu_k m |v_t|, mu_C |F_n|)`.
+//!
+//! - [`Params`] holds the physics in physical units and validates it.
+//! - [`World<S, N>`] holds up to `N` beads in scalar type `S` ([`Scalar`]:
+//!   `f32`, `f64`), steps them ([`World::step`]) and measures them
+//!   ([`World::observe`]).
+//! - [`contact`] has the contact laws as pure functions.
+//!
+//! ```
+//! use swirl_kernel::{Bead, Params, World};
+//! let mut world = World::<f32, 64>::new(&Params::default())?;
+//! world.add_bead(Bead::background(0.0, 0.0))?;
+//! world.run(1000).map_err(|_| swirl_kernel::Error::OutsidePlate { bead: 0 })?;
+//! let obs = world.observe();
+//! assert!(obs.r_cm > 0.0); // the drive pushed it off centre
+//! # Ok::<(), swirl_kernel::Error>(())
+//! ```
+#![no_std]
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
+pub mod contact;
+pub mod drive;
+mod error;
+pub mod grid;
+mod observe;
+pub mod params;
+mod place;
+mod scalar;
+mod vec2;
+mod world;
+
+pub use error::{Error, StepError};
+pub use observe::Observables;
+pub use params::{Params, Resolved, Stiffness, TimeStep};
+pub use place::IntruderAt;
+pub use scalar::Scalar;
+pub use vec2::Vec2;
+pub use world::{Bead, BeadState, Kind, MAX_SPECIES, RUNAWAY_DISPLACEMENT, Units, World};

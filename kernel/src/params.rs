@@ -1,0 +1,315 @@
+//! Physical parameters, their validation, and the contact constants derived
+//! from them.
+//!
+//! Everything here is `f64` and runs once at set-up. The scaling into the
+//! step's dimensionless units (lengths in bead radii `d`, masses in bead
+//! masses `m`, times in time steps `dt`) lives in [`crate::world`].
+
+use crate::Error;
+use core::f64::consts::PI;
+
+/// How the normal contact stiffness `k` is chosen.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Stiffness {
+    /// `k` given directly (force per length, e.g. g/s² in CGS).
+    Direct(f64),
+    /// The maximum overlap, as a fraction of `d`, of an undamped bead that
+    /// hits the wall at the plate speed `A w`: `k = m (A w / (frac d))²`.
+    MaxOverlap(f64),
+}
+
+/// How the time step `dt` is chosen.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum TimeStep {
+    /// `dt` given directly (seconds in CGS).
+    Direct(f64),
+    /// Steps per bead-bead contact duration `t_c` of two background beads.
+    PerContact(f64),
+}
+
+/// The swirl-plate system in physical units (any consistent unit system;
+/// the presets use CGS like the paper).
+///
+/// `Params::default()` is the paper's 375-bead set-up (Fig. 1) without its
+/// intruder.
+///
+/// ```
+/// use swirl_kernel::Params;
+/// let p = Params::default();
+/// let r = p.validate().unwrap();
+/// assert!(r.dt <= r.contact_time / 10.0);
+/// assert!((r.contact_time / r.dt - 50.0).abs() < 1e-9);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Params {
+    /// Background bead radius `d` (the paper calls the radius `d`).
+    pub bead_radius: f64,
+    /// Background bead mass `m`.
+    pub bead_mass: f64,
+    /// Plate radius `R`.
+    pub plate_radius: f64,
+    /// Drive amplitude `A`: radius of the circle the plate centre moves on.
+    pub amplitude: f64,
+    /// Drive angular frequency `w_p` (rad per time unit), counter-clockwise.
+    pub omega: f64,
+    /// Normal restitution coefficient `eps` in `(0, 1]`, bead-bead and
+    /// bead-wall.
+    pub eps: f64,
+    /// Viscous wall friction coefficient `mu_k` (1/time): `f = mu_k m |v_t|`
+    /// below the Coulomb limit.
+    pub mu_k: f64,
+    /// Coulomb wall friction coefficient `mu_C`: `f <= mu_C |F_n|`.
+    pub mu_c: f64,
+    /// Normal stiffness choice.
+    pub stiffness: Stiffness,
+    /// Time-step choice.
+    pub time_step: TimeStep,
+}
+
+impl Default for Params {
+    fn default() -> Self {
+        Self {
+            bead_radius: 0.3,
+            bead_mass: 0.39,
+            plate_radius: 6.9,
+            amplitude: 1.8,
+            omega: 2.0 * PI * 1.2,
+            eps: 0.96,
+            mu_k: 1.0e4,
+            mu_c: 0.5,
+            stiffness: Stiffness::MaxOverlap(0.01),
+            time_step: TimeStep::PerContact(50.0),
+        }
+    }
+}
+
+/// Validated parameters with `k` and `dt` resolved (physical units).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Resolved {
+    /// The parameters as given.
+    pub params: Params,
+    /// Normal stiffness `k`.
+    pub stiffness: f64,
+    /// Time step `dt`.
+    pub dt: f64,
+    /// Contact duration of two background beads, `t_c = pi / w_d`.
+    pub contact_time: f64,
+}
+
+fn finite(name: &'static str, value: f64) -> Result<f64, Error> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(Error::NonFinite { name, value })
+    }
+}
+
+/// `value` finite and `> 0`.
+pub(crate) fn positive(name: &'static str, value: f64) -> Result<f64, Error> {
+    if finite(name, value)? > 0.0 {
+        Ok(value)
+    } else {
+        Err(Error::NonPositive { name, value })
+    }
+}
+
+fn non_negative(name: &'static str, value: f64) -> Result<f64, Error> {
+    if finite(name, value)? >= 0.0 {
+        Ok(value)
+    } else {
+        Err(Error::Negative { name, value })
+    }
+}
+
+/// Damping factor `c` of the unclamped linear spring-dashpot,
+/// `gamma = c sqrt(m_eff k)`, with `c = -2 ln(eps) / sqrt(pi² + ln² eps)`
+/// (PHYSICS.md §1, contact ending at zero overlap).
+///
+/// ```
+/// use swirl_kernel::params::damping_factor;
+/// assert_eq!(damping_factor(1.0), 0.0);
+/// assert!((damping_factor(0.5) - 0.4309).abs() < 1e-4);
+/// ```
+pub fn damping_factor(eps: f64) -> f64 {
+    let l = libm::log(eps);
+    -2.0 * l / libm::sqrt(PI * PI + l * l)
+}
+
+/// Contact duration `t_c = sqrt(m_eff / k) sqrt(pi² + ln² eps)` of the
+/// unclamped law (PHYSICS.md §1).
+///
+/// ```
+/// use swirl_kernel::params::contact_time;
+/// let t = contact_time(1.0, 1.0, 1.0);
+/// assert!((t - core::f64::consts::PI).abs() < 1e-15);
+/// ```
+pub fn contact_time(m_eff: f64, k: f64, eps: f64) -> f64 {
+    let l = libm::log(eps);
+    libm::sqrt(m_eff / k) * libm::sqrt(PI * PI + l * l)
+}
+
+impl Params {
+    /// Checks every value and resolves `k` and `dt`.
+    ///
+    /// Errors: [`Error::NonFinite`], [`Error::NonPositive`],
+    /// [`Error::Negative`] (friction coefficients),
+    /// [`Error::RestitutionOutOfRange`], [`Error::TimeStepTooLargeForContact`]
+    /// (`dt > t_c / 10` for two background beads; lighter intruders are
+    /// checked when they are added), [`Error::TimeStepTooLargeForFriction`].
+    pub fn validate(&self) -> Result<Resolved, Error> {
+        let d = positive("d", self.bead_radius)?;
+        let m = positive("m", self.bead_mass)?;
+        let plate = positive("R", self.plate_radius)?;
+        let a = positive("A", self.amplitude)?;
+        let w = positive("w", self.omega)?;
+        let eps = finite("eps", self.eps)?;
+        if !(eps > 0.0 && eps <= 1.0) {
+            return Err(Error::RestitutionOutOfRange { eps });
+        }
+        let mu_k = non_negative("mu_k", self.mu_k)?;
+        non_negative("mu_c", self.mu_c)?;
+        if plate <= d {
+            return Err(Error::BeadsDoNotFit {
+                requested: 1,
+                fit: 0,
+            });
+        }
+        let k = match self.stiffness {
+            Stiffness::Direct(k) => positive("k", k)?,
+            Stiffness::MaxOverlap(frac) => {
+                let frac = positive("overlap", frac)?;
+                let v = a * w / (frac * d);
+                positive("k", m * v * v)?
+            }
+        };
+        let contact = contact_time(0.5 * m, k, eps);
+        let dt = match self.time_step {
+            TimeStep::Direct(dt) => positive("dt", dt)?,
+            TimeStep::PerContact(n) => contact / positive("steps_per_contact", n)?,
+        };
+        check_time_step(dt, contact)?;
+        let mu_k_dt = mu_k * dt;
+        if mu_k_dt >= 1.0 {
+            return Err(Error::TimeStepTooLargeForFriction { mu_k_dt });
+        }
+        Ok(Resolved {
+            params: *self,
+            stiffness: k,
+            dt,
+            contact_time: contact,
+        })
+    }
+}
+
+/// `dt <= t_c / 10`, or the typed error.
+pub(crate) fn check_time_step(dt: f64, contact_time: f64) -> Result<(), Error> {
+    let limit = contact_time / 10.0;
+    if dt > limit {
+        Err(Error::TimeStepTooLargeForContact { dt, limit })
+    } else {
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn base() -> Params {
+        Params::default()
+    }
+
+    #[test]
+    fn defaults_resolve_like_physics_md() {
+        let r = base().validate().unwrap();
+        // k = m (A w / (0.01 d))^2
+        let v = 1.8 * 2.0 * PI * 1.2 / 0.003;
+        assert!((r.stiffness / (0.39 * v * v) - 1.0).abs() < 1e-12);
+        assert!((r.contact_time / r.dt - 50.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn closed_forms_agree() {
+        // PHYSICS.md §1: k = m_eff (pi^2 + ln^2 eps) / t_c^2.
+        for eps in [0.3, 0.6, 0.9, 0.96, 1.0] {
+            let (m_eff, k) = (0.195, 7.9e6);
+            let t = contact_time(m_eff, k, eps);
+            let l = libm::log(eps);
+            assert!((m_eff * (PI * PI + l * l) / (t * t) / k - 1.0).abs() < 1e-12);
+            // gamma = -2 m_eff ln(eps) / t_c
+            let gamma = damping_factor(eps) * libm::sqrt(m_eff * k);
+            assert!((gamma - (-2.0 * m_eff * l / t)).abs() <= 1e-9 * (1.0 + gamma));
+        }
+    }
+
+    #[test]
+    fn each_bad_value_names_its_key() {
+        let cases: [(fn(&mut Params), &str); 12] = [
+            (|p| p.bead_radius = -1.0, "d"),
+            (|p| p.bead_mass = 0.0, "m"),
+            (|p| p.plate_radius = f64::NAN, "R"),
+            (|p| p.amplitude = f64::INFINITY, "A"),
+            (|p| p.omega = -2.0, "w"),
+            (|p| p.mu_k = -1.0, "mu_k"),
+            (|p| p.mu_c = f64::NAN, "mu_c"),
+            (|p| p.stiffness = Stiffness::Direct(0.0), "k"),
+            (|p| p.stiffness = Stiffness::MaxOverlap(-0.01), "overlap"),
+            (|p| p.time_step = TimeStep::Direct(0.0), "dt"),
+            (|p| p.time_step = TimeStep::PerContact(f64::NAN), "steps_per_contact"),
+            (|p| p.eps = f64::NAN, "eps"),
+        ];
+        for (set, key) in cases {
+            let mut p = base();
+            set(&mut p);
+            let e = p.validate().unwrap_err();
+            let named = match e {
+                Error::NonFinite { name, .. }
+                | Error::NonPositive { name, .. }
+                | Error::Negative { name, .. } => name,
+                other => panic!("{key}: unexpected {other:?}"),
+            };
+            assert_eq!(named, key);
+        }
+    }
+
+    #[test]
+    fn eps_outside_unit_interval() {
+        for eps in [0.0, -0.1, 1.0000001, 2.0] {
+            let mut p = base();
+            p.eps = eps;
+            assert_eq!(
+                p.validate().unwrap_err(),
+                Error::RestitutionOutOfRange { eps }
+            );
+        }
+        let mut p = base();
+        p.eps = 1.0;
+        assert!(p.validate().is_ok());
+    }
+
+    #[test]
+    fn time_step_limits() {
+        let mut p = base();
+        p.time_step = TimeStep::PerContact(9.0);
+        assert!(matches!(
+            p.validate(),
+            Err(Error::TimeStepTooLargeForContact { .. })
+        ));
+        let mut p = base();
+        p.time_step = TimeStep::PerContact(10.0);
+        assert!(p.validate().is_ok());
+        let mut p = base();
+        p.mu_k = 1.0e6;
+        assert!(matches!(
+            p.validate(),
+            Err(Error::TimeStepTooLargeForFriction { .. })
+        ));
+    }
+
+    #[test]
+    fn plate_smaller_than_a_bead() {
+        let mut p = base();
+        p.plate_radius = 0.2;
+        assert!(matches!(p.validate(), Err(Error::BeadsDoNotFit { .. })));
+    }
+}

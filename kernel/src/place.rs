@@ -1,0 +1,175 @@
+//! Initial placement: intruders where asked, background beads on a random
+//! subset of a jittered hexagonal lattice.
+//!
+//! Random sequential insertion jams near 55 % coverage; a lattice reaches
+//! the paper's ~70 % easily (a hexagonal packing of spacing `2 d (1 + g)`
+//! covers `pi / (2 sqrt 3 (1 + g)²)`, 87 % at `g = 2 %`). The subset is drawn
+//! by selection sampling (Knuth's Algorithm S) over the lattice sites in a
+//! fixed order, so no site list is stored. Each chosen site is jittered by
+//! at most `0.9 g d`, which cannot make two beads overlap.
+
+use crate::{Bead, Error, Params, Scalar, World};
+use rand_core::Rng;
+
+/// Where to put an intruder (physical units).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct IntruderAt {
+    /// Radius `D`.
+    pub radius: f64,
+    /// Mass `M`.
+    pub mass: f64,
+    /// Distance of its centre from the plate centre.
+    pub distance: f64,
+    /// Direction from the plate centre, radians counter-clockwise from `+x`
+    /// (the drive direction at `t = 0`).
+    pub angle: f64,
+}
+
+/// Lattice gaps tried in turn, as fractions of `2 d`.
+const GAPS: [f64; 5] = [0.02, 0.01, 0.005, 0.002, 0.0005];
+
+/// Uniform in `[0, 1)` from 53 random bits.
+fn uniform<R: Rng + ?Sized>(rng: &mut R) -> f64 {
+    (rng.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+}
+
+/// The hexagonal lattice of spacing `2 d (1 + gap)` around the plate
+/// centre, restricted to sites where a bead jittered by up to `0.9 gap d`
+/// stays inside the plate and clear of every intruder.
+struct Lattice<'a> {
+    spacing: f64,
+    jitter: f64,
+    free: f64,
+    d: f64,
+    intruders: &'a [IntruderAt],
+    rows: i64,
+    cols: i64,
+}
+
+impl<'a> Lattice<'a> {
+    fn new(p: &Params, gap: f64, intruders: &'a [IntruderAt]) -> Self {
+        let d = p.bead_radius;
+        let spacing = 2.0 * d * (1.0 + gap);
+        let row = spacing * libm::sqrt(3.0) / 2.0;
+        let jitter = 0.9 * gap * d;
+        Self {
+            spacing,
+            jitter,
+            free: p.plate_radius - d - jitter,
+            d,
+            intruders,
+            rows: libm::ceil(p.plate_radius / row) as i64 + 1,
+            cols: libm::ceil(p.plate_radius / spacing) as i64 + 1,
+        }
+    }
+
+    /// Calls `visit(x, y)` for each usable site, in a fixed order.
+    fn for_each_site(&self, mut visit: impl FnMut(f64, f64)) {
+        let row = self.spacing * libm::sqrt(3.0) / 2.0;
+        for j in -self.rows..=self.rows {
+            let shift = if j % 2 == 0 { 0.0 } else { 0.5 };
+            for i in -self.cols..=self.cols {
+                let (x, y) = ((i as f64 + shift) * self.spacing, j as f64 * row);
+                if libm::sqrt(x * x + y * y) > self.free {
+                    continue;
+                }
+                let clear = self.intruders.iter().all(|b| {
+                    let (bx, by) = (b.distance * libm::cos(b.angle), b.distance * libm::sin(b.angle));
+                    let (dx, dy) = (x - bx, y - by);
+                    libm::sqrt(dx * dx + dy * dy) > b.radius + self.d + self.jitter
+                });
+                if clear {
+                    visit(x, y);
+                }
+            }
+        }
+    }
+
+    fn count(&self) -> usize {
+        let mut n = 0;
+        self.for_each_site(|_, _| n += 1);
+        n
+    }
+}
+
+impl<S: Scalar, const N: usize> World<S, N> {
+    /// A world with `intruders` placed as asked (at rest) and `background`
+    /// beads at rest on a random subset of a jittered hexagonal lattice.
+    /// The intruders come first (indices `0..intruders.len()`).
+    ///
+    /// Errors: [`Error::CapacityExceeded`] if `background + intruders`
+    /// exceeds `N`; [`Error::BeadsDoNotFit`] if even the tightest lattice has
+    /// too few free sites; whatever [`World::new`] and [`World::add_bead`]
+    /// report (an intruder outside the plate or overlapping another).
+    ///
+    /// ```
+    /// use swirl_kernel::{IntruderAt, Params, World};
+    /// # struct Lcg(u64);
+    /// # impl rand_core::TryRng for Lcg {
+    /// #     type Error = core::convert::Infallible;
+    /// #     fn try_next_u32(&mut self) -> Result<u32, Self::Error> { Ok((self.try_next_u64()? >> 32) as u32) }
+    /// #     fn try_next_u64(&mut self) -> Result<u64, Self::Error> {
+    /// #         self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407); Ok(self.0)
+    /// #     }
+    /// #     fn try_fill_bytes(&mut self, dst: &mut [u8]) -> Result<(), Self::Error> {
+    /// #         for b in dst { *b = self.try_next_u64()? as u8; } Ok(())
+    /// #     }
+    /// # }
+    /// let steel = IntruderAt { radius: 0.67, mass: 10.04, distance: 5.9, angle: 0.0 };
+    /// let w = World::<f32, 400>::place(&Params::default(), 375, &[steel], &mut Lcg(1)).unwrap();
+    /// assert_eq!(w.len(), 376);
+    /// assert!(w.bead(0).unwrap().intruder);
+    /// ```
+    pub fn place<R: Rng + ?Sized>(
+        params: &Params,
+        background: usize,
+        intruders: &[IntruderAt],
+        rng: &mut R,
+    ) -> Result<Self, Error> {
+        let total = background.saturating_add(intruders.len());
+        if total > N {
+            return Err(Error::CapacityExceeded {
+                requested: total,
+                capacity: N,
+            });
+        }
+        let mut world = Self::new(params)?;
+        for b in intruders {
+            let (x, y) = (
+                b.distance * libm::cos(b.angle),
+                b.distance * libm::sin(b.angle),
+            );
+            world.add_bead(Bead::intruder(x, y, b.radius, b.mass))?;
+        }
+        let mut best = 0;
+        for gap in GAPS {
+            let lattice = Lattice::new(params, gap, intruders);
+            let sites = lattice.count();
+            best = best.max(sites);
+            if sites < background {
+                continue;
+            }
+            let (mut needed, mut remaining) = (background, sites);
+            let mut result = Ok(());
+            lattice.for_each_site(|x, y| {
+                if needed == 0 || result.is_err() {
+                    return;
+                }
+                let take = uniform(rng) * (remaining as f64) < needed as f64;
+                remaining -= 1;
+                if take {
+                    needed -= 1;
+                    let h = lattice.jitter * core::f64::consts::FRAC_1_SQRT_2;
+                    let (jx, jy) = ((2.0 * uniform(rng) - 1.0) * h, (2.0 * uniform(rng) - 1.0) * h);
+                    result = world.add_bead(Bead::background(x + jx, y + jy)).map(|_| ());
+                }
+            });
+            result?;
+            return Ok(world);
+        }
+        Err(Error::BeadsDoNotFit {
+            requested: background,
+            fit: best,
+        })
+    }
+}

@@ -1,0 +1,198 @@
+//! The number type the step runs in.
+//!
+//! The step only ever uses the operations of [`Scalar`]: the four arithmetic
+//! operators, comparison, [`Scalar::sqrt`] and [`Scalar::floor_index`]. No
+//! trigonometry, no exponentials: those are evaluated once in `f64` at
+//! set-up and converted with [`Scalar::from_f64`]. A fixed-point type can
+//! therefore implement the trait without any floating-point code reaching
+//! the step.
+//!
+//! The float implementations call [`libm`] rather than the standard library:
+//! `libm` gives the same bits on every target (x86, Cortex-M, WASM), which is
+//! what the kernel's determinism promise rests on.
+
+use core::fmt::Debug;
+use core::ops::{Add, AddAssign, Div, Mul, Neg, Sub, SubAssign};
+
+/// A real number type the kernel can step in.
+///
+/// Implementations promise:
+/// - the arithmetic operators are deterministic (same bits on every target);
+/// - [`sqrt`](Scalar::sqrt) of a non-negative argument is the correctly
+///   rounded (floats) or truncated (fixed-point) square root, and never
+///   panics; the kernel never passes a negative argument;
+/// - [`floor_index`](Scalar::floor_index) never panics, whatever the value.
+///
+/// ```
+/// use swirl_kernel::Scalar;
+/// fn hypot<S: Scalar>(x: S, y: S) -> S { (x * x + y * y).sqrt() }
+/// assert_eq!(hypot(3.0_f32, 4.0), 5.0);
+/// assert_eq!(hypot(3.0_f64, 4.0), 5.0);
+/// ```
+pub trait Scalar:
+    Copy
+    + Debug
+    + Default
+    + PartialOrd
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+    + AddAssign
+    + SubAssign
+{
+    /// Additive identity.
+    const ZERO: Self;
+    /// Multiplicative identity.
+    const ONE: Self;
+    /// Short name used in reports (`"f32"`, `"f64"`, ...).
+    const NAME: &'static str;
+
+    /// Converts a set-up constant. Floats round to nearest; out-of-range
+    /// values become infinities (floats) or saturate (fixed-point).
+    fn from_f64(x: f64) -> Self;
+    /// Converts to `f64` for observables and output (exact for `f32`/`f64`).
+    fn to_f64(self) -> f64;
+    /// Square root of a non-negative value.
+    fn sqrt(self) -> Self;
+    /// The value's bit pattern, zero-extended, for state digests.
+    fn to_bits_u64(self) -> u64;
+    /// `false` for NaN and infinities (always `true` for fixed-point).
+    fn is_finite(self) -> bool;
+    /// `floor(self)` as a cell index clamped into `0..len` (`len >= 1`);
+    /// NaN maps to `0`. Never panics.
+    fn floor_index(self, len: usize) -> usize;
+
+    /// The smaller of two values (the first if they compare equal or
+    /// unordered).
+    #[inline]
+    fn min(self, other: Self) -> Self {
+        if other < self { other } else { self }
+    }
+    /// The larger of two values (the first if they compare equal or
+    /// unordered).
+    #[inline]
+    fn max(self, other: Self) -> Self {
+        if other > self { other } else { self }
+    }
+    /// Absolute value.
+    #[inline]
+    fn abs(self) -> Self {
+        if self < Self::ZERO { -self } else { self }
+    }
+}
+
+/// Clamps a floored float into `0..len`; NaN and negatives map to 0. The
+/// `as` cast saturates for huge values and `min` keeps the result in range.
+macro_rules! clamp_index {
+    ($floored:expr, $len:expr) => {{
+        let floored = $floored;
+        if floored >= 1.0 {
+            (floored as usize).min($len.saturating_sub(1))
+        } else {
+            0
+        }
+    }};
+}
+
+impl Scalar for f64 {
+    const ZERO: Self = 0.0;
+    const ONE: Self = 1.0;
+    const NAME: &'static str = "f64";
+
+    #[inline]
+    fn from_f64(x: f64) -> Self {
+        x
+    }
+    #[inline]
+    fn to_f64(self) -> f64 {
+        self
+    }
+    #[inline]
+    fn sqrt(self) -> Self {
+        libm::sqrt(self)
+    }
+    #[inline]
+    fn to_bits_u64(self) -> u64 {
+        self.to_bits()
+    }
+    #[inline]
+    fn is_finite(self) -> bool {
+        f64::is_finite(self)
+    }
+    #[inline]
+    fn floor_index(self, len: usize) -> usize {
+        clamp_index!(libm::floor(self), len)
+    }
+}
+
+impl Scalar for f32 {
+    const ZERO: Self = 0.0;
+    const ONE: Self = 1.0;
+    const NAME: &'static str = "f32";
+
+    #[inline]
+    fn from_f64(x: f64) -> Self {
+        x as f32
+    }
+    #[inline]
+    fn to_f64(self) -> f64 {
+        f64::from(self)
+    }
+    #[inline]
+    fn sqrt(self) -> Self {
+        libm::sqrtf(self)
+    }
+    #[inline]
+    fn to_bits_u64(self) -> u64 {
+        u64::from(self.to_bits())
+    }
+    #[inline]
+    fn is_finite(self) -> bool {
+        f32::is_finite(self)
+    }
+    #[inline]
+    fn floor_index(self, len: usize) -> usize {
+        clamp_index!(libm::floorf(self), len)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn floor_index_clamps_and_never_panics() {
+        let cases: [(f64, usize, usize); 9] = [
+            (-3.5, 4, 0),
+            (0.0, 4, 0),
+            (0.999, 4, 0),
+            (1.0, 4, 1),
+            (3.999, 4, 3),
+            (4.0, 4, 3),
+            (1e300, 4, 3),
+            (f64::NAN, 4, 0),
+            (f64::INFINITY, 1, 0),
+        ];
+        for (x, len, want) in cases {
+            assert_eq!(x.floor_index(len), want, "f64 {x}");
+            assert_eq!((x as f32).floor_index(len), want, "f32 {x}");
+        }
+        assert_eq!(2.0_f64.floor_index(0), 0);
+    }
+
+    #[test]
+    fn sqrt_is_correctly_rounded() {
+        assert_eq!(Scalar::sqrt(2.0_f64), core::f64::consts::SQRT_2);
+        assert_eq!(Scalar::sqrt(2.0_f32), core::f32::consts::SQRT_2);
+        assert_eq!(Scalar::sqrt(0.0_f64), 0.0);
+    }
+
+    #[test]
+    fn min_max_abs() {
+        assert_eq!(Scalar::min(1.0_f32, 2.0), 1.0);
+        assert_eq!(Scalar::max(1.0_f64, 2.0), 2.0);
+        assert_eq!(Scalar::abs(-1.5_f64), 1.5);
+    }
+}

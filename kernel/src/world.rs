@@ -1,0 +1,579 @@
+//! The world: bead state as structure of arrays, and the step.
+//!
+//! Units inside: lengths in background bead radii `d`, masses in background
+//! bead masses `m`, times in time steps `dt`. So a velocity is the
+//! displacement per step and an acceleration the velocity change per step;
+//! the integrator has no `dt` in it. Conversions to physical units happen
+//! only in accessors and observables.
+//!
+//! Integrator: velocity Verlet (kick-drift-kick, as LAMMPS's `fix nve`); the
+//! dashpot sees the half-step velocity. Chosen by the restitution and
+//! Jacobi-integral tests (`tests/`): it keeps the Jacobi integral without
+//! drift and the rebound within 0.1 % at 50 steps per contact.
+
+use crate::contact::{NormalLaw, WallLaw, bead_bead, bead_wall};
+use crate::drive::Drive;
+use crate::grid::{BACKGROUND, Grid};
+use crate::params::{Resolved, check_time_step, contact_time, damping_factor, positive};
+use crate::{Error, Params, Scalar, StepError, Vec2};
+
+/// Most distinct (radius, mass) kinds of bead in one world, background
+/// included. Intruders of the same kind share an entry.
+pub const MAX_SPECIES: usize = 8;
+
+/// A bead that moves more than this many `d` in one step is a runaway (the
+/// time step is too large for the forces).
+pub const RUNAWAY_DISPLACEMENT: f64 = 0.1;
+
+/// What a bead is.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Kind {
+    /// A background bead: radius `d`, mass `m` of the [`Params`].
+    Background,
+    /// An intruder with its own radius and mass (physical units).
+    Intruder {
+        /// Radius `D`.
+        radius: f64,
+        /// Mass `M`.
+        mass: f64,
+    },
+}
+
+/// A bead to add, in physical units, plate frame (origin at the plate
+/// centre).
+///
+/// ```
+/// use swirl_kernel::{Bead, Kind};
+/// let b = Bead::intruder(1.0, 0.0, 0.67, 10.04).moving(0.0, 2.0);
+/// assert_eq!(b.kind, Kind::Intruder { radius: 0.67, mass: 10.04 });
+/// assert_eq!(b.velocity, [0.0, 2.0]);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Bead {
+    /// Position `(x, y)`.
+    pub position: [f64; 2],
+    /// Velocity `(v_x, v_y)`.
+    pub velocity: [f64; 2],
+    /// Background or intruder.
+    pub kind: Kind,
+}
+
+impl Bead {
+    /// A background bead at rest at `(x, y)`.
+    pub fn background(x: f64, y: f64) -> Self {
+        Self {
+            position: [x, y],
+            velocity: [0.0, 0.0],
+            kind: Kind::Background,
+        }
+    }
+    /// An intruder of radius `radius` and mass `mass` at rest at `(x, y)`.
+    pub fn intruder(x: f64, y: f64, radius: f64, mass: f64) -> Self {
+        Self {
+            position: [x, y],
+            velocity: [0.0, 0.0],
+            kind: Kind::Intruder { radius, mass },
+        }
+    }
+    /// The same bead with velocity `(vx, vy)`.
+    pub fn moving(self, vx: f64, vy: f64) -> Self {
+        Self {
+            velocity: [vx, vy],
+            ..self
+        }
+    }
+}
+
+/// A bead's state read back, physical units, plate frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BeadState {
+    /// Position.
+    pub position: [f64; 2],
+    /// Velocity.
+    pub velocity: [f64; 2],
+    /// Radius.
+    pub radius: f64,
+    /// Mass.
+    pub mass: f64,
+    /// `true` for intruders.
+    pub intruder: bool,
+}
+
+/// The unit system of the scaled state: one length, time and mass unit in
+/// physical units.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Units {
+    /// `d`.
+    pub length: f64,
+    /// `dt`.
+    pub time: f64,
+    /// `m`.
+    pub mass: f64,
+}
+
+/// The per-kind constants, scaled.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct Species<S> {
+    radius: S,
+    inv_mass: S,
+    wall: WallLaw<S>,
+    /// Physical radius and mass (set-up and accessors).
+    radius_phys: f64,
+    mass_phys: f64,
+}
+
+/// The swirl-plate world: up to `N` beads (background and intruders) in
+/// scalar type `S`.
+///
+/// ```
+/// use swirl_kernel::{Bead, Params, World};
+/// let mut w = World::<f64, 8>::new(&Params::default()).unwrap();
+/// w.add_bead(Bead::background(0.0, 0.0)).unwrap();
+/// w.add_bead(Bead::background(0.61, 0.0).moving(-10.0, 0.0)).unwrap();
+/// for _ in 0..200 {
+///     w.step().unwrap();
+/// }
+/// // They collided and separated: the left bead now moves left.
+/// assert!(w.bead(0).unwrap().velocity[0] < -5.0);
+/// ```
+#[derive(Clone, Debug)]
+pub struct World<S, const N: usize> {
+    resolved: Resolved,
+    len: usize,
+    pos: [Vec2<S>; N],
+    vel: [Vec2<S>; N],
+    /// Contact forces of the last evaluation (scaled).
+    force: [Vec2<S>; N],
+    species: [u8; N],
+    kinds: heapless::Vec<Species<S>, MAX_SPECIES>,
+    /// Normal law per pair of species (symmetric).
+    pair: [[NormalLaw<S>; MAX_SPECIES]; MAX_SPECIES],
+    /// Search reach in cells per species.
+    reach_cells: [u8; MAX_SPECIES],
+    grid: Grid<S, N>,
+    drive: Drive<S>,
+    plate_radius: S,
+    half: S,
+    runaway: S,
+    stiffness: S,
+    damping: f64,
+    steps: u64,
+    forces_current: bool,
+}
+
+impl<S: Scalar, const N: usize> World<S, N> {
+    /// An empty world for the given parameters.
+    ///
+    /// Errors: whatever [`Params::validate`] reports.
+    pub fn new(params: &Params) -> Result<Self, Error> {
+        let resolved = params.validate()?;
+        let d = params.bead_radius;
+        let dt = resolved.dt;
+        let plate = params.plate_radius / d;
+        let mut world = Self {
+            resolved,
+            len: 0,
+            pos: [Vec2::ZERO; N],
+            vel: [Vec2::ZERO; N],
+            force: [Vec2::ZERO; N],
+            species: [BACKGROUND; N],
+            kinds: heapless::Vec::new(),
+            pair: [[NormalLaw::default(); MAX_SPECIES]; MAX_SPECIES],
+            reach_cells: [1; MAX_SPECIES],
+            grid: Grid::new(plate, 2.0),
+            drive: Drive::new(
+                params.omega * dt,
+                params.amplitude * params.omega * params.omega * dt * dt / d,
+            ),
+            plate_radius: S::from_f64(plate),
+            half: S::from_f64(0.5),
+            runaway: S::from_f64(RUNAWAY_DISPLACEMENT),
+            stiffness: S::from_f64(resolved.stiffness * dt * dt / params.bead_mass),
+            damping: damping_factor(params.eps),
+            steps: 0,
+            forces_current: false,
+        };
+        world.species_of(d, params.bead_mass)?;
+        Ok(world)
+    }
+
+    /// The validated parameters with `k` and `dt` resolved.
+    pub fn resolved(&self) -> &Resolved {
+        &self.resolved
+    }
+
+    /// The parameters the world was built with.
+    pub fn params(&self) -> &Params {
+        &self.resolved.params
+    }
+
+    /// The scaled unit system.
+    pub fn units(&self) -> Units {
+        Units {
+            length: self.resolved.params.bead_radius,
+            time: self.resolved.dt,
+            mass: self.resolved.params.bead_mass,
+        }
+    }
+
+    /// Number of beads.
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    /// `true` if the world holds no beads.
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// Capacity `N`.
+    pub const fn capacity(&self) -> usize {
+        N
+    }
+
+    /// Steps taken.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    /// Simulated time `steps * dt` (physical units).
+    pub fn time(&self) -> f64 {
+        self.steps as f64 * self.resolved.dt
+    }
+
+    /// Index of the species of kind `(radius, mass)` (physical), adding it
+    /// if new, and re-deriving the pair table and search reaches.
+    fn species_of(&mut self, radius: f64, mass: f64) -> Result<u8, Error> {
+        if let Some(s) = self
+            .kinds
+            .iter()
+            .position(|k| k.radius_phys == radius && k.mass_phys == mass)
+        {
+            return Ok(s as u8);
+        }
+        let p = self.resolved.params;
+        let (d, m, dt) = (p.bead_radius, p.bead_mass, self.resolved.dt);
+        let k = self.resolved.stiffness;
+        // The lightest pair (this kind with itself) has the shortest contact.
+        let light = self
+            .kinds
+            .iter()
+            .map(|s| s.mass_phys)
+            .fold(mass, f64::min);
+        check_time_step(dt, contact_time(0.5 * light, k, p.eps))?;
+        let ms = mass / m;
+        let (stiffness, damping) = (self.stiffness, self.damping);
+        let law = |m_eff: f64| NormalLaw {
+            k: stiffness,
+            gamma: S::from_f64(damping * libm::sqrt(m_eff * stiffness.to_f64())),
+        };
+        let species = Species {
+            radius: S::from_f64(radius / d),
+            inv_mass: S::from_f64(1.0 / ms),
+            wall: WallLaw {
+                normal: law(ms),
+                viscous: S::from_f64(p.mu_k * dt * ms),
+                coulomb: S::from_f64(p.mu_c),
+            },
+            radius_phys: radius,
+            mass_phys: mass,
+        };
+        let new = self.kinds.len();
+        self.kinds
+            .push(species)
+            .map_err(|_| Error::TooManySpecies { limit: MAX_SPECIES })?;
+        for (other, o) in self.kinds.iter().enumerate() {
+            let mo = o.mass_phys / m;
+            let l = law(ms * mo / (ms + mo));
+            if let Some(row) = self.pair.get_mut(new) {
+                if let Some(cell) = row.get_mut(other) {
+                    *cell = l;
+                }
+            }
+            if let Some(row) = self.pair.get_mut(other) {
+                if let Some(cell) = row.get_mut(new) {
+                    *cell = l;
+                }
+            }
+        }
+        let r_max = self
+            .kinds
+            .iter()
+            .map(|s| s.radius_phys / d)
+            .fold(1.0, f64::max);
+        for (reach, s) in self.reach_cells.iter_mut().zip(self.kinds.iter()) {
+            let cells = self.grid.cells_for_reach(s.radius_phys / d + r_max);
+            *reach = cells.min(u8::MAX as usize) as u8;
+        }
+        Ok(new as u8)
+    }
+
+    /// Adds a bead and returns its index.
+    ///
+    /// Errors: [`Error::CapacityExceeded`] when the world is full;
+    /// [`Error::NonFinite`]/[`Error::NonPositive`] for a bad position,
+    /// velocity, intruder radius or mass; [`Error::TooManySpecies`];
+    /// [`Error::TimeStepTooLargeForContact`] when a light intruder shortens
+    /// the contact too much; [`Error::OutsidePlate`]; [`Error::Overlap`]
+    /// with a bead already present. The world is unchanged on error, but
+    /// for a new species entry kept in the table.
+    pub fn add_bead(&mut self, bead: Bead) -> Result<usize, Error> {
+        let i = self.len;
+        if i >= N {
+            return Err(Error::CapacityExceeded {
+                requested: i + 1,
+                capacity: N,
+            });
+        }
+        let p = self.resolved.params;
+        for (name, v) in [
+            ("x", bead.position[0]),
+            ("y", bead.position[1]),
+            ("vx", bead.velocity[0]),
+            ("vy", bead.velocity[1]),
+        ] {
+            if !v.is_finite() {
+                return Err(Error::NonFinite { name, value: v });
+            }
+        }
+        let (radius, mass) = match bead.kind {
+            Kind::Background => (p.bead_radius, p.bead_mass),
+            Kind::Intruder { radius, mass } => (
+                positive("intruder_radius", radius)?,
+                positive("intruder_mass", mass)?,
+            ),
+        };
+        let (d, dt) = (p.bead_radius, self.resolved.dt);
+        let at = Vec2::new(
+            S::from_f64(bead.position[0] / d),
+            S::from_f64(bead.position[1] / d),
+        );
+        let (x, y) = (at.x.to_f64() * d, at.y.to_f64() * d);
+        if libm::sqrt(x * x + y * y) + radius > p.plate_radius {
+            return Err(Error::OutsidePlate { bead: i });
+        }
+        for j in 0..self.len {
+            if let Some(other) = self.bead(j) {
+                let (dx, dy) = (x - other.position[0], y - other.position[1]);
+                if libm::sqrt(dx * dx + dy * dy) < radius + other.radius {
+                    return Err(Error::Overlap { i: j, j: i });
+                }
+            }
+        }
+        let s = self.species_of(radius, mass)?;
+        let scale = dt / d;
+        if let (Some(ps), Some(vs), Some(ss)) = (
+            self.pos.get_mut(i),
+            self.vel.get_mut(i),
+            self.species.get_mut(i),
+        ) {
+            *ps = at;
+            *vs = Vec2::new(
+                S::from_f64(bead.velocity[0] * scale),
+                S::from_f64(bead.velocity[1] * scale),
+            );
+            *ss = s;
+        }
+        self.len = i + 1;
+        self.forces_current = false;
+        Ok(i)
+    }
+
+    /// Bead `i`'s state in physical units (plate frame), if it exists.
+    pub fn bead(&self, i: usize) -> Option<BeadState> {
+        if i >= self.len {
+            return None;
+        }
+        let (p, v) = (*self.pos.get(i)?, *self.vel.get(i)?);
+        let s = self.kinds.get(*self.species.get(i)? as usize)?;
+        let Units { length, time, .. } = self.units();
+        let speed = length / time;
+        Some(BeadState {
+            position: [p.x.to_f64() * length, p.y.to_f64() * length],
+            velocity: [v.x.to_f64() * speed, v.y.to_f64() * speed],
+            radius: s.radius_phys,
+            mass: s.mass_phys,
+            intruder: *self.species.get(i)? != BACKGROUND,
+        })
+    }
+
+    /// Bead `i`'s position in the lab frame: plate frame plus the plate
+    /// offset `A (cos w t, sin w t)` (physical units).
+    pub fn lab_position(&self, i: usize) -> Option<[f64; 2]> {
+        let b = self.bead(i)?;
+        let u = self.drive_direction();
+        let a = self.resolved.params.amplitude;
+        Some([b.position[0] + a * u[0], b.position[1] + a * u[1]])
+    }
+
+    /// The drive direction `(cos w t, sin w t)` as the step holds it.
+    pub fn drive_direction(&self) -> [f64; 2] {
+        let u = self.drive.direction();
+        [u.x.to_f64(), u.y.to_f64()]
+    }
+
+    /// Scaled positions of all beads (units of `d`).
+    pub fn positions(&self) -> &[Vec2<S>] {
+        self.pos.get(..self.len).unwrap_or(&[])
+    }
+
+    /// Scaled velocities of all beads (`d` per step).
+    pub fn velocities(&self) -> &[Vec2<S>] {
+        self.vel.get(..self.len).unwrap_or(&[])
+    }
+
+    /// `true` for the intruders, per bead.
+    pub fn intruder_flags(&self) -> impl Iterator<Item = bool> + '_ {
+        self.species
+            .iter()
+            .take(self.len)
+            .map(|&s| s != BACKGROUND)
+    }
+
+    /// Bead `i`'s acceleration (contact forces over mass plus the drive) at
+    /// the current state, physical units. Evaluates the forces if the state
+    /// changed since the last step.
+    pub fn acceleration(&mut self, i: usize) -> Option<[f64; 2]> {
+        if !self.forces_current {
+            self.compute_forces();
+        }
+        if i >= self.len {
+            return None;
+        }
+        let s = self.kinds.get(*self.species.get(i)? as usize)?;
+        let a = self.force.get(i)?.scale(s.inv_mass) + self.drive.acceleration();
+        let Units { length, time, .. } = self.units();
+        let k = length / (time * time);
+        Some([a.x.to_f64() * k, a.y.to_f64() * k])
+    }
+
+    /// FNV-1a hash over the bit patterns of every position and velocity
+    /// component, in bead order: equal digests mean bit-identical states.
+    pub fn state_digest(&self) -> u64 {
+        const PRIME: u64 = 0x0000_0100_0000_01b3;
+        let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+        for (p, v) in self.positions().iter().zip(self.velocities()) {
+            for c in [p.x, p.y, v.x, v.y] {
+                for byte in c.to_bits_u64().to_le_bytes() {
+                    h = (h ^ u64::from(byte)).wrapping_mul(PRIME);
+                }
+            }
+        }
+        h
+    }
+
+    /// Evaluates every contact force at the current positions and
+    /// velocities into `force`.
+    fn compute_forces(&mut self) {
+        let n = self.len;
+        let Self {
+            pos,
+            vel,
+            force,
+            species,
+            kinds,
+            pair,
+            reach_cells,
+            grid,
+            plate_radius,
+            ..
+        } = self;
+        let pos = pos.get(..n).unwrap_or(&[]);
+        let vel = vel.get(..n).unwrap_or(&[]);
+        let species = species.get(..n).unwrap_or(&[]);
+        for f in force.iter_mut() {
+            *f = Vec2::ZERO;
+        }
+        grid.rebuild(pos);
+        let radius = |s: u8| kinds.get(s as usize).map_or(S::ONE, |k| k.radius);
+        grid.for_each_pair(species, reach_cells, |i, j| {
+            let (Some(&pi), Some(&pj), Some(&vi), Some(&vj), Some(&si), Some(&sj)) = (
+                pos.get(i),
+                pos.get(j),
+                vel.get(i),
+                vel.get(j),
+                species.get(i),
+                species.get(j),
+            ) else {
+                return;
+            };
+            let law = pair
+                .get(si as usize)
+                .and_then(|row| row.get(sj as usize))
+                .copied()
+                .unwrap_or_default();
+            if let Some(f) = bead_bead(pi, pj, vi, vj, radius(si) + radius(sj), law) {
+                if let Some(fi) = force.get_mut(i) {
+                    *fi += f;
+                }
+                if let Some(fj) = force.get_mut(j) {
+                    *fj -= f;
+                }
+            }
+        });
+        for (((p, v), s), f) in pos.iter().zip(vel).zip(species).zip(force.iter_mut()) {
+            if let Some(k) = kinds.get(*s as usize) {
+                if let Some(w) = bead_wall(*p, *v, k.radius, *plate_radius, k.wall) {
+                    *f += w.total();
+                }
+            }
+        }
+        self.forces_current = true;
+    }
+
+    /// Half a kick: `v += a / 2` for every bead, `a` = force over mass plus
+    /// the drive.
+    fn half_kick(&mut self) {
+        let g = self.drive.acceleration();
+        let n = self.len;
+        let (kinds, half) = (&self.kinds, self.half);
+        for ((v, f), s) in self
+            .vel
+            .iter_mut()
+            .zip(self.force.iter())
+            .zip(self.species.iter())
+            .take(n)
+        {
+            let inv_m = kinds.get(*s as usize).map_or(S::ONE, |k| k.inv_mass);
+            *v += (f.scale(inv_m) + g).scale(half);
+        }
+    }
+
+    /// Advances the world by one time step (velocity Verlet).
+    ///
+    /// Errors, after the step is complete: [`StepError::NonFinite`] if any
+    /// position or velocity is no longer finite, [`StepError::Runaway`] if a
+    /// bead moved more than [`RUNAWAY_DISPLACEMENT`] `d` in the step.
+    pub fn step(&mut self) -> Result<(), StepError> {
+        if !self.forces_current {
+            self.compute_forces();
+        }
+        self.half_kick();
+        let n = self.len;
+        for (p, v) in self.pos.iter_mut().zip(self.vel.iter()).take(n) {
+            *p += *v;
+        }
+        self.drive.advance();
+        self.steps += 1;
+        self.compute_forces();
+        self.half_kick();
+        let limit = self.runaway;
+        for (i, (p, v)) in self.pos.iter().zip(self.vel.iter()).take(n).enumerate() {
+            if !(p.is_finite() && v.is_finite()) {
+                return Err(StepError::NonFinite { bead: i });
+            }
+            if v.x.abs() > limit || v.y.abs() > limit {
+                return Err(StepError::Runaway { bead: i });
+            }
+        }
+        Ok(())
+    }
+
+    /// Runs `steps` steps, stopping at the first error.
+    pub fn run(&mut self, steps: u64) -> Result<(), StepError> {
+        for _ in 0..steps {
+            self.step()?;
+        }
+        Ok(())
+    }
+}

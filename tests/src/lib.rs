@@ -1,0 +1,1 @@
+//! Physics and integration tests of swirl live in `tests/tests/`.
