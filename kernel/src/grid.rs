@@ -36,6 +36,9 @@ pub struct Grid<S, const N: usize> {
     sorted: [u16; N],
     /// Beads sorted at the last rebuild.
     len: usize,
+    /// Test-only fault: skip the upper-right neighbour cell of each search.
+    #[cfg(feature = "fault-injection")]
+    pub(crate) drop_neighbour_cell: bool,
 }
 
 /// Integer square root (floor), for set-up.
@@ -73,6 +76,8 @@ impl<S: Scalar, const N: usize> Grid<S, N> {
             cell_of: [0; N],
             sorted: [0; N],
             len: 0,
+            #[cfg(feature = "fault-injection")]
+            drop_neighbour_cell: false,
         }
     }
 
@@ -188,6 +193,10 @@ impl<S: Scalar, const N: usize> Grid<S, N> {
                     let (y0, y1) = (cy.saturating_sub(reach), (cy + reach).min(dims - 1));
                     for ny in y0..=y1 {
                         for nx in x0..=x1 {
+                            #[cfg(feature = "fault-injection")]
+                            if self.drop_neighbour_cell && (nx, ny) == (cx + 1, cy + 1) {
+                                continue;
+                            }
                             for &j in self.cell(nx, ny) {
                                 let j = j as usize;
                                 let sj = species.get(j).copied().unwrap_or(BACKGROUND);

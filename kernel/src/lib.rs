@@ -27,6 +27,8 @@
 pub mod contact;
 pub mod drive;
 mod error;
+#[cfg(feature = "fault-injection")]
+pub mod fault;
 pub mod grid;
 mod observe;
 pub mod params;

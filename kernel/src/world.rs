@@ -17,6 +17,10 @@ use crate::grid::{BACKGROUND, Grid};
 use crate::params::{Resolved, check_time_step, contact_time, damping_factor, positive};
 use crate::{Error, Params, Scalar, StepError, Vec2};
 
+#[cfg(feature = "fault-injection")]
+mod fault_hook;
+mod inspect;
+
 /// Most distinct (radius, mass) kinds of bead in one world, background
 /// included. Intruders of the same kind share an entry.
 pub const MAX_SPECIES: usize = 8;
