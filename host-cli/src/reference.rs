@@ -1,0 +1,421 @@
+//! The f64 reference stepper: the oracle the kernel is validated against.
+//!
+//! Written apart from the kernel on purpose: it reads the same [`Params`]
+//! values and the same initial beads, and nothing else of the kernel (no
+//! contact law, no scalar trait, no cell list, no damping helper). Every
+//! formula is taken from `PHYSICS.md`:
+//!
+//! - §1, unclamped linear spring-dashpot: `F = k xi + gamma xi_dot`, overlap
+//!   `xi > 0`, `gamma = -2 ln(eps) sqrt(m_eff k) / sqrt(pi² + ln² eps)`,
+//!   contact time `t_c = sqrt(m_eff / k) sqrt(pi² + ln² eps)`.
+//! - Wall friction `f = min(mu_k m |v_t|, mu_C |F_n|)` against `v_t`.
+//! - Plate frame (DESIGN.md §1): static wall, body force
+//!   `m A w² (cos w t, sin w t)` with the exact `cos`/`sin` of `w t`.
+//! - §4 observables.
+//!
+//! Physical units throughout, brute-force O(N²) pairs, velocity Verlet with
+//! the dashpot and the friction seeing the half-step velocity.
+
+use std::f64::consts::PI;
+use swirl_kernel::{Params, Stiffness, TimeStep};
+
+/// One bead of the reference: physical units, plate frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Body {
+    /// Position.
+    pub pos: [f64; 2],
+    /// Velocity.
+    pub vel: [f64; 2],
+    /// Radius.
+    pub radius: f64,
+    /// Mass.
+    pub mass: f64,
+    /// `true` for intruders (excluded from the cluster observables).
+    pub intruder: bool,
+}
+
+/// The constants of the model, resolved from [`Params`] by the formulas of
+/// PHYSICS.md §1 (not by the kernel's `Params::validate`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Constants {
+    /// Normal stiffness `k`.
+    pub k: f64,
+    /// Time step `dt`.
+    pub dt: f64,
+    /// `-2 ln(eps) / sqrt(pi² + ln² eps)`: `gamma = this * sqrt(m_eff k)`.
+    pub damping: f64,
+    /// Viscous wall friction `mu_k` (1/time).
+    pub mu_k: f64,
+    /// Coulomb wall friction `mu_C`.
+    pub mu_c: f64,
+    /// Plate radius `R`.
+    pub plate_radius: f64,
+    /// Drive amplitude `A`.
+    pub amplitude: f64,
+    /// Drive angular frequency `w`.
+    pub omega: f64,
+}
+
+impl Constants {
+    /// `k` from the stiffness choice (`k = m (A w / (frac d))²` for a
+    /// maximum overlap), `dt` from the time-step choice (`t_c / n` with the
+    /// contact time of two background beads, `m_eff = m / 2`).
+    pub fn new(p: &Params) -> Self {
+        let k = match p.stiffness {
+            Stiffness::Direct(k) => k,
+            Stiffness::MaxOverlap(frac) => {
+                let v = p.amplitude * p.omega / (frac * p.bead_radius);
+                p.bead_mass * v * v
+            }
+        };
+        let ln = p.eps.ln();
+        let root = (PI * PI + ln * ln).sqrt();
+        let dt = match p.time_step {
+            TimeStep::Direct(dt) => dt,
+            TimeStep::PerContact(n) => (0.5 * p.bead_mass / k).sqrt() * root / n,
+        };
+        Self {
+            k,
+            dt,
+            damping: -2.0 * ln / root,
+            mu_k: p.mu_k,
+            mu_c: p.mu_c,
+            plate_radius: p.plate_radius,
+            amplitude: p.amplitude,
+            omega: p.omega,
+        }
+    }
+
+    /// Dashpot coefficient for reduced mass `m_eff`.
+    pub fn gamma(&self, m_eff: f64) -> f64 {
+        self.damping * (m_eff * self.k).sqrt()
+    }
+}
+
+/// What a contact is with.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Partner {
+    /// Another bead.
+    Bead(usize),
+    /// The plate wall.
+    Wall,
+}
+
+/// One contact: the force on bead `i` (physical units) and the overlap.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Contact {
+    /// The bead the force acts on.
+    pub i: usize,
+    /// The other body (the force on a partner bead is the negation).
+    pub partner: Partner,
+    /// Overlap `xi > 0`.
+    pub overlap: f64,
+    /// Force on `i`.
+    pub force: [f64; 2],
+}
+
+fn dot(a: [f64; 2], b: [f64; 2]) -> f64 {
+    a[0] * b[0] + a[1] * b[1]
+}
+
+fn scale(a: [f64; 2], s: f64) -> [f64; 2] {
+    [a[0] * s, a[1] * s]
+}
+
+/// The collective quantities of PHYSICS.md §4 (plate frame, physical units;
+/// background beads only).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Snapshot {
+    /// Distance of the CM from the plate centre.
+    pub r_cm: f64,
+    /// Phase lag `w t - atan2(y_cm, x_cm)`, radians, in (-pi, pi].
+    pub theta: f64,
+    /// Spin `L / I` about the CM relative to the CM motion.
+    pub spin: f64,
+    /// `½ (sum m) |v_cm|²`.
+    pub e_cm: f64,
+}
+
+/// The reference system: beads, constants, time.
+#[derive(Clone, Debug)]
+pub struct Reference {
+    /// Model constants.
+    pub constants: Constants,
+    /// The beads.
+    pub beads: Vec<Body>,
+    /// Accelerations at the current state.
+    acc: Vec<[f64; 2]>,
+    /// Steps taken.
+    steps: u64,
+}
+
+impl Reference {
+    /// The reference at time zero with the given beads.
+    pub fn new(params: &Params, beads: Vec<Body>) -> Self {
+        let mut r = Self {
+            constants: Constants::new(params),
+            beads,
+            acc: Vec::new(),
+            steps: 0,
+        };
+        r.acc = r.accelerations();
+        r
+    }
+
+    /// Simulated time `steps * dt`.
+    pub fn time(&self) -> f64 {
+        self.steps as f64 * self.constants.dt
+    }
+
+    /// Steps taken.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    /// Every contact at the current state, brute force over all pairs.
+    pub fn contacts(&self) -> Vec<Contact> {
+        let c = &self.constants;
+        let mut out = Vec::new();
+        for (i, a) in self.beads.iter().enumerate() {
+            for (j, b) in self.beads.iter().enumerate().skip(i + 1) {
+                let delta = [a.pos[0] - b.pos[0], a.pos[1] - b.pos[1]];
+                let dist = dot(delta, delta).sqrt();
+                let overlap = a.radius + b.radius - dist;
+                if overlap <= 0.0 {
+                    continue;
+                }
+                let n = if dist > 0.0 { scale(delta, 1.0 / dist) } else { [1.0, 0.0] };
+                let rel = [a.vel[0] - b.vel[0], a.vel[1] - b.vel[1]];
+                let rate = -dot(rel, n);
+                let m_eff = a.mass * b.mass / (a.mass + b.mass);
+                let f = c.k * overlap + c.gamma(m_eff) * rate;
+                out.push(Contact {
+                    i,
+                    partner: Partner::Bead(j),
+                    overlap,
+                    force: scale(n, f),
+                });
+            }
+            let dist = dot(a.pos, a.pos).sqrt();
+            let overlap = dist - (c.plate_radius - a.radius);
+            if overlap > 0.0 {
+                let n = scale(a.pos, 1.0 / dist);
+                let v_n = dot(a.vel, n);
+                let f_n = c.k * overlap + c.gamma(a.mass) * v_n;
+                let v_t = [a.vel[0] - v_n * n[0], a.vel[1] - v_n * n[1]];
+                let speed = dot(v_t, v_t).sqrt();
+                let friction = if speed > 0.0 {
+                    let f = (c.mu_k * a.mass * speed).min(c.mu_c * f_n.abs());
+                    scale(v_t, -f / speed)
+                } else {
+                    [0.0, 0.0]
+                };
+                out.push(Contact {
+                    i,
+                    partner: Partner::Wall,
+                    overlap,
+                    force: [friction[0] - f_n * n[0], friction[1] - f_n * n[1]],
+                });
+            }
+        }
+        out
+    }
+
+    /// Body acceleration `A w² (cos w t, sin w t)` at the current time.
+    pub fn drive(&self) -> [f64; 2] {
+        let c = &self.constants;
+        let phase = c.omega * self.time();
+        let g = c.amplitude * c.omega * c.omega;
+        [g * phase.cos(), g * phase.sin()]
+    }
+
+    /// Accelerations (contact force over mass plus the drive) of every bead.
+    pub fn accelerations(&self) -> Vec<[f64; 2]> {
+        let mut force = vec![[0.0, 0.0]; self.beads.len()];
+        for c in self.contacts() {
+            force[c.i][0] += c.force[0];
+            force[c.i][1] += c.force[1];
+            if let Partner::Bead(j) = c.partner {
+                force[j][0] -= c.force[0];
+                force[j][1] -= c.force[1];
+            }
+        }
+        let g = self.drive();
+        force
+            .iter()
+            .zip(&self.beads)
+            .map(|(f, b)| [f[0] / b.mass + g[0], f[1] / b.mass + g[1]])
+            .collect()
+    }
+
+    /// One velocity-Verlet step: half kick, drift, forces at the new
+    /// positions with the half-step velocities, half kick.
+    pub fn step(&mut self) {
+        let h = 0.5 * self.constants.dt;
+        for (b, a) in self.beads.iter_mut().zip(&self.acc) {
+            b.vel = [b.vel[0] + h * a[0], b.vel[1] + h * a[1]];
+            b.pos = [b.pos[0] + 2.0 * h * b.vel[0], b.pos[1] + 2.0 * h * b.vel[1]];
+        }
+        self.steps += 1;
+        self.acc = self.accelerations();
+        for (b, a) in self.beads.iter_mut().zip(&self.acc) {
+            b.vel = [b.vel[0] + h * a[0], b.vel[1] + h * a[1]];
+        }
+    }
+
+    /// The §4 observables of the background beads.
+    pub fn observe(&self) -> Snapshot {
+        let bg: Vec<&Body> = self.beads.iter().filter(|b| !b.intruder).collect();
+        if bg.is_empty() {
+            return Snapshot::default();
+        }
+        let mass: f64 = bg.iter().map(|b| b.mass).sum();
+        let mean = |f: &dyn Fn(&Body) -> [f64; 2]| {
+            let s = bg.iter().fold([0.0, 0.0], |s, b| {
+                let v = f(b);
+                [s[0] + b.mass * v[0], s[1] + b.mass * v[1]]
+            });
+            scale(s, 1.0 / mass)
+        };
+        let cm = mean(&|b| b.pos);
+        let v_cm = mean(&|b| b.vel);
+        let (mut l, mut inertia) = (0.0, 0.0);
+        for b in &bg {
+            let r = [b.pos[0] - cm[0], b.pos[1] - cm[1]];
+            let u = [b.vel[0] - v_cm[0], b.vel[1] - v_cm[1]];
+            l += b.mass * (r[0] * u[1] - r[1] * u[0]);
+            inertia += b.mass * dot(r, r);
+        }
+        let lag = self.constants.omega * self.time() - cm[1].atan2(cm[0]);
+        let mut theta = lag.rem_euclid(2.0 * PI);
+        if theta > PI {
+            theta -= 2.0 * PI;
+        }
+        Snapshot {
+            r_cm: dot(cm, cm).sqrt(),
+            theta,
+            spin: if inertia > 0.0 { l / inertia } else { 0.0 },
+            e_cm: 0.5 * mass * dot(v_cm, v_cm),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn bead(x: f64, y: f64, vx: f64, vy: f64) -> Body {
+        Body {
+            pos: [x, y],
+            vel: [vx, vy],
+            radius: 0.3,
+            mass: 0.39,
+            intruder: false,
+        }
+    }
+
+    /// Params with the drive made negligible (tiny A) but a valid k and dt.
+    fn still(eps: f64, steps_per_contact: f64) -> Params {
+        Params {
+            amplitude: 1e-9,
+            eps,
+            mu_k: 0.0,
+            mu_c: 0.0,
+            stiffness: Stiffness::Direct(1.0e7),
+            time_step: TimeStep::PerContact(steps_per_contact),
+            ..Params::default()
+        }
+    }
+
+    /// PHYSICS.md §1, unclamped convention: head-on rebound of two beads,
+    /// `v_out / v_in = eps`, contact lasting `t_c = pi / w_d`.
+    #[test]
+    fn bead_bead_restitution_matches_physics_md_1() {
+        for eps in [0.3, 0.6, 0.9, 0.96, 1.0] {
+            let v = 10.0;
+            let mut r = Reference::new(
+                &still(eps, 500.0),
+                vec![bead(-0.31, 0.0, v, 0.0), bead(0.31, 0.0, -v, 0.0)],
+            );
+            let (mut start, mut end) = (None, None);
+            while end.is_none() {
+                r.step();
+                let touching = !r.contacts().is_empty();
+                match (touching, start) {
+                    (true, None) => start = Some(r.time()),
+                    (false, Some(_)) => end = Some(r.time()),
+                    _ => {}
+                }
+            }
+            let out = r.beads[1].vel[0] - r.beads[0].vel[0];
+            let measured = out / (2.0 * v);
+            assert!((measured / eps - 1.0).abs() < 5e-3, "eps {eps}: {measured}");
+            let c = r.constants;
+            let t_c = (0.5 * 0.39 / c.k).sqrt() * (PI * PI + eps.ln().powi(2)).sqrt();
+            let took = end.unwrap() - start.unwrap();
+            assert!((took / t_c - 1.0).abs() < 0.02, "eps {eps}: {took} vs {t_c}");
+        }
+    }
+
+    /// PHYSICS.md §1 against the wall (`m_eff = m`).
+    #[test]
+    fn bead_wall_restitution_matches_physics_md_1() {
+        for eps in [0.3, 0.6, 0.9, 0.96, 1.0] {
+            let v = 10.0;
+            let x0 = 6.9 - 0.3 - 0.01;
+            let mut r = Reference::new(&still(eps, 500.0), vec![bead(x0, 0.0, v, 0.0)]);
+            while r.beads[0].vel[0] > 0.0 || !r.contacts().is_empty() {
+                r.step();
+            }
+            let measured = -r.beads[0].vel[0] / v;
+            assert!((measured / eps - 1.0).abs() < 5e-3, "eps {eps}: {measured}");
+        }
+    }
+
+    /// PHYSICS.md §2(b): the steady lag of a single bead sliding on the wall
+    /// with Coulomb friction, `theta = atan(mu_C) + asin(mu_C l / (A sqrt(1
+    /// + mu_C²)))`, at A = 2.5 cm and 4.0 cm (R = 4.5 cm, a = 0.3 cm,
+    /// w = 7.54 1/s).
+    #[test]
+    fn single_bead_coulomb_lag_matches_physics_md_2b() {
+        for a in [2.5, 4.0] {
+            let p = Params {
+                plate_radius: 4.5,
+                amplitude: a,
+                omega: 7.54,
+                ..Params::default()
+            };
+            let l = 4.5 - 0.3;
+            let mu: f64 = 0.5;
+            // On the wall, along the drive direction, moving with speed w l.
+            let mut r = Reference::new(&p, vec![bead(l, 0.0, 0.0, 7.54 * l)]);
+            let period = 2.0 * PI / 7.54;
+            let steps = (period / r.constants.dt).round() as u64;
+            for _ in 0..(8 * steps) {
+                r.step();
+            }
+            let (mut sx, mut sy) = (0.0, 0.0);
+            for _ in 0..steps {
+                r.step();
+                let [x, y] = r.beads[0].pos;
+                let lag = 7.54 * r.time() - y.atan2(x);
+                sx += lag.cos();
+                sy += lag.sin();
+            }
+            let measured = sy.atan2(sx).to_degrees();
+            let want = (mu.atan() + (mu * l / (a * (1.0 + mu * mu).sqrt())).asin()).to_degrees();
+            assert!((measured - want).abs() < 0.5, "A {a}: {measured} vs {want}");
+        }
+    }
+
+    #[test]
+    fn constants_follow_physics_md() {
+        let c = Constants::new(&Params::default());
+        let v = 1.8 * 2.0 * PI * 1.2 / 0.003;
+        assert!((c.k / (0.39 * v * v) - 1.0).abs() < 1e-14);
+        // gamma = -2 m_eff ln(eps) / t_c with t_c = 50 dt.
+        let m_eff = 0.195;
+        let gamma = -2.0 * m_eff * 0.96_f64.ln() / (50.0 * c.dt);
+        assert!((c.gamma(m_eff) / gamma - 1.0).abs() < 1e-12);
+    }
+}
