@@ -15,7 +15,7 @@ pub const RENORMALISE_EVERY: u32 = 256;
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Drive<S> {
     /// Current direction `(cos w t, sin w t)`.
-    dir: Vec2<S>,
+    pub(crate) dir: Vec2<S>,
     /// `(cos w dt, sin w dt)`.
     turn: Vec2<S>,
     /// Body acceleration magnitude `A w²` (scaled units).
@@ -23,7 +23,7 @@ pub struct Drive<S> {
     /// `1/2` and `3/2`, for the renormalisation.
     half: S,
     three_halves: S,
-    since_renormalised: u32,
+    pub(crate) since_renormalised: u32,
 }
 
 impl<S: Scalar> Drive<S> {

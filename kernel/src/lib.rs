@@ -34,6 +34,7 @@ mod observe;
 pub mod params;
 mod place;
 mod scalar;
+pub mod snapshot;
 mod vec2;
 mod world;
 

@@ -58,6 +58,10 @@ pub trait Scalar:
     fn sqrt(self) -> Self;
     /// The value's bit pattern, zero-extended, for state digests.
     fn to_bits_u64(self) -> u64;
+    /// The value with the bit pattern `bits`, the inverse of
+    /// [`to_bits_u64`](Scalar::to_bits_u64) (extra high bits are dropped),
+    /// for restoring snapshots.
+    fn from_bits_u64(bits: u64) -> Self;
     /// `false` for NaN and infinities (always `true` for fixed-point).
     fn is_finite(self) -> bool;
     /// `floor(self)` as a cell index clamped into `0..len` (`len >= 1`);
@@ -118,6 +122,10 @@ impl Scalar for f64 {
         self.to_bits()
     }
     #[inline]
+    fn from_bits_u64(bits: u64) -> Self {
+        f64::from_bits(bits)
+    }
+    #[inline]
     fn is_finite(self) -> bool {
         f64::is_finite(self)
     }
@@ -147,6 +155,10 @@ impl Scalar for f32 {
     #[inline]
     fn to_bits_u64(self) -> u64 {
         u64::from(self.to_bits())
+    }
+    #[inline]
+    fn from_bits_u64(bits: u64) -> Self {
+        f32::from_bits(bits as u32)
     }
     #[inline]
     fn is_finite(self) -> bool {

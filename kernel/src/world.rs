@@ -117,13 +117,13 @@ pub struct Units {
 
 /// The per-kind constants, scaled.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
-struct Species<S> {
+pub(crate) struct Species<S> {
     radius: S,
     inv_mass: S,
     wall: WallLaw<S>,
     /// Physical radius and mass (set-up and accessors).
-    radius_phys: f64,
-    mass_phys: f64,
+    pub(crate) radius_phys: f64,
+    pub(crate) mass_phys: f64,
 }
 
 /// The swirl-plate world: up to `N` beads (background and intruders) in
@@ -142,27 +142,27 @@ struct Species<S> {
 /// ```
 #[derive(Clone, Debug)]
 pub struct World<S, const N: usize> {
-    resolved: Resolved,
-    len: usize,
-    pos: [Vec2<S>; N],
-    vel: [Vec2<S>; N],
+    pub(crate) resolved: Resolved,
+    pub(crate) len: usize,
+    pub(crate) pos: [Vec2<S>; N],
+    pub(crate) vel: [Vec2<S>; N],
     /// Contact forces of the last evaluation (scaled).
-    force: [Vec2<S>; N],
-    species: [u8; N],
-    kinds: heapless::Vec<Species<S>, MAX_SPECIES>,
+    pub(crate) force: [Vec2<S>; N],
+    pub(crate) species: [u8; N],
+    pub(crate) kinds: heapless::Vec<Species<S>, MAX_SPECIES>,
     /// Normal law per pair of species (symmetric).
     pair: [[NormalLaw<S>; MAX_SPECIES]; MAX_SPECIES],
     /// Search reach in cells per species.
     reach_cells: [u8; MAX_SPECIES],
     grid: Grid<S, N>,
-    drive: Drive<S>,
+    pub(crate) drive: Drive<S>,
     plate_radius: S,
     half: S,
     runaway: S,
     stiffness: S,
     damping: f64,
-    steps: u64,
-    forces_current: bool,
+    pub(crate) steps: u64,
+    pub(crate) forces_current: bool,
 }
 
 impl<S: Scalar, const N: usize> World<S, N> {
@@ -247,7 +247,7 @@ impl<S: Scalar, const N: usize> World<S, N> {
 
     /// Index of the species of kind `(radius, mass)` (physical), adding it
     /// if new, and re-deriving the pair table and search reaches.
-    fn species_of(&mut self, radius: f64, mass: f64) -> Result<u8, Error> {
+    pub(crate) fn species_of(&mut self, radius: f64, mass: f64) -> Result<u8, Error> {
         if let Some(s) = self
             .kinds
             .iter()
