@@ -27,6 +27,9 @@
 pub mod contact;
 pub mod drive;
 mod error;
+#[cfg(feature = "fixed")]
+mod fixed;
+pub mod golden;
 #[cfg(feature = "fault-injection")]
 pub mod fault;
 pub mod grid;
@@ -39,6 +42,8 @@ mod vec2;
 mod world;
 
 pub use error::{Error, StepError};
+#[cfg(feature = "fixed")]
+pub use self::fixed::{Fixed, Fx, Q16_48, Q32_32};
 pub use observe::Observables;
 pub use params::{Params, Resolved, Stiffness, TimeStep};
 pub use place::IntruderAt;

@@ -62,7 +62,8 @@ pub trait Scalar:
     /// [`to_bits_u64`](Scalar::to_bits_u64) (extra high bits are dropped),
     /// for restoring snapshots.
     fn from_bits_u64(bits: u64) -> Self;
-    /// `false` for NaN and infinities (always `true` for fixed-point).
+    /// `false` for NaN and infinities; for fixed-point, `false` at the
+    /// saturated extremes (`MIN`, `MAX`), which stand for overflow.
     fn is_finite(self) -> bool;
     /// `floor(self)` as a cell index clamped into `0..len` (`len >= 1`);
     /// NaN maps to `0`. Never panics.

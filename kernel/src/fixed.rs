@@ -1,0 +1,304 @@
+//! Fixed-point scalars (feature `fixed`): [`Fx`] wraps a 64-bit type of the
+//! [`fixed`] crate and implements [`Scalar`] with saturating arithmetic.
+//!
+//! The `fixed` operators panic on overflow when debug assertions are on and
+//! wrap silently when they are off; [`Fx`] calls only the explicit
+//! `saturating_*`/`checked_*` methods, so no operation can panic or wrap.
+//! The two extreme bit patterns `MIN` and `MAX` play the part of the float
+//! infinities:
+//! - an operation whose exact result does not fit returns `MIN` or `MAX`;
+//! - an operation with a saturated operand returns a saturated result
+//!   (sticky, like infinity and NaN; even `MAX * 0` stays `MAX`), so a
+//!   saturation anywhere in a force reaches the positions and velocities;
+//! - [`Scalar::is_finite`] is `false` for both, which the step reports as
+//!   [`StepError::NonFinite`](crate::StepError::NonFinite).
+//!
+//! Division by zero saturates (sign of the dividend; `0 / 0` gives `MAX`).
+//! The square root of a negative number is `0` (the kernel never asks for
+//! one: its arguments are sums of squares). [`Scalar::floor_index`] works on
+//! the bits. Only [`Scalar::from_f64`] and [`Scalar::to_f64`] touch
+//! floating point, and the step calls neither: on a target without an FPU
+//! the step pulls in no soft-float routine (`ports/check-no-float.py`).
+//!
+//! Formats (see `docs/fixed-point.md` for the error analysis):
+//! - [`Fixed`] = [`Q16_48`] = `Fx<I16F48>`: 15 integer bits and 48 fraction
+//!   bits; the default. Squared distances must stay below `2^15`, so the
+//!   plate radius below about 180 bead radii.
+//! - [`Q32_32`] = `Fx<I32F32>`: 31 integer bits and 32 fraction bits.
+//!
+//! ```
+//! use swirl_kernel::{Fixed, Scalar};
+//! let x = Fixed::from_f64(2.25);
+//! assert_eq!(x.sqrt().to_f64(), 1.5);
+//! let big = Fixed::from_f64(1e9); // beyond I16F48's range: saturates
+//! assert!(!big.is_finite());
+//! assert!(!(big - big).is_finite()); // saturation is sticky
+//! assert!(!(Fixed::ONE / Fixed::ZERO).is_finite()); // no panic
+//! ```
+
+use crate::Scalar;
+use core::ops::{Add, AddAssign, Div, Mul, Neg, Sub, SubAssign};
+use fixed::types::{I16F48, I32F32};
+
+/// A fixed-point number with saturating, never-panicking arithmetic (see
+/// the [module docs](self)). `F` is a 64-bit signed type of the [`fixed`]
+/// crate; [`Scalar`] is implemented for [`I16F48`] and [`I32F32`].
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct Fx<F>(pub F);
+
+/// The default fixed-point scalar: [`Q16_48`].
+pub type Fixed = Q16_48;
+/// `Fx<I16F48>`: range `±2^15`, resolution `2^-48`.
+pub type Q16_48 = Fx<I16F48>;
+/// `Fx<I32F32>`: range `±2^31`, resolution `2^-32`.
+pub type Q32_32 = Fx<I32F32>;
+
+macro_rules! fixed_scalar {
+    ($F:ty, $name:literal) => {
+        impl Fx<$F> {
+            /// `true` at the saturated extremes `MIN` and `MAX`.
+            #[inline]
+            fn is_saturated(self) -> bool {
+                self.0 == <$F>::MAX || self.0 == <$F>::MIN
+            }
+
+            /// The saturated value of the given sign.
+            #[inline]
+            fn saturated(negative: bool) -> Self {
+                Fx(if negative { <$F>::MIN } else { <$F>::MAX })
+            }
+
+            /// The saturated value with the sign of the product or quotient
+            /// of `self` and `o` (zero counts as positive).
+            #[inline]
+            fn saturated_like(self, o: Self) -> Self {
+                Self::saturated(self.0.is_negative() != o.0.is_negative())
+            }
+        }
+
+        impl Add for Fx<$F> {
+            type Output = Self;
+            #[inline]
+            fn add(self, o: Self) -> Self {
+                if self.is_saturated() {
+                    self
+                } else if o.is_saturated() {
+                    o
+                } else {
+                    Fx(self.0.saturating_add(o.0))
+                }
+            }
+        }
+
+        impl Sub for Fx<$F> {
+            type Output = Self;
+            #[inline]
+            fn sub(self, o: Self) -> Self {
+                if self.is_saturated() {
+                    self
+                } else if o.is_saturated() {
+                    -o
+                } else {
+                    Fx(self.0.saturating_sub(o.0))
+                }
+            }
+        }
+
+        impl Neg for Fx<$F> {
+            type Output = Self;
+            #[inline]
+            fn neg(self) -> Self {
+                if self.is_saturated() {
+                    Self::saturated(!self.0.is_negative())
+                } else {
+                    Fx(self.0.saturating_neg())
+                }
+            }
+        }
+
+        impl Mul for Fx<$F> {
+            type Output = Self;
+            /// Truncating (rounds towards `-inf`, as `fixed` does).
+            #[inline]
+            fn mul(self, o: Self) -> Self {
+                if self.is_saturated() || o.is_saturated() {
+                    self.saturated_like(o)
+                } else {
+                    Fx(self.0.saturating_mul(o.0))
+                }
+            }
+        }
+
+        impl Div for Fx<$F> {
+            type Output = Self;
+            /// Rounds towards zero; division by zero saturates.
+            #[inline]
+            fn div(self, o: Self) -> Self {
+                if self.is_saturated() || o.is_saturated() {
+                    return self.saturated_like(o);
+                }
+                match self.0.checked_div(o.0) {
+                    Some(q) => Fx(q),
+                    None => self.saturated_like(o),
+                }
+            }
+        }
+
+        impl AddAssign for Fx<$F> {
+            #[inline]
+            fn add_assign(&mut self, o: Self) {
+                *self = *self + o;
+            }
+        }
+
+        impl SubAssign for Fx<$F> {
+            #[inline]
+            fn sub_assign(&mut self, o: Self) {
+                *self = *self - o;
+            }
+        }
+
+        impl Scalar for Fx<$F> {
+            const ZERO: Self = Fx(<$F>::ZERO);
+            const ONE: Self = Fx(<$F>::ONE);
+            const NAME: &'static str = $name;
+
+            /// Rounds to nearest; NaN and out-of-range values saturate.
+            #[inline]
+            fn from_f64(x: f64) -> Self {
+                if x.is_nan() {
+                    Self::saturated(false)
+                } else {
+                    Fx(<$F>::saturating_from_num(x))
+                }
+            }
+            #[inline]
+            fn to_f64(self) -> f64 {
+                self.0.to_num::<f64>()
+            }
+            /// Truncated square root; `0` for negative arguments, `MAX` for
+            /// a saturated one.
+            #[inline]
+            fn sqrt(self) -> Self {
+                if self.is_saturated() {
+                    Self::saturated(false)
+                } else if self.0 <= <$F>::ZERO {
+                    Self::ZERO
+                } else {
+                    match self.0.checked_sqrt() {
+                        Some(r) => Fx(r),
+                        None => Self::saturated(false),
+                    }
+                }
+            }
+            #[inline]
+            fn to_bits_u64(self) -> u64 {
+                self.0.to_bits() as u64
+            }
+            #[inline]
+            fn from_bits_u64(bits: u64) -> Self {
+                Fx(<$F>::from_bits(bits as i64))
+            }
+            #[inline]
+            fn is_finite(self) -> bool {
+                !self.is_saturated()
+            }
+            #[inline]
+            fn floor_index(self, len: usize) -> usize {
+                // Arithmetic shift: the integer part, rounded towards -inf.
+                let floor = self.0.to_bits() >> <$F>::FRAC_NBITS;
+                if floor <= 0 {
+                    0
+                } else {
+                    usize::try_from(floor)
+                        .unwrap_or(usize::MAX)
+                        .min(len.saturating_sub(1))
+                }
+            }
+        }
+    };
+}
+
+fixed_scalar!(I16F48, "I16F48");
+fixed_scalar!(I32F32, "I32F32");
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn saturation_is_sticky_and_detected() {
+        let max = Q16_48::from_f64(1e300);
+        let min = Q16_48::from_f64(-1e300);
+        let one = Q16_48::ONE;
+        assert!(!max.is_finite() && !min.is_finite());
+        assert!(Q16_48::from_f64(32767.0).is_finite());
+        assert!(!Q16_48::from_f64(f64::NAN).is_finite());
+        // Overflow of a finite operation saturates.
+        let big = Q16_48::from_f64(30000.0);
+        assert_eq!(big + big, max);
+        assert_eq!(-big - big, min);
+        assert_eq!(big * big, max);
+        assert_eq!(big * -big, min);
+        // Sticky: no operation brings a saturated value back.
+        assert_eq!(max - one, max);
+        assert_eq!(one - max, min);
+        assert_eq!(min + max, min);
+        assert_eq!(max * Q16_48::ZERO, max);
+        assert_eq!(-max, min);
+        assert_eq!(-min, max);
+        assert_eq!(one / max, max);
+        assert_eq!(max.sqrt(), max);
+    }
+
+    #[test]
+    fn division_by_zero_saturates() {
+        let z = Q32_32::ZERO;
+        assert_eq!(Q32_32::ONE / z, Fx(I32F32::MAX));
+        assert_eq!(-Q32_32::ONE / z, Fx(I32F32::MIN));
+        assert_eq!(z / z, Fx(I32F32::MAX));
+        assert!(!(Q16_48::ONE / Q16_48::ZERO).is_finite());
+        let tiny = Fx(I16F48::from_bits(1));
+        assert_eq!(Q16_48::from_f64(1000.0) / tiny, Fx(I16F48::MAX));
+    }
+
+    #[test]
+    fn sqrt_never_panics() {
+        assert_eq!(Q16_48::from_f64(-4.0).sqrt(), Q16_48::ZERO);
+        assert_eq!(Q16_48::from_f64(6.25).sqrt().to_f64(), 2.5);
+        // Truncated: with raw bits b, b^2 <= 2 * 2^64 < (b + 1)^2.
+        let b = u128::from(Q32_32::from_f64(2.0).sqrt().to_bits_u64());
+        assert!(b * b <= 2 << 64 && (b + 1) * (b + 1) > 2 << 64, "{b}");
+        // The smallest positive value has a positive root (no 0 / 0 later).
+        assert!(Fx(I16F48::from_bits(1)).sqrt() > Q16_48::ZERO);
+        let top = Fx(I16F48::from_bits(i64::MAX - 1));
+        assert!(top.sqrt().is_finite());
+    }
+
+    #[test]
+    fn floor_index_clamps() {
+        let cases: [(f64, usize, usize); 8] = [
+            (-3.5, 4, 0),
+            (-0.25, 4, 0),
+            (0.999, 4, 0),
+            (1.0, 4, 1),
+            (3.999, 4, 3),
+            (4.0, 4, 3),
+            (1e300, 4, 3),
+            (2.0, 0, 0),
+        ];
+        for (x, len, want) in cases {
+            assert_eq!(Q16_48::from_f64(x).floor_index(len), want, "I16F48 {x}");
+            assert_eq!(Q32_32::from_f64(x).floor_index(len), want, "I32F32 {x}");
+        }
+    }
+
+    #[test]
+    fn conversions_round_trip_and_bits_are_raw() {
+        assert_eq!(Q16_48::from_f64(0.5).to_bits_u64(), 1 << 47);
+        assert_eq!(Q32_32::from_f64(-1.0).to_bits_u64(), (-(1i64 << 32)) as u64);
+        assert_eq!(Q32_32::from_f64(1.25).to_f64(), 1.25);
+        assert_eq!(Q16_48::NAME, "I16F48");
+        assert_eq!(Scalar::abs(Q16_48::from_f64(-2.0)).to_f64(), 2.0);
+    }
+}

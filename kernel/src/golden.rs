@@ -1,0 +1,204 @@
+//! The golden-digest scene: one fixed set-up whose state after [`STEPS`]
+//! steps must hash to the same [`World::state_digest`] on every target, in
+//! debug and release builds, for each scalar type.
+//!
+//! The scene: the paper's bead and drive ([`Params::default`]) in a smaller
+//! plate (`R = 11 d`, so that the beads touch: 57 % covered), a steel
+//! intruder 5 `d` from the centre and [`BACKGROUND`] background beads placed
+//! by [`World::place`] with [`SplitMix64`] seeded with [`SEED`], then every
+//! bead given a random velocity of up to [`SPEED`] per component. Set-up
+//! runs in `f64` (libm), the steps in the scalar under test.
+//!
+//! The host test (`kernel/tests/golden.rs`), the Cortex-M firmware
+//! (`ports/cortex-m`) and the WASM module (`ports/wasm`) all call
+//! [`for_each`] and compare with [`GOLDEN`].
+//!
+//! ```
+//! use swirl_kernel::golden;
+//! assert_eq!(golden::expected("f64"), Some(golden::digest::<f64>().unwrap()));
+//! ```
+
+use crate::{Bead, Error, IntruderAt, Params, Scalar, StepError, World};
+use core::convert::Infallible;
+use rand_core::{Rng, TryRng};
+
+/// Background beads in the scene.
+pub const BACKGROUND: usize = 64;
+/// World capacity: the background beads and the intruder.
+pub const CAPACITY: usize = BACKGROUND + 1;
+/// Steps run before hashing.
+pub const STEPS: u64 = 2000;
+/// Seed of the scene's [`SplitMix64`].
+pub const SEED: u64 = 0x5157_1e2b_0a11_2026;
+/// Largest initial velocity component (physical units: cm/s), about the
+/// plate speed `A w`.
+pub const SPEED: f64 = 15.0;
+
+/// The committed digests, by [`Scalar::NAME`]. A change to the step that
+/// changes any bit of the trajectory changes these; update them only on
+/// purpose (and say why in the commit).
+pub const GOLDEN: [(&str, u64); 4] = [
+    ("f32", 0xb985_0959_c74e_4d43),
+    ("f64", 0xf7ea_6591_4b64_28dd),
+    ("I16F48", 0x4ec1_a5b5_bc11_4159),
+    ("I32F32", 0x8206_b6a5_c95a_894b),
+];
+
+/// The committed digest of scalar `name`, if there is one.
+pub fn expected(name: &str) -> Option<u64> {
+    GOLDEN.iter().find(|(n, _)| *n == name).map(|&(_, d)| d)
+}
+
+/// SplitMix64 (Steele, Lea and Flood 2014): a tiny, fast, portable 64-bit
+/// generator, ample for a test scene.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SplitMix64(u64);
+
+impl SplitMix64 {
+    /// A generator with the given state.
+    pub const fn new(seed: u64) -> Self {
+        Self(seed)
+    }
+}
+
+impl TryRng for SplitMix64 {
+    type Error = Infallible;
+
+    fn try_next_u32(&mut self) -> Result<u32, Infallible> {
+        Ok((self.try_next_u64()? >> 32) as u32)
+    }
+
+    fn try_next_u64(&mut self) -> Result<u64, Infallible> {
+        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        Ok(z ^ (z >> 31))
+    }
+
+    fn try_fill_bytes(&mut self, dst: &mut [u8]) -> Result<(), Infallible> {
+        for chunk in dst.chunks_mut(8) {
+            let bytes = self.try_next_u64()?.to_le_bytes();
+            for (d, b) in chunk.iter_mut().zip(bytes) {
+                *d = b;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Why the scene could not be hashed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Failure {
+    /// The set-up failed (cannot happen for the committed scene).
+    Setup(Error),
+    /// A step failed.
+    Step(StepError),
+}
+
+/// The scene's parameters: [`Params::default`] with a plate of 11 `d`.
+pub fn params() -> Params {
+    Params {
+        plate_radius: 3.3,
+        ..Params::default()
+    }
+}
+
+/// Uniform in `[-1, 1)` from 53 random bits.
+fn symmetric(rng: &mut SplitMix64) -> f64 {
+    let u = (rng.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64);
+    2.0 * u - 1.0
+}
+
+/// The scene before its first step.
+pub fn scene<S: Scalar>() -> Result<World<S, CAPACITY>, Error> {
+    let p = params();
+    let mut rng = SplitMix64::new(SEED);
+    let steel = IntruderAt {
+        radius: 0.67,
+        mass: 10.04,
+        distance: 5.0 * p.bead_radius,
+        angle: 0.5,
+    };
+    let placed = World::<S, CAPACITY>::place(&p, BACKGROUND, &[steel], &mut rng)?;
+    let mut world = World::new(&p)?;
+    for b in (0..placed.len()).filter_map(|i| placed.bead(i)) {
+        let [x, y] = b.position;
+        let bead = if b.intruder {
+            Bead::intruder(x, y, b.radius, b.mass)
+        } else {
+            Bead::background(x, y)
+        };
+        let (vx, vy) = (symmetric(&mut rng) * SPEED, symmetric(&mut rng) * SPEED);
+        world.add_bead(bead.moving(vx, vy))?;
+    }
+    Ok(world)
+}
+
+/// The scene's digest after [`STEPS`] steps in scalar `S`.
+pub fn digest<S: Scalar>() -> Result<u64, Failure> {
+    let mut world = scene::<S>().map_err(Failure::Setup)?;
+    world.run(STEPS).map_err(Failure::Step)?;
+    Ok(world.state_digest())
+}
+
+/// One scalar's result.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Outcome {
+    /// [`Scalar::NAME`].
+    pub name: &'static str,
+    /// The digest computed here.
+    pub digest: Result<u64, Failure>,
+    /// The committed digest.
+    pub expected: Option<u64>,
+}
+
+impl Outcome {
+    /// `true` if the computed digest equals the committed one.
+    pub fn matches(&self) -> bool {
+        matches!((self.digest, self.expected), (Ok(d), Some(e)) if d == e)
+    }
+}
+
+fn outcome<S: Scalar>() -> Outcome {
+    Outcome {
+        name: S::NAME,
+        digest: digest::<S>(),
+        expected: expected(S::NAME),
+    }
+}
+
+/// Runs the scene in every scalar compiled in (`f32`, `f64`, and with
+/// feature `fixed` each fixed-point format), in [`GOLDEN`]'s order.
+pub fn for_each(mut visit: impl FnMut(Outcome)) {
+    visit(outcome::<f32>());
+    visit(outcome::<f64>());
+    #[cfg(feature = "fixed")]
+    {
+        visit(outcome::<crate::Q16_48>());
+        visit(outcome::<crate::Q32_32>());
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn splitmix64_matches_the_reference_sequence() {
+        // First outputs for seed 0 (Vigna's splitmix64.c).
+        let mut r = SplitMix64::new(0);
+        assert_eq!(r.next_u64(), 0xe220_a839_7b1d_cdaf);
+        assert_eq!(r.next_u64(), 0x6e78_9e6a_a1b9_65f4);
+        let mut b = [0u8; 3];
+        r.fill_bytes(&mut b);
+        assert_eq!(b, 0x06c4_5d18_8009_454fu64.to_le_bytes()[..3]);
+    }
+
+    #[test]
+    fn scene_is_full_and_touching() {
+        let w = scene::<f64>().unwrap();
+        assert_eq!(w.len(), CAPACITY);
+        assert!(w.bead(0).unwrap().intruder);
+    }
+}
