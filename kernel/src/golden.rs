@@ -136,6 +136,10 @@ pub fn scene<S: Scalar>() -> Result<World<S, CAPACITY>, Error> {
 }
 
 /// The scene's digest after [`STEPS`] steps in scalar `S`.
+///
+/// Not inlined, so that the worlds of the different scalars in
+/// [`for_each`] do not share one stack frame (on a 64 KiB Cortex-M3).
+#[inline(never)]
 pub fn digest<S: Scalar>() -> Result<u64, Failure> {
     let mut world = scene::<S>().map_err(Failure::Setup)?;
     world.run(STEPS).map_err(Failure::Step)?;
@@ -168,15 +172,33 @@ fn outcome<S: Scalar>() -> Outcome {
     }
 }
 
-/// Runs the scene in every scalar compiled in (`f32`, `f64`, and with
-/// feature `fixed` each fixed-point format), in [`GOLDEN`]'s order.
+/// The scalars compiled in (`f32`, `f64`, and with feature `fixed` each
+/// fixed-point format), in [`GOLDEN`]'s order.
+#[cfg(feature = "fixed")]
+const RUNS: [fn() -> Outcome; 4] = [
+    outcome::<f32>,
+    outcome::<f64>,
+    outcome::<crate::Q16_48>,
+    outcome::<crate::Q32_32>,
+];
+#[cfg(not(feature = "fixed"))]
+const RUNS: [fn() -> Outcome; 2] = [outcome::<f32>, outcome::<f64>];
+
+/// How many scalars [`run`] and [`for_each`] cover.
+pub const fn count() -> usize {
+    RUNS.len()
+}
+
+/// Runs the scene in the `i`-th scalar compiled in (`None` past
+/// [`count`]).
+pub fn run(i: usize) -> Option<Outcome> {
+    RUNS.get(i).map(|f| f())
+}
+
+/// Runs the scene in every scalar compiled in, in [`GOLDEN`]'s order.
 pub fn for_each(mut visit: impl FnMut(Outcome)) {
-    visit(outcome::<f32>());
-    visit(outcome::<f64>());
-    #[cfg(feature = "fixed")]
-    {
-        visit(outcome::<crate::Q16_48>());
-        visit(outcome::<crate::Q32_32>());
+    for f in RUNS {
+        visit(f());
     }
 }
 

@@ -1,0 +1,114 @@
+#!/usr/bin/env python3
+"""Checks that a fixed-point step pulls in no floating-point routine.
+
+Usage: check-no-float.py OBJDUMP ELF
+
+Disassembles ELF (the Cortex-M firmware, best built for thumbv6m-none-eabi,
+which has no FPU: every float operation is a call), walks the call graph
+from each `swirl_step_*` symbol over direct branches (`bl`, `b`, `b.w`,
+`blx <label>`), and reports every reachable soft-float or libm routine.
+
+Fails (exit 1) if a fixed-point step (`swirl_step_i16f48`,
+`swirl_step_i32f32`) reaches one, if any reachable function makes an
+indirect call (which the walk could not follow), or if the positive
+controls `swirl_step_f32` and `swirl_step_f64` reach none (the check would
+then be blind).
+"""
+
+import bisect
+import re
+import subprocess
+import sys
+
+FIXED = ["swirl_step_i16f48", "swirl_step_i32f32"]
+FLOAT = ["swirl_step_f32", "swirl_step_f64"]
+
+# Soft-float ABI routines (ARM RTABI and libgcc names), compiler-builtins'
+# float module and libm.
+SOFT_FLOAT = re.compile(
+    r"__aeabi_(?:[fd][a-z0-9]+|[iul]+2[fd])\b"
+    r"|__(?:add|sub|mul|div|neg|cmp|eq|ne|lt|le|gt|ge|unord)[sdt]f[23]\b"
+    r"|__(?:float|fix|extend|trunc)\w*[sdt]f\d?\b"
+    r"|compiler_builtins::float|\blibm::"
+)
+HEADER = re.compile(r"^([0-9a-f]+) <(.+)>:$")
+BRANCH = re.compile(r"^\s*[0-9a-f]+:\s+(bl|blx|b|b\.w|b\.n|b[a-z]{2}(?:\.[wn])?|cbn?z)\s+(?:r\d+,\s*)?0x([0-9a-f]+)\b")
+INDIRECT = re.compile(r"^\s*[0-9a-f]+:\s+blx\s+r\d+")
+
+
+def disassemble(objdump, elf):
+    out = subprocess.run(
+        [objdump, "-d", "-C", "--no-show-raw-insn", elf],
+        check=True, capture_output=True, text=True,
+    ).stdout
+    starts, names, calls, indirect = [], [], {}, set()
+    current = None
+    for line in out.splitlines():
+        h = HEADER.match(line)
+        if h:
+            current = h.group(2)
+            starts.append(int(h.group(1), 16))
+            names.append(current)
+            calls.setdefault(current, set())
+            continue
+        if current is None:
+            continue
+        b = BRANCH.match(line)
+        if b:
+            calls[current].add(int(b.group(2), 16))
+        elif INDIRECT.match(line):
+            indirect.add(current)
+    order = sorted(range(len(starts)), key=lambda i: starts[i])
+    starts = [starts[i] for i in order]
+    names = [names[i] for i in order]
+    graph = {}
+    for fn, targets in calls.items():
+        graph[fn] = set()
+        for t in targets:
+            i = bisect.bisect_right(starts, t) - 1
+            if i >= 0 and names[i] != fn:
+                graph[fn].add(names[i])
+    return graph, indirect
+
+
+def reachable(graph, root):
+    seen, todo = set(), [root]
+    while todo:
+        fn = todo.pop()
+        if fn in seen:
+            continue
+        seen.add(fn)
+        todo.extend(graph.get(fn, ()))
+    return seen
+
+
+def main():
+    if len(sys.argv) != 3:
+        sys.exit(__doc__)
+    graph, indirect = disassemble(sys.argv[1], sys.argv[2])
+    ok = True
+    for root in FIXED + FLOAT:
+        if root not in graph:
+            print(f"{root}: symbol not found")
+            ok = False
+            continue
+        fns = reachable(graph, root)
+        floats = sorted(f for f in fns if SOFT_FLOAT.search(f))
+        blind = sorted(fns & indirect)
+        print(f"{root}: {len(fns)} functions reachable, {len(floats)} soft-float/libm")
+        for f in floats[:8]:
+            print(f"    {f}")
+        if blind:
+            print(f"    indirect calls in: {', '.join(blind)}")
+            ok = False
+        if root in FIXED and floats:
+            ok = False
+        if root in FLOAT and not floats:
+            print("    positive control found no float routine: the check is blind")
+            ok = False
+    print("no-float check:", "ok" if ok else "FAILED")
+    sys.exit(0 if ok else 1)
+
+
+if __name__ == "__main__":
+    main()
