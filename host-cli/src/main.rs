@@ -1,1 +1,36 @@
-fn main() {}
+//! `swirl`: run the horizontal Brazil nut effect kernel from the command
+//! line. Each subcommand's arguments and body live in `swirl_host::cli`;
+//! add a subcommand by adding a variant here and a line to the `match`.
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+use swirl_host::cli;
+
+/// Simulate beads in a swirled circular plate (the horizontal Brazil nut
+/// effect).
+#[derive(Parser, Debug)]
+#[command(name = "swirl", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Run a scenario file or preset; writes timeseries.csv, summary.json
+    /// and scenario.toml into the output directory.
+    Run(cli::RunArgs),
+    /// List the presets, or print one as a scenario TOML (--show NAME).
+    Presets(cli::PresetsArgs),
+}
+
+fn main() -> ExitCode {
+    let args = match cli::parse_args::<Cli>() {
+        Ok(args) => args,
+        Err(code) => return code,
+    };
+    cli::exit(match args.command {
+        Command::Run(a) => cli::run(a),
+        Command::Presets(a) => cli::presets(a),
+    })
+}

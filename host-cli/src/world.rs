@@ -1,0 +1,190 @@
+//! Building a kernel world for a scenario: pick the scalar and a const
+//! capacity, place the beads from a seeded RNG, and hide the concrete type
+//! behind [`Simulation`].
+
+use crate::scenario::{MAX_BEADS, ScalarKind, Scenario, ScenarioError};
+use rand_core::SeedableRng;
+use rand_pcg::Pcg64Mcg;
+use swirl_kernel::{BeadState, Observables, Resolved, Scalar, StepError, World};
+
+/// The const capacities the host instantiates; a scenario gets the
+/// smallest that holds its beads. The last is [`MAX_BEADS`].
+pub const CAPACITIES: [usize; 6] = [256, 512, 1024, 2048, 4096, MAX_BEADS];
+
+/// The smallest capacity in [`CAPACITIES`] that holds `beads`.
+///
+/// ```
+/// assert_eq!(swirl_host::world::capacity_for(376), Some(512));
+/// assert_eq!(swirl_host::world::capacity_for(9000), None);
+/// ```
+pub fn capacity_for(beads: usize) -> Option<usize> {
+    CAPACITIES.into_iter().find(|&c| c >= beads)
+}
+
+/// What a run needs from a world, whatever its scalar and capacity.
+pub trait Simulation {
+    /// Steps `steps` times, stopping at the first error.
+    fn run_steps(&mut self, steps: u64) -> Result<(), StepError>;
+    /// Observables of the current state.
+    fn observe(&self) -> Observables;
+    /// Each intruder's distance from the background CM of `obs`, in bead
+    /// order.
+    fn intruder_distances(&self, obs: &Observables) -> Vec<f64>;
+    /// The validated parameters with `k` and `dt` resolved.
+    fn resolved(&self) -> Resolved;
+    /// Steps taken.
+    fn steps(&self) -> u64;
+    /// Simulated time.
+    fn time(&self) -> f64;
+    /// Beads in the world.
+    fn len(&self) -> usize;
+    /// `true` without beads.
+    fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+    /// The const capacity.
+    fn capacity(&self) -> usize;
+    /// The scalar type's name.
+    fn scalar_name(&self) -> &'static str;
+    /// FNV-1a digest of the state (bit-identical states, equal digests).
+    fn state_digest(&self) -> u64;
+    /// Bead `i` in physical units.
+    fn bead(&self, i: usize) -> Option<BeadState>;
+}
+
+impl<S: Scalar, const N: usize> Simulation for World<S, N> {
+    fn run_steps(&mut self, steps: u64) -> Result<(), StepError> {
+        self.run(steps)
+    }
+    fn observe(&self) -> Observables {
+        World::observe(self)
+    }
+    fn intruder_distances(&self, obs: &Observables) -> Vec<f64> {
+        World::intruder_distances(self, obs)
+            .map(|(_, r)| r)
+            .collect()
+    }
+    fn resolved(&self) -> Resolved {
+        *World::resolved(self)
+    }
+    fn steps(&self) -> u64 {
+        World::steps(self)
+    }
+    fn time(&self) -> f64 {
+        World::time(self)
+    }
+    fn len(&self) -> usize {
+        World::len(self)
+    }
+    fn capacity(&self) -> usize {
+        N
+    }
+    fn scalar_name(&self) -> &'static str {
+        S::NAME
+    }
+    fn state_digest(&self) -> u64 {
+        World::state_digest(self)
+    }
+    fn bead(&self, i: usize) -> Option<BeadState> {
+        World::bead(self, i)
+    }
+}
+
+/// The placement RNG of a seed: `Pcg64Mcg::seed_from_u64(seed)`.
+pub fn placement_rng(seed: u64) -> Pcg64Mcg {
+    Pcg64Mcg::seed_from_u64(seed)
+}
+
+/// The scenario's world in scalar `S` and capacity `CAP`, intruders at
+/// indices `0..k`, background beads placed from `seed`.
+///
+/// Errors: any kernel set-up error, mapped to the scenario key (e.g. `N`
+/// when the beads do not fit or exceed `CAP`).
+pub fn build_world<S: Scalar, const CAP: usize>(
+    scenario: &Scenario,
+    seed: u64,
+) -> Result<Box<World<S, CAP>>, ScenarioError> {
+    let mut rng = placement_rng(seed);
+    World::<S, CAP>::place(
+        &scenario.params(),
+        scenario.n_beads,
+        &scenario.intruder_placements(),
+        &mut rng,
+    )
+    .map(Box::new)
+    .map_err(|e| scenario.kernel_error(e))
+}
+
+fn boxed<S: Scalar + 'static, const CAP: usize>(
+    scenario: &Scenario,
+    seed: u64,
+) -> Result<Box<dyn Simulation>, ScenarioError> {
+    Ok(build_world::<S, CAP>(scenario, seed)?)
+}
+
+fn with_scalar<S: Scalar + 'static>(
+    scenario: &Scenario,
+    seed: u64,
+) -> Result<Box<dyn Simulation>, ScenarioError> {
+    match capacity_for(scenario.total_beads()) {
+        Some(256) => boxed::<S, 256>(scenario, seed),
+        Some(512) => boxed::<S, 512>(scenario, seed),
+        Some(1024) => boxed::<S, 1024>(scenario, seed),
+        Some(2048) => boxed::<S, 2048>(scenario, seed),
+        Some(4096) => boxed::<S, 4096>(scenario, seed),
+        Some(MAX_BEADS) => boxed::<S, MAX_BEADS>(scenario, seed),
+        _ => Err(ScenarioError::at(
+            "N",
+            format!(
+                "{} beads exceed the largest world ({MAX_BEADS})",
+                scenario.total_beads()
+            ),
+        )),
+    }
+}
+
+/// The scenario's world for `seed` in the chosen scalar, in the smallest
+/// capacity of [`CAPACITIES`] that holds it.
+pub fn build(
+    scenario: &Scenario,
+    seed: u64,
+    scalar: ScalarKind,
+) -> Result<Box<dyn Simulation>, ScenarioError> {
+    match scalar {
+        ScalarKind::F32 => with_scalar::<f32>(scenario, seed),
+        ScalarKind::F64 => with_scalar::<f64>(scenario, seed),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn small() -> Scenario {
+        Scenario::from_toml_str("N = 40\nd = 0.3\nm = 0.39\nR = 4.5\nA = 1.5\nw = 7.54\n").unwrap()
+    }
+
+    #[test]
+    fn builds_in_both_scalars_deterministically() {
+        let s = small();
+        for scalar in [ScalarKind::F32, ScalarKind::F64] {
+            let a = build(&s, 7, scalar).unwrap();
+            let b = build(&s, 7, scalar).unwrap();
+            let c = build(&s, 8, scalar).unwrap();
+            assert_eq!(a.len(), 40);
+            assert_eq!(a.capacity(), 256);
+            assert_eq!(a.scalar_name(), scalar.name());
+            assert_eq!(a.state_digest(), b.state_digest());
+            assert_ne!(a.state_digest(), c.state_digest());
+        }
+    }
+
+    #[test]
+    fn too_many_beads_blame_n() {
+        let mut s = small();
+        s.n_beads = 300;
+        let e = build(&s, 1, ScalarKind::F32).err().unwrap();
+        assert_eq!(e.key.as_deref(), Some("N"));
+        assert!(e.message.contains("do not fit"), "{e}");
+    }
+}
