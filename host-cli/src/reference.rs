@@ -162,6 +162,14 @@ impl Reference {
         r
     }
 
+    /// The same system with its clock at `steps` time steps (drive phase
+    /// `w steps dt`), e.g. to continue from a kernel state.
+    pub fn at_step(mut self, steps: u64) -> Self {
+        self.steps = steps;
+        self.acc = self.accelerations();
+        self
+    }
+
     /// Simulated time `steps * dt`.
     pub fn time(&self) -> f64 {
         self.steps as f64 * self.constants.dt
@@ -179,12 +187,18 @@ impl Reference {
         for (i, a) in self.beads.iter().enumerate() {
             for (j, b) in self.beads.iter().enumerate().skip(i + 1) {
                 let delta = [a.pos[0] - b.pos[0], a.pos[1] - b.pos[1]];
-                let dist = dot(delta, delta).sqrt();
-                let overlap = a.radius + b.radius - dist;
-                if overlap <= 0.0 {
+                let reach = a.radius + b.radius;
+                let dist2 = dot(delta, delta);
+                if dist2 >= reach * reach {
                     continue;
                 }
-                let n = if dist > 0.0 { scale(delta, 1.0 / dist) } else { [1.0, 0.0] };
+                let dist = dist2.sqrt();
+                let overlap = reach - dist;
+                let n = if dist > 0.0 {
+                    scale(delta, 1.0 / dist)
+                } else {
+                    [1.0, 0.0]
+                };
                 let rel = [a.vel[0] - b.vel[0], a.vel[1] - b.vel[1]];
                 let rate = -dot(rel, n);
                 let m_eff = a.mass * b.mass / (a.mass + b.mass);
@@ -353,7 +367,10 @@ mod tests {
             let c = r.constants;
             let t_c = (0.5 * 0.39 / c.k).sqrt() * (PI * PI + eps.ln().powi(2)).sqrt();
             let took = end.unwrap() - start.unwrap();
-            assert!((took / t_c - 1.0).abs() < 0.02, "eps {eps}: {took} vs {t_c}");
+            assert!(
+                (took / t_c - 1.0).abs() < 0.02,
+                "eps {eps}: {took} vs {t_c}"
+            );
         }
     }
 
@@ -372,10 +389,10 @@ mod tests {
         }
     }
 
-    /// PHYSICS.md §2(b): the steady lag of a single bead sliding on the wall
-    /// with Coulomb friction, `theta = atan(mu_C) + asin(mu_C l / (A sqrt(1
-    /// + mu_C²)))`, at A = 2.5 cm and 4.0 cm (R = 4.5 cm, a = 0.3 cm,
-    /// w = 7.54 1/s).
+    /// PHYSICS.md §2(b): the steady lag of a single bead sliding on the
+    /// wall with Coulomb friction,
+    /// `theta = atan(mu_C) + asin(mu_C l / (A sqrt(1 + mu_C²)))`, at
+    /// A = 2.5 cm and 4.0 cm (R = 4.5 cm, a = 0.3 cm, w = 7.54 1/s).
     #[test]
     fn single_bead_coulomb_lag_matches_physics_md_2b() {
         for a in [2.5, 4.0] {

@@ -5,6 +5,15 @@ use crate::contact::{bead_bead, bead_wall};
 use crate::{Scalar, Vec2};
 
 impl<S: Scalar, const N: usize> World<S, N> {
+    /// Re-evaluates the stored contact forces at the current state
+    /// (positions and full-step velocities). After [`World::step`] the
+    /// stored forces are those the step used, evaluated with the half-step
+    /// velocities; call this before [`World::acceleration`] to compare
+    /// against forces computed from the state as read back.
+    pub fn reevaluate_forces(&mut self) {
+        self.compute_forces();
+    }
+
     /// Calls `visit(i, partner, force)` once for every contact at the
     /// current state, found exactly as the step finds it (same cell search,
     /// same laws): `partner` is `Some(j)` for bead `j` (each pair once, in
@@ -52,10 +61,10 @@ impl<S: Scalar, const N: usize> World<S, N> {
             }
         });
         for (i, ((p, v), s)) in pos.iter().zip(vel).zip(species).enumerate() {
-            if let Some(k) = kinds.get(*s as usize) {
-                if let Some(w) = bead_wall(*p, *v, k.radius, *plate_radius, k.wall) {
-                    visit(i, None, phys(w.total()));
-                }
+            if let Some(k) = kinds.get(*s as usize)
+                && let Some(w) = bead_wall(*p, *v, k.radius, *plate_radius, k.wall)
+            {
+                visit(i, None, phys(w.total()));
             }
         }
     }

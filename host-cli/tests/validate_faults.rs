@@ -1,0 +1,87 @@
+//! `swirl validate` must go red when the kernel is wrong: each check is
+//! shown to fail under a deliberate fault (kernel feature
+//! `fault-injection`, enabled for this crate's tests only), and to pass
+//! without one.
+
+use swirl_host::scenario::Scenario;
+use swirl_host::validate::ensemble::Window;
+use swirl_host::validate::{Options, Report, forces, run};
+use swirl_kernel::World;
+use swirl_kernel::fault::Fault;
+
+/// A small, fast scenario: the Fig. 4/5 plate (R = 4.5 cm, w = 7.54 1/s,
+/// A = 1.5 cm) with 60 beads.
+fn small() -> Scenario {
+    let mut s = Scenario::preset("fig45").expect("preset fig45");
+    s.n_beads = 60;
+    s.intruders.clear();
+    s.name = Some("fig45 with N = 60".into());
+    s
+}
+
+fn options() -> Options {
+    Options {
+        seeds: 8,
+        configurations: 200,
+        window: Window {
+            periods: 2.0,
+            from: 1.0,
+        },
+        horizon: (0.5, 0.5),
+        progress: false,
+        ..Options::quick()
+    }
+}
+
+fn validate(fault: Option<Fault>) -> Report {
+    let tamper = move |w: &mut World<f64, 256>| {
+        if let Some(f) = fault {
+            w.inject_fault(f);
+        }
+    };
+    let r = run::<f64, 256>(&small(), &options(), &tamper).expect("valid scenario");
+    eprintln!("fault {fault:?}:\n{}", r.text());
+    r
+}
+
+/// `true` when every check whose name starts with `prefix` passed.
+fn passed(r: &Report, prefix: &str) -> bool {
+    let mut checks = r
+        .checks
+        .iter()
+        .filter(|c| c.name.starts_with(prefix))
+        .peekable();
+    assert!(checks.peek().is_some(), "no check named {prefix}*");
+    checks.all(|c| c.pass)
+}
+
+#[test]
+fn clean_kernel_passes_every_check() {
+    let r = validate(None);
+    assert!(r.passed(), "{}", r.text());
+}
+
+#[test]
+fn mis_scaled_damping_fails_forces_horizon_and_statistics() {
+    let r = validate(Some(Fault::DampingScale(20.0)));
+    assert!(!passed(&r, "forces: contact force"));
+    assert!(!passed(&r, "horizon"));
+    assert!(!passed(&r, "statistics"));
+}
+
+#[test]
+fn a_tiny_damping_error_is_seen_by_the_force_check() {
+    let tamper = |w: &mut World<f64, 256>| w.inject_fault(Fault::DampingScale(1.0 + 1e-6));
+    let f = forces::check::<f64, 256>(&small().params(), 200, &tamper);
+    assert!(f.max_force_error > 1e-9, "{f:?}");
+    let clean = forces::check::<f64, 256>(&small().params(), 200, &|_: &mut World<f64, 256>| {});
+    assert!(clean.max_force_error <= 1e-12, "{clean:?}");
+}
+
+#[test]
+fn dropped_neighbour_cell_fails_the_contact_set() {
+    let r = validate(Some(Fault::DropNeighbourCell));
+    assert!(!passed(&r, "forces: contact set"));
+    assert!(r.forces.missed > 0);
+    assert!(!passed(&r, "horizon"));
+}
