@@ -89,6 +89,15 @@ pub enum Error {
         /// Second bead.
         j: usize,
     },
+    /// The scalar type cannot hold the squared plate diameter `(2 R / d)²`
+    /// that the step's squared distances can reach (a fixed-point format
+    /// with few integer bits).
+    PlateTooLargeForScalar {
+        /// The plate radius `R` given.
+        plate_radius: f64,
+        /// [`Scalar::NAME`](crate::Scalar::NAME) of the scalar.
+        scalar: &'static str,
+    },
 }
 
 impl fmt::Display for Error {
@@ -123,6 +132,13 @@ impl fmt::Display for Error {
             ),
             Error::OutsidePlate { bead } => write!(f, "bead {bead} lies outside the plate"),
             Error::Overlap { i, j } => write!(f, "beads {i} and {j} overlap in the initial state"),
+            Error::PlateTooLargeForScalar {
+                plate_radius,
+                scalar,
+            } => write!(
+                f,
+                "R = {plate_radius} is too large for the {scalar} scalar: (2 R / d)^2 overflows it"
+            ),
         }
     }
 }

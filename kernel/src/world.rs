@@ -168,12 +168,21 @@ pub struct World<S, const N: usize> {
 impl<S: Scalar, const N: usize> World<S, N> {
     /// An empty world for the given parameters.
     ///
-    /// Errors: whatever [`Params::validate`] reports.
+    /// Errors: whatever [`Params::validate`] reports;
+    /// [`Error::PlateTooLargeForScalar`] if `S` cannot hold `(2 R / d)²`.
     pub fn new(params: &Params) -> Result<Self, Error> {
         let resolved = params.validate()?;
         let d = params.bead_radius;
         let dt = resolved.dt;
         let plate = params.plate_radius / d;
+        // Squared distances between beads in the plate reach (2 R / d)².
+        let diameter = S::from_f64(2.0 * plate);
+        if !(diameter * diameter).is_finite() {
+            return Err(Error::PlateTooLargeForScalar {
+                plate_radius: params.plate_radius,
+                scalar: S::NAME,
+            });
+        }
         let mut world = Self {
             resolved,
             len: 0,
