@@ -1,0 +1,263 @@
+//! `swirl-bench`: swirl against LAMMPS on the same swirl-plate system,
+//! interleaved and pinned to one core, plus swirl's cost against `N`, its
+//! ensemble scaling to two cores and its memory per bead.
+//!
+//! ```text
+//! cargo run --release -p swirl-bench -- --cases fig7,swirl375 --runs 5
+//! cargo run --release -p swirl-bench -- --cases none --scaling --ensemble --memory
+//! ```
+//!
+//! Markdown goes to stdout (and to `--markdown FILE`), progress to stderr.
+//! Bad input: a one-line message naming the option, exit code 2.
+
+mod cases;
+mod check;
+mod compare;
+mod harness;
+mod lammps;
+mod memory;
+mod pin;
+mod sample;
+mod scaling;
+mod table;
+mod worker;
+
+use cases::Case;
+use clap::{Parser, Subcommand};
+use harness::Bench;
+use pin::Pinning;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+/// Side-by-side benchmark of swirl and LAMMPS on the same swirl-plate system.
+#[derive(Debug, Parser)]
+#[command(name = "swirl-bench", version)]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+    /// Cases to run in swirl and LAMMPS, comma separated (`fig7`,
+    /// `swirl375`), or `none`.
+    #[arg(long, default_value = "fig7,swirl375")]
+    cases: String,
+    /// Interleaved repetitions of every measurement; the median is reported.
+    #[arg(long, default_value_t = 5)]
+    runs: usize,
+    /// Timed steps per run.
+    #[arg(long, default_value_t = 20_000)]
+    steps: u64,
+    /// Untimed steps before every timed window (same on both sides; 20000
+    /// is a quarter drive period of swirl375).
+    #[arg(long, default_value_t = 20_000)]
+    warmup: u64,
+    /// Seed of the bead placement (`World::place`, `Pcg64Mcg`).
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// How LAMMPS applies the drive: `addforce` (the issue's set-up) or
+    /// `gravity` (same force, cheaper in LAMMPS).
+    #[arg(long, value_enum, default_value_t = lammps::Drive::Addforce)]
+    lammps_drive: lammps::Drive,
+    /// Steps of the trajectory check (untimed; from the placed beads with
+    /// random velocities up to the plate speed A w).
+    #[arg(long, default_value_t = 2_000)]
+    check_steps: u64,
+    /// LAMMPS neighbour skin (cm).
+    #[arg(long, default_value_t = 0.03)]
+    skin: f64,
+    /// Also measure swirl's cost per bead-step for N = 185 ... 5000.
+    #[arg(long)]
+    scaling: bool,
+    /// Timed bead-steps per run of `--scaling` (steps = this / N).
+    #[arg(long, default_value_t = 7_500_000)]
+    bead_steps: u64,
+    /// Also measure ensemble throughput on one core against two.
+    #[arg(long)]
+    ensemble: bool,
+    /// Also report `size_of::<World<S, N>>()` and the bytes per bead.
+    #[arg(long)]
+    memory: bool,
+    /// Also write the markdown to this file (written only when all is done).
+    #[arg(long)]
+    markdown: Option<PathBuf>,
+    /// Keep the scratch directory (LAMMPS input, data file, end-state dumps).
+    #[arg(long)]
+    keep_scratch: bool,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Internal: one pinned swirl measurement (the parent starts this).
+    #[command(hide = true)]
+    Worker(worker::WorkerArgs),
+}
+
+/// A failure: its one-line message and exit code.
+struct Failure(String, u8);
+
+fn usage(msg: String) -> Failure {
+    Failure(msg, 2)
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match &cli.command {
+        Some(Command::Worker(args)) => worker::main(args).map_err(usage),
+        None => bench(&cli),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(Failure(msg, code)) => {
+            eprintln!("swirl-bench: {msg}");
+            ExitCode::from(code)
+        }
+    }
+}
+
+fn parse_cases(list: &str) -> Result<Vec<Case>, Failure> {
+    if list == "none" {
+        return Ok(Vec::new());
+    }
+    list.split(',')
+        .map(|name| match name.trim() {
+            n @ ("fig7" | "swirl375") => {
+                Case::by_name(n).ok_or_else(|| usage(format!("cases: `{n}`")))
+            }
+            n => Err(usage(format!(
+                "cases: unknown `{n}` (expected fig7, swirl375 or none)"
+            ))),
+        })
+        .collect()
+}
+
+fn check_options(cli: &Cli) -> Result<Vec<Case>, Failure> {
+    if cli.runs == 0 {
+        return Err(usage("runs: must be at least 1".into()));
+    }
+    if cli.steps == 0 || cli.check_steps == 0 {
+        let key = if cli.steps == 0 {
+            "steps"
+        } else {
+            "check-steps"
+        };
+        return Err(usage(format!("{key}: must be at least 1")));
+    }
+    if !(cli.skin.is_finite() && cli.skin > 0.0) {
+        return Err(usage(format!(
+            "skin: must be a positive length, got {}",
+            cli.skin
+        )));
+    }
+    if cli.bead_steps == 0 {
+        return Err(usage("bead-steps: must be at least 1".into()));
+    }
+    parse_cases(&cli.cases)
+}
+
+fn machine() -> String {
+    let cpu = std::fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|t| {
+            t.lines()
+                .find_map(|l| l.strip_prefix("model name"))
+                .map(|v| v.trim_start_matches([' ', '\t', ':']).to_string())
+        })
+        .unwrap_or_else(|| "unknown CPU".into());
+    let cores = std::thread::available_parallelism().map_or(0, usize::from);
+    let load = std::fs::read_to_string("/proc/loadavg")
+        .map(|l| l.split_whitespace().take(3).collect::<Vec<_>>().join(" "))
+        .unwrap_or_default();
+    format!("{cpu}, {cores} cores visible, load average {load}")
+}
+
+fn bench(cli: &Cli) -> Result<(), Failure> {
+    let cases = check_options(cli)?;
+    let exe = std::env::current_exe()
+        .map_err(|e| Failure(format!("cannot find own executable: {e}"), 1))?;
+    let dir = std::env::temp_dir().join(format!("swirl-bench-{}", std::process::id()));
+    std::fs::create_dir_all(&dir)
+        .map_err(|e| Failure(format!("scratch dir {}: {e}", dir.display()), 1))?;
+    let pinning = Pinning::detect();
+    if pinning == Pinning::None {
+        eprintln!("swirl-bench: warning: `taskset` not usable, runs are not pinned");
+    }
+    let b = Bench {
+        exe,
+        pinning,
+        dir: dir.clone(),
+        seed: cli.seed,
+        warmup: cli.warmup,
+    };
+    let result = sections(cli, &b, &cases);
+    if cli.keep_scratch {
+        eprintln!("swirl-bench: scratch files kept in {}", dir.display());
+    } else {
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+    let (body, same_physics) = result.map_err(|e| Failure(e, 1))?;
+    let text = format!(
+        "## swirl-bench\n\nMachine: {} (at start); swirl-kernel {}.\n\n{body}",
+        machine(),
+        env!("CARGO_PKG_VERSION")
+    );
+    print!("{text}");
+    if let Some(path) = &cli.markdown {
+        write_atomically(path, &text).map_err(|e| Failure(format!("markdown: {e}"), 1))?;
+    }
+    if same_physics {
+        Ok(())
+    } else {
+        Err(Failure(
+            "physics check failed: LAMMPS and swirl do not follow the same trajectory (see table)"
+                .into(),
+            1,
+        ))
+    }
+}
+
+/// The markdown sections asked for, and whether the physics check passed.
+fn sections(cli: &Cli, b: &Bench, cases: &[Case]) -> Result<(String, bool), String> {
+    let mut out = Vec::new();
+    let mut same_physics = true;
+    if !cases.is_empty() {
+        let lmp = lammps::find_lmp();
+        if lmp.is_none() {
+            eprintln!(
+                "swirl-bench: `lmp` not found on PATH; install LAMMPS with `apt-get install lammps` \
+                 to get the LAMMPS column"
+            );
+        }
+        let report = compare::run(
+            b,
+            &compare::Plan {
+                cases,
+                runs: cli.runs,
+                steps: cli.steps,
+                check_steps: cli.check_steps,
+                lmp: lmp.as_deref(),
+                skin: cli.skin,
+                drive: cli.lammps_drive,
+            },
+        )?;
+        same_physics = report.same_physics;
+        out.push(report.markdown);
+    }
+    if cli.scaling {
+        out.push(scaling::sizes(b, cli.runs, cli.bead_steps)?);
+    }
+    if cli.ensemble {
+        out.push(scaling::ensemble(b, cli.runs, cli.steps)?);
+    }
+    if cli.memory {
+        out.push(format!(
+            "### Memory of a world\n\n`size_of::<World<S, N>>()` (all state is inline: no heap)\n\n{}",
+            memory::table()
+        ));
+    }
+    Ok((out.join("\n"), same_physics))
+}
+
+/// Writes `text` to a sibling temporary file, then renames it over `path`.
+fn write_atomically(path: &Path, text: &str) -> Result<(), String> {
+    let tmp = path.with_extension("partial");
+    std::fs::write(&tmp, text).map_err(|e| format!("cannot write {}: {e}", tmp.display()))?;
+    std::fs::rename(&tmp, path).map_err(|e| format!("cannot write {}: {e}", path.display()))
+}

@@ -1,0 +1,121 @@
+//! RAM of a `World<S, N>`: `size_of` at a few capacities, and the straight
+//! line `overhead + per_bead * N` through them. The world holds everything
+//! inline (no heap), so this is all the memory the kernel uses.
+
+use crate::table::Table;
+use core::mem::size_of;
+use swirl_kernel::World;
+
+/// Capacities at which the size is taken.
+pub const CAPACITIES: [usize; 6] = [64, 185, 375, 1000, 2000, 5000];
+
+/// `size_of::<World<S, N>>()` at each of [`CAPACITIES`].
+fn sizes<S>() -> [usize; 6] {
+    [
+        size_of::<World<S, 64>>(),
+        size_of::<World<S, 185>>(),
+        size_of::<World<S, 375>>(),
+        size_of::<World<S, 1000>>(),
+        size_of::<World<S, 2000>>(),
+        size_of::<World<S, 5000>>(),
+    ]
+}
+
+/// Least-squares line `bytes = overhead + per_bead * N`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Fit {
+    /// Bytes per unit of capacity.
+    pub per_bead: f64,
+    /// Bytes independent of the capacity.
+    pub overhead: f64,
+    /// Largest distance of a measured size from the line (bytes; padding).
+    pub max_residual: f64,
+}
+
+/// Fits the line through `(n, bytes)` points.
+pub fn fit(points: &[(usize, usize)]) -> Fit {
+    let k = points.len().max(1) as f64;
+    let mx = points.iter().map(|p| p.0 as f64).sum::<f64>() / k;
+    let my = points.iter().map(|p| p.1 as f64).sum::<f64>() / k;
+    let sxy: f64 = points
+        .iter()
+        .map(|p| (p.0 as f64 - mx) * (p.1 as f64 - my))
+        .sum();
+    let sxx: f64 = points.iter().map(|p| (p.0 as f64 - mx).powi(2)).sum();
+    let per_bead = if sxx > 0.0 { sxy / sxx } else { 0.0 };
+    let overhead = my - per_bead * mx;
+    let max_residual = points
+        .iter()
+        .map(|p| (p.1 as f64 - overhead - per_bead * p.0 as f64).abs())
+        .fold(0.0, f64::max);
+    Fit {
+        per_bead,
+        overhead,
+        max_residual,
+    }
+}
+
+/// The memory table: size per capacity for `f32` and `f64`, and the fit.
+pub fn table() -> String {
+    let columns = [("f32", sizes::<f32>()), ("f64", sizes::<f64>())];
+    let mut t = Table::new([
+        "capacity N",
+        "World<f32, N> (bytes)",
+        "World<f64, N> (bytes)",
+    ]);
+    for (i, n) in CAPACITIES.iter().enumerate() {
+        let cell = |s: &[usize; 6]| s.get(i).map_or(String::new(), usize::to_string);
+        t.row([n.to_string(), cell(&columns[0].1), cell(&columns[1].1)]);
+    }
+    let fits: Vec<Fit> = columns
+        .iter()
+        .map(|(_, s)| {
+            fit(&CAPACITIES
+                .iter()
+                .copied()
+                .zip(s.iter().copied())
+                .collect::<Vec<_>>())
+        })
+        .collect();
+    let cells = |f: fn(&Fit) -> String| fits.iter().map(f).collect::<Vec<_>>();
+    let per_bead = cells(|f| format!("{:.2}", f.per_bead));
+    let overhead = cells(|f| format!("{:.0}", f.overhead));
+    let residual = cells(|f| format!("{:.1}", f.max_residual));
+    t.row([
+        "**bytes per bead (fit)**".to_string(),
+        per_bead[0].clone(),
+        per_bead[1].clone(),
+    ]);
+    t.row([
+        "**fixed overhead (fit)**".to_string(),
+        overhead[0].clone(),
+        overhead[1].clone(),
+    ]);
+    t.row([
+        "max residual of the fit".to_string(),
+        residual[0].clone(),
+        residual[1].clone(),
+    ]);
+    t.render()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fit_recovers_a_line() {
+        let f = fit(&[(10, 130), (20, 230), (40, 430)]);
+        assert!((f.per_bead - 10.0).abs() < 1e-12);
+        assert!((f.overhead - 30.0).abs() < 1e-9);
+        assert!(f.max_residual < 1e-9);
+    }
+
+    #[test]
+    fn world_grows_with_capacity() {
+        let s32 = sizes::<f32>();
+        let s64 = sizes::<f64>();
+        assert!(s32.windows(2).all(|w| w[0] < w[1]));
+        assert!(s32.iter().zip(&s64).all(|(a, b)| a < b));
+    }
+}

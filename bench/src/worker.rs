@@ -1,0 +1,270 @@
+//! The swirl side of a measurement, run in a child process that the parent
+//! pins to a core: place the beads, run the warm-up, time the measured
+//! steps, report one [`Sample`] line on stdout.
+//!
+//! With `threads > 1` it runs that many independent worlds (seeds
+//! `seed, seed + 1, ...`) in parallel threads; the clock starts when all
+//! warm-ups are done and stops when the last world finishes.
+
+use crate::cases::Case;
+use crate::sample::Sample;
+use rand_core::SeedableRng;
+use rand_pcg::Pcg64Mcg;
+use std::fs;
+use std::path::PathBuf;
+use std::sync::Barrier;
+use std::thread;
+use std::time::Instant;
+use swirl_kernel::{Bead, Scalar, World};
+
+/// Stack of each world's thread: a `World<f64, 5000>` is ~0.3 MB and
+/// placement moves it a few times.
+const STACK_BYTES: usize = 64 << 20;
+
+/// The kernel's scalar types the harness measures.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Precision {
+    /// `f32`.
+    F32,
+    /// `f64`.
+    F64,
+}
+
+impl Precision {
+    /// `"f32"` or `"f64"`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Precision::F32 => <f32 as Scalar>::NAME,
+            Precision::F64 => <f64 as Scalar>::NAME,
+        }
+    }
+}
+
+/// What the worker is asked to do.
+#[derive(Clone, Debug, clap::Args)]
+pub struct WorkerArgs {
+    /// Case name (see `Case::by_name`).
+    #[arg(long)]
+    pub case: String,
+    /// Scalar type.
+    #[arg(long, value_enum)]
+    pub scalar: Precision,
+    /// Placement seed (`Pcg64Mcg::seed_from_u64`).
+    #[arg(long)]
+    pub seed: u64,
+    /// Untimed steps before the measurement.
+    #[arg(long)]
+    pub warmup: u64,
+    /// Timed steps.
+    #[arg(long)]
+    pub steps: u64,
+    /// Independent worlds run in parallel threads.
+    #[arg(long, default_value_t = 1)]
+    pub threads: usize,
+    /// Start from this state (`x y vx vy` per bead, CGS, plate frame)
+    /// instead of `World::place` with the seed (one world only).
+    #[arg(long)]
+    pub initial: Option<PathBuf>,
+    /// Write the first world's final state (`x y vx vy` per bead, CGS,
+    /// plate frame) to this file.
+    #[arg(long)]
+    pub dump: Option<PathBuf>,
+}
+
+/// Runs the worker and prints its sample line; errors are one line each.
+pub fn main(args: &WorkerArgs) -> Result<(), String> {
+    let case = Case::by_name(&args.case).ok_or_else(|| format!("case: unknown `{}`", args.case))?;
+    if args.threads == 0 {
+        return Err("threads: must be at least 1".into());
+    }
+    let sample = match args.scalar {
+        Precision::F32 => by_capacity::<f32>(&case, args)?,
+        Precision::F64 => by_capacity::<f64>(&case, args)?,
+    };
+    println!("{}", sample.to_line());
+    Ok(())
+}
+
+/// Calls `f::<S, N>(args...)` with the smallest compiled capacity `N`
+/// that holds `beads` beads (the sizes of `SCALING_BEADS`).
+macro_rules! with_capacity {
+    ($beads:expr, $f:ident::<$s:ty>($($arg:expr),*)) => {
+        match $beads {
+            0..=185 => $f::<$s, 185>($($arg),*),
+            186..=375 => $f::<$s, 375>($($arg),*),
+            376..=1000 => $f::<$s, 1000>($($arg),*),
+            1001..=2000 => $f::<$s, 2000>($($arg),*),
+            2001..=5000 => $f::<$s, 5000>($($arg),*),
+            n => Err(format!("case: {n} beads is above the largest capacity, 5000")),
+        }
+    };
+}
+
+fn by_capacity<S: Scalar + Send>(case: &Case, args: &WorkerArgs) -> Result<Sample, String> {
+    with_capacity!(case.beads, ensemble::<S>(case, args))
+}
+
+/// The case's initial bead positions (cm, plate frame) as `World::place`
+/// puts them with `seed`, in `f64`: what the LAMMPS data file gets.
+pub fn placed_positions(case: &Case, seed: u64) -> Result<Vec<[f64; 2]>, String> {
+    with_capacity!(case.beads, placed::<f64>(case, seed))
+}
+
+fn placed<S: Scalar, const N: usize>(case: &Case, seed: u64) -> Result<Vec<[f64; 2]>, String> {
+    let w = World::<S, N>::place(
+        &case.params,
+        case.beads,
+        &[],
+        &mut Pcg64Mcg::seed_from_u64(seed),
+    )
+    .map_err(|e| format!("placement: {e}"))?;
+    Ok((0..w.len())
+        .filter_map(|i| w.bead(i))
+        .map(|b| b.position)
+        .collect())
+}
+
+/// The end state of one world.
+struct Outcome {
+    /// On-CPU time of the timed steps (s; NaN if unknown).
+    cpu_seconds: f64,
+    kinetic_energy: f64,
+    r_cm: f64,
+    contacts_per_bead: f64,
+    state: Vec<[f64; 4]>,
+}
+
+fn ensemble<S: Scalar + Send, const N: usize>(
+    case: &Case,
+    args: &WorkerArgs,
+) -> Result<Sample, String> {
+    let initial = match &args.initial {
+        Some(path) if args.threads == 1 => Some(crate::check::read_state(path)?),
+        Some(_) => return Err("initial: only with one thread".into()),
+        None => None,
+    };
+    let initial = initial.as_deref();
+    let barrier = Barrier::new(args.threads + 1);
+    let (seconds, outcomes) = thread::scope(|scope| {
+        let mut handles = Vec::with_capacity(args.threads);
+        for t in 0..args.threads {
+            let seed = args.seed.wrapping_add(t as u64);
+            let barrier = &barrier;
+            let handle = thread::Builder::new()
+                .stack_size(STACK_BYTES)
+                .spawn_scoped(scope, move || {
+                    one_world::<S, N>(case, args, start::<S, N>(case, seed, initial), barrier)
+                })
+                .map_err(|e| format!("threads: cannot spawn: {e}"))?;
+            handles.push(handle);
+        }
+        barrier.wait();
+        let start = Instant::now();
+        let outcomes: Vec<Result<Outcome, String>> = handles
+            .into_iter()
+            .map(|h| {
+                h.join()
+                    .unwrap_or_else(|_| Err("a world's thread panicked".into()))
+            })
+            .collect();
+        Ok::<_, String>((start.elapsed().as_secs_f64(), outcomes))
+    })?;
+    let outcomes = outcomes.into_iter().collect::<Result<Vec<_>, String>>()?;
+    let first = outcomes.first().ok_or("threads: no world ran")?;
+    if let Some(path) = &args.dump {
+        crate::check::write_state(path, &first.state).map_err(|e| format!("dump: {e}"))?;
+    }
+    Ok(Sample {
+        seconds,
+        cpu_seconds: outcomes.iter().map(|o| o.cpu_seconds).sum(),
+        steps: args.steps,
+        worlds: args.threads,
+        beads: case.beads,
+        kinetic_energy: first.kinetic_energy,
+        r_cm: first.r_cm,
+        contacts_per_bead: first.contacts_per_bead,
+    })
+}
+
+/// The starting world: `initial` if given, else placed with `seed`.
+fn start<S: Scalar, const N: usize>(
+    case: &Case,
+    seed: u64,
+    initial: Option<&[[f64; 4]]>,
+) -> Result<World<S, N>, String> {
+    let Some(rows) = initial else {
+        return World::<S, N>::place(
+            &case.params,
+            case.beads,
+            &[],
+            &mut Pcg64Mcg::seed_from_u64(seed),
+        )
+        .map_err(|e| format!("placement: {e}"));
+    };
+    let mut w = World::<S, N>::new(&case.params).map_err(|e| format!("initial: {e}"))?;
+    for r in rows {
+        w.add_bead(Bead::background(r[0], r[1]).moving(r[2], r[3]))
+            .map_err(|e| format!("initial: {e}"))?;
+    }
+    Ok(w)
+}
+
+/// Warms `start` up, meets the others at `barrier`, then runs the timed
+/// steps. Always reaches the barrier, so one failing world cannot hang the
+/// rest.
+fn one_world<S: Scalar, const N: usize>(
+    case: &Case,
+    args: &WorkerArgs,
+    start: Result<World<S, N>, String>,
+    barrier: &Barrier,
+) -> Result<Outcome, String> {
+    let ready = start.and_then(|mut w| {
+        w.run(args.warmup).map_err(|e| format!("warm-up: {e}"))?;
+        Ok(w)
+    });
+    barrier.wait();
+    let mut world = ready?;
+    let cpu_start = thread_cpu_seconds();
+    world
+        .run(args.steps)
+        .map_err(|e| format!("timed run: {e}"))?;
+    let cpu_seconds = thread_cpu_seconds() - cpu_start;
+    let obs = world.observe();
+    let state: Vec<[f64; 4]> = (0..world.len())
+        .filter_map(|i| world.bead(i))
+        .map(|b| [b.position[0], b.position[1], b.velocity[0], b.velocity[1]])
+        .collect();
+    Ok(Outcome {
+        cpu_seconds,
+        kinetic_energy: obs.kinetic_energy,
+        r_cm: obs.r_cm,
+        contacts_per_bead: contacts_per_bead(&state, 2.0 * case.params.bead_radius),
+        state,
+    })
+}
+
+/// Time the calling thread has spent on a CPU (s), from the first field
+/// of `/proc/thread-self/schedstat` (ns); NaN where that file is missing.
+/// Unlike the wall clock it does not count time other processes held the
+/// core.
+fn thread_cpu_seconds() -> f64 {
+    fs::read_to_string("/proc/thread-self/schedstat")
+        .ok()
+        .and_then(|t| t.split_whitespace().next()?.parse::<u64>().ok())
+        .map_or(f64::NAN, |ns| ns as f64 * 1e-9)
+}
+
+/// Bead-bead contacts (centre distance below `reach`) per bead; O(N²),
+/// outside the timed window.
+fn contacts_per_bead(state: &[[f64; 4]], reach: f64) -> f64 {
+    let mut contacts = 0usize;
+    for (i, a) in state.iter().enumerate() {
+        for b in state.iter().skip(i + 1) {
+            let (dx, dy) = (a[0] - b[0], a[1] - b[1]);
+            if dx * dx + dy * dy < reach * reach {
+                contacts += 1;
+            }
+        }
+    }
+    contacts as f64 / state.len().max(1) as f64
+}
