@@ -122,9 +122,12 @@ impl fmt::Display for Error {
                 f,
                 "{requested} beads exceed the world's capacity of {capacity}"
             ),
-            Error::TooManySpecies { limit } => write!(
+            Error::TooManySpecies { limit } => {
+                write!(f, "more than {limit} distinct (radius, mass) kinds of bead")
+            }
+            Error::BeadsDoNotFit { requested: 1, fit } => write!(
                 f,
-                "more than {limit} distinct (radius, mass) kinds of bead"
+                "1 bead does not fit in the plate (at most {fit} lattice sites)"
             ),
             Error::BeadsDoNotFit { requested, fit } => write!(
                 f,

@@ -244,7 +244,8 @@ mod tests {
 
     #[test]
     fn each_bad_value_names_its_key() {
-        let cases: [(fn(&mut Params), &str); 12] = [
+        type Case = (fn(&mut Params), &'static str);
+        let cases: [Case; 12] = [
             (|p| p.bead_radius = -1.0, "d"),
             (|p| p.bead_mass = 0.0, "m"),
             (|p| p.plate_radius = f64::NAN, "R"),
@@ -255,7 +256,10 @@ mod tests {
             (|p| p.stiffness = Stiffness::Direct(0.0), "k"),
             (|p| p.stiffness = Stiffness::MaxOverlap(-0.01), "overlap"),
             (|p| p.time_step = TimeStep::Direct(0.0), "dt"),
-            (|p| p.time_step = TimeStep::PerContact(f64::NAN), "steps_per_contact"),
+            (
+                |p| p.time_step = TimeStep::PerContact(f64::NAN),
+                "steps_per_contact",
+            ),
             (|p| p.eps = f64::NAN, "eps"),
         ];
         for (set, key) in cases {

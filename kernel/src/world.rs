@@ -7,9 +7,11 @@
 //! only in accessors and observables.
 //!
 //! Integrator: velocity Verlet (kick-drift-kick, as LAMMPS's `fix nve`); the
-//! dashpot sees the half-step velocity. Chosen by the restitution and
-//! Jacobi-integral tests (`tests/`): it keeps the Jacobi integral without
-//! drift and the rebound within 0.1 % at 50 steps per contact.
+//! dashpot sees the half-step velocity. Its accuracy, measured by the
+//! restitution and Jacobi-integral tests (`tests/`, `docs/integrator.md`),
+//! is first order in `dt` for damped contacts (rebound error about
+//! `-2 ln(eps) / steps_per_contact`: 0.16 % at the default 50 steps and
+//! `eps = 0.96`) and second order for elastic ones.
 
 use crate::contact::{NormalLaw, WallLaw, bead_bead, bead_wall};
 use crate::drive::Drive;
@@ -268,11 +270,7 @@ impl<S: Scalar, const N: usize> World<S, N> {
         let (d, m, dt) = (p.bead_radius, p.bead_mass, self.resolved.dt);
         let k = self.resolved.stiffness;
         // The lightest pair (this kind with itself) has the shortest contact.
-        let light = self
-            .kinds
-            .iter()
-            .map(|s| s.mass_phys)
-            .fold(mass, f64::min);
+        let light = self.kinds.iter().map(|s| s.mass_phys).fold(mass, f64::min);
         check_time_step(dt, contact_time(0.5 * light, k, p.eps))?;
         let ms = mass / m;
         let (stiffness, damping) = (self.stiffness, self.damping);
@@ -298,15 +296,11 @@ impl<S: Scalar, const N: usize> World<S, N> {
         for (other, o) in self.kinds.iter().enumerate() {
             let mo = o.mass_phys / m;
             let l = law(ms * mo / (ms + mo));
-            if let Some(row) = self.pair.get_mut(new) {
-                if let Some(cell) = row.get_mut(other) {
-                    *cell = l;
-                }
+            if let Some(cell) = self.pair.get_mut(new).and_then(|row| row.get_mut(other)) {
+                *cell = l;
             }
-            if let Some(row) = self.pair.get_mut(other) {
-                if let Some(cell) = row.get_mut(new) {
-                    *cell = l;
-                }
+            if let Some(cell) = self.pair.get_mut(other).and_then(|row| row.get_mut(new)) {
+                *cell = l;
             }
         }
         let r_max = self
@@ -437,10 +431,7 @@ impl<S: Scalar, const N: usize> World<S, N> {
 
     /// `true` for the intruders, per bead.
     pub fn intruder_flags(&self) -> impl Iterator<Item = bool> + '_ {
-        self.species
-            .iter()
-            .take(self.len)
-            .map(|&s| s != BACKGROUND)
+        self.species.iter().take(self.len).map(|&s| s != BACKGROUND)
     }
 
     /// Bead `i`'s acceleration (contact forces over mass plus the drive) at
@@ -525,10 +516,11 @@ impl<S: Scalar, const N: usize> World<S, N> {
             }
         });
         for (((p, v), s), f) in pos.iter().zip(vel).zip(species).zip(force.iter_mut()) {
-            if let Some(k) = kinds.get(*s as usize) {
-                if let Some(w) = bead_wall(*p, *v, k.radius, *plate_radius, k.wall) {
-                    *f += w.total();
-                }
+            if let Some(w) = kinds
+                .get(*s as usize)
+                .and_then(|k| bead_wall(*p, *v, k.radius, *plate_radius, k.wall))
+            {
+                *f += w.total();
             }
         }
         self.forces_current = true;

@@ -252,7 +252,7 @@ fn beads_do_not_fit() {
     );
     assert_eq!(
         e.to_string(),
-        "1 beads do not fit in the plate (at most 0 lattice sites)"
+        "1 bead does not fit in the plate (at most 0 lattice sites)"
     );
 }
 
