@@ -118,13 +118,26 @@ macro_rules! fixed_scalar {
 
         impl Mul for Fx<$F> {
             type Output = Self;
-            /// Truncating (rounds towards `-inf`, as `fixed` does).
+            /// Rounds to nearest, ties to even, saturating. `fixed`'s own
+            /// product truncates towards `-inf`, and rounding ties up would
+            /// bias every `x * 0.5` with an odd last bit: both shift each
+            /// kick the same way, which acts on the beads like a tilt of
+            /// the plate (docs/fixed-point.md).
             #[inline]
             fn mul(self, o: Self) -> Self {
                 if self.is_saturated() || o.is_saturated() {
-                    self.saturated_like(o)
-                } else {
-                    Fx(self.0.saturating_mul(o.0))
+                    return self.saturated_like(o);
+                }
+                const FRAC: u32 = <$F>::FRAC_NBITS;
+                const HALF: i128 = 1 << (FRAC - 1);
+                let exact = i128::from(self.0.to_bits()) * i128::from(o.0.to_bits());
+                // Floor of (exact + HALF - 1 + odd) / 2^FRAC, `odd` the last
+                // bit of the truncated quotient: a tie rounds to even.
+                let odd = (exact >> FRAC) & 1;
+                let rounded = (exact + HALF - 1 + odd) >> FRAC;
+                match i64::try_from(rounded) {
+                    Ok(bits) => Fx(<$F>::from_bits(bits)),
+                    Err(_) => self.saturated_like(o),
                 }
             }
         }
@@ -249,6 +262,25 @@ mod tests {
         assert_eq!(-min, max);
         assert_eq!(one / max, max);
         assert_eq!(max.sqrt(), max);
+    }
+
+    #[test]
+    fn products_round_to_nearest_ties_to_even() {
+        let q = |bits: i64| Fx(I32F32::from_bits(bits));
+        let half = Q32_32::from_f64(0.5);
+        // x * 0.5 with an odd last bit is a tie: to even, both signs.
+        assert_eq!(q(3) * half, q(2));
+        assert_eq!(q(5) * half, q(2));
+        assert_eq!(q(7) * half, q(4));
+        assert_eq!(q(-3) * half, q(-2));
+        assert_eq!(q(-5) * half, q(-2));
+        // Not a tie: nearest. 3 * 0.75 = 2.25 ulp -> 2; 3 * 0.875 = 2.625 -> 3.
+        assert_eq!(q(3) * Q32_32::from_f64(0.75), q(2));
+        assert_eq!(q(3) * Q32_32::from_f64(0.875), q(3));
+        assert_eq!(q(-3) * Q32_32::from_f64(0.875), q(-3));
+        // Unbiased over all last bits: the sum of x * 0.5 for x = -8..8 is exact.
+        let sum: i64 = (-8..8).map(|b| (q(b) * half).0.to_bits()).sum();
+        assert_eq!(sum, -4);
     }
 
     #[test]

@@ -40,8 +40,8 @@ pub const SPEED: f64 = 15.0;
 pub const GOLDEN: [(&str, u64); 4] = [
     ("f32", 0xb985_0959_c74e_4d43),
     ("f64", 0xf7ea_6591_4b64_28dd),
-    ("I16F48", 0x4ec1_a5b5_bc11_4159),
-    ("I32F32", 0x8206_b6a5_c95a_894b),
+    ("I16F48", 0xb6f1_bcf2_60ff_9a68),
+    ("I32F32", 0x073e_8a52_d93e_9053),
 ];
 
 /// The committed digest of scalar `name`, if there is one.
