@@ -32,14 +32,18 @@ impl Progress {
     /// Reports `done` steps.
     pub fn update(&mut self, done: u64) {
         if self.bar.is_none() && self.enabled && self.start.elapsed() >= DELAY {
-            let bar = ProgressBar::with_draw_target(Some(self.total), ProgressDrawTarget::stderr());
+            let bar = ProgressBar::with_draw_target(Some(self.total), ProgressDrawTarget::stderr())
+                .with_elapsed(self.start.elapsed());
             let style = ProgressStyle::with_template(
-                "{elapsed_precise} [{bar:40}] {percent:>3}% {human_pos}/{human_len} steps, ETA {eta}",
+                "{elapsed_precise} [{wide_bar}] {percent:>3}% of {human_len} steps, ETA {eta}",
             )
             .map(|s| s.progress_chars("=> "));
             if let Ok(style) = style {
                 bar.set_style(style);
             }
+            // The rate estimate starts now, not from step 0.
+            bar.set_position(done);
+            bar.reset_eta();
             self.bar = Some(bar);
         }
         if let Some(bar) = &self.bar {

@@ -811,6 +811,7 @@ impl Scenario {
             Error::TimeStepTooLargeForFriction { .. } => "mu_k".to_owned(),
             Error::CapacityExceeded { .. } | Error::BeadsDoNotFit { .. } => "N".to_owned(),
             Error::TooManySpecies { .. } => "intruder".to_owned(),
+            Error::PlateTooLargeForScalar { .. } => "R".to_owned(),
             Error::OutsidePlate { bead } => intruder(bead, "r0"),
             Error::Overlap { j, .. } => intruder(j, "r0"),
             _ => return ScenarioError::general(e.to_string()),
