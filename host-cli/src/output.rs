@@ -206,29 +206,37 @@ pub struct Staging {
     committed: bool,
 }
 
-/// `Ok` if `target` may be written: absent, an empty directory, or any
-/// directory when `force`. The message says why not.
+/// `Ok` if `target` may be written: absent, an empty directory, or — with
+/// `force` — a previous run's output directory (one holding
+/// `summary.json`). `--force` never deletes any other directory, and the
+/// target must have a name of its own (not `.`, `..` or `/`). The message
+/// says why not.
 pub fn check_target(target: &Path, force: bool) -> Result<(), String> {
+    let shown = target.display();
+    if target.file_name().is_none() {
+        return Err(format!(
+            "output directory {shown} has no name of its own; give --out a new directory"
+        ));
+    }
     match fs::read_dir(target) {
         Ok(mut entries) => {
-            if force || entries.next().is_none() {
+            if entries.next().is_none() || (force && target.join(SUMMARY).is_file()) {
                 Ok(())
+            } else if force {
+                Err(format!(
+                    "output directory {shown} is not a swirl output (no {SUMMARY}); --force replaces only those"
+                ))
             } else {
                 Err(format!(
-                    "output directory {} exists and is not empty (use --force to replace it, or --out elsewhere)",
-                    target.display()
+                    "output directory {shown} exists and is not empty (use --force to replace it, or --out elsewhere)"
                 ))
             }
         }
         Err(e) if e.kind() == io::ErrorKind::NotFound => Ok(()),
         Err(_) if target.exists() => Err(format!(
-            "output path {} exists and is not a readable directory",
-            target.display()
+            "output path {shown} exists and is not a readable directory"
         )),
-        Err(e) => Err(format!(
-            "cannot use output directory {}: {e}",
-            target.display()
-        )),
+        Err(e) => Err(format!("cannot use output directory {shown}: {e}")),
     }
 }
 
@@ -346,7 +354,11 @@ mod tests {
         st.commit(false).unwrap();
         assert!(target.join("a.txt").exists());
         assert!(check_target(&target, false).is_err());
+        assert!(check_target(&target, true).is_err(), "not a run's output");
+        fs::write(target.join(SUMMARY), "{}").unwrap();
         assert!(check_target(&target, true).is_ok());
+        assert!(check_target(Path::new("."), true).is_err());
+        assert!(check_target(Path::new("/"), true).is_err());
         fs::remove_dir_all(&base).unwrap();
     }
 }

@@ -343,6 +343,15 @@ fn existing_output_is_kept_unless_forced() {
     assert!(!marker.exists());
     assert!(dir.join("out/swirl375/summary.json").exists());
     assert_eq!(entries(&dir.join("out")), ["swirl375"]);
+    // --force replaces only a previous run's output.
+    let mine = dir.join("mine");
+    fs::create_dir(&mine).unwrap();
+    fs::write(mine.join("notes.txt"), "keep").unwrap();
+    let mut elsewhere = forced.clone();
+    elsewhere.extend(["--out", "mine"]);
+    let o = swirl(&dir, &elsewhere);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(mine.join("notes.txt").exists());
 }
 
 #[test]
