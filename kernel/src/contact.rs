@@ -29,15 +29,20 @@ impl<S: Scalar> NormalLaw<S> {
     }
 }
 
-/// Unit normal `delta / |delta|`, or `+x` when the centres coincide
-/// (`|delta| = 0`): a defined, deterministic fallback that still pushes the
-/// two bodies apart.
+/// Unit normal `delta / |delta|`; when `|delta|²` underflows to zero, the
+/// axis of `delta`'s larger component with its sign (so swapping the two
+/// bodies still flips the normal: Newton's third law stays exact), and `+x`
+/// only when the centres coincide: a defined, deterministic fallback that
+/// still pushes the two bodies apart.
 #[inline]
 fn unit_or_x<S: Scalar>(delta: Vec2<S>, dist: S) -> Vec2<S> {
+    let sign = |c: S| if c < S::ZERO { -S::ONE } else { S::ONE };
     if dist > S::ZERO {
         Vec2::new(delta.x / dist, delta.y / dist)
+    } else if delta.x.abs() >= delta.y.abs() {
+        Vec2::new(sign(delta.x), S::ZERO)
     } else {
-        Vec2::new(S::ONE, S::ZERO)
+        Vec2::new(S::ZERO, sign(delta.y))
     }
 }
 
@@ -109,7 +114,8 @@ impl<S: Scalar> WallForce<S> {
 ///
 /// The friction opposes the tangential velocity `v_t` and is at most
 /// `viscous |v_t|`; with `viscous / m < 1` (validated at set-up as
-/// `mu_k dt < 1`) one step's friction impulse can never reverse `v_t`.
+/// `mu_k dt` below [`MU_K_DT_LIMIT`](crate::params::MU_K_DT_LIMIT), 1 less a
+/// margin for rounding) one step's friction impulse can never reverse `v_t`.
 ///
 /// ```
 /// use swirl_kernel::{Vec2, contact::{bead_wall, NormalLaw, WallLaw}};

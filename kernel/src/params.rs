@@ -96,6 +96,12 @@ pub struct Resolved {
     pub contact_time: f64,
 }
 
+/// Largest `mu_k dt` accepted, exclusive: 1 less `2^-20`. At exactly below 1
+/// the rounding of `f32` (a few units of `2^-24`) could let one step's
+/// friction impulse exceed `|v_t|`; with this margin it cannot (fuzz target
+/// `bead_wall`, `docs/robustness.md`).
+pub const MU_K_DT_LIMIT: f64 = 1.0 - 1.0 / 1_048_576.0;
+
 fn finite(name: &'static str, value: f64) -> Result<f64, Error> {
     if value.is_finite() {
         Ok(value)
@@ -189,7 +195,7 @@ impl Params {
         };
         check_time_step(dt, contact)?;
         let mu_k_dt = mu_k * dt;
-        if mu_k_dt >= 1.0 {
+        if mu_k_dt >= MU_K_DT_LIMIT {
             return Err(Error::TimeStepTooLargeForFriction { mu_k_dt });
         }
         Ok(Resolved {
