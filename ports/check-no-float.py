@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Checks that a fixed-point step pulls in no floating-point routine.
 
-Usage: check-no-float.py OBJDUMP ELF
+Usage: check-no-float.py OBJDUMP ELF          (check, thumbv6m firmware)
+       check-no-float.py --sizes OBJDUMP ELF  (report code sizes only)
 
 Disassembles ELF (the Cortex-M firmware, best built for thumbv6m-none-eabi,
 which has no FPU: every float operation is a call), walks the call graph
@@ -13,6 +14,10 @@ Fails (exit 1) if a fixed-point step (`swirl_step_i16f48`,
 indirect call (which the walk could not follow), or if the positive
 controls `swirl_step_f32` and `swirl_step_f64` reach none (the check would
 then be blind).
+
+Also reports the bytes of code reachable from each `swirl_step_*` (the step)
+and `swirl_scene_*` (set-up, 2000 steps and the digest: what an embedder of
+one scalar links), counting each function from its start to the next one.
 """
 
 import bisect
@@ -22,6 +27,7 @@ import sys
 
 FIXED = ["swirl_step_i16f48", "swirl_step_i32f32"]
 FLOAT = ["swirl_step_f32", "swirl_step_f64"]
+SCENES = ["swirl_scene_f32", "swirl_scene_f64", "swirl_scene_i16f48", "swirl_scene_i32f32"]
 
 # Soft-float ABI routines (ARM RTABI and libgcc names), compiler-builtins'
 # float module and libm.
@@ -61,6 +67,7 @@ def disassemble(objdump, elf):
     order = sorted(range(len(starts)), key=lambda i: starts[i])
     starts = [starts[i] for i in order]
     names = [names[i] for i in order]
+    sizes = {n: b - a for n, a, b in zip(names, starts, starts[1:])}
     graph = {}
     for fn, targets in calls.items():
         graph[fn] = set()
@@ -68,7 +75,7 @@ def disassemble(objdump, elf):
             i = bisect.bisect_right(starts, t) - 1
             if i >= 0 and names[i] != fn:
                 graph[fn].add(names[i])
-    return graph, indirect
+    return graph, indirect, sizes
 
 
 def reachable(graph, root):
@@ -83,9 +90,19 @@ def reachable(graph, root):
 
 
 def main():
-    if len(sys.argv) != 3:
+    args = sys.argv[1:]
+    sizes_only = args[:1] == ["--sizes"]
+    if sizes_only:
+        args = args[1:]
+    if len(args) != 2:
         sys.exit(__doc__)
-    graph, indirect = disassemble(sys.argv[1], sys.argv[2])
+    graph, indirect, sizes = disassemble(args[0], args[1])
+    for root in FIXED + FLOAT + SCENES:
+        if root in graph:
+            fns = reachable(graph, root)
+            print(f"{root}: {sum(sizes.get(f, 0) for f in fns)} bytes of code in {len(fns)} functions")
+    if sizes_only:
+        return
     ok = True
     for root in FIXED + FLOAT:
         if root not in graph:

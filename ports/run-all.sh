@@ -85,7 +85,9 @@ python3 "$ports/check-no-float.py" "$bin/llvm-objdump" \
 
 step "flash and RAM (firmware at opt-level s)"
 for t in thumbv7em-none-eabihf thumbv7m-none-eabi thumbv6m-none-eabi; do
-  "$bin/llvm-size" "$ports/cortex-m/target/$t/release/swirl-cortex-m" | sed "s|$ports/||"
+  elf="$ports/cortex-m/target/$t/release/swirl-cortex-m"
+  "$bin/llvm-size" "$elf" | sed "s|$ports/||"
+  python3 "$ports/check-no-float.py" --sizes "$bin/llvm-objdump" "$elf" | sed 's/^/    /'
 done
 ls -l "$ports/wasm/target/wasm32-unknown-unknown/release/swirl_wasm.wasm" | awk '{print "wasm module bytes:", $5}'
 

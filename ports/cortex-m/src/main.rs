@@ -13,7 +13,8 @@
 //! The `swirl_step_*` functions are the step of each scalar as a symbol of
 //! its own: `ports/check-no-float.py` walks the call graph from
 //! `swirl_step_i16f48` and `swirl_step_i32f32` and fails on any soft-float
-//! routine.
+//! routine. It also sizes the code reachable from them and from the
+//! `swirl_scene_*` functions (one scalar's set-up, steps and digest).
 
 #![no_std]
 #![no_main]
@@ -97,6 +98,34 @@ pub fn swirl_step_i16f48(w: &mut Scene<Q16_48>) -> Result<(), StepError> {
 #[inline(never)]
 pub fn swirl_step_i32f32(w: &mut Scene<Q32_32>) -> Result<(), StepError> {
     w.step()
+}
+
+/// The whole golden scene (set-up, steps, digest) in `f32`.
+#[unsafe(no_mangle)]
+#[inline(never)]
+pub fn swirl_scene_f32() -> Result<u64, golden::Failure> {
+    golden::digest::<f32>()
+}
+
+/// The whole golden scene in `f64`.
+#[unsafe(no_mangle)]
+#[inline(never)]
+pub fn swirl_scene_f64() -> Result<u64, golden::Failure> {
+    golden::digest::<f64>()
+}
+
+/// The whole golden scene in `I16F48`.
+#[unsafe(no_mangle)]
+#[inline(never)]
+pub fn swirl_scene_i16f48() -> Result<u64, golden::Failure> {
+    golden::digest::<Q16_48>()
+}
+
+/// The whole golden scene in `I32F32`.
+#[unsafe(no_mangle)]
+#[inline(never)]
+pub fn swirl_scene_i32f32() -> Result<u64, golden::Failure> {
+    golden::digest::<Q32_32>()
 }
 
 /// SysTick's 24-bit down-counter.
@@ -193,6 +222,20 @@ fn main() -> ! {
             Err(e) => hprintln!("digest {} failed: {:?}", o.name, e),
         }
     });
+    for (name, digest) in [
+        ("f32", swirl_scene_f32()),
+        ("f64", swirl_scene_f64()),
+        ("I16F48", swirl_scene_i16f48()),
+        ("I32F32", swirl_scene_i32f32()),
+    ] {
+        let same = digest
+            .ok()
+            .is_some_and(|d| golden::expected(name) == Some(d));
+        ok &= same;
+        if !same {
+            hprintln!("scene {} MISMATCH", name);
+        }
+    }
     ram::<f32>();
     ram::<f64>();
     ram::<Q16_48>();
