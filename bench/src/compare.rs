@@ -388,7 +388,7 @@ fn render(bench: &Bench, plan: &Plan<'_>, measured: &[Measured]) -> String {
     let mut out = format!(
         "### swirl vs LAMMPS, one core\n\n\
          Median of {} interleaved runs (swirl f32, swirl f64{}), {} timed steps after {} \
-         untimed warm-up steps, every run in its own process pinned to core 0{}. \
+         untimed warm-up steps, every run in its own process{}. \
          Same beads (seed {}), `k`, damping, `dt` and drive on both sides. \
          Time on the CPU (swirl: the thread's `schedstat` run time; LAMMPS: its loop time \
          times its `% CPU use`), so that other processes sharing the core do not count:\n\n",
@@ -401,8 +401,8 @@ fn render(bench: &Bench, plan: &Plan<'_>, measured: &[Measured]) -> String {
         plan.steps,
         bench.warmup,
         match bench.pinning {
-            crate::pin::Pinning::Taskset => " (`taskset -c 0`)",
-            crate::pin::Pinning::None => " — **unpinned: `taskset` not available**",
+            crate::pin::Pinning::Taskset => " pinned to core 0 (`taskset -c 0`)",
+            crate::pin::Pinning::None => ", **not pinned** (`taskset` not available)",
         },
         bench.seed,
     );

@@ -186,6 +186,7 @@ fn bench(cli: &Cli) -> Result<(), Failure> {
         seed: cli.seed,
         warmup: cli.warmup,
     };
+    let machine_at_start = machine();
     let result = sections(cli, &b, &cases);
     if cli.keep_scratch {
         eprintln!("swirl-bench: scratch files kept in {}", dir.display());
@@ -194,8 +195,7 @@ fn bench(cli: &Cli) -> Result<(), Failure> {
     }
     let (body, same_physics) = result.map_err(|e| Failure(e, 1))?;
     let text = format!(
-        "## swirl-bench\n\nMachine: {} (at start); swirl-kernel {}.\n\n{body}",
-        machine(),
+        "## swirl-bench\n\nMachine: {machine_at_start} (at start); swirl-kernel {}.\n\n{body}",
         env!("CARGO_PKG_VERSION")
     );
     print!("{text}");

@@ -60,8 +60,8 @@ pub fn table() -> String {
     let columns = [("f32", sizes::<f32>()), ("f64", sizes::<f64>())];
     let mut t = Table::new([
         "capacity N",
-        "World<f32, N> (bytes)",
-        "World<f64, N> (bytes)",
+        "`World<f32, N>` (bytes)",
+        "`World<f64, N>` (bytes)",
     ]);
     for (i, n) in CAPACITIES.iter().enumerate() {
         let cell = |s: &[usize; 6]| s.get(i).map_or(String::new(), usize::to_string);

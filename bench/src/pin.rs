@@ -14,13 +14,23 @@ pub enum Pinning {
 }
 
 impl Pinning {
-    /// `Taskset` if `taskset -c 0 true` works here.
+    /// `Taskset` if `taskset` can read this process's affinity here.
     pub fn detect() -> Self {
         let ok = Command::new("taskset")
-            .args(["-c", "0", "true"])
+            .args(["-c", "-p", &std::process::id().to_string()])
             .output()
             .is_ok_and(|o| o.status.success());
         if ok { Pinning::Taskset } else { Pinning::None }
+    }
+
+    /// Where children asked to run on `cpus` run: `core(s) <cpus>` or
+    /// `not pinned`.
+    pub fn describe(self, cpus: &str) -> String {
+        match self {
+            Pinning::Taskset if cpus.contains(',') => format!("cores {cpus}"),
+            Pinning::Taskset => format!("core {cpus}"),
+            Pinning::None => "not pinned".into(),
+        }
     }
 
     /// A command running `program` on the cores `cpus` (`"0"`, `"0,1"`).

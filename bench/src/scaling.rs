@@ -3,10 +3,11 @@
 //! (`--ensemble`).
 
 use crate::cases::{Case, SCALING_BEADS};
+use crate::check::{kicked, write_state};
 use crate::harness::{Bench, SwirlRun};
 use crate::sample::Sample;
 use crate::table::{Table, median, sig};
-use crate::worker::Precision;
+use crate::worker::{Precision, placed_positions};
 
 const PRECISIONS: [Precision; 2] = [Precision::F32, Precision::F64];
 
@@ -24,10 +25,18 @@ pub fn steps_for(beads: usize, bead_steps: u64) -> u64 {
 /// interleaved `runs` times on core 0.
 pub fn sizes(bench: &Bench, runs: usize, bead_steps: u64) -> Result<String, String> {
     let cases: Vec<Case> = SCALING_BEADS.iter().map(|&n| Case::scaled(n)).collect();
+    let mut starts = Vec::with_capacity(cases.len());
+    for case in &cases {
+        let speed = case.params.amplitude * case.params.omega;
+        let state = kicked(&placed_positions(case, bench.seed)?, speed, bench.seed);
+        let path = bench.dir.join(format!("{}.kicked.state", case.name));
+        write_state(&path, &state)?;
+        starts.push(path);
+    }
     let mut samples: Vec<[Vec<Sample>; 2]> =
         cases.iter().map(|_| [Vec::new(), Vec::new()]).collect();
     for rep in 0..runs {
-        for (case, per) in cases.iter().zip(samples.iter_mut()) {
+        for ((case, per), start) in cases.iter().zip(samples.iter_mut()).zip(&starts) {
             for (p, out) in PRECISIONS.iter().zip(per.iter_mut()) {
                 let s = bench.swirl(&SwirlRun {
                     case,
@@ -36,15 +45,16 @@ pub fn sizes(bench: &Bench, runs: usize, bead_steps: u64) -> Result<String, Stri
                     threads: 1,
                     warmup: bench.warmup,
                     steps: steps_for(case.beads, bead_steps),
-                    initial: None,
+                    initial: Some(start),
                     dump: None,
                 })?;
                 eprintln!(
-                    "scaling {}/{runs} N={} {}: {} ns/bead-step",
+                    "scaling {}/{runs} N={} {}: {} CPU ns/bead-step, {:.2} contacts/bead",
                     rep + 1,
                     case.beads,
                     p.name(),
-                    sig(s.cpu_ns_per_bead_step())
+                    sig(s.cpu_ns_per_bead_step()),
+                    s.contacts_per_bead
                 );
                 out.push(s);
             }
@@ -96,11 +106,14 @@ pub fn sizes(bench: &Bench, runs: usize, bead_steps: u64) -> Result<String, Stri
     }
     Ok(format!(
         "### Cost per bead-step against N (swirl, one core)\n\n\
-         `swirl375` grown at its coverage `N d²/R² = {:.1} %`; median of {runs} interleaved \
-         runs, {} warm-up steps, about {bead_steps} timed bead-steps per run, core 0, \
+         `swirl375` grown at its coverage `N d²/R² = {:.1} %`, started from the placed beads \
+         with random velocities up to `A w` (so that every size has contacts everywhere; from \
+         rest the bulk of a large plate moves in phase without contacts for many periods); \
+         median of {runs} interleaved runs, {} warm-up steps, about {bead_steps} timed bead-steps per run, {}, \
          time on the CPU. Largest/smallest cost over the sizes: f32 {:.2}×, f64 {:.2}×.\n\n{}",
         100.0 * Case::swirl375().coverage(),
         bench.warmup,
+        bench.pinning.describe("0"),
         worst[0],
         worst[1],
         t.render()
