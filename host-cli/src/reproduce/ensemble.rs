@@ -1,0 +1,283 @@
+//! Jobs of a reproduction: one seeded run of a preset with overrides each,
+//! sampled into a table; run in parallel (rayon) under one progress bar.
+//!
+//! A job's seed is `base_seed + index` (its index in the figure's job
+//! list), so any job re-runs alone: `swirl reproduce FIG --only-job I`, or
+//! the `swirl run` command listed for it in `jobs.csv` (same scenario, same
+//! seed, same trajectory; `swirl run` records fewer columns).
+
+use crate::run::Plan;
+use crate::scenario::{Scenario, apply_override, parse_table};
+use crate::world::{Simulation, build};
+use crate::xyz::{Dumping, dump_steps};
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+use std::fs::File;
+use std::io::BufWriter;
+use std::path::Path;
+use std::time::Instant;
+
+/// Steps between progress ticks, at most.
+const CHUNK: u64 = 8192;
+
+/// The fixed columns of every job's table (then `dist_k` per intruder and
+/// `x_i, y_i` per tracked bead).
+pub const COLUMNS: [&str; 10] = [
+    "t", "cm_x", "cm_y", "r_cm", "theta_deg", "w_s", "e_cm", "v_r", "v_r_abs", "v_r_rms",
+];
+
+/// One run to do.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Job {
+    /// Which job group (`fig1`, `fig2`, `fig45`, `fig6`, `fig7`).
+    pub group: String,
+    /// Index in the group's job list.
+    pub index: usize,
+    /// What the job is (e.g. `A=1.5 N=100 run 0`).
+    pub label: String,
+    /// Preset the scenario starts from.
+    pub preset: String,
+    /// `--set` overrides applied to it, in order.
+    pub sets: Vec<String>,
+    /// Placement seed.
+    pub seed: u64,
+    /// Run length in drive periods.
+    pub periods: f64,
+    /// Sampling interval in drive periods.
+    pub sample_every: f64,
+    /// Bead indices whose plate-frame positions are recorded.
+    pub tracked: Vec<usize>,
+}
+
+impl Job {
+    /// The scenario of the job (preset, overrides, run settings, seed).
+    pub fn scenario(&self) -> Result<Scenario, String> {
+        let base = Scenario::preset(&self.preset)
+            .ok_or_else(|| format!("unknown preset `{}`", self.preset))?;
+        let mut table = parse_table(&base.to_toml()).map_err(|e| e.to_string())?;
+        for s in &self.sets {
+            apply_override(&mut table, s).map_err(|e| e.to_string())?;
+        }
+        for s in [
+            format!("periods={}", self.periods),
+            format!("sample_every={}", self.sample_every),
+            format!("seed={}", self.seed),
+        ] {
+            apply_override(&mut table, &s).map_err(|e| e.to_string())?;
+        }
+        Scenario::from_table(table).map_err(|e| format!("job {}: {e}", self.label))
+    }
+
+    /// The `swirl run` command of the same scenario and seed.
+    pub fn command(&self) -> String {
+        let mut c = format!("swirl run --preset {}", self.preset);
+        for s in &self.sets {
+            c += &format!(" --set {s}");
+        }
+        c + &format!(
+            " --periods {} --sample-every {} --seed {}",
+            self.periods, self.sample_every, self.seed
+        )
+    }
+
+    /// Steps of the run.
+    pub fn steps(&self) -> Result<u64, String> {
+        let s = self.scenario()?;
+        let dt = s.resolved().map_err(|e| e.to_string())?.dt;
+        Ok(Plan::new(&s, dt).total_steps)
+    }
+}
+
+/// A job's recorded table.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct JobResult {
+    /// The job.
+    pub job: Job,
+    /// Column names.
+    pub columns: Vec<String>,
+    /// One row per sample.
+    pub rows: Vec<Vec<f64>>,
+    /// Step error, if the run stopped early (rows up to then are kept).
+    pub failed: Option<String>,
+    /// Wall time of the run (s).
+    pub wall_s: f64,
+    /// Beads times steps run.
+    pub bead_steps: f64,
+}
+
+impl JobResult {
+    /// Column `name`, if present.
+    pub fn column(&self, name: &str) -> Option<Vec<f64>> {
+        let c = self.columns.iter().position(|n| n == name)?;
+        Some(self.rows.iter().filter_map(|r| r.get(c).copied()).collect())
+    }
+
+    /// Column `name`, or an empty vector.
+    pub fn col(&self, name: &str) -> Vec<f64> {
+        self.column(name).unwrap_or_default()
+    }
+}
+
+fn row(sim: &dyn Simulation, tracked: &[usize]) -> Vec<f64> {
+    let o = sim.observe();
+    let (mut n, mut abs, mut sq) = (0.0, 0.0, 0.0);
+    for b in (0..sim.len()).filter_map(|i| sim.bead(i)) {
+        if b.intruder {
+            continue;
+        }
+        let [x, y] = b.position;
+        let r = x.hypot(y);
+        if r > 0.0 {
+            let vr = (x * b.velocity[0] + y * b.velocity[1]) / r;
+            abs += vr.abs();
+            sq += vr * vr;
+        }
+        n += 1.0;
+    }
+    let n: f64 = if n > 0.0 { n } else { 1.0 };
+    let mut v = vec![
+        o.time,
+        o.cm[0],
+        o.cm[1],
+        o.r_cm,
+        o.theta_deg,
+        o.spin,
+        o.e_cm,
+        o.v_r_mean,
+        abs / n,
+        (sq / n).sqrt(),
+    ];
+    v.extend(sim.intruder_distances(&o));
+    for &i in tracked {
+        let p = sim.bead(i).map_or([0.0, 0.0], |b| b.position);
+        v.extend(p);
+    }
+    v
+}
+
+/// Steps `sim` through `plan`, one row per planned sample: rows, the step
+/// error if any, bead-steps run.
+fn sample(
+    sim: &mut dyn Simulation,
+    plan: &Plan,
+    tracked: &[usize],
+    tick: &(dyn Fn(u64) + Sync),
+) -> (Vec<Vec<f64>>, Option<String>, f64) {
+    let mut rows = vec![row(sim, tracked)];
+    let mut failed = None;
+    let mut index = 1;
+    while sim.steps() < plan.total_steps && failed.is_none() {
+        let target = plan.sample_step(index);
+        while sim.steps() < target && failed.is_none() {
+            let n = (target - sim.steps()).min(CHUNK);
+            if let Err(e) = sim.run_steps(n) {
+                failed = Some(format!("step error at t = {:.6}: {e}", sim.time()));
+            }
+            tick(n);
+        }
+        if failed.is_none() {
+            rows.push(row(sim, tracked));
+        }
+        index += 1;
+    }
+    (rows, failed, sim.steps() as f64 * sim.len() as f64)
+}
+
+/// Runs one job; `dump` is `(every periods, file)` for an XYZ dump.
+pub fn run_job(
+    job: &Job,
+    dump: Option<(f64, &Path)>,
+    tick: &(dyn Fn(u64) + Sync),
+) -> Result<JobResult, String> {
+    let scenario = job.scenario()?;
+    let mut world = build(&scenario, job.seed, scenario.run.scalar).map_err(|e| e.to_string())?;
+    let dt = world.resolved().dt;
+    let plan = Plan::new(&scenario, dt);
+    let mut columns: Vec<String> = COLUMNS.iter().map(|s| (*s).to_owned()).collect();
+    columns.extend((0..scenario.intruders.len()).map(|k| format!("dist_{k}")));
+    for i in &job.tracked {
+        columns.push(format!("x_{i}"));
+        columns.push(format!("y_{i}"));
+    }
+    let start = Instant::now();
+    let (rows, failed, bead_steps) = match dump {
+        Some((every, path)) => {
+            let f = File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
+            let steps = dump_steps(every, scenario.period(), dt);
+            let mut d = Dumping::new(world.as_mut(), BufWriter::new(f), steps);
+            let out = sample(&mut d, &plan, &job.tracked, tick);
+            d.finish()
+                .map_err(|e| format!("{}: {e}", path.display()))?;
+            out
+        }
+        None => sample(world.as_mut(), &plan, &job.tracked, tick),
+    };
+    Ok(JobResult {
+        job: job.clone(),
+        columns,
+        rows,
+        failed,
+        wall_s: start.elapsed().as_secs_f64(),
+        bead_steps,
+    })
+}
+
+/// Runs `jobs` in parallel on `threads` threads (0: rayon's default) with
+/// one progress bar over all their steps; results in the order of `jobs`.
+/// `dump_dir` with `dump_every` writes `DIR/<group>-<index>.xyz` per job.
+pub fn run_all(
+    jobs: &[Job],
+    threads: usize,
+    progress: bool,
+    dump: Option<(f64, &Path)>,
+) -> Result<Vec<JobResult>, String> {
+    let mut total = 0;
+    let mut cost = Vec::with_capacity(jobs.len());
+    for j in jobs {
+        let s = j.steps()?;
+        let beads = j.scenario()?.total_beads() as u64;
+        total += s;
+        cost.push(s * beads);
+    }
+    let bar = if progress {
+        ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::stderr())
+    } else {
+        ProgressBar::hidden()
+    };
+    if let Ok(style) = ProgressStyle::with_template(
+        "{elapsed_precise} [{wide_bar}] {percent:>3}% of {human_len} steps ({msg}), ETA {eta}",
+    ) {
+        bar.set_style(style.progress_chars("=> "));
+    }
+    bar.set_message(format!("{} runs", jobs.len()));
+    // Longest first, so the last runs to finish are short ones.
+    let mut order: Vec<usize> = (0..jobs.len()).collect();
+    order.sort_by_key(|&i| std::cmp::Reverse(cost[i]));
+    let tick = |n: u64| bar.inc(n);
+    let work = || -> Vec<(usize, Result<JobResult, String>)> {
+        order
+            .par_iter()
+            .map(|&i| {
+                let j = &jobs[i];
+                let path = dump.map(|(every, dir)| {
+                    (every, dir.join(format!("{}-{:04}.xyz", j.group, j.index)))
+                });
+                let r = run_job(j, path.as_ref().map(|(e, p)| (*e, p.as_path())), &tick);
+                (i, r)
+            })
+            .collect()
+    };
+    let mut done = if threads > 0 {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .map_err(|e| format!("cannot start {threads} threads: {e}"))?
+            .install(work)
+    } else {
+        work()
+    };
+    bar.finish_and_clear();
+    done.sort_by_key(|(i, _)| *i);
+    done.into_iter().map(|(_, r)| r).collect()
+}

@@ -1,0 +1,226 @@
+//! `swirl reproduce`: the paper's Figs. 1, 2, 4, 5, 6, 7 and 8 as job
+//! lists (see [`ensemble`]), analyses with fits ([`fit`]), charts
+//! ([`plot`]) and markdown sections combined into `report.md`
+//! ([`report`]). See `docs/reproduction.md`.
+//!
+//! Jobs belong to groups that figures share (Figs. 4 and 5 use one N x A
+//! sweep, Figs. 7 and 8 one pair of ensembles). The jobs of the requested
+//! figures form one list, indexed globally; `--shard K/N` runs the jobs
+//! whose index is `K - 1 mod N` and writes them to a shard file that
+//! [`merge`] combines with the others into the same outputs.
+
+pub mod cli;
+pub mod ensemble;
+pub mod fig1;
+pub mod fig2;
+pub mod fig45;
+pub mod fig6;
+pub mod fig7;
+pub mod fit;
+pub mod plot;
+pub mod report;
+
+use ensemble::{Job, JobResult};
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+/// The figures, in report order.
+pub const FIGURES: [&str; 6] = ["fig1", "fig2", "fig4", "fig5", "fig6", "fig7"];
+
+/// Format tag of shard files.
+pub const SHARD_FORMAT: &str = "swirl-reproduce-shard/1";
+
+/// Run sizes: quick or full, and the overrides.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Sizes {
+    /// Quick (test) sizes.
+    pub quick: bool,
+    /// Runs per ensemble instead of the default.
+    pub runs: Option<usize>,
+    /// Periods per run instead of the default.
+    pub periods: Option<f64>,
+}
+
+impl Sizes {
+    /// Runs per ensemble: the override, or `quick` / `full`.
+    pub fn runs(&self, quick: usize, full: usize) -> usize {
+        self.runs
+            .unwrap_or(if self.quick { quick } else { full })
+            .max(1)
+    }
+
+    /// Periods per run: the override, or `quick` / `full`.
+    pub fn periods(&self, quick: f64, full: f64) -> f64 {
+        self.periods.unwrap_or(if self.quick { quick } else { full })
+    }
+
+    /// One line for report headers.
+    pub fn describe(&self) -> String {
+        let mut s = if self.quick {
+            "quick mode (fewer and shorter runs than the paper; numbers are indicative only)".to_owned()
+        } else {
+            "full mode".to_owned()
+        };
+        if let Some(r) = self.runs {
+            s += &format!(", runs per ensemble overridden to {r}");
+        }
+        if let Some(p) = self.periods {
+            s += &format!(", periods per run overridden to {p}");
+        }
+        s
+    }
+}
+
+/// The job group of a figure.
+pub fn group_of(figure: &str) -> Option<&'static str> {
+    Some(match figure {
+        "fig1" => "fig1",
+        "fig2" => "fig2",
+        "fig4" | "fig5" => "fig45",
+        "fig6" => "fig6",
+        "fig7" => "fig7",
+        _ => return None,
+    })
+}
+
+/// The figures of a `FIG` argument (`all` or one name).
+pub fn figures_of(arg: &str) -> Option<Vec<String>> {
+    if arg == "all" {
+        return Some(FIGURES.iter().map(|s| (*s).to_owned()).collect());
+    }
+    group_of(arg).map(|_| vec![arg.to_owned()])
+}
+
+/// The groups of `figures`, each once, in order.
+pub fn groups(figures: &[String]) -> Vec<&'static str> {
+    let mut g: Vec<&'static str> = Vec::new();
+    for f in figures {
+        if let Some(x) = group_of(f)
+            && !g.contains(&x)
+        {
+            g.push(x);
+        }
+    }
+    g
+}
+
+/// A group's jobs.
+pub fn group_jobs(group: &str, sizes: &Sizes, seed: u64) -> Vec<Job> {
+    match group {
+        "fig1" => fig1::jobs(sizes, seed),
+        "fig2" => fig2::jobs(sizes, seed),
+        "fig45" => fig45::jobs(sizes, seed),
+        "fig6" => fig6::jobs(sizes, seed),
+        "fig7" => fig7::jobs(sizes, seed),
+        _ => Vec::new(),
+    }
+}
+
+/// All jobs of `figures`, in global index order.
+pub fn all_jobs(figures: &[String], sizes: &Sizes, seed: u64) -> Vec<Job> {
+    groups(figures)
+        .into_iter()
+        .flat_map(|g| group_jobs(g, sizes, seed))
+        .collect()
+}
+
+/// One figure's analysis: writes its files into `dir`, returns its
+/// markdown section (image paths relative to the output root).
+pub fn analyse(
+    figure: &str,
+    results: &[JobResult],
+    sizes: &Sizes,
+    dir: &Path,
+) -> Result<String, String> {
+    let group = group_of(figure).unwrap_or("");
+    let mine: Vec<JobResult> = results
+        .iter()
+        .filter(|r| r.job.group == group)
+        .cloned()
+        .collect();
+    match figure {
+        "fig1" => fig1::analyse(&mine, sizes, dir),
+        "fig2" => fig2::analyse(&mine, sizes, dir),
+        "fig4" => fig45::analyse_fig4(&mine, sizes, dir),
+        "fig5" => fig45::analyse_fig5(&mine, sizes, dir),
+        "fig6" => fig6::analyse(&mine, sizes, dir),
+        "fig7" => fig7::analyse(&mine, sizes, dir),
+        _ => Err(format!("unknown figure `{figure}`")),
+    }
+}
+
+/// A shard's partial results.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ShardFile {
+    /// [`SHARD_FORMAT`].
+    pub format: String,
+    /// Figures requested.
+    pub figures: Vec<String>,
+    /// Sizes used.
+    pub sizes: Sizes,
+    /// Base seed.
+    pub seed: u64,
+    /// Jobs in the whole list.
+    pub total_jobs: usize,
+    /// `(K, N)`: this is shard `K` of `N` (1-based).
+    pub shard: (usize, usize),
+    /// `(global index, result)` of this shard's jobs.
+    pub results: Vec<(usize, JobResult)>,
+}
+
+/// The file name of shard `k` of `n`.
+pub fn shard_name(k: usize, n: usize) -> String {
+    format!("shard-{k}-of-{n}.json")
+}
+
+/// Combines shard files into the complete, ordered result list; checks
+/// that they belong together and that every job is there exactly once.
+pub fn combine(shards: &[ShardFile]) -> Result<(Vec<String>, Sizes, u64, Vec<JobResult>), String> {
+    let first = shards.first().ok_or("no shard files found")?;
+    let mut slots: Vec<Option<JobResult>> = vec![None; first.total_jobs];
+    for s in shards {
+        if s.format != SHARD_FORMAT {
+            return Err(format!("unknown shard format `{}`", s.format));
+        }
+        if s.figures != first.figures
+            || s.sizes != first.sizes
+            || s.seed != first.seed
+            || s.total_jobs != first.total_jobs
+        {
+            return Err(format!(
+                "shard {}/{} is from a different reproduction (figures, sizes or seed differ)",
+                s.shard.0, s.shard.1
+            ));
+        }
+        for (i, r) in &s.results {
+            let slot = slots
+                .get_mut(*i)
+                .ok_or_else(|| format!("job index {i} out of range"))?;
+            if slot.is_some() {
+                return Err(format!("job {i} appears in two shards"));
+            }
+            *slot = Some(r.clone());
+        }
+    }
+    let missing: Vec<usize> = slots
+        .iter()
+        .enumerate()
+        .filter(|(_, s)| s.is_none())
+        .map(|(i, _)| i)
+        .collect();
+    if !missing.is_empty() {
+        let shown: Vec<String> = missing.iter().take(8).map(|i| i.to_string()).collect();
+        return Err(format!(
+            "{} of {} jobs missing (e.g. {}); run the missing shards",
+            missing.len(),
+            first.total_jobs,
+            shown.join(", ")
+        ));
+    }
+    Ok((
+        first.figures.clone(),
+        first.sizes,
+        first.seed,
+        slots.into_iter().flatten().collect(),
+    ))
+}

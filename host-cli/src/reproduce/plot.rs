@@ -1,0 +1,289 @@
+//! Charts of the reproduction: plotters draws the SVG, resvg rasterises
+//! it to a PNG (with the system's fonts; without any font the PNG is
+//! skipped and the SVG remains).
+
+use plotters::prelude::*;
+use std::path::Path;
+use std::sync::{Arc, OnceLock};
+
+/// How a series is drawn.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Style {
+    /// Solid line of this width (pixels).
+    Line(u32),
+    /// Dashed line.
+    Dashed,
+    /// Filled circles of this radius, with vertical error bars if given.
+    Markers(u32),
+}
+
+/// One series.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Series {
+    /// Legend entry (`None`: not in the legend).
+    pub name: Option<String>,
+    /// Points.
+    pub points: Vec<(f64, f64)>,
+    /// Vertical half-widths per point (empty: none).
+    pub errors: Vec<f64>,
+    /// Colour (r, g, b) and opacity.
+    pub colour: (u8, u8, u8, f64),
+    /// Drawing style.
+    pub style: Style,
+}
+
+impl Series {
+    /// A named series.
+    pub fn new(name: &str, points: Vec<(f64, f64)>, colour: (u8, u8, u8), style: Style) -> Self {
+        Self {
+            name: (!name.is_empty()).then(|| name.to_owned()),
+            points,
+            errors: Vec::new(),
+            colour: (colour.0, colour.1, colour.2, 1.0),
+            style,
+        }
+    }
+
+    /// With error bars.
+    pub fn with_errors(mut self, errors: Vec<f64>) -> Self {
+        self.errors = errors;
+        self
+    }
+
+    /// With opacity `alpha`.
+    pub fn alpha(mut self, alpha: f64) -> Self {
+        self.colour.3 = alpha;
+        self
+    }
+}
+
+/// Colours used across the figures.
+pub const BLUE_: (u8, u8, u8) = (31, 119, 180);
+/// Orange.
+pub const ORANGE_: (u8, u8, u8) = (255, 127, 14);
+/// Green.
+pub const GREEN_: (u8, u8, u8) = (44, 160, 44);
+/// Red.
+pub const RED_: (u8, u8, u8) = (214, 39, 40);
+/// Grey.
+pub const GREY_: (u8, u8, u8) = (120, 120, 120);
+/// Black.
+pub const BLACK_: (u8, u8, u8) = (0, 0, 0);
+/// The three amplitudes' colours.
+pub const PALETTE: [(u8, u8, u8); 3] = [BLUE_, ORANGE_, GREEN_];
+
+/// A chart: axes, labels and series.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Chart {
+    /// Caption.
+    pub title: String,
+    /// x-axis label.
+    pub x_label: String,
+    /// y-axis label.
+    pub y_label: String,
+    /// Series in drawing order.
+    pub series: Vec<Series>,
+    /// Same scale on both axes (trajectories).
+    pub equal_aspect: bool,
+}
+
+impl Chart {
+    /// An empty chart.
+    pub fn new(title: &str, x_label: &str, y_label: &str) -> Self {
+        Self {
+            title: title.to_owned(),
+            x_label: x_label.to_owned(),
+            y_label: y_label.to_owned(),
+            series: Vec::new(),
+            equal_aspect: false,
+        }
+    }
+
+    /// Adds a series.
+    pub fn add(&mut self, s: Series) -> &mut Self {
+        self.series.push(s);
+        self
+    }
+
+    fn ranges(&self, size: (u32, u32)) -> ((f64, f64), (f64, f64)) {
+        let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
+        for s in &self.series {
+            for (i, &(x, y)) in s.points.iter().enumerate() {
+                if !(x.is_finite() && y.is_finite()) {
+                    continue;
+                }
+                let e = s.errors.get(i).copied().unwrap_or(0.0).abs();
+                x0 = x0.min(x);
+                x1 = x1.max(x);
+                y0 = y0.min(y - e);
+                y1 = y1.max(y + e);
+            }
+        }
+        if x0 > x1 {
+            return ((0.0, 1.0), (0.0, 1.0));
+        }
+        let pad = |a: f64, b: f64| {
+            let w = (b - a).abs().max(1e-12 * a.abs().max(1.0));
+            (a - 0.05 * w, b + 0.05 * w)
+        };
+        let (mut xr, mut yr) = (pad(x0, x1), pad(y0, y1));
+        if self.equal_aspect {
+            let (pw, ph) = (f64::from(size.0 - 100), f64::from(size.1 - 100));
+            let per = ((xr.1 - xr.0) / pw).max((yr.1 - yr.0) / ph);
+            let (cx, cy) = (0.5 * (xr.0 + xr.1), 0.5 * (yr.0 + yr.1));
+            xr = (cx - 0.5 * per * pw, cx + 0.5 * per * pw);
+            yr = (cy - 0.5 * per * ph, cy + 0.5 * per * ph);
+        }
+        (xr, yr)
+    }
+
+    /// The chart as SVG text of `size` pixels.
+    pub fn svg(&self, size: (u32, u32)) -> Result<String, String> {
+        let mut text = String::new();
+        {
+            let root = SVGBackend::with_string(&mut text, size).into_drawing_area();
+            self.draw(&root, size).map_err(|e| e.to_string())?;
+            root.present().map_err(|e| e.to_string())?;
+        }
+        Ok(text)
+    }
+
+    fn draw(
+        &self,
+        root: &DrawingArea<SVGBackend<'_>, plotters::coord::Shift>,
+        size: (u32, u32),
+    ) -> Result<(), Box<dyn std::error::Error + '_>> {
+        root.fill(&WHITE)?;
+        let ((x0, x1), (y0, y1)) = self.ranges(size);
+        let mut chart = ChartBuilder::on(root)
+            .caption(&self.title, ("sans-serif", 18))
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(60)
+            .build_cartesian_2d(x0..x1, y0..y1)?;
+        chart
+            .configure_mesh()
+            .x_desc(&self.x_label)
+            .y_desc(&self.y_label)
+            .light_line_style(WHITE)
+            .draw()?;
+        let mut legend = false;
+        for s in &self.series {
+            let (r, g, b, a) = s.colour;
+            let colour = RGBAColor(r, g, b, a);
+            let pts: Vec<(f64, f64)> = s
+                .points
+                .iter()
+                .copied()
+                .filter(|(x, y)| x.is_finite() && y.is_finite())
+                .collect();
+            let anno = match s.style {
+                Style::Line(w) => {
+                    chart.draw_series(LineSeries::new(pts, colour.stroke_width(w)))?
+                }
+                Style::Dashed => chart.draw_series(DashedLineSeries::new(
+                    pts,
+                    6,
+                    4,
+                    colour.stroke_width(2),
+                ))?,
+                Style::Markers(radius) => {
+                    for (i, &(x, y)) in s.points.iter().enumerate() {
+                        if let Some(&e) = s.errors.get(i).filter(|e| e.is_finite() && **e > 0.0) {
+                            chart.draw_series(std::iter::once(PathElement::new(
+                                [(x, y - e), (x, y + e)],
+                                colour.stroke_width(1),
+                            )))?;
+                        }
+                    }
+                    chart.draw_series(
+                        pts.into_iter()
+                            .map(|p| Circle::new(p, radius, colour.filled())),
+                    )?
+                }
+            };
+            if let Some(name) = &s.name {
+                legend = true;
+                let style = s.style;
+                anno.label(name).legend(move |(x, y)| match style {
+                    Style::Markers(r) => Circle::new((x + 10, y), r, colour.filled()).into_dyn(),
+                    _ => PathElement::new([(x, y), (x + 20, y)], colour.stroke_width(2))
+                        .into_dyn(),
+                });
+            }
+        }
+        if legend {
+            chart
+                .configure_series_labels()
+                .background_style(WHITE.mix(0.85))
+                .border_style(BLACK)
+                .position(SeriesLabelPosition::UpperRight)
+                .draw()?;
+        }
+        Ok(())
+    }
+
+    /// Writes `DIR/STEM.svg` and `DIR/STEM.png` (the PNG only if the
+    /// system has a font; returns whether it was written).
+    pub fn save(&self, dir: &Path, stem: &str) -> Result<bool, String> {
+        let size = (640, 440);
+        let svg = self.svg(size)?;
+        let fail = |e: std::io::Error| format!("{}/{stem}: {e}", dir.display());
+        std::fs::write(dir.join(format!("{stem}.svg")), &svg).map_err(fail)?;
+        match png(&svg) {
+            Some(bytes) => {
+                std::fs::write(dir.join(format!("{stem}.png")), bytes).map_err(fail)?;
+                Ok(true)
+            }
+            None => Ok(false),
+        }
+    }
+}
+
+/// The system fonts, loaded once; `None` if there are none.
+fn fonts() -> Option<Arc<resvg::usvg::fontdb::Database>> {
+    static DB: OnceLock<Option<Arc<resvg::usvg::fontdb::Database>>> = OnceLock::new();
+    DB.get_or_init(|| {
+        let mut db = resvg::usvg::fontdb::Database::new();
+        db.load_system_fonts();
+        let family = db
+            .faces()
+            .flat_map(|f| f.families.iter().map(|(n, _)| n.clone()))
+            .find(|n| n == "DejaVu Sans" || n == "Liberation Sans" || n == "Arial")
+            .or_else(|| {
+                db.faces()
+                    .next()
+                    .and_then(|f| f.families.first().map(|(n, _)| n.clone()))
+            })?;
+        db.set_sans_serif_family(family);
+        Some(Arc::new(db))
+    })
+    .clone()
+}
+
+/// Rasterises SVG text to PNG bytes; `None` without fonts or on failure.
+pub fn png(svg: &str) -> Option<Vec<u8>> {
+    let opt = resvg::usvg::Options {
+        fontdb: fonts()?,
+        ..resvg::usvg::Options::default()
+    };
+    let tree = resvg::usvg::Tree::from_str(svg, &opt).ok()?;
+    let size = tree.size().to_int_size();
+    let mut pixmap = resvg::tiny_skia::Pixmap::new(size.width(), size.height())?;
+    resvg::render(
+        &tree,
+        resvg::tiny_skia::Transform::default(),
+        &mut pixmap.as_mut(),
+    );
+    pixmap.encode_png().ok()
+}
+
+/// A circle of radius `r` about the origin as a closed line (plate rim).
+pub fn circle(r: f64) -> Vec<(f64, f64)> {
+    (0..=180)
+        .map(|i| {
+            let a = f64::from(i) * std::f64::consts::TAU / 180.0;
+            (r * a.cos(), r * a.sin())
+        })
+        .collect()
+}
