@@ -21,4 +21,5 @@ pub mod reference;
 pub mod run;
 pub mod scenario;
 pub mod stats;
+pub mod validate;
 pub mod world;

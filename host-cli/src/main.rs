@@ -22,6 +22,9 @@ enum Command {
     Run(cli::RunArgs),
     /// List the presets, or print one as a scenario TOML (--show NAME).
     Presets(cli::PresetsArgs),
+    /// Check the kernel against the independent f64 reference: forces,
+    /// short-horizon divergence, ensemble statistics (exit 1 if any fails).
+    Validate(swirl_host::validate::cli::ValidateArgs),
 }
 
 fn main() -> ExitCode {
@@ -32,5 +35,6 @@ fn main() -> ExitCode {
     cli::exit(match args.command {
         Command::Run(a) => cli::run(a),
         Command::Presets(a) => cli::presets(a),
+        Command::Validate(a) => swirl_host::validate::cli::command(a),
     })
 }
