@@ -367,6 +367,10 @@ mod tests {
             let c = r.constants;
             let t_c = (0.5 * 0.39 / c.k).sqrt() * (PI * PI + eps.ln().powi(2)).sqrt();
             let took = end.unwrap() - start.unwrap();
+            eprintln!(
+                "bead-bead eps {eps}: measured {measured:.6}, t/t_c {:.5}",
+                took / t_c
+            );
             assert!(
                 (took / t_c - 1.0).abs() < 0.02,
                 "eps {eps}: {took} vs {t_c}"
@@ -385,6 +389,7 @@ mod tests {
                 r.step();
             }
             let measured = -r.beads[0].vel[0] / v;
+            eprintln!("bead-wall eps {eps}: measured {measured:.6}");
             assert!((measured / eps - 1.0).abs() < 5e-3, "eps {eps}: {measured}");
         }
     }
@@ -421,6 +426,7 @@ mod tests {
             }
             let measured = sy.atan2(sx).to_degrees();
             let want = (mu.atan() + (mu * l / (a * (1.0 + mu * mu).sqrt())).asin()).to_degrees();
+            eprintln!("Coulomb lag A {a}: measured {measured:.3} deg, formula {want:.3} deg");
             assert!((measured - want).abs() < 0.5, "A {a}: {measured} vs {want}");
         }
     }

@@ -44,17 +44,22 @@ pub fn divergence_svg(path: &Path, title: &str, curves: &[Divergence]) -> Result
         .y_label_formatter(&|y| format!("{y:.0e}"))
         .draw()
         .map_err(|e| err(&e))?;
-    for (level, name) in [(CLOSE, "1e-9 d"), (PARTED, "1e-3 d")] {
+    for (level, name, colour) in [
+        (CLOSE, "1e-9 d (f64 bound)", RGBColor(0, 150, 0)),
+        (PARTED, "1e-3 d (parted)", RGBColor(200, 120, 0)),
+    ] {
         chart
-            .draw_series(LineSeries::new(
+            .draw_series(DashedLineSeries::new(
                 [(0.0, level), (t_max, level)],
-                BLACK.mix(0.3).stroke_width(1),
+                8,
+                5,
+                colour.stroke_width(1),
             ))
             .map_err(|e| err(&e))?
             .label(name)
-            .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], BLACK.mix(0.3)));
+            .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], colour));
     }
-    for (c, colour) in curves.iter().zip([BLUE, RED, GREEN]) {
+    for (c, colour) in curves.iter().zip([BLUE, RED, MAGENTA]) {
         chart
             .draw_series(LineSeries::new(points(c), colour.stroke_width(2)))
             .map_err(|e| err(&e))?
