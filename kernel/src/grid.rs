@@ -1,24 +1,27 @@
 //! Fixed-capacity cell list for the neighbour search.
 //!
 //! The square `[-R, R]²` around the plate is cut into `dims × dims` cells of
-//! side at least one background contact distance (`2 d`), with at most `N`
-//! cells. Beads are counting-sorted into cells every step (O(N), no
-//! allocation, no per-cell capacity that could overflow). Beads that stray
-//! outside the square (overlapping the wall) are clamped into the edge
-//! cells, which keeps every contact within the searched neighbourhood.
+//! side at least one background contact distance (`2 d`), with at most
+//! `N - 1` cells. Every step the background beads are counting-sorted into
+//! cells, row by row (O(N), no allocation, no per-cell capacity that could
+//! overflow); beads of every other species go into one extra bucket at the
+//! end. Beads that stray outside the square (overlapping the wall) are
+//! clamped into the edge cells, which keeps every contact within the
+//! searched neighbourhood.
 //!
-//! Pairs are visited once each: a background bead looks at the 3 × 3 block
-//! around its cell for background partners with a higher index; a larger
-//! bead (any other species) looks as far as its own reach for background
-//! partners and for other large beads with a higher index. This stays
-//! correct for intruders of any size.
+//! Pairs are visited once each: background pairs by a half-shell sweep
+//! (a cell with its right neighbour, and the three cells above — each a
+//! single contiguous run of sorted slots); every larger bead (any other
+//! species) searches the background cells within its own reach and pairs
+//! with the large beads after it. This stays correct for intruders of any
+//! size.
 
 use crate::{Scalar, Vec2};
 
 /// Species index of the background beads.
 pub const BACKGROUND: u8 = 0;
 
-/// Cell list over at most `N` beads and at most `N` cells.
+/// Cell list over at most `N` beads and at most `N - 1` cells.
 #[derive(Clone, Debug)]
 pub struct Grid<S, const N: usize> {
     /// Cells per side.
@@ -27,12 +30,13 @@ pub struct Grid<S, const N: usize> {
     inv_side: S,
     /// Half width of the covered square (the plate radius).
     half_width: S,
-    /// After a rebuild: `end[c]` is one past the last slot of cell `c` in
-    /// `sorted`; cell `c` starts at `end[c - 1]` (0 for `c = 0`).
-    end: [u16; N],
-    /// Cell of each bead.
-    cell_of: [u16; N],
-    /// Bead indices ordered by cell.
+    /// After a rebuild: `start[c]` is the first slot of cell `c` in
+    /// `sorted`, for `c` in `0..=cells`; bucket `cells` holds every bead of
+    /// another species than the background.
+    start: [u16; N],
+    /// Bucket of each bead at the last rebuild.
+    bucket_of: [u16; N],
+    /// Bead indices ordered by bucket.
     sorted: [u16; N],
     /// Beads sorted at the last rebuild.
     len: usize,
@@ -59,7 +63,7 @@ impl<S: Scalar, const N: usize> Grid<S, N> {
     ///
     /// ```
     /// use swirl_kernel::grid::Grid;
-    /// let g = Grid::<f64, 400>::new(23.0, 2.0);
+    /// let g = Grid::<f64, 401>::new(23.0, 2.0);
     /// assert_eq!(g.dims(), 20); // 46 / 2 = 23 per side, capped at sqrt(400)
     /// assert!(g.side() >= 2.0);
     /// ```
@@ -67,13 +71,13 @@ impl<S: Scalar, const N: usize> Grid<S, N> {
         let () = Self::INDEX_FITS;
         let by_size = libm::floor(2.0 * half_width / min_side);
         let by_size = if by_size >= 1.0 { by_size as usize } else { 1 };
-        let dims = by_size.min(isqrt(N)).max(1);
+        let dims = by_size.min(isqrt(N.saturating_sub(1))).max(1);
         Self {
             dims,
             inv_side: S::from_f64(dims as f64 / (2.0 * half_width)),
             half_width: S::from_f64(half_width),
-            end: [0; N],
-            cell_of: [0; N],
+            start: [0; N],
+            bucket_of: [0; N],
             sorted: [0; N],
             len: 0,
             #[cfg(feature = "fault-injection")]
@@ -98,120 +102,149 @@ impl<S: Scalar, const N: usize> Grid<S, N> {
         if c >= 1.0 { c as usize } else { 1 }
     }
 
-    /// Flat cell index of a position (clamped into the grid).
+    /// Cell coordinates of a position (clamped into the grid).
     #[inline]
-    fn cell_index(&self, p: Vec2<S>) -> usize {
-        let cx = ((p.x + self.half_width) * self.inv_side).floor_index(self.dims);
-        let cy = ((p.y + self.half_width) * self.inv_side).floor_index(self.dims);
-        cy * self.dims + cx
+    fn coords(&self, p: Vec2<S>) -> (usize, usize) {
+        (
+            ((p.x + self.half_width) * self.inv_side).floor_index(self.dims),
+            ((p.y + self.half_width) * self.inv_side).floor_index(self.dims),
+        )
     }
 
-    /// Sorts the first `min(pos.len(), N)` beads into cells.
-    pub fn rebuild(&mut self, pos: &[Vec2<S>]) {
-        let n = pos.len().min(N);
-        let cells = self.dims * self.dims;
-        for e in self.end.iter_mut().take(cells) {
-            *e = 0;
+    /// Bucket of bead `i`: its cell for the background, the extra bucket
+    /// `dims²` for any other species.
+    #[inline]
+    fn bucket(&self, p: Vec2<S>, species: u8) -> usize {
+        if species == BACKGROUND {
+            let (cx, cy) = self.coords(p);
+            cy * self.dims + cx
+        } else {
+            self.dims * self.dims
         }
-        for (i, p) in pos.iter().enumerate().take(n) {
-            let c = self.cell_index(*p);
-            if let Some(cell) = self.cell_of.get_mut(i) {
-                *cell = c as u16;
+    }
+
+    /// Counting-sorts the first `min(pos.len(), species.len(), N)` beads
+    /// into buckets.
+    pub fn rebuild(&mut self, pos: &[Vec2<S>], species: &[u8]) {
+        let n = pos.len().min(species.len()).min(N);
+        let buckets = self.dims * self.dims + 1;
+        for s in self.start.iter_mut().take(buckets) {
+            *s = 0;
+        }
+        for (i, (p, &s)) in pos.iter().zip(species).enumerate().take(n) {
+            let b = self.bucket(*p, s);
+            if let Some(slot) = self.bucket_of.get_mut(i) {
+                *slot = b as u16;
             }
-            if let Some(e) = self.end.get_mut(c) {
-                *e = e.wrapping_add(1);
+            if let Some(count) = self.start.get_mut(b) {
+                *count = count.wrapping_add(1);
             }
         }
-        // Inclusive prefix sum: end[c] = beads in cells 0..=c.
+        // Inclusive prefix sum: start[c] = beads in buckets 0..=c.
         let mut acc = 0u16;
-        for e in self.end.iter_mut().take(cells) {
-            acc = acc.wrapping_add(*e);
-            *e = acc;
+        for s in self.start.iter_mut().take(buckets) {
+            acc = acc.wrapping_add(*s);
+            *s = acc;
         }
-        // Scatter back to front so each cell keeps ascending bead order and
-        // `end[c]` ends as the start of cell c; then shift to ends.
+        // Scatter back to front: each bucket keeps ascending bead order and
+        // `start[c]` ends as the first slot of bucket `c`.
         for i in (0..n).rev() {
-            let c = self.cell_of.get(i).copied().unwrap_or(0) as usize;
-            if let Some(e) = self.end.get_mut(c) {
-                *e = e.wrapping_sub(1);
-                if let Some(s) = self.sorted.get_mut(*e as usize) {
-                    *s = i as u16;
+            let b = self.bucket_of.get(i).copied().unwrap_or(0) as usize;
+            if let Some(slot) = self.start.get_mut(b) {
+                *slot = slot.wrapping_sub(1);
+                if let Some(entry) = self.sorted.get_mut(*slot as usize) {
+                    *entry = i as u16;
                 }
-            }
-        }
-        // Now end[c] is the start of cell c: the end of cell c is the start
-        // of cell c + 1 (n for the last).
-        for c in 0..cells {
-            let next = if c + 1 < cells {
-                self.end.get(c + 1).copied().unwrap_or(n as u16)
-            } else {
-                n as u16
-            };
-            if let Some(e) = self.end.get_mut(c) {
-                *e = next;
             }
         }
         self.len = n;
     }
 
-    /// The beads in cell `(cx, cy)` (empty if out of range).
+    /// The beads in bucket `c` (empty if out of range).
     #[inline]
-    fn cell(&self, cx: usize, cy: usize) -> &[u16] {
-        let c = cy * self.dims + cx;
-        let end = self.end.get(c).copied().unwrap_or(0) as usize;
-        let start = if c == 0 {
-            0
+    fn bucket_beads(&self, c: usize) -> &[u16] {
+        let start = self.start.get(c).copied().unwrap_or(0) as usize;
+        let end = if c < self.dims * self.dims {
+            self.start.get(c + 1).copied().unwrap_or(0) as usize
         } else {
-            self.end.get(c - 1).copied().unwrap_or(0) as usize
+            self.len
         };
         self.sorted.get(start..end).unwrap_or(&[])
     }
 
-    /// Calls `visit(i, j)` once for every candidate pair, following the
-    /// rules in the module docs. `species[i]` is bead `i`'s species and
-    /// `reach_cells[s]` the search radius in cells of species `s` (ignored
-    /// for [`BACKGROUND`], which searches one cell).
+    /// The background beads in cell `(cx, cy)`.
+    #[inline]
+    fn cell(&self, cx: usize, cy: usize) -> &[u16] {
+        self.bucket_beads(cy * self.dims + cx)
+    }
+
+    /// Calls `visit(i, j, both_background)` once for every candidate pair.
+    ///
+    /// Background pairs come from the cell list with a half-shell sweep
+    /// (own cell, higher slot; then the right, upper-left, upper and
+    /// upper-right cells). Every bead of another species then searches the
+    /// background cells within `reach_cells[species]` of its own, and is
+    /// paired with every other non-background bead after it.
     #[inline]
     pub fn for_each_pair(
         &self,
+        pos: &[Vec2<S>],
         species: &[u8],
         reach_cells: &[u8],
-        mut visit: impl FnMut(usize, usize),
+        mut visit: impl FnMut(usize, usize, bool),
     ) {
         let dims = self.dims;
+        // Cells are stored row by row, so a cell and its right neighbour,
+        // and the three cells above, are each one contiguous run of slots.
+        let slot = |c: usize| self.start.get(c).copied().unwrap_or(0) as usize;
         for cy in 0..dims {
+            let row = cy * dims;
+            let up = row + dims;
             for cx in 0..dims {
-                for &i in self.cell(cx, cy) {
-                    let i = i as usize;
-                    let si = species.get(i).copied().unwrap_or(BACKGROUND);
-                    let reach = if si == BACKGROUND {
-                        1
+                let (first, last) = (slot(row + cx), slot(row + cx + 1));
+                let pair_end = slot(row + (cx + 2).min(dims));
+                let above = if cy + 1 < dims {
+                    let lo = up + cx.saturating_sub(1);
+                    let hi = up + (cx + 2).min(dims);
+                    #[cfg(feature = "fault-injection")]
+                    let hi = if self.drop_neighbour_cell {
+                        up + (cx + 1).min(dims)
                     } else {
-                        reach_cells.get(si as usize).copied().unwrap_or(1) as usize
+                        hi
                     };
-                    let (x0, x1) = (cx.saturating_sub(reach), (cx + reach).min(dims - 1));
-                    let (y0, y1) = (cy.saturating_sub(reach), (cy + reach).min(dims - 1));
-                    for ny in y0..=y1 {
-                        for nx in x0..=x1 {
-                            #[cfg(feature = "fault-injection")]
-                            if self.drop_neighbour_cell && (nx, ny) == (cx + 1, cy + 1) {
-                                continue;
-                            }
-                            for &j in self.cell(nx, ny) {
-                                let j = j as usize;
-                                let sj = species.get(j).copied().unwrap_or(BACKGROUND);
-                                let wanted = match (si == BACKGROUND, sj == BACKGROUND) {
-                                    (true, true) | (false, false) => j > i,
-                                    (true, false) => false,
-                                    (false, true) => true,
-                                };
-                                if wanted {
-                                    visit(i, j);
-                                }
-                            }
-                        }
+                    self.sorted.get(slot(lo)..slot(hi)).unwrap_or(&[])
+                } else {
+                    &[]
+                };
+                for a in first..last {
+                    let Some(&i) = self.sorted.get(a) else { break };
+                    let beside = self.sorted.get(a + 1..pair_end).unwrap_or(&[]);
+                    for &j in beside {
+                        visit(i as usize, j as usize, true);
+                    }
+                    for &j in above {
+                        visit(i as usize, j as usize, true);
                     }
                 }
+            }
+        }
+        let large = self.bucket_beads(dims * dims);
+        for (k, &i) in large.iter().enumerate() {
+            let i = i as usize;
+            let (Some(&p), Some(&s)) = (pos.get(i), species.get(i)) else {
+                continue;
+            };
+            let (cx, cy) = self.coords(p);
+            let reach = reach_cells.get(s as usize).copied().unwrap_or(1) as usize;
+            for ny in cy.saturating_sub(reach)..=(cy + reach).min(dims - 1) {
+                for nx in cx.saturating_sub(reach)..=(cx + reach).min(dims - 1) {
+                    for &j in self.cell(nx, ny) {
+                        visit(i, j as usize, false);
+                    }
+                }
+            }
+            for &j in large.get(k + 1..).unwrap_or(&[]) {
+                visit(i, j as usize, false);
             }
         }
     }
@@ -239,22 +272,25 @@ mod tests {
         let radius = [1.0, 4.0, 2.5];
         for (i, p) in pos.iter_mut().enumerate() {
             // Some beads slightly outside the square, as at the wall.
-            *p = Vec2::new((lcg(&mut s) * 2.0 - 1.0) * 20.5, (lcg(&mut s) * 2.0 - 1.0) * 20.5);
+            *p = Vec2::new(
+                (lcg(&mut s) * 2.0 - 1.0) * 20.5,
+                (lcg(&mut s) * 2.0 - 1.0) * 20.5,
+            );
             if i % 37 == 0 {
                 species[i] = 1 + (i % 2) as u8;
             }
         }
-        let mut g = Grid::<f64, N>::new(half, 2.0);
+        let mut g = Grid::<f64, { N + 1 }>::new(half, 2.0);
         let rmax = 4.0;
         let reach: [u8; 3] = [
             1,
             g.cells_for_reach(radius[1] + rmax) as u8,
             g.cells_for_reach(radius[2] + rmax) as u8,
         ];
-        g.rebuild(&pos);
+        g.rebuild(&pos, &species);
         let mut found = [[false; N]; N];
         let mut visits = 0;
-        g.for_each_pair(&species, &reach, |i, j| {
+        g.for_each_pair(&pos, &species, &reach, |i, j, _| {
             assert!(!found[i][j] && !found[j][i], "pair ({i}, {j}) twice");
             found[i][j] = true;
             visits += 1;
@@ -280,9 +316,9 @@ mod tests {
             Vec2::new(1e300, 3.0),
         ];
         let mut g = Grid::<f64, 3>::new(10.0, 2.0);
-        g.rebuild(&pos);
+        g.rebuild(&pos, &[0; 3]);
         let mut n = 0;
-        g.for_each_pair(&[0; 3], &[1], |_, _| n += 1);
+        g.for_each_pair(&pos, &[0; 3], &[1], |_, _, _| n += 1);
         assert!(n <= 3);
     }
 }

@@ -13,12 +13,13 @@
 //! `-2 ln(eps) / steps_per_contact`: 0.16 % at the default 50 steps and
 //! `eps = 0.96`) and second order for elastic ones.
 
-use crate::contact::{NormalLaw, WallLaw, bead_bead, bead_wall};
+use crate::contact::{NormalLaw, WallLaw};
 use crate::drive::Drive;
 use crate::grid::{BACKGROUND, Grid};
 use crate::params::{Resolved, check_time_step, contact_time, damping_factor, positive};
 use crate::{Error, Params, Scalar, StepError, Vec2};
 
+mod contacts;
 #[cfg(feature = "fault-injection")]
 mod fault_hook;
 mod inspect;
@@ -156,6 +157,8 @@ pub struct World<S, const N: usize> {
     pair: [[NormalLaw<S>; MAX_SPECIES]; MAX_SPECIES],
     /// Search reach in cells per species.
     reach_cells: [u8; MAX_SPECIES],
+    /// Inverse mass per species, for the kicks (copied out of `kinds`).
+    inv_mass: [S; MAX_SPECIES],
     grid: Grid<S, N>,
     pub(crate) drive: Drive<S>,
     plate_radius: S,
@@ -195,6 +198,7 @@ impl<S: Scalar, const N: usize> World<S, N> {
             kinds: heapless::Vec::new(),
             pair: [[NormalLaw::default(); MAX_SPECIES]; MAX_SPECIES],
             reach_cells: [1; MAX_SPECIES],
+            inv_mass: [S::ZERO; MAX_SPECIES],
             grid: Grid::new(plate, 2.0),
             drive: Drive::new(
                 params.omega * dt,
@@ -290,6 +294,9 @@ impl<S: Scalar, const N: usize> World<S, N> {
             mass_phys: mass,
         };
         let new = self.kinds.len();
+        if let Some(inv) = self.inv_mass.get_mut(new) {
+            *inv = species.inv_mass;
+        }
         self.kinds
             .push(species)
             .map_err(|_| Error::TooManySpecies { limit: MAX_SPECIES })?;
@@ -469,82 +476,23 @@ impl<S: Scalar, const N: usize> World<S, N> {
     /// Evaluates every contact force at the current positions and
     /// velocities into `force`.
     fn compute_forces(&mut self) {
-        let n = self.len;
-        let Self {
-            pos,
-            vel,
-            force,
-            species,
-            kinds,
-            pair,
-            reach_cells,
-            grid,
-            plate_radius,
-            ..
-        } = self;
-        let pos = pos.get(..n).unwrap_or(&[]);
-        let vel = vel.get(..n).unwrap_or(&[]);
-        let species = species.get(..n).unwrap_or(&[]);
+        let (contacts, force) = self.contacts();
         for f in force.iter_mut() {
             *f = Vec2::ZERO;
         }
-        grid.rebuild(pos);
-        let radius = |s: u8| kinds.get(s as usize).map_or(S::ONE, |k| k.radius);
-        grid.for_each_pair(species, reach_cells, |i, j| {
-            let (Some(&pi), Some(&pj), Some(&vi), Some(&vj), Some(&si), Some(&sj)) = (
-                pos.get(i),
-                pos.get(j),
-                vel.get(i),
-                vel.get(j),
-                species.get(i),
-                species.get(j),
-            ) else {
-                return;
-            };
-            let law = pair
-                .get(si as usize)
-                .and_then(|row| row.get(sj as usize))
-                .copied()
-                .unwrap_or_default();
-            if let Some(f) = bead_bead(pi, pj, vi, vj, radius(si) + radius(sj), law) {
-                if let Some(fi) = force.get_mut(i) {
-                    *fi += f;
-                }
-                if let Some(fj) = force.get_mut(j) {
-                    *fj -= f;
-                }
+        contacts.for_each(|i, partner, f| {
+            if let Some(fi) = force.get_mut(i) {
+                *fi += f;
+            }
+            if let Some(fj) = partner.and_then(|j| force.get_mut(j)) {
+                *fj -= f;
             }
         });
-        for (((p, v), s), f) in pos.iter().zip(vel).zip(species).zip(force.iter_mut()) {
-            if let Some(w) = kinds
-                .get(*s as usize)
-                .and_then(|k| bead_wall(*p, *v, k.radius, *plate_radius, k.wall))
-            {
-                *f += w.total();
-            }
-        }
         self.forces_current = true;
     }
 
-    /// Half a kick: `v += a / 2` for every bead, `a` = force over mass plus
-    /// the drive.
-    fn half_kick(&mut self) {
-        let g = self.drive.acceleration();
-        let n = self.len;
-        let (kinds, half) = (&self.kinds, self.half);
-        for ((v, f), s) in self
-            .vel
-            .iter_mut()
-            .zip(self.force.iter())
-            .zip(self.species.iter())
-            .take(n)
-        {
-            let inv_m = kinds.get(*s as usize).map_or(S::ONE, |k| k.inv_mass);
-            *v += (f.scale(inv_m) + g).scale(half);
-        }
-    }
-
-    /// Advances the world by one time step (velocity Verlet).
+    /// Advances the world by one time step (velocity Verlet: half kick,
+    /// drift, new forces, half kick; each kick adds `(F / m + g) / 2`).
     ///
     /// Errors, after the step is complete: [`StepError::NonFinite`] if any
     /// position or velocity is no longer finite, [`StepError::Runaway`] if a
@@ -553,25 +501,53 @@ impl<S: Scalar, const N: usize> World<S, N> {
         if !self.forces_current {
             self.compute_forces();
         }
-        self.half_kick();
-        let n = self.len;
-        for (p, v) in self.pos.iter_mut().zip(self.vel.iter()).take(n) {
+        let (g, half) = (self.drive.acceleration(), self.half);
+        for (((p, v), f), s) in self
+            .pos
+            .iter_mut()
+            .zip(self.vel.iter_mut())
+            .zip(self.force.iter())
+            .zip(self.species.iter())
+            .take(self.len)
+        {
+            let inv_m = self.inv_mass.get(*s as usize).copied().unwrap_or(S::ZERO);
+            *v += (f.scale(inv_m) + g).scale(half);
             *p += *v;
         }
         self.drive.advance();
         self.steps += 1;
         self.compute_forces();
-        self.half_kick();
+        let g = self.drive.acceleration();
         let limit = self.runaway;
-        for (i, (p, v)) in self.pos.iter().zip(self.vel.iter()).take(n).enumerate() {
-            if !(p.is_finite() && v.is_finite()) {
-                return Err(StepError::NonFinite { bead: i });
-            }
-            if v.x.abs() > limit || v.y.abs() > limit {
-                return Err(StepError::Runaway { bead: i });
+        let mut bad = None;
+        for (i, ((v, f), s)) in self
+            .vel
+            .iter_mut()
+            .zip(self.force.iter())
+            .zip(self.species.iter())
+            .take(self.len)
+            .enumerate()
+        {
+            let inv_m = self.inv_mass.get(*s as usize).copied().unwrap_or(S::ZERO);
+            *v += (f.scale(inv_m) + g).scale(half);
+            // NaN fails both comparisons: this catches non-finite values too.
+            let bounded = v.x.abs() <= limit && v.y.abs() <= limit;
+            if !bounded && bad.is_none() {
+                bad = Some(i);
             }
         }
-        Ok(())
+        match bad {
+            None => Ok(()),
+            Some(bead) => {
+                let finite = self.pos.get(bead).is_some_and(|p| p.is_finite())
+                    && self.vel.get(bead).is_some_and(|v| v.is_finite());
+                Err(if finite {
+                    StepError::Runaway { bead }
+                } else {
+                    StepError::NonFinite { bead }
+                })
+            }
+        }
     }
 
     /// Runs `steps` steps, stopping at the first error.
