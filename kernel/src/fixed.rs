@@ -179,10 +179,11 @@ macro_rules! fixed_scalar {
             /// Rounds to nearest; NaN and out-of-range values saturate.
             #[inline]
             fn from_f64(x: f64) -> Self {
-                if x.is_nan() {
-                    Self::saturated(false)
-                } else {
-                    Fx(<$F>::saturating_from_num(x))
+                // `checked_from_num` has no panic path (`saturating_from_num`
+                // keeps one for NaN): `ports/panic-check`.
+                match <$F>::checked_from_num(x) {
+                    Some(v) => Fx(v),
+                    None => Self::saturated(x < 0.0),
                 }
             }
             #[inline]

@@ -141,6 +141,14 @@ pub fn fnv1a(bytes: &[u8]) -> u64 {
     })
 }
 
+/// Copies `src` into `dst` as far as both reach (`copy_from_slice` would
+/// keep a panic path for unequal lengths).
+fn copy(dst: &mut [u8], src: &[u8]) {
+    for (d, s) in dst.iter_mut().zip(src) {
+        *d = *s;
+    }
+}
+
 /// Sequential writer into a buffer already known to be large enough
 /// (writes past the end are dropped, never panic).
 struct Writer<'a> {
@@ -152,7 +160,7 @@ impl Writer<'_> {
     fn bytes(&mut self, b: &[u8]) {
         let end = self.at.saturating_add(b.len());
         if let Some(dst) = self.out.get_mut(self.at..end) {
-            dst.copy_from_slice(b);
+            copy(dst, b);
         }
         self.at = end;
     }
@@ -183,7 +191,8 @@ impl Reader<'_> {
     fn take<const K: usize>(&mut self) -> Result<[u8; K], SnapshotError> {
         let end = self.at.saturating_add(K);
         let mut a = [0u8; K];
-        a.copy_from_slice(
+        copy(
+            &mut a,
             self.bytes
                 .get(self.at..end)
                 .ok_or(SnapshotError::Truncated)?,
@@ -244,7 +253,10 @@ impl<S: Scalar, const N: usize> World<S, N> {
     /// Writes the state (layout in the [module docs](self)) to the start of
     /// `out` and returns the number of bytes written.
     ///
-    /// Errors: [`SnapshotError::BufferTooSmall`] (nothing written).
+    /// Errors (nothing written): [`SnapshotError::BufferTooSmall`];
+    /// [`SnapshotError::Invalid`] when a position, velocity, force or the
+    /// drive direction is not finite (a blown-up state is no checkpoint,
+    /// and [`World::read_state`] would refuse it).
     ///
     /// ```
     /// use swirl_kernel::{Bead, Params, World};
@@ -264,6 +276,7 @@ impl<S: Scalar, const N: usize> World<S, N> {
         if out.len() < needed {
             return Err(SnapshotError::BufferTooSmall { needed });
         }
+        self.check_finite()?;
         let mut w = Writer { out, at: 0 };
         w.bytes(&MAGIC);
         w.bytes(&VERSION.to_le_bytes());
@@ -324,6 +337,26 @@ impl<S: Scalar, const N: usize> World<S, N> {
         Ok(w.at)
     }
 
+    /// The first non-finite vector of the state, as an error.
+    fn check_finite(&self) -> Result<(), SnapshotError> {
+        let n = self.len;
+        let fields = [
+            ("position", self.pos.get(..n)),
+            ("velocity", self.vel.get(..n)),
+            ("force", self.force.get(..n)),
+            (
+                "drive direction",
+                Some(core::slice::from_ref(&self.drive.dir)),
+            ),
+        ];
+        for (field, values) in fields {
+            if !values.unwrap_or(&[]).iter().all(|v| v.is_finite()) {
+                return Err(SnapshotError::Invalid { field });
+            }
+        }
+        Ok(())
+    }
+
     /// A world from a state written by [`World::write_state`] of a world of
     /// the same scalar type and capacity.
     ///
@@ -348,7 +381,7 @@ impl<S: Scalar, const N: usize> World<S, N> {
         }
         let (body, sum) = bytes.split_at(bytes.len() - 8);
         let mut stored = [0u8; 8];
-        stored.copy_from_slice(sum);
+        copy(&mut stored, sum);
         if fnv1a(body) != u64::from_le_bytes(stored) {
             return Err(SnapshotError::Checksum);
         }
@@ -525,6 +558,17 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn a_blown_up_state_is_not_written() {
+        let mut w = world();
+        w.vel[1].x = f64::NAN;
+        let mut buf = [0u8; World::<f64, 16>::MAX_STATE_LEN];
+        assert_eq!(
+            w.write_state(&mut buf),
+            Err(SnapshotError::Invalid { field: "velocity" })
+        );
     }
 
     #[test]
