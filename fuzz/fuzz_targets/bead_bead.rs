@@ -1,8 +1,7 @@
 //! Bead-bead contact (`contact::bead_bead`) for every scalar type.
 //!
 //! Invariants: the force is finite; Newton's third law holds bit for bit
-//! (`f(i, j) == -f(j, i)`) whenever the centres differ (fixed-point: to
-//! one unit of the last place, see below); no force when the
+//! (`f(i, j) == -f(j, i)`) whenever the centres differ; no force when the
 //! beads are clearly apart and a force when they clearly overlap; with no
 //! dashpot the force pushes the beads apart; `|f| <= k reach + gamma |v_ij|`
 //! (while `|p_i - p_j|²` is a normal number: below, the unit normal loses
@@ -121,15 +120,8 @@ fn check<S: Probe>(inp: &Input) {
         let allowed = 1e3 * S::ULP * (1.0 + bound) * (1.0 + 1.0 / (dist * dist));
         assert!(err <= allowed, "fixed-point force {f:?} vs {want:?}: error {err} > {allowed}");
     }
-    // Fixed-point multiplication rounds towards -inf, so swapping the
-    // arguments may move a component by one unit of the last place (the
-    // world evaluates each pair once and applies `f` and `-f`: exact).
     if f.is_finite() && f_back.is_finite() && p_i != p_j {
-        let sum = f + f_back;
-        assert!(
-            sum.x.abs().to_f64() <= S::ULP && sum.y.abs().to_f64() <= S::ULP,
-            "third law (fixed): {f:?} vs {f_back:?}"
-        );
+        assert_eq!(bits(f), bits(-f_back), "third law (fixed): {f:?} vs {f_back:?}");
     }
 }
 

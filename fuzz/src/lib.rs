@@ -5,6 +5,8 @@
 //! check that is exact for floats but not for fixed-point says so where it
 //! is made.
 
+pub mod setup;
+
 use swirl_kernel::{Q16_48, Q32_32, Scalar, Vec2};
 
 /// A number of either sign (or zero) whose magnitude is log-uniform in
