@@ -7,8 +7,11 @@
 //!
 //! - [`Params`] holds the physics in physical units and validates it.
 //! - [`World<S, N>`] holds up to `N` beads in scalar type `S` ([`Scalar`]:
-//!   `f32`, `f64`), steps them ([`World::step`]) and measures them
+//!   `f32`, `f64`, and with feature `fixed` the fixed-point `Fixed` =
+//!   `Q16_48` and `Q32_32`), steps them ([`World::step`]) and measures them
 //!   ([`World::observe`]).
+//! - [`golden`] is the golden-digest scene that proves the step gives the
+//!   same bits on every target.
 //! - [`contact`] has the contact laws as pure functions.
 //!
 //! ```
@@ -27,11 +30,11 @@
 pub mod contact;
 pub mod drive;
 mod error;
+#[cfg(feature = "fault-injection")]
+pub mod fault;
 #[cfg(feature = "fixed")]
 mod fixed;
 pub mod golden;
-#[cfg(feature = "fault-injection")]
-pub mod fault;
 pub mod grid;
 mod observe;
 pub mod params;
@@ -41,9 +44,9 @@ pub mod snapshot;
 mod vec2;
 mod world;
 
-pub use error::{Error, StepError};
 #[cfg(feature = "fixed")]
 pub use self::fixed::{Fixed, Fx, Q16_48, Q32_32};
+pub use error::{Error, StepError};
 pub use observe::Observables;
 pub use params::{Params, Resolved, Stiffness, TimeStep};
 pub use place::IntruderAt;
