@@ -179,6 +179,10 @@ pub struct RunArgs {
     /// No progress bar and no closing report (errors still print).
     #[arg(long, short)]
     pub quiet: bool,
+    /// Also write trajectory.xyz (extended XYZ: positions, radius,
+    /// velocity; OVITO, ParaView) with a frame every P drive periods.
+    #[arg(long, value_name = "P")]
+    pub dump_every: Option<f64>,
 }
 
 /// Where the scenario came from.
@@ -287,10 +291,30 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
 
     let mut progress = Progress::new(plan.total_steps, !args.quiet);
     let start = Instant::now();
-    let result = run_plan(sim.as_mut(), &plan, |done| progress.update(done));
+    let dump = match args.dump_every {
+        Some(p) if !(p.is_finite() && p > 0.0) => {
+            return Err(CliError::bad_input(format!("--dump-every {p}: must be positive")));
+        }
+        Some(p) => Some((p, dump_path(&target))),
+        None => None,
+    };
+    let result = match &dump {
+        Some((p, path)) => crate::xyz::run_with_dump(
+            sim.as_mut(),
+            &plan,
+            *p,
+            scenario.period(),
+            path,
+            |done| progress.update(done),
+        )
+        .inspect_err(|_| {
+            let _ = std::fs::remove_file(path);
+        }),
+        None => run_plan(sim.as_mut(), &plan, |done| progress.update(done)).map_err(|e| e.to_string()),
+    };
     let wall = start.elapsed().as_secs_f64();
     progress.finish();
-    let samples = result.map_err(|e| CliError::failure(e.to_string()))?;
+    let samples = result.map_err(CliError::failure)?;
 
     let from = scenario.average_from();
     let means = output::means(&samples, from)
@@ -343,6 +367,13 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
         ))
     };
     let staging = Staging::create(&target).map_err(write_failed)?;
+    if let Some((_, path)) = &dump {
+        let moved = std::fs::rename(path, staging.path(crate::xyz::TRAJECTORY));
+        moved.map_err(|e| {
+            let _ = std::fs::remove_file(path);
+            write_failed(e)
+        })?;
+    }
     let mut csv = Vec::new();
     output::write_timeseries(&mut csv, &samples, scenario.intruders.len()).map_err(write_failed)?;
     staging
@@ -368,6 +399,15 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
     ));
     let longer = longer_command(&args, &origin, 10.0 * scenario.run.periods, &long_dir);
     print(&report(&summary, &scenario, &dir, &longer))
+}
+
+/// Where a run's trajectory dump is written before it moves into the
+/// output directory: a hidden file beside the target.
+fn dump_path(target: &Path) -> PathBuf {
+    let name = target
+        .file_name()
+        .map_or_else(|| "out".into(), |n| n.to_string_lossy().into_owned());
+    target.with_file_name(format!(".{name}.trajectory-{}.xyz", std::process::id()))
 }
 
 /// The closing report of a run.

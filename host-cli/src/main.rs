@@ -25,6 +25,11 @@ enum Command {
     /// Check the kernel against the independent f64 reference: forces,
     /// short-horizon divergence, ensemble statistics (exit 1 if any fails).
     Validate(swirl_host::validate::cli::ValidateArgs),
+    /// Reproduce the paper's figures: runs, fits, plots and report.md
+    /// (fig1, fig2, fig4, fig5, fig6, fig7 = Figs. 7 and 8, all).
+    Reproduce(swirl_host::reproduce::cli::ReproduceArgs),
+    /// Combine the shard files of `swirl reproduce --shard K/N` runs.
+    Merge(swirl_host::reproduce::cli::MergeArgs),
 }
 
 fn main() -> ExitCode {
@@ -36,5 +41,7 @@ fn main() -> ExitCode {
         Command::Run(a) => cli::run(a),
         Command::Presets(a) => cli::presets(a),
         Command::Validate(a) => swirl_host::validate::cli::command(a),
+        Command::Reproduce(a) => swirl_host::reproduce::cli::command(a),
+        Command::Merge(a) => swirl_host::reproduce::cli::merge(a),
     })
 }

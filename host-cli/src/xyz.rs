@@ -159,7 +159,7 @@ impl<W: Write> Simulation for Dumping<'_, W> {
             let n = left.min(to_frame);
             self.sim.run_steps(n)?;
             left -= n;
-            if self.sim.steps() % self.every == 0 {
+            if self.sim.steps().is_multiple_of(self.every) {
                 self.frame();
             }
         }
@@ -200,4 +200,32 @@ impl<W: Write> Simulation for Dumping<'_, W> {
 /// Steps of a dump interval of `periods` drive periods (at least 1).
 pub fn dump_steps(periods: f64, period: f64, dt: f64) -> u64 {
     ((periods * period / dt).round() as u64).max(1)
+}
+
+/// The trajectory file name in a run's output directory.
+pub const TRAJECTORY: &str = "trajectory.xyz";
+
+/// [`crate::run::run`] with a frame written to `path` at step 0 and every
+/// `every_periods` drive periods (`period` long). Errors: the run's
+/// failure or the write error, as one line.
+pub fn run_with_dump(
+    sim: &mut dyn Simulation,
+    plan: &crate::run::Plan,
+    every_periods: f64,
+    period: f64,
+    path: &std::path::Path,
+    progress: impl FnMut(u64),
+) -> Result<Vec<crate::run::Sample>, String> {
+    if let Some(dir) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir)
+            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    }
+    let file =
+        std::fs::File::create(path).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    let every = dump_steps(every_periods, period, sim.resolved().dt);
+    let mut d = Dumping::new(sim, io::BufWriter::new(file), every);
+    let samples = crate::run::run(&mut d, plan, progress).map_err(|e| e.to_string())?;
+    d.finish()
+        .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    Ok(samples)
 }

@@ -86,7 +86,8 @@ fn parse_shard(s: &str) -> Result<(usize, usize), CliError> {
 
 /// Writes `text` to `path` through a temporary file beside it.
 fn write_atomic(path: &Path, text: &str) -> Result<(), CliError> {
-    let fail = |e: std::io::Error| CliError::failure(format!("cannot write {}: {e}", path.display()));
+    let fail =
+        |e: std::io::Error| CliError::failure(format!("cannot write {}: {e}", path.display()));
     if let Some(p) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
         std::fs::create_dir_all(p).map_err(fail)?;
     }
@@ -111,10 +112,14 @@ pub fn command(args: ReproduceArgs) -> Result<(), CliError> {
         return Err(CliError::bad_input("--runs must be at least 1"));
     }
     if let Some(p) = args.periods.filter(|p| !(p.is_finite() && *p > 0.0)) {
-        return Err(CliError::bad_input(format!("--periods {p}: must be positive")));
+        return Err(CliError::bad_input(format!(
+            "--periods {p}: must be positive"
+        )));
     }
     if let Some(p) = args.dump_every.filter(|p| !(p.is_finite() && *p > 0.0)) {
-        return Err(CliError::bad_input(format!("--dump-every {p}: must be positive")));
+        return Err(CliError::bad_input(format!(
+            "--dump-every {p}: must be positive"
+        )));
     }
     let sizes = Sizes {
         quick: args.quick,
@@ -128,7 +133,9 @@ pub fn command(args: ReproduceArgs) -> Result<(), CliError> {
     let shard = args.shard.as_deref().map(parse_shard).transpose()?;
     let selected: Vec<usize> = match (args.only_job, shard) {
         (Some(_), Some(_)) => {
-            return Err(CliError::bad_input("--only-job and --shard exclude each other"));
+            return Err(CliError::bad_input(
+                "--only-job and --shard exclude each other",
+            ));
         }
         (Some(i), None) if i >= jobs.len() => {
             return Err(CliError::bad_input(format!(
@@ -189,7 +196,15 @@ pub fn command(args: ReproduceArgs) -> Result<(), CliError> {
     if let (Some(i), Some(r)) = (args.only_job, results.first()) {
         return write_one(&out, i, r, args.force);
     }
-    finish(&figures, &sizes, args.seed, &results, &out, args.force, Some(wall))
+    finish(
+        &figures,
+        &sizes,
+        args.seed,
+        &results,
+        &out,
+        args.force,
+        Some(wall),
+    )
 }
 
 /// The outputs of one job run alone: `job.csv`, `summary.json`.
@@ -235,7 +250,12 @@ pub fn finish(
     let staging = Staging::create(out).map_err(|e| fail(e.to_string()))?;
     let root = staging.path("");
     let mut report = String::from("# swirl reproduce: report\n\n");
-    let _ = writeln!(report, "Figures: {}. {}. Base seed {seed}.", figures.join(", "), sizes.describe());
+    let _ = writeln!(
+        report,
+        "Figures: {}. {}. Base seed {seed}.",
+        figures.join(", "),
+        sizes.describe()
+    );
     let cpu: f64 = results.iter().map(|r| r.wall_s).sum();
     let bead_steps: f64 = results.iter().map(|r| r.bead_steps).sum();
     let failed = results.iter().filter(|r| r.failed.is_some()).count();
@@ -245,7 +265,9 @@ pub fn finish(
         results.len(),
         bead_steps,
         1e9 * cpu / bead_steps.max(1.0),
-        wall.map_or(String::from(", merged from shards"), |w| format!(", {w:.1} s wall"))
+        wall.map_or(String::from(", merged from shards"), |w| format!(
+            ", {w:.1} s wall"
+        ))
     );
     let full = Sizes {
         quick: false,
@@ -323,8 +345,9 @@ pub fn merge(args: MergeArgs) -> Result<(), CliError> {
         for p in names {
             let text = std::fs::read_to_string(&p)
                 .map_err(|e| CliError::bad_input(format!("cannot read {}: {e}", p.display())))?;
-            let s: ShardFile = serde_json::from_str(&text)
-                .map_err(|e| CliError::bad_input(format!("{}: not a shard file: {e}", p.display())))?;
+            let s: ShardFile = serde_json::from_str(&text).map_err(|e| {
+                CliError::bad_input(format!("{}: not a shard file: {e}", p.display()))
+            })?;
             shards.push(s);
         }
     }

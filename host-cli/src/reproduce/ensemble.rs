@@ -24,7 +24,16 @@ const CHUNK: u64 = 8192;
 /// The fixed columns of every job's table (then `dist_k` per intruder and
 /// `x_i, y_i` per tracked bead).
 pub const COLUMNS: [&str; 10] = [
-    "t", "cm_x", "cm_y", "r_cm", "theta_deg", "w_s", "e_cm", "v_r", "v_r_abs", "v_r_rms",
+    "t",
+    "cm_x",
+    "cm_y",
+    "r_cm",
+    "theta_deg",
+    "w_s",
+    "e_cm",
+    "v_r",
+    "v_r_abs",
+    "v_r_rms",
 ];
 
 /// One run to do.
@@ -207,8 +216,7 @@ pub fn run_job(
             let steps = dump_steps(every, scenario.period(), dt);
             let mut d = Dumping::new(world.as_mut(), BufWriter::new(f), steps);
             let out = sample(&mut d, &plan, &job.tracked, tick);
-            d.finish()
-                .map_err(|e| format!("{}: {e}", path.display()))?;
+            d.finish().map_err(|e| format!("{}: {e}", path.display()))?;
             out
         }
         None => sample(world.as_mut(), &plan, &job.tracked, tick),

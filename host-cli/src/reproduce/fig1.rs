@@ -3,11 +3,11 @@
 //! spiral), one background bead's path, and the intruder's distance to
 //! the CM against time (PHYSICS.md §4: `|r_intruder - r_cm|`).
 
+use super::Sizes;
 use super::ensemble::{Job, JobResult};
 use super::fit::line;
-use super::plot::{Chart, GREY_, RED_, BLUE_, Series, Style, circle};
+use super::plot::{BLUE_, Chart, GREY_, RED_, Series, Style, circle};
 use super::report::{pm, t95, write_csv};
-use super::Sizes;
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -45,39 +45,123 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
     write_csv(
         dir,
         "fig1.csv",
-        &["t", "intruder_x", "intruder_y", "cm_x", "cm_y", "bead_x", "bead_y", "intruder_cm_distance"],
+        &[
+            "t",
+            "intruder_x",
+            "intruder_y",
+            "cm_x",
+            "cm_y",
+            "bead_x",
+            "bead_y",
+            "intruder_cm_distance",
+        ],
         &rows,
     )?;
     let mut a = Chart::new("Fig. 1: plate frame (cm)", "x (cm)", "y (cm)");
     a.equal_aspect = true;
-    a.add(Series::new("plate rim", circle(s.plate_radius), GREY_, Style::Line(1)));
-    a.add(Series::new("background bead", bx.iter().copied().zip(by.iter().copied()).collect(), BLUE_, Style::Line(1)).alpha(0.6));
-    a.add(Series::new("intruder", ix.iter().copied().zip(iy.iter().copied()).collect(), RED_, Style::Line(2)));
+    a.add(Series::new(
+        "plate rim",
+        circle(s.plate_radius),
+        GREY_,
+        Style::Line(1),
+    ));
+    a.add(
+        Series::new(
+            "background bead",
+            bx.iter().copied().zip(by.iter().copied()).collect(),
+            BLUE_,
+            Style::Line(1),
+        )
+        .alpha(0.6),
+    );
+    a.add(Series::new(
+        "intruder",
+        ix.iter().copied().zip(iy.iter().copied()).collect(),
+        RED_,
+        Style::Line(2),
+    ));
     a.save(dir, "repro-fig1-plate")?;
-    let mut b = Chart::new("Fig. 1: intruder relative to the CM (cm)", "x - x_cm (cm)", "y - y_cm (cm)");
+    let mut b = Chart::new(
+        "Fig. 1: intruder relative to the CM (cm)",
+        "x - x_cm (cm)",
+        "y - y_cm (cm)",
+    );
     b.equal_aspect = true;
-    b.add(Series::new("intruder - CM", (0..n).map(|i| (ix[i] - cx[i], iy[i] - cy[i])).collect(), RED_, Style::Line(1)));
+    b.add(Series::new(
+        "intruder - CM",
+        (0..n).map(|i| (ix[i] - cx[i], iy[i] - cy[i])).collect(),
+        RED_,
+        Style::Line(1),
+    ));
     b.save(dir, "repro-fig1-relative")?;
     // Distance after the first period (the cluster forms from the lattice).
     let from = period;
-    let (ft, fd): (Vec<f64>, Vec<f64>) = t.iter().zip(&dist).filter(|(t, _)| **t >= from).map(|(a, b)| (*a, *b)).unzip();
+    let (ft, fd): (Vec<f64>, Vec<f64>) = t
+        .iter()
+        .zip(&dist)
+        .filter(|(t, _)| **t >= from)
+        .map(|(a, b)| (*a, *b))
+        .unzip();
     let fit = line(&ft, &fd, None);
-    let mut c = Chart::new("Fig. 1: intruder distance to the CM", "t (s)", "|r_i - r_cm| (cm)");
-    c.add(Series::new("measured", t.iter().copied().zip(dist.iter().copied()).collect(), RED_, Style::Line(1)));
+    let mut c = Chart::new(
+        "Fig. 1: intruder distance to the CM",
+        "t (s)",
+        "|r_i - r_cm| (cm)",
+    );
+    c.add(Series::new(
+        "measured",
+        t.iter().copied().zip(dist.iter().copied()).collect(),
+        RED_,
+        Style::Line(1),
+    ));
     if let Some(f) = &fit {
-        c.add(Series::new("linear fit", ft.iter().map(|&x| (x, f.intercept + f.slope * x)).collect(), BLUE_, Style::Dashed));
+        c.add(Series::new(
+            "linear fit",
+            ft.iter().map(|&x| (x, f.intercept + f.slope * x)).collect(),
+            BLUE_,
+            Style::Dashed,
+        ));
     }
     c.save(dir, "repro-fig1-distance")?;
-    let p = s.intruders.first().map_or(f64::NAN, |b| b.p(s.bead_radius, s.bead_mass));
+    let p = s
+        .intruders
+        .first()
+        .map_or(f64::NAN, |b| b.p(s.bead_radius, s.bead_mass));
     let mut md = String::from("## Fig. 1: intruder trajectory (cyclic spiral)\n\n");
-    let _ = writeln!(md, "Set-up: preset `fig1` (N = {}, R = {} cm, A = {} cm, f = 1.2 Hz, steel intruder D = 0.67 cm, M = 10.04 g, p = {p:.3}), {} periods, seed {}. {}.\n", s.n_beads, s.plate_radius, s.amplitude, r.job.periods, r.job.seed, sizes.describe());
-    let (d0, d1) = (fd.first().copied().unwrap_or(f64::NAN), dist.last().copied().unwrap_or(f64::NAN));
-    let _ = writeln!(md, "![plate frame](fig1/repro-fig1-plate.png) ![relative to CM](fig1/repro-fig1-relative.png) ![distance](fig1/repro-fig1-distance.png)\n");
+    let _ = writeln!(
+        md,
+        "Set-up: preset `fig1` (N = {}, R = {} cm, A = {} cm, f = 1.2 Hz, steel intruder D = 0.67 cm, M = 10.04 g, p = {p:.3}), {} periods, seed {}. {}.\n",
+        s.n_beads,
+        s.plate_radius,
+        s.amplitude,
+        r.job.periods,
+        r.job.seed,
+        sizes.describe()
+    );
+    let (d0, d1) = (
+        fd.first().copied().unwrap_or(f64::NAN),
+        dist.last().copied().unwrap_or(f64::NAN),
+    );
+    let _ = writeln!(
+        md,
+        "![plate frame](fig1/repro-fig1-plate.png) ![relative to CM](fig1/repro-fig1-relative.png) ![distance](fig1/repro-fig1-distance.png)\n"
+    );
     let _ = writeln!(md, "| quantity | measured | paper |\n|---|---|---|");
-    let _ = writeln!(md, "| intruder-CM distance at t = 1 period → end | {d0:.3} → {d1:.3} cm | decreases (inward, p < 1) |");
+    let _ = writeln!(
+        md,
+        "| intruder-CM distance at t = 1 period → end | {d0:.3} → {d1:.3} cm | decreases (inward, p < 1) |"
+    );
     if let Some(f) = &fit {
-        let _ = writeln!(md, "| mean radial drift (linear fit, t ≥ 1 period) | {} cm/s (95 % CI, serially correlated residuals: optimistic) | negative |", pm(f.slope, t95(f.dof) * f.se_slope));
-        let verdict = if f.slope + t95(f.dof) * f.se_slope < 0.0 { "inward, as the paper says for p < 1" } else { "not significantly inward in this run" };
+        let _ = writeln!(
+            md,
+            "| mean radial drift (linear fit, t ≥ 1 period) | {} cm/s (95 % CI, serially correlated residuals: optimistic) | negative |",
+            pm(f.slope, t95(f.dof) * f.se_slope)
+        );
+        let verdict = if f.slope + t95(f.dof) * f.se_slope < 0.0 {
+            "inward, as the paper says for p < 1"
+        } else {
+            "not significantly inward in this run"
+        };
         let _ = writeln!(md, "\nVerdict: {verdict}.");
     }
     if let Some(e) = &r.failed {

@@ -21,14 +21,16 @@ pub fn p_values(sizes: &Sizes) -> Vec<f64> {
     if sizes.quick {
         vec![0.4, 0.8, 1.4, 2.0]
     } else {
-        vec![0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.1, 1.2, 1.35, 1.5, 1.7, 1.9, 2.1, 2.3]
+        vec![
+            0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.1, 1.2, 1.35, 1.5, 1.7, 1.9, 2.1, 2.3,
+        ]
     }
 }
 
 /// `(D/d, M/m)` of the k-th p: sizes alternate 1.5 d and 2.5 d, the mass
 /// follows from p.
 pub fn ratios(k: usize, p: f64) -> (f64, f64) {
-    let size = if k % 2 == 0 { 1.5 } else { 2.5 };
+    let size = if k.is_multiple_of(2) { 1.5 } else { 2.5 };
     (size, (1.0 + size) / p - 1.0)
 }
 
@@ -49,7 +51,13 @@ pub fn jobs(sizes: &Sizes, seed: u64) -> Vec<Job> {
                 index,
                 label: format!("p={p} D/d={dd} M/m={mm:.4} run {j}"),
                 preset: "fig1".into(),
-                sets: vec![format!("N={n}"), format!("intruder[0].D={radius}"), format!("intruder[0].M={}", mm * 0.39), format!("intruder[0].r0={}", 0.5 * R), "intruder[0].angle_deg=180.0".into()],
+                sets: vec![
+                    format!("N={n}"),
+                    format!("intruder[0].D={radius}"),
+                    format!("intruder[0].M={}", mm * 0.39),
+                    format!("intruder[0].r0={}", 0.5 * R),
+                    "intruder[0].angle_deg=180.0".into(),
+                ],
                 seed: seed + index as u64,
                 periods,
                 sample_every: 0.1,
@@ -67,37 +75,121 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
     let mut pts = Vec::new();
     let (mut agree, mut disagree, mut undecided) = (0, 0, 0);
     for (k, p) in p_values(sizes).into_iter().enumerate() {
-        let runs: Vec<&JobResult> = results.iter().filter(|r| r.failed.is_none() && r.job.label.starts_with(&format!("p={p} "))).collect();
+        let runs: Vec<&JobResult> = results
+            .iter()
+            .filter(|r| r.failed.is_none() && r.job.label.starts_with(&format!("p={p} ")))
+            .collect();
         let mut slopes = Vec::new();
         for r in &runs {
             let s = r.job.scenario()?;
             let (t, dist) = (r.col("t"), r.col("dist_0"));
-            let (ft, fd): (Vec<f64>, Vec<f64>) = t.iter().zip(&dist).filter(|(t, _)| **t >= s.period()).map(|(a, b)| (*a, *b)).unzip();
-            if let Some(f) = line(&ft, &fd, None) { slopes.push(f.slope); }
+            let (ft, fd): (Vec<f64>, Vec<f64>) = t
+                .iter()
+                .zip(&dist)
+                .filter(|(t, _)| **t >= s.period())
+                .map(|(a, b)| (*a, *b))
+                .unzip();
+            if let Some(f) = line(&ft, &fd, None) {
+                slopes.push(f.slope);
+            }
         }
-        if slopes.is_empty() { continue; }
+        if slopes.is_empty() {
+            continue;
+        }
         let (m, h) = interval(&slopes);
-        let found = if slopes.len() < 2 || (m - h <= 0.0 && m + h >= 0.0) { 0.0 } else { m.signum() };
+        let found = if slopes.len() < 2 || (m - h <= 0.0 && m + h >= 0.0) {
+            0.0
+        } else {
+            m.signum()
+        };
         let expected = (p - 1.0).signum();
-        let verdict = if found == 0.0 { undecided += 1; "CI contains 0" } else if found == expected { agree += 1; "agrees" } else { disagree += 1; "disagrees" };
+        let verdict = if found == 0.0 {
+            undecided += 1;
+            "CI contains 0"
+        } else if found == expected {
+            agree += 1;
+            "agrees"
+        } else {
+            disagree += 1;
+            "disagrees"
+        };
         let (dd, mm) = ratios(k, p);
         rows.push(vec![p, dd, mm, slopes.len() as f64, m, h]);
-        cells.push(vec![format!("{p}"), format!("{dd}"), format!("{mm:.3}"), slopes.len().to_string(), pm(m, h), if expected < 0.0 { "inward".into() } else { "outward".into() }, verdict.to_owned()]);
+        cells.push(vec![
+            format!("{p}"),
+            format!("{dd}"),
+            format!("{mm:.3}"),
+            slopes.len().to_string(),
+            pm(m, h),
+            if expected < 0.0 {
+                "inward".into()
+            } else {
+                "outward".into()
+            },
+            verdict.to_owned(),
+        ]);
         pts.push((p, m, h));
     }
-    write_csv(dir, "fig6.csv", &["p", "D_over_d", "M_over_m", "runs", "drift_cm_per_s", "ci95"], &rows)?;
-    let mut c = Chart::new("Fig. 6: radial drift of the intruder against p", "p = (1 + D/d) / (1 + M/m)", "d|r_i - r_cm|/dt (cm/s)");
-    let (lo, hi) = pts.iter().fold((0.0f64, 0.0f64), |(a, b), p| (a.min(p.1 - p.2), b.max(p.1 + p.2)));
+    write_csv(
+        dir,
+        "fig6.csv",
+        &[
+            "p",
+            "D_over_d",
+            "M_over_m",
+            "runs",
+            "drift_cm_per_s",
+            "ci95",
+        ],
+        &rows,
+    )?;
+    let mut c = Chart::new(
+        "Fig. 6: radial drift of the intruder against p",
+        "p = (1 + D/d) / (1 + M/m)",
+        "d|r_i - r_cm|/dt (cm/s)",
+    );
+    let (lo, hi) = pts.iter().fold((0.0f64, 0.0f64), |(a, b), p| {
+        (a.min(p.1 - p.2), b.max(p.1 + p.2))
+    });
     let pmax = pts.iter().map(|p| p.0).fold(1.0, f64::max);
-    c.add(Series::new("", vec![(0.0, 0.0), (pmax + 0.1, 0.0)], GREY_, Style::Line(1)));
-    c.add(Series::new("p = 1", vec![(1.0, lo), (1.0, hi)], BLACK_, Style::Dashed));
-    c.add(Series::new("ensemble mean, 95 % CI", pts.iter().map(|p| (p.0, p.1)).collect(), BLUE_, Style::Markers(4)).with_errors(pts.iter().map(|p| p.2).collect()));
+    c.add(Series::new(
+        "",
+        vec![(0.0, 0.0), (pmax + 0.1, 0.0)],
+        GREY_,
+        Style::Line(1),
+    ));
+    c.add(Series::new(
+        "p = 1",
+        vec![(1.0, lo), (1.0, hi)],
+        BLACK_,
+        Style::Dashed,
+    ));
+    c.add(
+        Series::new(
+            "ensemble mean, 95 % CI",
+            pts.iter().map(|p| (p.0, p.1)).collect(),
+            BLUE_,
+            Style::Markers(4),
+        )
+        .with_errors(pts.iter().map(|p| p.2).collect()),
+    );
     c.save(dir, "repro-fig6")?;
     let periods = results.first().map_or(0.0, |r| r.job.periods);
     let mut md = String::from("## Fig. 6: migration direction against p\n\n");
-    let _ = writeln!(md, "Set-up: the Fig. 1 plate (R = 6.9 cm, A = 1.8 cm, f = 1.2 Hz) with N chosen for 70 % area coverage including the intruder, intruder started at r0 = R/2 opposite the initial drive direction; D/d alternates 1.5 and 2.5, M/m = (1 + D/d)/p - 1. {periods} periods per run; drift = slope of |r_i - r_cm| after the first period, mean over the ensemble with its 95 % t interval. {}.\n", sizes.describe());
+    let _ = writeln!(
+        md,
+        "Set-up: the Fig. 1 plate (R = 6.9 cm, A = 1.8 cm, f = 1.2 Hz) with N chosen for 70 % area coverage including the intruder, intruder started at r0 = R/2 opposite the initial drive direction; D/d alternates 1.5 and 2.5, M/m = (1 + D/d)/p - 1. {periods} periods per run; drift = slope of |r_i - r_cm| after the first period, mean over the ensemble with its 95 % t interval. {}.\n",
+        sizes.describe()
+    );
     let _ = writeln!(md, "![drift against p](fig6/repro-fig6.png)\n");
-    md += &table(&["p", "D/d", "M/m", "runs", "drift (cm/s)", "paper", "sign"], &cells);
-    let _ = writeln!(md, "\nSummary: {agree} of {} p values agree with sign(1 - p) → inward for p < 1, outward for p > 1; {disagree} disagree; {undecided} have an interval containing 0 (need more runs or longer runs).", agree + disagree + undecided);
+    md += &table(
+        &["p", "D/d", "M/m", "runs", "drift (cm/s)", "paper", "sign"],
+        &cells,
+    );
+    let _ = writeln!(
+        md,
+        "\nSummary: {agree} of {} p values agree with sign(1 - p) → inward for p < 1, outward for p > 1; {disagree} disagree; {undecided} have an interval containing 0 (need more runs or longer runs).",
+        agree + disagree + undecided
+    );
     Ok(md)
 }

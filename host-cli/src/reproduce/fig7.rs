@@ -13,7 +13,7 @@
 use super::Sizes;
 use super::ensemble::{Job, JobResult};
 use super::fit::{InverseSqrt, inverse_sqrt, line};
-use super::plot::{BLUE_, Chart, GREY_, RED_, Series, Style, BLACK_};
+use super::plot::{BLACK_, BLUE_, Chart, GREY_, RED_, Series, Style};
 use super::report::{interval, pm, t95, write_csv};
 use std::fmt::Write as _;
 use std::path::Path;
@@ -35,7 +35,11 @@ pub fn jobs(sizes: &Sizes, seed: u64) -> Vec<Job> {
                 Vec::new()
             } else {
                 let radius = INWARD.0 * D;
-                vec![format!("intruder[0].D={radius}"), format!("intruder[0].M={}", INWARD.1 * 0.39), format!("intruder[0].r0={}", r - radius - 0.1 * D)]
+                vec![
+                    format!("intruder[0].D={radius}"),
+                    format!("intruder[0].M={}", INWARD.1 * 0.39),
+                    format!("intruder[0].r0={}", r - radius - 0.1 * D),
+                ]
             };
             v.push(Job {
                 group: "fig7".into(),
@@ -56,11 +60,13 @@ pub fn jobs(sizes: &Sizes, seed: u64) -> Vec<Job> {
 /// Mean and SEM per sample time of `runs` (rows: runs; common times).
 fn mean_path(paths: &[Vec<f64>]) -> (Vec<f64>, Vec<f64>) {
     let n = paths.iter().map(Vec::len).min().unwrap_or(0);
-    (0..n).map(|i| {
-        let v: Vec<f64> = paths.iter().map(|p| p[i]).collect();
-        let (m, sem) = crate::stats::mean_sem(&v);
-        (m, sem)
-    }).unzip()
+    (0..n)
+        .map(|i| {
+            let v: Vec<f64> = paths.iter().map(|p| p[i]).collect();
+            let (m, sem) = crate::stats::mean_sem(&v);
+            (m, sem)
+        })
+        .unzip()
 }
 
 struct Case {
@@ -70,13 +76,24 @@ struct Case {
 }
 
 fn case(results: &[JobResult], name: &str) -> Result<Option<Case>, String> {
-    let runs: Vec<&JobResult> = results.iter().filter(|r| r.failed.is_none() && r.job.label.starts_with(name)).collect();
-    let Some(first) = runs.first() else { return Ok(None) };
+    let runs: Vec<&JobResult> = results
+        .iter()
+        .filter(|r| r.failed.is_none() && r.job.label.starts_with(name))
+        .collect();
+    let Some(first) = runs.first() else {
+        return Ok(None);
+    };
     let s = first.job.scenario()?;
-    let p = s.intruders.first().map_or(f64::NAN, |b| b.p(s.bead_radius, s.bead_mass));
+    let p = s
+        .intruders
+        .first()
+        .map_or(f64::NAN, |b| b.p(s.bead_radius, s.bead_mass));
     Ok(Some(Case {
         t: first.col("t"),
-        paths: runs.iter().map(|r| r.col("dist_0").iter().map(|x| x / s.bead_radius).collect()).collect(),
+        paths: runs
+            .iter()
+            .map(|r| r.col("dist_0").iter().map(|x| x / s.bead_radius).collect())
+            .collect(),
         p,
     }))
 }
@@ -86,17 +103,25 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
     let mut md = String::from("## Figs. 7 and 8: radial trajectories and migration speed\n\n");
     let runs = results.len() / 2;
     let periods = results.first().map_or(0.0, |r| r.job.periods);
-    let _ = writeln!(md, "Set-up: preset `fig7` (N = 185, R = 17 d, A = 1 cm, T = 1 s, eps = 0.96), {runs} runs per case ({periods} periods each; the paper: 60 runs), seeds base + index. Outward: D = 2 d, M = m (p = 1.5) from r0 = d. Inward: D = 2 d, M = 6 m (p = 0.43) from r0 = R - D - 0.1 d. Distances are |r_i - r_cm| in units of d; fits use t ≥ 1 period (the cluster first settles from the lattice). {}.\n", sizes.describe());
+    let _ = writeln!(
+        md,
+        "Set-up: preset `fig7` (N = 185, R = 17 d, A = 1 cm, T = 1 s, eps = 0.96), {runs} runs per case ({periods} periods each; the paper: 60 runs), seeds base + index. Outward: D = 2 d, M = m (p = 1.5) from r0 = d. Inward: D = 2 d, M = 6 m (p = 0.43) from r0 = R - D - 0.1 d. Distances are |r_i - r_cm| in units of d; fits use t ≥ 1 period (the cluster first settles from the lattice). {}.\n",
+        sizes.describe()
+    );
     for name in ["outward", "inward"] {
-        let Some(c) = case(results, name)? else { continue };
+        let Some(c) = case(results, name)? else {
+            continue;
+        };
         let (mean, sem) = mean_path(&c.paths);
         let n = mean.len();
         let t = &c.t[..n];
-        let mut rows: Vec<Vec<f64>> = (0..n).map(|i| {
-            let mut r = vec![t[i], mean[i], sem[i]];
-            r.extend(c.paths.iter().map(|p| p[i]));
-            r
-        }).collect();
+        let mut rows: Vec<Vec<f64>> = (0..n)
+            .map(|i| {
+                let mut r = vec![t[i], mean[i], sem[i]];
+                r.extend(c.paths.iter().map(|p| p[i]));
+                r
+            })
+            .collect();
         rows.truncate(n);
         let mut header = vec!["t".to_owned(), "mean_d".into(), "sem_d".into()];
         header.extend((0..c.paths.len()).map(|k| format!("run_{k}")));
@@ -107,38 +132,118 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
         let ft: Vec<f64> = keep.iter().map(|&i| t[i]).collect();
         let fm: Vec<f64> = keep.iter().map(|&i| mean[i]).collect();
         let fs: Vec<f64> = keep.iter().map(|&i| sem[i].max(1e-9)).collect();
-        let mut chart = Chart::new(&format!("Figs. 7/8: {name} (p = {:.2})", c.p), "t (s)", "|r_i - r_cm| / d");
+        let mut chart = Chart::new(
+            &format!("Figs. 7/8: {name} (p = {:.2})", c.p),
+            "t (s)",
+            "|r_i - r_cm| / d",
+        );
         for p in &c.paths {
-            chart.add(Series::new("", t.iter().copied().zip(p.iter().copied()).collect(), GREY_, Style::Line(1)).alpha(0.35));
+            chart.add(
+                Series::new(
+                    "",
+                    t.iter().copied().zip(p.iter().copied()).collect(),
+                    GREY_,
+                    Style::Line(1),
+                )
+                .alpha(0.35),
+            );
         }
         let step = (n / 40).max(1);
-        chart.add(Series::new("mean", (0..n).step_by(step).map(|i| (t[i], mean[i])).collect(), BLACK_, Style::Markers(3)));
+        chart.add(Series::new(
+            "mean",
+            (0..n).step_by(step).map(|i| (t[i], mean[i])).collect(),
+            BLACK_,
+            Style::Markers(3),
+        ));
         let _ = writeln!(md, "### {name} (p = {:.2})\n", c.p);
         let lin = line(&ft, &fm, None);
-        let slopes: Vec<f64> = c.paths.iter().filter_map(|p| line(&ft, &keep.iter().map(|&i| p[i]).collect::<Vec<_>>(), None).map(|f| f.slope)).collect();
+        let slopes: Vec<f64> = c
+            .paths
+            .iter()
+            .filter_map(|p| {
+                line(&ft, &keep.iter().map(|&i| p[i]).collect::<Vec<_>>(), None).map(|f| f.slope)
+            })
+            .collect();
         let (vm, vh) = interval(&slopes);
-        let _ = writeln!(md, "| fit to the mean | parameters (95 % CI) | goodness of fit |\n|---|---|---|");
+        let _ = writeln!(
+            md,
+            "| fit to the mean | parameters (95 % CI) | goodness of fit |\n|---|---|---|"
+        );
         if let Some(f) = &lin {
-            chart.add(Series::new("linear fit", ft.iter().map(|&x| (x, f.intercept + f.slope * x)).collect(), BLUE_, Style::Dashed));
+            chart.add(Series::new(
+                "linear fit",
+                ft.iter().map(|&x| (x, f.intercept + f.slope * x)).collect(),
+                BLUE_,
+                Style::Dashed,
+            ));
             let chi = chi2_red(&ft, &fm, &fs, |x| f.intercept + f.slope * x, 2);
-            let _ = writeln!(md, "| r = r0 + v t | v = {} d/s (LS on the mean); v = {} d/s (t interval of the {} runs' slopes) | R² = {:.3}, χ²/dof (SEM as σ) = {chi:.2} |", pm(f.slope, t95(f.dof) * f.se_slope), pm(vm, vh), slopes.len(), f.r2);
+            let _ = writeln!(
+                md,
+                "| r = r0 + v t | v = {} d/s (LS on the mean); v = {} d/s (t interval of the {} runs' slopes) | R² = {:.3}, χ²/dof (SEM as σ) = {chi:.2} |",
+                pm(f.slope, t95(f.dof) * f.se_slope),
+                pm(vm, vh),
+                slopes.len(),
+                f.r2
+            );
         }
         if name == "inward" {
             if let Some(f) = inverse_sqrt(&ft, &fm, None) {
-                chart.add(Series::new("r0/sqrt(1 - beta t)", ft.iter().map(|&x| (x, f.at(x))).collect(), RED_, Style::Line(2)));
+                chart.add(Series::new(
+                    "r0/sqrt(1 - beta t)",
+                    ft.iter().map(|&x| (x, f.at(x))).collect(),
+                    RED_,
+                    Style::Line(2),
+                ));
                 let (jm, jh) = jackknife(&c.paths, &keep, &ft);
                 let chi = chi2_red(&ft, &fm, &fs, |x| f.at(x), 2);
                 let r2 = r_squared(&fm, &ft, |x| f.at(x));
-                let _ = writeln!(md, "| r = r0 / sqrt(1 - beta t) | r0 = {} d, beta = {} 1/s (LS); beta = {} 1/s (jackknife over runs) | R² = {r2:.3}, χ²/dof (SEM as σ) = {chi:.2} |", pm(f.r0, t95(f.dof) * f.se_r0), pm(f.beta, t95(f.dof) * f.se_beta), pm(jm, jh));
-                let _ = writeln!(md, "| 1/r² = a + b t | b = {} 1/(d² s) | R² = {:.3} |", pm(f.inverse_square.slope, t95(f.inverse_square.dof) * f.inverse_square.se_slope), f.inverse_square.r2);
-                let sign = if jm + jh < 0.0 { "beta < 0 as the inward law needs" } else if jm - jh > 0.0 { "beta > 0: not the inward law" } else { "beta's interval contains 0" };
-                let _ = writeln!(md, "\nInward verdict: {sign}; mean distance {:.2} d → {:.2} d.", fm.first().copied().unwrap_or(f64::NAN), fm.last().copied().unwrap_or(f64::NAN));
+                let _ = writeln!(
+                    md,
+                    "| r = r0 / sqrt(1 - beta t) | r0 = {} d, beta = {} 1/s (LS); beta = {} 1/s (jackknife over runs) | R² = {r2:.3}, χ²/dof (SEM as σ) = {chi:.2} |",
+                    pm(f.r0, t95(f.dof) * f.se_r0),
+                    pm(f.beta, t95(f.dof) * f.se_beta),
+                    pm(jm, jh)
+                );
+                let _ = writeln!(
+                    md,
+                    "| 1/r² = a + b t | b = {} 1/(d² s) | R² = {:.3} |",
+                    pm(
+                        f.inverse_square.slope,
+                        t95(f.inverse_square.dof) * f.inverse_square.se_slope
+                    ),
+                    f.inverse_square.r2
+                );
+                let sign = if jm + jh < 0.0 {
+                    "beta < 0 as the inward law needs"
+                } else if jm - jh > 0.0 {
+                    "beta > 0: not the inward law"
+                } else {
+                    "beta's interval contains 0"
+                };
+                let _ = writeln!(
+                    md,
+                    "\nInward verdict: {sign}; mean distance {:.2} d → {:.2} d.",
+                    fm.first().copied().unwrap_or(f64::NAN),
+                    fm.last().copied().unwrap_or(f64::NAN)
+                );
             } else {
-                let _ = writeln!(md, "\nThe r0/sqrt(1 - beta t) fit failed (1/r² line has no positive intercept).");
+                let _ = writeln!(
+                    md,
+                    "\nThe r0/sqrt(1 - beta t) fit failed (1/r² line has no positive intercept)."
+                );
             }
         } else {
-            let sign = if vm - vh > 0.0 { "outward speed > 0 (significant)" } else { "outward speed not significant" };
-            let _ = writeln!(md, "\nOutward verdict: {sign}; mean distance {:.2} d → {:.2} d.", fm.first().copied().unwrap_or(f64::NAN), fm.last().copied().unwrap_or(f64::NAN));
+            let sign = if vm - vh > 0.0 {
+                "outward speed > 0 (significant)"
+            } else {
+                "outward speed not significant"
+            };
+            let _ = writeln!(
+                md,
+                "\nOutward verdict: {sign}; mean distance {:.2} d → {:.2} d.",
+                fm.first().copied().unwrap_or(f64::NAN),
+                fm.last().copied().unwrap_or(f64::NAN)
+            );
         }
         chart.save(dir, &format!("repro-fig7-{name}"))?;
         let _ = writeln!(md, "\n![{name}](fig7/repro-fig7-{name}.png)\n");
@@ -147,7 +252,12 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
 }
 
 fn chi2_red(t: &[f64], y: &[f64], s: &[f64], f: impl Fn(f64) -> f64, k: usize) -> f64 {
-    let c: f64 = t.iter().zip(y).zip(s).map(|((t, y), s)| ((y - f(*t)) / s).powi(2)).sum();
+    let c: f64 = t
+        .iter()
+        .zip(y)
+        .zip(s)
+        .map(|((t, y), s)| ((y - f(*t)) / s).powi(2))
+        .sum();
     c / (t.len().saturating_sub(k).max(1)) as f64
 }
 
@@ -166,13 +276,23 @@ fn jackknife(paths: &[Vec<f64>], keep: &[usize], ft: &[f64]) -> (f64, f64) {
         return (f64::NAN, f64::NAN);
     }
     let fit_without = |skip: usize| -> Option<InverseSqrt> {
-        let m: Vec<f64> = keep.iter().map(|&i| {
-            let v: Vec<f64> = paths.iter().enumerate().filter(|(k, _)| *k != skip).map(|(_, p)| p[i]).collect();
-            v.iter().sum::<f64>() / v.len() as f64
-        }).collect();
+        let m: Vec<f64> = keep
+            .iter()
+            .map(|&i| {
+                let v: Vec<f64> = paths
+                    .iter()
+                    .enumerate()
+                    .filter(|(k, _)| *k != skip)
+                    .map(|(_, p)| p[i])
+                    .collect();
+                v.iter().sum::<f64>() / v.len() as f64
+            })
+            .collect();
         inverse_sqrt(ft, &m, None)
     };
-    let betas: Vec<f64> = (0..n).filter_map(|k| fit_without(k).map(|f| f.beta)).collect();
+    let betas: Vec<f64> = (0..n)
+        .filter_map(|k| fit_without(k).map(|f| f.beta))
+        .collect();
     let k = betas.len() as f64;
     if betas.len() < 2 {
         return (f64::NAN, f64::NAN);

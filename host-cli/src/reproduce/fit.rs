@@ -20,10 +20,11 @@ fn solve(mut a: Vec<Vec<f64>>, mut b: Vec<f64>) -> Option<Vec<f64>> {
         }
         a.swap(c, p);
         b.swap(c, p);
+        let pivot = a[c].clone();
         for r in c + 1..n {
-            let f = a[r][c] / a[c][c];
-            for k in c..n {
-                a[r][k] -= f * a[c][k];
+            let f = a[r][c] / pivot[c];
+            for (x, y) in a[r].iter_mut().zip(&pivot).skip(c) {
+                *x -= f * y;
             }
             b[r] -= f * b[c];
         }
@@ -44,7 +45,11 @@ fn invert(a: &[Vec<f64>]) -> Option<Vec<Vec<f64>>> {
         let e: Vec<f64> = (0..n).map(|r| f64::from(u8::from(r == c))).collect();
         cols.push(solve(a.to_vec(), e)?);
     }
-    Some((0..n).map(|r| (0..n).map(|c| cols[c][r]).collect()).collect())
+    Some(
+        (0..n)
+            .map(|r| (0..n).map(|c| cols[c][r]).collect())
+            .collect(),
+    )
 }
 
 /// A weighted straight line `y = intercept + slope x`.
@@ -139,7 +144,12 @@ pub fn levenberg_marquardt(
             let mut q = p.to_vec();
             q[j] += h;
             residuals(&q, &mut rp);
-            cols.push(rp.iter().zip(r).map(|(a, b)| (a - b) / h).collect::<Vec<f64>>());
+            cols.push(
+                rp.iter()
+                    .zip(r)
+                    .map(|(a, b)| (a - b) / h)
+                    .collect::<Vec<f64>>(),
+            );
         }
         cols
     };
@@ -194,7 +204,9 @@ pub fn levenberg_marquardt(
     let dof = (r.len() as f64 - k as f64).max(1.0);
     let scale = if weighted { 1.0 } else { chi2 / dof };
     Some(Nonlinear {
-        se: (0..k).map(|i| (scale * cov[i][i]).max(0.0).sqrt()).collect(),
+        se: (0..k)
+            .map(|i| (scale * cov[i][i]).max(0.0).sqrt())
+            .collect(),
         params: p,
         chi2,
         dof,
@@ -292,7 +304,9 @@ impl Roulette {
 }
 
 /// `z(t) = a1 e^{i w1 t} + a2 e^{i w2 t}` fitted to a planar path (time
-/// measured from the first sample).
+/// measured from the first sample): the dominant circle's frequency from
+/// a scan, the second's from a scan with the first fixed, then all six
+/// parameters by Levenberg-Marquardt; term 1 is the one nearer `w1_guess`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Trochoid {
     /// First angular velocity (the one started at the guess).
@@ -378,11 +392,12 @@ fn model(p: &[f64], t: f64) -> [f64; 2] {
     ]
 }
 
-/// Fits the two-circle decomposition to the path `(ts, z)`: `w1` starts at
-/// `w1_guess` (the drive's `w` for a bead), `w2` from a scan of
-/// `[-w2_span, w2_span]` at a quarter of the resolution `2 pi / duration`
-/// (skipping `|w2 - w1|` below one resolution), then all six parameters by
-/// Levenberg-Marquardt. `None` for fewer than 8 samples or a singular fit.
+/// Fits the two-circle decomposition to the path `(ts, z)`: the dominant
+/// circle's frequency from a scan of `±max(w2_span, 1.5 |w1_guess|)` at a
+/// quarter of the resolution `2 pi / duration`, the other's from a scan
+/// with the first fixed (skipping one resolution about it), then all six
+/// parameters by Levenberg-Marquardt; term 1 is the one nearer `w1_guess`.
+/// `None` for fewer than 8 samples or a singular fit.
 pub fn trochoid(ts: &[f64], z: &[[f64; 2]], w1_guess: f64, w2_span: f64) -> Option<Trochoid> {
     if ts.len() < 8 || z.len() != ts.len() {
         return None;
@@ -395,21 +410,36 @@ pub fn trochoid(ts: &[f64], z: &[[f64; 2]], w1_guess: f64, w2_span: f64) -> Opti
     }
     let resolution = std::f64::consts::TAU / duration;
     let step = 0.25 * resolution;
-    let n = (w2_span / step).ceil() as i64;
+    let n = (w2_span.max(w1_guess.abs() * 1.5) / step).ceil() as i64;
+    let grid: Vec<f64> = (-n..=n).map(|i| i as f64 * step).collect();
+    // The dominant circle alone (second amplitude forced to a far, tiny
+    // term by scanning the first frequency with the second at zero).
+    let single = |w: f64| -> f64 {
+        let (mut c, mut s) = (0.0, 0.0);
+        for (t, p) in ts.iter().zip(z) {
+            let (sn, cs) = (w * t).sin_cos();
+            c += p[0] * cs + p[1] * sn;
+            s += p[1] * cs - p[0] * sn;
+        }
+        -(c * c + s * s)
+    };
+    let wa = grid
+        .iter()
+        .copied()
+        .min_by(|a, b| single(*a).total_cmp(&single(*b)))?;
     let mut best: Option<(f64, [f64; 4], f64)> = None;
-    for i in -n..=n {
-        let w2 = i as f64 * step;
-        if (w2 - w1_guess).abs() < resolution {
+    for &wb in &grid {
+        if (wb - wa).abs() < resolution {
             continue;
         }
-        if let Some((amp, cost)) = amplitudes(&ts, z, w1_guess, w2)
+        if let Some((amp, cost)) = amplitudes(&ts, z, wa, wb)
             && best.is_none_or(|b| cost < b.2)
         {
-            best = Some((w2, amp, cost));
+            best = Some((wb, amp, cost));
         }
     }
     let (w2, amp, _) = best?;
-    let p0 = [w1_guess, w2, amp[0], amp[1], amp[2], amp[3]];
+    let p0 = [wa, w2, amp[0], amp[1], amp[2], amp[3]];
     let fit = levenberg_marquardt(&p0, false, |p, out| {
         out.clear();
         for (&t, q) in ts.iter().zip(z) {
@@ -418,14 +448,25 @@ pub fn trochoid(ts: &[f64], z: &[[f64; 2]], w1_guess: f64, w2_span: f64) -> Opti
             out.push(f[1] - q[1]);
         }
     })?;
-    let p = &fit.params;
+    // Term 1 is the one nearer the guess.
+    let p: Vec<f64> = if (fit.params[1] - w1_guess).abs() < (fit.params[0] - w1_guess).abs() {
+        let q = &fit.params;
+        vec![q[1], q[0], q[4], q[5], q[2], q[3]]
+    } else {
+        fit.params.clone()
+    };
+    let se = if p[0] == fit.params[0] {
+        [fit.se[0], fit.se[1]]
+    } else {
+        [fit.se[1], fit.se[0]]
+    };
     let rms = (fit.chi2 / ts.len() as f64).sqrt();
     let scale = (z.iter().map(|q| q[0] * q[0] + q[1] * q[1]).sum::<f64>() / z.len() as f64).sqrt();
     Some(Trochoid {
         w1: p[0],
         w2: p[1],
-        se_w1: fit.se[0],
-        se_w2: fit.se[1],
+        se_w1: se[0],
+        se_w2: se[1],
         a1: [p[2], p[3]],
         a2: [p[4], p[5]],
         rms,

@@ -51,13 +51,15 @@ impl Sizes {
 
     /// Periods per run: the override, or `quick` / `full`.
     pub fn periods(&self, quick: f64, full: f64) -> f64 {
-        self.periods.unwrap_or(if self.quick { quick } else { full })
+        self.periods
+            .unwrap_or(if self.quick { quick } else { full })
     }
 
     /// One line for report headers.
     pub fn describe(&self) -> String {
         let mut s = if self.quick {
-            "quick mode (fewer and shorter runs than the paper; numbers are indicative only)".to_owned()
+            "quick mode (fewer and shorter runs than the paper; numbers are indicative only)"
+                .to_owned()
         } else {
             "full mode".to_owned()
         };

@@ -181,12 +181,9 @@ impl Chart {
                 Style::Line(w) => {
                     chart.draw_series(LineSeries::new(pts, colour.stroke_width(w)))?
                 }
-                Style::Dashed => chart.draw_series(DashedLineSeries::new(
-                    pts,
-                    6,
-                    4,
-                    colour.stroke_width(2),
-                ))?,
+                Style::Dashed => {
+                    chart.draw_series(DashedLineSeries::new(pts, 6, 4, colour.stroke_width(2)))?
+                }
                 Style::Markers(radius) => {
                     for (i, &(x, y)) in s.points.iter().enumerate() {
                         if let Some(&e) = s.errors.get(i).filter(|e| e.is_finite() && **e > 0.0) {
@@ -207,8 +204,7 @@ impl Chart {
                 let style = s.style;
                 anno.label(name).legend(move |(x, y)| match style {
                     Style::Markers(r) => Circle::new((x + 10, y), r, colour.filled()).into_dyn(),
-                    _ => PathElement::new([(x, y), (x + 20, y)], colour.stroke_width(2))
-                        .into_dyn(),
+                    _ => PathElement::new([(x, y), (x + 20, y)], colour.stroke_width(2)).into_dyn(),
                 });
             }
         }

@@ -29,7 +29,10 @@ pub fn interval(xs: &[f64]) -> (f64, f64) {
     if xs.len() < 2 {
         return (m, 0.0);
     }
-    (m, t_quantile(0.5 + 0.5 * LEVEL, (xs.len() - 1) as f64) * sem)
+    (
+        m,
+        t_quantile(0.5 + 0.5 * LEVEL, (xs.len() - 1) as f64) * sem,
+    )
 }
 
 /// `t` quantile for a 95 % interval with `dof` degrees of freedom.
@@ -40,7 +43,7 @@ pub fn t95(dof: f64) -> f64 {
 /// `v ± e` with 3 significant digits of `e`.
 pub fn pm(v: f64, e: f64) -> String {
     if !e.is_finite() || e <= 0.0 {
-        return format!("{}", sig(v, 4));
+        return sig(v, 4);
     }
     let digits = (2 - e.abs().log10().floor() as i32).max(0) as usize;
     format!("{v:.digits$} ± {e:.digits$}")
