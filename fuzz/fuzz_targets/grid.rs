@@ -4,7 +4,8 @@
 //! infinite).
 //!
 //! Invariants: every visited pair is two distinct beads in range, visited
-//! once (in either order); the visited pairs that touch are exactly the
+//! once (in either order), labelled background-background exactly when it
+//! is; the visited pairs that touch are exactly the
 //! pairs that touch by brute force (same contact test, same arithmetic as
 //! the step: `|p_i - p_j|² < (r_i + r_j)²` in `S`).
 #![no_main]
@@ -71,10 +72,15 @@ fn check<S: Probe, const N: usize>(inp: &Input) {
         species[i] = b.species % kinds as u8;
     }
     let (pos, species) = (&pos[..n], &species[..n]);
-    grid.rebuild(pos);
+    grid.rebuild(pos, species);
     let mut seen = vec![false; n * n];
-    grid.for_each_pair(species, &reach, |i, j| {
+    grid.for_each_pair(pos, species, &reach, |i, j, both_background| {
         assert!(i < n && j < n && i != j, "bad pair ({i}, {j}) of {n}");
+        assert_eq!(
+            both_background,
+            species[i] == BACKGROUND && species[j] == BACKGROUND,
+            "pair ({i}, {j}) mislabelled"
+        );
         let (a, b) = (i.min(j), i.max(j));
         assert!(!seen[a * n + b], "pair ({i}, {j}) visited twice");
         seen[a * n + b] = true;

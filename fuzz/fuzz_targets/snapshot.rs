@@ -9,6 +9,7 @@
 
 use arbitrary::Arbitrary;
 use libfuzzer_sys::fuzz_target;
+use swirl_fuzz::finite;
 use swirl_fuzz::setup::{RawBead, RawParams};
 use swirl_kernel::snapshot::fnv1a;
 use swirl_kernel::{Q16_48, Q32_32, Scalar, World};
@@ -33,11 +34,12 @@ fn check<S: Scalar>(inp: &Input) {
     for b in &inp.beads {
         let _ = world.add_bead(b.bead(&params));
     }
-    let stepped = world.run(u64::from(inp.steps % 16));
+    let _ = world.run(u64::from(inp.steps % 16));
     let mut bytes = vec![0u8; World::<S, N>::MAX_STATE_LEN];
     let written = world.write_state(&mut bytes);
-    if stepped.is_err() && written.is_err() {
-        return; // a blown-up state is not written
+    if !finite(&world) {
+        assert!(written.is_err(), "a blown-up state was written");
+        return;
     }
     let n = written.expect("MAX_STATE_LEN suffices for a finite state");
     bytes.truncate(n);

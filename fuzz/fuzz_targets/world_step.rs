@@ -6,13 +6,14 @@
 //! bead is added or refused with an error; a step that returns `Ok` leaves
 //! every position and velocity finite and below the runaway bound; the
 //! observables of a finite state are finite (where the unit conversion
-//! itself is); a snapshot written mid-run
+//! itself is); a snapshot of a finite state written mid-run
 //! reads back, and the copy continues bit for bit as the original (same
 //! digests, same errors).
 #![no_main]
 
 use arbitrary::Arbitrary;
 use libfuzzer_sys::fuzz_target;
+use swirl_fuzz::finite;
 use swirl_fuzz::setup::{RawBead, RawParams};
 use swirl_kernel::{Q16_48, Q32_32, RUNAWAY_DISPLACEMENT, Scalar, World};
 
@@ -53,7 +54,7 @@ fn check<S: Scalar>(inp: &Input) {
     let mut copy: Option<World<S, N>> = None;
     let limit = S::from_f64(RUNAWAY_DISPLACEMENT);
     for t in 0..steps {
-        if t == snap_at {
+        if t == snap_at && finite(&world) {
             let mut buf = vec![0u8; World::<S, N>::MAX_STATE_LEN];
             let n = world.write_state(&mut buf).expect("MAX_STATE_LEN suffices");
             assert_eq!(n, world.state_len());
@@ -81,7 +82,9 @@ fn check<S: Scalar>(inp: &Input) {
             continue;
         }
         let o = world.observe();
-        assert!(o.kinetic_energy.is_finite() && o.r_cm.is_finite() && o.spin.is_finite(), "{o:?}");
+        // (An intruder of mass 1e300 g may overflow the kinetic energy: inf,
+        // but never NaN.)
+        assert!(!o.kinetic_energy.is_nan() && o.r_cm.is_finite() && o.spin.is_finite(), "{o:?}");
     }
 }
 

@@ -7,7 +7,7 @@
 
 pub mod setup;
 
-use swirl_kernel::{Q16_48, Q32_32, Scalar, Vec2};
+use swirl_kernel::{Q16_48, Q32_32, Scalar, Vec2, World};
 
 /// A number of either sign (or zero) whose magnitude is log-uniform in
 /// `[2^min_exp, 2^max_exp)`, from 64 raw bits: every scale gets the same
@@ -129,4 +129,11 @@ pub fn bits<S: Scalar>(v: Vec2<S>) -> [u64; 2] {
 /// Euclidean norm of an `f64` pair.
 pub fn norm(v: [f64; 2]) -> f64 {
     v[0].hypot(v[1])
+}
+
+/// `true` if every bead's position and velocity is finite. A finite
+/// physical velocity can still overflow the scalar once scaled by `dt / d`
+/// (`add_bead` accepts it; the first step reports it as non-finite).
+pub fn finite<S: Scalar, const N: usize>(w: &World<S, N>) -> bool {
+    w.positions().iter().chain(w.velocities()).all(|v| v.is_finite())
 }

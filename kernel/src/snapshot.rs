@@ -215,11 +215,20 @@ impl Reader<'_> {
     fn f64(&mut self) -> Result<f64, SnapshotError> {
         Ok(f64::from_bits(self.u64()?))
     }
-    /// A finite scalar whose bit pattern round-trips.
-    fn scalar<S: Scalar>(&mut self, field: &'static str) -> Result<S, SnapshotError> {
+    /// A scalar whose bit pattern round-trips.
+    fn bits<S: Scalar>(&mut self, field: &'static str) -> Result<S, SnapshotError> {
         let bits = self.u64()?;
         let v = S::from_bits_u64(bits);
-        if v.to_bits_u64() == bits && v.is_finite() {
+        if v.to_bits_u64() == bits {
+            Ok(v)
+        } else {
+            Err(SnapshotError::Invalid { field })
+        }
+    }
+    /// A finite scalar whose bit pattern round-trips.
+    fn scalar<S: Scalar>(&mut self, field: &'static str) -> Result<S, SnapshotError> {
+        let v: S = self.bits(field)?;
+        if v.is_finite() {
             Ok(v)
         } else {
             Err(SnapshotError::Invalid { field })
@@ -254,9 +263,11 @@ impl<S: Scalar, const N: usize> World<S, N> {
     /// `out` and returns the number of bytes written.
     ///
     /// Errors (nothing written): [`SnapshotError::BufferTooSmall`];
-    /// [`SnapshotError::Invalid`] when a position, velocity, force or the
-    /// drive direction is not finite (a blown-up state is no checkpoint,
-    /// and [`World::read_state`] would refuse it).
+    /// [`SnapshotError::Invalid`] when a bead's position, velocity or force
+    /// is not finite (a blown-up state is no checkpoint, and
+    /// [`World::read_state`] would refuse it). The drive direction is
+    /// stored whatever it holds: an absurd drive (`w dt` overflowing) turns
+    /// it into NaN, which only an empty world survives.
     ///
     /// ```
     /// use swirl_kernel::{Bead, Params, World};
@@ -344,10 +355,6 @@ impl<S: Scalar, const N: usize> World<S, N> {
             ("position", self.pos.get(..n)),
             ("velocity", self.vel.get(..n)),
             ("force", self.force.get(..n)),
-            (
-                "drive direction",
-                Some(core::slice::from_ref(&self.drive.dir)),
-            ),
         ];
         for (field, values) in fields {
             if !values.unwrap_or(&[]).iter().all(|v| v.is_finite()) {
@@ -399,7 +406,7 @@ impl<S: Scalar, const N: usize> World<S, N> {
         let params = read_params(r)?;
         let mut world = Self::new(&params).map_err(SnapshotError::Params)?;
         world.steps = r.u64()?;
-        world.drive.dir = r.vec2("drive direction")?;
+        world.drive.dir = Vec2::new(r.bits("drive direction")?, r.bits("drive direction")?);
         world.drive.since_renormalised = r.u32()?;
         if world.drive.since_renormalised >= crate::drive::RENORMALISE_EVERY {
             return Err(SnapshotError::Invalid {
