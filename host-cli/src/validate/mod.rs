@@ -213,7 +213,9 @@ pub fn run<S: Scalar, const N: usize>(
     let t_ens = t0.elapsed().as_secs_f64();
     bar.finish_and_clear();
 
-    let f64_kernel = S::NAME == "f64";
+    // f64-class precision (f64, I16F48 fixed point) is held to the f64
+    // tolerances, anything coarser (f32) to the f32 ones.
+    let f64_kernel = unit_roundoff::<S>() < 1e-12;
     let force_tol = if f64_kernel { 1e-12 } else { 1e-5 };
     let mut checks = vec![
         Check {
