@@ -18,7 +18,10 @@
 //! so its absolute rounding is fixed (about `u (r_i + r_j)`, `u` the unit
 //! roundoff) and its relative error grows without bound as the overlap goes
 //! to zero. Acceleration errors are measured the same way, against
-//! `max(|a_ref|, F_typ / m_i)`.
+//! `max(|a_ref|, F_typ / m_i)`, leaving out beads with a contact inside the
+//! rounding band below (the dashpot term makes the force jump at `xi = 0`,
+//! so a contact seen on one side only changes the acceleration by a finite
+//! amount; the contact-set check judges those).
 //!
 //! Contact sets: a contact present on one side only is a miss (or a phantom)
 //! unless its reference overlap is within the rounding band
