@@ -69,7 +69,9 @@ pub fn bead_bead<S: Scalar>(
 ) -> Option<Vec2<S>> {
     let delta = p_i - p_j;
     let dist2 = delta.norm2();
-    if !(dist2 < reach * reach) {
+    // NaN compares false, so a non-finite state never touches.
+    let touching = dist2 < reach * reach;
+    if !touching {
         return None;
     }
     let dist = dist2.sqrt();
@@ -135,7 +137,8 @@ pub fn bead_wall<S: Scalar>(
 ) -> Option<WallForce<S>> {
     let free = plate_radius - radius;
     let dist2 = p.norm2();
-    if !(dist2 > free * free) || free < S::ZERO {
+    let touching = dist2 > free * free && free >= S::ZERO;
+    if !touching {
         return None;
     }
     let dist = dist2.sqrt();
@@ -145,9 +148,8 @@ pub fn bead_wall<S: Scalar>(
     let f_n = law.normal.force(overlap, v_n);
     let normal = n.scale(-f_n);
     let v_t = v - n.scale(v_n);
-    let speed2 = v_t.norm2();
-    let friction = if speed2 > S::ZERO {
-        let speed = speed2.sqrt();
+    let speed = S::hypot(v_t.x, v_t.y);
+    let friction = if speed > S::ZERO {
         let limit = (law.viscous * speed).min(law.coulomb * f_n.abs());
         v_t.scale(-(limit / speed))
     } else {

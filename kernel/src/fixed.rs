@@ -227,6 +227,20 @@ macro_rules! fixed_scalar {
             fn is_finite(self) -> bool {
                 !self.is_saturated()
             }
+            /// Scales by the larger component `m` first: `m sqrt(u² + v²)`
+            /// with `u, v <= 1`, so a slow tangential speed keeps its
+            /// significant bits (squaring 1e-6 d per step directly would
+            /// leave I16F48 about 3e-3 relative precision).
+            #[inline]
+            fn hypot(x: Self, y: Self) -> Self {
+                let (ax, ay) = (Scalar::abs(x), Scalar::abs(y));
+                let m = Scalar::max(ax, ay);
+                if m <= Self::ZERO {
+                    return Self::ZERO;
+                }
+                let (u, v) = (ax / m, ay / m);
+                m * (u * u + v * v).sqrt()
+            }
             #[inline]
             fn floor_index(self, len: usize) -> usize {
                 // Arithmetic shift: the integer part, rounded towards -inf.

@@ -40,8 +40,8 @@ pub const SPEED: f64 = 15.0;
 pub const GOLDEN: [(&str, u64); 4] = [
     ("f32", 0xb985_0959_c74e_4d43),
     ("f64", 0xf7ea_6591_4b64_28dd),
-    ("I16F48", 0xb6f1_bcf2_60ff_9a68),
-    ("I32F32", 0x073e_8a52_d93e_9053),
+    ("I16F48", 0xac1b_bb00_9188_b231),
+    ("I32F32", 0xb10d_611c_740f_3f72),
 ];
 
 /// The committed digest of scalar `name`, if there is one.

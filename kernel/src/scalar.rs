@@ -86,6 +86,14 @@ pub trait Scalar:
     fn abs(self) -> Self {
         if self < Self::ZERO { -self } else { self }
     }
+    /// Length `sqrt(x² + y²)` of the vector `(x, y)`. The default squares
+    /// directly (what floats want: no extra rounding); fixed point
+    /// overrides it to scale by the larger component first, because the
+    /// square of a small fixed-point number keeps few significant bits.
+    #[inline]
+    fn hypot(x: Self, y: Self) -> Self {
+        (x * x + y * y).sqrt()
+    }
 }
 
 /// `floor(x)` clamped into `0..len`: below 1 (negatives and NaN too) maps to
