@@ -4,6 +4,7 @@
 //! Exit codes: 0 success, 1 runtime failure (a step error, an output that
 //! could not be written), 2 bad input (arguments, scenario, output path).
 
+use crate::checkpoint::{self, Checkpoint};
 use crate::output::{self, Staging, Summary};
 use crate::presets::PRESETS;
 use crate::progress::Progress;
@@ -145,7 +146,7 @@ pub fn presets(args: PresetsArgs) -> Result<(), CliError> {
 #[derive(Args, Debug, Clone)]
 pub struct RunArgs {
     /// Scenario TOML file (see docs/scenario.md).
-    #[arg(required_unless_present = "preset", conflicts_with = "preset")]
+    #[arg(required_unless_present_any = ["preset", "resume"], conflicts_with = "preset")]
     pub file: Option<PathBuf>,
     /// Run a built-in scenario (list them: swirl presets).
     #[arg(long, value_name = "NAME")]
@@ -183,6 +184,14 @@ pub struct RunArgs {
     /// velocity; OVITO, ParaView) with a frame every P drive periods.
     #[arg(long, value_name = "P")]
     pub dump_every: Option<f64>,
+    /// Every K steps, save a checkpoint to <out>.checkpoint (atomically;
+    /// continue it with --resume).
+    #[arg(long, value_name = "K")]
+    pub checkpoint_every: Option<u64>,
+    /// Continue a checkpointed run, bit for bit; the scenario comes from
+    /// the checkpoint.
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["file", "preset", "set", "scalar", "periods", "seed", "sample_every", "average_from"])]
+    pub resume: Option<PathBuf>,
 }
 
 /// Where the scenario came from.
@@ -256,6 +265,15 @@ fn scenario_table(args: &RunArgs) -> Result<(Table, Origin), CliError> {
     Ok((table, origin))
 }
 
+/// Where a checkpointed run came from.
+fn resumed_origin(c: &Checkpoint) -> Origin {
+    match (&c.preset, &c.file) {
+        (Some(name), _) => Origin::Preset(name.clone()),
+        (None, Some(file)) => Origin::File(PathBuf::from(file)),
+        (None, None) => Origin::Preset(c.label.clone()),
+    }
+}
+
 /// The command that runs the same scenario for `periods` periods.
 fn longer_command(args: &RunArgs, origin: &Origin, periods: f64, out: &Path) -> String {
     let mut cmd = format!("swirl run {}", origin.argument());
@@ -277,15 +295,42 @@ fn longer_command(args: &RunArgs, origin: &Origin, periods: f64, out: &Path) -> 
 
 /// `swirl run`: loads the scenario, runs it, writes the outputs.
 pub fn run(args: RunArgs) -> Result<(), CliError> {
-    let (table, origin) = scenario_table(&args)?;
-    let scenario = Scenario::from_table(table)?;
+    let resumed = args
+        .resume
+        .as_deref()
+        .map(Checkpoint::load)
+        .transpose()
+        .map_err(CliError::bad_input)?;
+    let (scenario, origin) = match &resumed {
+        Some(c) => (c.scenario().map_err(CliError::bad_input)?, resumed_origin(c)),
+        None => {
+            let (table, origin) = scenario_table(&args)?;
+            (Scenario::from_table(table)?, origin)
+        }
+    };
+    if args.checkpoint_every == Some(0) {
+        return Err(CliError::bad_input("--checkpoint-every 0: must be at least 1 step"));
+    }
+    if args.dump_every.is_some() && (args.checkpoint_every.is_some() || resumed.is_some()) {
+        return Err(CliError::bad_input(
+            "--dump-every cannot be combined with --checkpoint-every or --resume",
+        ));
+    }
     let label = origin.label();
     let target = args
         .out
         .clone()
         .unwrap_or_else(|| PathBuf::from("out").join(&label));
     output::check_target(&target, args.force).map_err(CliError::bad_input)?;
-    let mut sim = build(&scenario, scenario.run.seed, scenario.run.scalar)?;
+    let mut sim = match &resumed {
+        Some(c) => checkpoint::restore(&scenario, &c.state).map_err(|e| {
+            CliError::bad_input(format!(
+                "checkpoint {}: {e}",
+                args.resume.as_deref().unwrap_or(Path::new("")).display()
+            ))
+        })?,
+        None => build(&scenario, scenario.run.seed, scenario.run.scalar)?,
+    };
     let resolved = sim.resolved();
     let plan = Plan::new(&scenario, resolved.dt);
 
@@ -310,6 +355,38 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
         .inspect_err(|_| {
             let _ = std::fs::remove_file(path);
         }),
+        None if args.checkpoint_every.is_some() || resumed.is_some() => {
+            let path = checkpoint::path_for(&target);
+            let start = resumed.as_ref().map(|c| checkpoint::Start {
+                samples: c.samples.clone(),
+                next_sample: c.next_sample,
+            });
+            let (preset, file) = match &origin {
+                Origin::Preset(n) => (Some(n.clone()), None),
+                Origin::File(p) => (None, Some(p.display().to_string())),
+            };
+            let toml = scenario.to_toml();
+            checkpoint::run(
+                sim.as_mut(),
+                &plan,
+                args.checkpoint_every,
+                start,
+                |done| progress.update(done),
+                |sim, samples, next_sample| {
+                    Checkpoint {
+                        label: label.clone(),
+                        preset: preset.clone(),
+                        file: file.clone(),
+                        scenario: toml.clone(),
+                        next_sample,
+                        samples: samples.to_vec(),
+                        state: sim.write_state()?,
+                    }
+                    .save(&path)
+                    .map_err(|e| format!("cannot write checkpoint {}: {e}", path.display()))
+                },
+            )
+        }
         None => run_plan(sim.as_mut(), &plan, |done| progress.update(done)).map_err(|e| e.to_string()),
     };
     let wall = start.elapsed().as_secs_f64();

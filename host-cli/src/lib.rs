@@ -12,6 +12,7 @@
 //! - [`progress`]: the stderr progress bar.
 //! - [`cli`]: the `swirl` subcommands, exit codes, one-line errors.
 
+pub mod checkpoint;
 pub mod cli;
 pub mod mean;
 pub mod output;

@@ -197,6 +197,42 @@ pub struct Summary {
     pub state_digest: String,
 }
 
+/// `Ok` if the absent `target` can be created: its nearest existing
+/// ancestor is a directory that takes a new entry (probed with an empty
+/// file, removed at once), so that an unwritable `--out` is bad input
+/// before the run rather than a failure after it.
+fn creatable(target: &Path) -> Result<(), String> {
+    let mut ancestor = target.parent();
+    while let Some(a) = ancestor {
+        if a.as_os_str().is_empty() || a.exists() {
+            break;
+        }
+        ancestor = a.parent();
+    }
+    let dir = match ancestor {
+        Some(a) if !a.as_os_str().is_empty() => a,
+        _ => Path::new("."),
+    };
+    let why = |reason: String| {
+        format!(
+            "cannot create output directory {}: {} {reason}",
+            target.display(),
+            dir.display()
+        )
+    };
+    if !dir.is_dir() {
+        return Err(why("is not a directory".into()));
+    }
+    let probe = dir.join(format!(".swirl-probe-{}", std::process::id()));
+    match fs::File::create(&probe) {
+        Ok(_) => {
+            let _ = fs::remove_file(&probe);
+            Ok(())
+        }
+        Err(e) => Err(why(format!("is not writable ({e})"))),
+    }
+}
+
 /// A staging directory beside `target`, renamed onto it by
 /// [`Staging::commit`]; removed when dropped uncommitted.
 #[derive(Debug)]
@@ -232,7 +268,7 @@ pub fn check_target(target: &Path, force: bool) -> Result<(), String> {
                 ))
             }
         }
-        Err(e) if e.kind() == io::ErrorKind::NotFound => Ok(()),
+        Err(e) if e.kind() == io::ErrorKind::NotFound => creatable(target),
         Err(_) if target.exists() => Err(format!(
             "output path {shown} exists and is not a readable directory"
         )),

@@ -50,6 +50,11 @@ pub trait Simulation {
     fn state_digest(&self) -> u64;
     /// Bead `i` in physical units.
     fn bead(&self, i: usize) -> Option<BeadState>;
+    /// The kernel state as bytes ([`World::write_state`]), for checkpoints
+    /// (by default: not supported).
+    fn write_state(&self) -> Result<Vec<u8>, String> {
+        Err("this simulation cannot be checkpointed".into())
+    }
 }
 
 impl<S: Scalar, const N: usize> Simulation for World<S, N> {
@@ -87,6 +92,12 @@ impl<S: Scalar, const N: usize> Simulation for World<S, N> {
     }
     fn bead(&self, i: usize) -> Option<BeadState> {
         World::bead(self, i)
+    }
+    fn write_state(&self) -> Result<Vec<u8>, String> {
+        let mut buf = vec![0u8; self.state_len()];
+        let n = World::write_state(self, &mut buf).map_err(|e| e.to_string())?;
+        buf.truncate(n);
+        Ok(buf)
     }
 }
 
@@ -153,6 +164,20 @@ pub fn build(
     match scalar {
         ScalarKind::F32 => with_scalar::<f32>(scenario, seed),
         ScalarKind::F64 => with_scalar::<f64>(scenario, seed),
+    }
+}
+
+/// The world of a kernel state (a checkpoint's) in the scenario's scalar
+/// and capacity `cap`.
+pub fn restore(
+    scenario: &Scenario,
+    cap: usize,
+    state: &[u8],
+) -> Result<Box<dyn Simulation>, swirl_kernel::snapshot::SnapshotError> {
+    use crate::checkpoint::restore_scalar;
+    match scenario.run.scalar {
+        ScalarKind::F32 => restore_scalar::<f32>(cap, state),
+        ScalarKind::F64 => restore_scalar::<f64>(cap, state),
     }
 }
 

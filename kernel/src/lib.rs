@@ -53,3 +53,8 @@ pub use place::IntruderAt;
 pub use scalar::Scalar;
 pub use vec2::Vec2;
 pub use world::{Bead, BeadState, Kind, MAX_SPECIES, RUNAWAY_DISPLACEMENT, Units, World};
+
+/// The README's code examples, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../../README.md")]
+struct ReadmeDoctests;

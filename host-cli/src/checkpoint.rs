@@ -1,0 +1,429 @@
+//! Checkpoints of a run (`swirl run --checkpoint-every K`) and resuming one
+//! (`swirl run --resume FILE`).
+//!
+//! A checkpoint holds everything the rest of the run depends on: the
+//! scenario (as TOML, overrides applied), where it came from, the samples
+//! taken so far and the index of the next one, and the kernel's own state
+//! ([`swirl_kernel::snapshot`]: positions, velocities, last forces, drive
+//! direction and step count, bit for bit). A resumed run therefore ends in
+//! the same state (same `state_digest`) and writes the same time series as
+//! one that was never interrupted.
+//!
+//! File layout, version [`VERSION`], integers little-endian:
+//! magic [`MAGIC`] (8 bytes), version `u32`, body length `u64`, the body,
+//! then the FNV-1a 64 of everything before it. The body: label, preset,
+//! file and scenario TOML as length-prefixed (`u32`) UTF-8 strings, the
+//! next sample index `u64`, the sample count `u32` and each sample's twelve
+//! observables and intruder distances as `f64` bits, the kernel state
+//! (length-prefixed bytes).
+//!
+//! Writes are atomic: a temporary file beside the target, synced, then
+//! renamed over it, so a crash leaves the previous checkpoint or the new
+//! one, never half of one. The file sits beside the output directory,
+//! `<out>.checkpoint`, and stays there after the run (delete it when done).
+
+use crate::run::{Plan, RunFailure, Sample};
+use crate::scenario::Scenario;
+use crate::world::{CAPACITIES, Simulation, capacity_for};
+use std::fs;
+use std::io::{self, Write};
+use std::path::{Path, PathBuf};
+use swirl_kernel::snapshot::{SnapshotError, fnv1a};
+use swirl_kernel::{Observables, Scalar, World};
+
+/// First eight bytes of every checkpoint file.
+pub const MAGIC: [u8; 8] = *b"SWIRLCKP";
+/// Layout version written.
+pub const VERSION: u32 = 1;
+
+/// Steps between progress callbacks, at most.
+const CHUNK: u64 = 8192;
+
+/// A run's resumable state.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Checkpoint {
+    /// Default output directory name of the run (preset or file stem).
+    pub label: String,
+    /// Preset the run came from, if any.
+    pub preset: Option<String>,
+    /// Scenario file the run came from, if any.
+    pub file: Option<String>,
+    /// The scenario, overrides applied, as TOML.
+    pub scenario: String,
+    /// Index of the next sample ([`Plan::sample_step`]).
+    pub next_sample: u64,
+    /// Samples taken so far.
+    pub samples: Vec<Sample>,
+    /// The kernel state ([`World::write_state`]).
+    pub state: Vec<u8>,
+}
+
+/// `<out>.checkpoint`: where the checkpoints of a run writing to `target`
+/// go.
+pub fn path_for(target: &Path) -> PathBuf {
+    let name = target
+        .file_name()
+        .map_or_else(|| "out".into(), |n| n.to_string_lossy().into_owned());
+    target.with_file_name(format!("{name}.checkpoint"))
+}
+
+fn put_str(out: &mut Vec<u8>, s: &str) {
+    out.extend_from_slice(&(s.len() as u32).to_le_bytes());
+    out.extend_from_slice(s.as_bytes());
+}
+
+fn put_f64(out: &mut Vec<u8>, x: f64) {
+    out.extend_from_slice(&x.to_bits().to_le_bytes());
+}
+
+/// The observables of a sample, in a fixed order.
+fn observables(o: &Observables) -> [f64; 12] {
+    [
+        o.time,
+        o.cm[0],
+        o.cm[1],
+        o.cm_velocity[0],
+        o.cm_velocity[1],
+        o.r_cm,
+        o.theta_deg,
+        o.spin,
+        o.e_cm,
+        o.v_r_mean,
+        o.kinetic_energy,
+        0.0,
+    ]
+}
+
+/// Reads a checkpoint body; every read past its end is "truncated".
+struct Reader<'a> {
+    bytes: &'a [u8],
+}
+
+impl Reader<'_> {
+    fn take(&mut self, n: usize) -> Result<&[u8], String> {
+        if n > self.bytes.len() {
+            return Err("truncated".into());
+        }
+        let (head, rest) = self.bytes.split_at(n);
+        self.bytes = rest;
+        Ok(head)
+    }
+    fn u32(&mut self) -> Result<u32, String> {
+        let b = self.take(4)?;
+        Ok(u32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+    }
+    fn u64(&mut self) -> Result<u64, String> {
+        let mut a = [0u8; 8];
+        a.copy_from_slice(self.take(8)?);
+        Ok(u64::from_le_bytes(a))
+    }
+    fn f64(&mut self) -> Result<f64, String> {
+        Ok(f64::from_bits(self.u64()?))
+    }
+    fn bytes(&mut self) -> Result<Vec<u8>, String> {
+        let n = self.u32()? as usize;
+        Ok(self.take(n)?.to_vec())
+    }
+    fn string(&mut self) -> Result<String, String> {
+        String::from_utf8(self.bytes()?).map_err(|_| "a text field is not UTF-8".into())
+    }
+    fn optional(&mut self) -> Result<Option<String>, String> {
+        let s = self.string()?;
+        Ok((!s.is_empty()).then_some(s))
+    }
+}
+
+impl Checkpoint {
+    /// The file's bytes.
+    pub fn encode(&self) -> Vec<u8> {
+        let mut body = Vec::new();
+        put_str(&mut body, &self.label);
+        put_str(&mut body, self.preset.as_deref().unwrap_or(""));
+        put_str(&mut body, self.file.as_deref().unwrap_or(""));
+        put_str(&mut body, &self.scenario);
+        body.extend_from_slice(&self.next_sample.to_le_bytes());
+        body.extend_from_slice(&(self.samples.len() as u32).to_le_bytes());
+        for s in &self.samples {
+            for x in observables(&s.obs) {
+                put_f64(&mut body, x);
+            }
+            body.extend_from_slice(&(s.intruders.len() as u32).to_le_bytes());
+            for &r in &s.intruders {
+                put_f64(&mut body, r);
+            }
+        }
+        body.extend_from_slice(&(self.state.len() as u32).to_le_bytes());
+        body.extend_from_slice(&self.state);
+        let mut out = Vec::with_capacity(body.len() + 28);
+        out.extend_from_slice(&MAGIC);
+        out.extend_from_slice(&VERSION.to_le_bytes());
+        out.extend_from_slice(&(body.len() as u64).to_le_bytes());
+        out.extend_from_slice(&body);
+        let sum = fnv1a(&out);
+        out.extend_from_slice(&sum.to_le_bytes());
+        out
+    }
+
+    /// A checkpoint from a file's bytes. Errors name what is wrong: not a
+    /// checkpoint, an unsupported version, truncated, checksum mismatch
+    /// (corrupted), or a malformed field.
+    pub fn decode(bytes: &[u8]) -> Result<Self, String> {
+        let magic = bytes.get(..8).unwrap_or(bytes);
+        if magic != MAGIC {
+            return Err(if MAGIC.starts_with(magic) {
+                "truncated".into()
+            } else {
+                "not a swirl checkpoint (bad magic)".into()
+            });
+        }
+        let r = &mut Reader { bytes: &bytes[8..] };
+        let version = r.u32()?;
+        if version != VERSION {
+            return Err(format!(
+                "checkpoint version {version} is not supported (this swirl reads {VERSION})"
+            ));
+        }
+        let len = usize::try_from(r.u64()?).map_err(|_| "truncated".to_owned())?;
+        let end = 20usize.checked_add(len).ok_or("truncated")?;
+        if bytes.len() < end.saturating_add(8) {
+            return Err("truncated".into());
+        }
+        if bytes.len() > end + 8 {
+            return Err("trailing bytes after the checksum (corrupted)".into());
+        }
+        let mut sum = [0u8; 8];
+        sum.copy_from_slice(&bytes[end..end + 8]);
+        if fnv1a(&bytes[..end]) != u64::from_le_bytes(sum) {
+            return Err("checksum mismatch (corrupted)".into());
+        }
+        let r = &mut Reader {
+            bytes: &bytes[20..end],
+        };
+        let label = r.string()?;
+        let preset = r.optional()?;
+        let file = r.optional()?;
+        let scenario = r.string()?;
+        let next_sample = r.u64()?;
+        let count = r.u32()? as usize;
+        let mut samples = Vec::with_capacity(count.min(1 << 20));
+        for _ in 0..count {
+            let mut x = [0.0; 12];
+            for v in x.iter_mut() {
+                *v = r.f64()?;
+            }
+            let obs = Observables {
+                time: x[0],
+                cm: [x[1], x[2]],
+                cm_velocity: [x[3], x[4]],
+                r_cm: x[5],
+                theta_deg: x[6],
+                spin: x[7],
+                e_cm: x[8],
+                v_r_mean: x[9],
+                kinetic_energy: x[10],
+            };
+            let k = r.u32()? as usize;
+            let intruders = (0..k).map(|_| r.f64()).collect::<Result<Vec<_>, _>>()?;
+            samples.push(Sample { obs, intruders });
+        }
+        let state = r.bytes()?;
+        if !r.bytes.is_empty() {
+            return Err("malformed body (extra bytes)".into());
+        }
+        Ok(Self {
+            label,
+            preset,
+            file,
+            scenario,
+            next_sample,
+            samples,
+            state,
+        })
+    }
+
+    /// Reads and decodes `path`; errors name the file.
+    pub fn load(path: &Path) -> Result<Self, String> {
+        let shown = path.display();
+        let bytes = fs::read(path).map_err(|e| format!("cannot read checkpoint {shown}: {e}"))?;
+        Self::decode(&bytes).map_err(|e| format!("checkpoint {shown}: {e}"))
+    }
+
+    /// Writes `path` atomically: a temporary file beside it, synced, then
+    /// renamed over it.
+    pub fn save(&self, path: &Path) -> io::Result<()> {
+        let name = path
+            .file_name()
+            .map_or_else(|| "checkpoint".into(), |n| n.to_string_lossy().into_owned());
+        let tmp = path.with_file_name(format!(".{name}.tmp-{}", std::process::id()));
+        let written = (|| {
+            let mut f = fs::File::create(&tmp)?;
+            f.write_all(&self.encode())?;
+            f.sync_all()?;
+            fs::rename(&tmp, path)
+        })();
+        if written.is_err() {
+            let _ = fs::remove_file(&tmp);
+        }
+        written
+    }
+
+    /// The scenario, parsed and validated again.
+    pub fn scenario(&self) -> Result<Scenario, String> {
+        Scenario::from_toml_str(&self.scenario)
+            .map_err(|e| format!("the checkpoint's scenario is invalid: {e}"))
+    }
+}
+
+fn restore_in<S: Scalar + 'static, const CAP: usize>(
+    state: &[u8],
+) -> Result<Box<dyn Simulation>, SnapshotError> {
+    Ok(Box::new(World::<S, CAP>::read_state(state)?))
+}
+
+/// The world of a kernel state in scalar `S` and capacity `cap` (one of
+/// [`CAPACITIES`]); [`crate::world::restore`] picks `S`.
+pub fn restore_scalar<S: Scalar + 'static>(
+    cap: usize,
+    state: &[u8],
+) -> Result<Box<dyn Simulation>, SnapshotError> {
+    const C: [usize; 6] = CAPACITIES;
+    match cap {
+        c if c == C[0] => restore_in::<S, { C[0] }>(state),
+        c if c == C[1] => restore_in::<S, { C[1] }>(state),
+        c if c == C[2] => restore_in::<S, { C[2] }>(state),
+        c if c == C[3] => restore_in::<S, { C[3] }>(state),
+        c if c == C[4] => restore_in::<S, { C[4] }>(state),
+        _ => restore_in::<S, { C[5] }>(state),
+    }
+}
+
+/// The world of a checkpoint's kernel state, in the scenario's scalar and
+/// the capacity the run used (the smallest that holds its beads); the
+/// state must have been written by that scenario's run.
+pub fn restore(scenario: &Scenario, state: &[u8]) -> Result<Box<dyn Simulation>, String> {
+    let cap = capacity_for(scenario.total_beads()).ok_or("too many beads for any world")?;
+    let sim =
+        crate::world::restore(scenario, cap, state).map_err(|e| format!("kernel state: {e}"))?;
+    if sim.resolved().params != scenario.params() || sim.len() != scenario.total_beads() {
+        return Err("the kernel state does not belong to the checkpoint's scenario".into());
+    }
+    Ok(sim)
+}
+
+/// Where a run starts: samples so far and the next sample's index (a fresh
+/// run: none and 1, after the sample at step 0 it takes itself).
+pub struct Start {
+    /// Samples taken before.
+    pub samples: Vec<Sample>,
+    /// Index of the next sample.
+    pub next_sample: u64,
+}
+
+fn sample(sim: &dyn Simulation) -> Sample {
+    let obs = sim.observe();
+    let intruders = sim.intruder_distances(&obs);
+    Sample { obs, intruders }
+}
+
+/// Runs `plan` on `sim` like [`crate::run::run`] (same samples at the same
+/// steps), from `start` if resuming, and every `every` steps (if given)
+/// calls `save(sim, samples, next_sample)` — never at the last step, so
+/// the file always holds a state the run can be resumed from.
+pub fn run(
+    sim: &mut dyn Simulation,
+    plan: &Plan,
+    every: Option<u64>,
+    start: Option<Start>,
+    mut progress: impl FnMut(u64),
+    mut save: impl FnMut(&dyn Simulation, &[Sample], u64) -> Result<(), String>,
+) -> Result<Vec<Sample>, String> {
+    let (mut samples, mut index) = match start {
+        Some(s) => (s.samples, s.next_sample),
+        None => (vec![sample(sim)], 1),
+    };
+    let mut done = sim.steps();
+    let mut next_sample = plan.sample_step(index);
+    let next_checkpoint = |done: u64| every.map_or(u64::MAX, |k| (done / k + 1).saturating_mul(k));
+    while done < plan.total_steps {
+        let stop = next_sample
+            .min(done + CHUNK)
+            .min(next_checkpoint(done))
+            .min(plan.total_steps);
+        sim.run_steps(stop - done).map_err(|error| {
+            RunFailure {
+                time: sim.time(),
+                error,
+            }
+            .to_string()
+        })?;
+        done = stop;
+        if done == next_sample {
+            samples.push(sample(sim));
+            index += 1;
+            next_sample = plan.sample_step(index);
+        }
+        if every.is_some_and(|k| done % k == 0) && done < plan.total_steps {
+            save(sim, &samples, index)?;
+        }
+        progress(done);
+    }
+    Ok(samples)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn example() -> Checkpoint {
+        Checkpoint {
+            label: "fig1".into(),
+            preset: Some("fig1".into()),
+            file: None,
+            scenario: "N = 3\n".into(),
+            next_sample: 4,
+            samples: vec![Sample {
+                obs: Observables {
+                    time: 0.25,
+                    r_cm: 1.5,
+                    ..Observables::default()
+                },
+                intruders: vec![2.0, 3.0],
+            }],
+            state: vec![1, 2, 3, 4, 5],
+        }
+    }
+
+    #[test]
+    fn encodes_and_decodes_exactly() {
+        let c = example();
+        assert_eq!(Checkpoint::decode(&c.encode()), Ok(c));
+    }
+
+    #[test]
+    fn every_cut_and_flipped_byte_is_refused() {
+        let bytes = example().encode();
+        for cut in 0..bytes.len() {
+            let e = Checkpoint::decode(&bytes[..cut]).unwrap_err();
+            assert!(e.contains("truncated") || e.contains("magic"), "{cut}: {e}");
+        }
+        for i in 0..bytes.len() {
+            let mut b = bytes.clone();
+            b[i] ^= 0x10;
+            assert!(Checkpoint::decode(&b).is_err(), "byte {i}");
+        }
+        let mut b = bytes.clone();
+        b[30] ^= 1;
+        assert_eq!(
+            Checkpoint::decode(&b),
+            Err("checksum mismatch (corrupted)".into())
+        );
+    }
+
+    #[test]
+    fn path_is_beside_the_output_directory() {
+        assert_eq!(
+            path_for(Path::new("out/fig1")),
+            PathBuf::from("out/fig1.checkpoint")
+        );
+    }
+}
