@@ -40,7 +40,10 @@ fn check<S: Probe>(inp: &Input) {
     let pi = [real(inp.p_i[0], lo, 9), real(inp.p_i[1], lo, 9)];
     let pj = match inp.mode % 3 {
         0 => [real(inp.p_j[0], lo, 9), real(inp.p_j[1], lo, 9)],
-        1 => [pi[0] + real(inp.p_j[0], lo, 3), pi[1] + real(inp.p_j[1], lo, 3)],
+        1 => [
+            pi[0] + real(inp.p_j[0], lo, 3),
+            pi[1] + real(inp.p_j[1], lo, 3),
+        ],
         _ => {
             let u = direction(inp.angle);
             let r = reach * (1.0 + real(inp.p_j[0], -60, -2));
@@ -49,9 +52,16 @@ fn check<S: Probe>(inp: &Input) {
     };
     let (k, gamma) = (
         positive(inp.k, -20, 8),
-        if inp.no_dashpot { 0.0 } else { positive(inp.gamma, -20, 8) },
+        if inp.no_dashpot {
+            0.0
+        } else {
+            positive(inp.gamma, -20, 8)
+        },
     );
-    let law = NormalLaw { k: s::<S>(k), gamma: s::<S>(gamma) };
+    let law = NormalLaw {
+        k: s::<S>(k),
+        gamma: s::<S>(gamma),
+    };
     let (p_i, p_j) = (v2::<S>(pi[0], pi[1]), v2::<S>(pj[0], pj[1]));
     let v_i = v2::<S>(real(inp.v_i[0], lo, 6), real(inp.v_i[1], lo, 6));
     let v_j = v2::<S>(real(inp.v_j[0], lo, 6), real(inp.v_j[1], lo, 6));
@@ -59,7 +69,11 @@ fn check<S: Probe>(inp: &Input) {
 
     let f_ij = bead_bead(p_i, p_j, v_i, v_j, reach_s, law);
     let f_ji = bead_bead(p_j, p_i, v_j, v_i, reach_s, law);
-    assert_eq!(f_ij.is_some(), f_ji.is_some(), "contact decision not symmetric");
+    assert_eq!(
+        f_ij.is_some(),
+        f_ji.is_some(),
+        "contact decision not symmetric"
+    );
 
     // The values the kernel actually saw, in f64.
     let (a, b) = (f64s(p_i), f64s(p_j));
@@ -79,14 +93,23 @@ fn check<S: Probe>(inp: &Input) {
     };
     if S::FIXED && dist * dist >= S::RANGE / 2.0 {
         // The squared distance saturates: the kernel sees "far apart".
-        assert!(f_ij.is_none() || dist < reach + tol, "saturated distance in contact");
+        assert!(
+            f_ij.is_none() || dist < reach + tol,
+            "saturated distance in contact"
+        );
         return;
     }
     if dist > reach + tol {
-        assert!(f_ij.is_none(), "force between beads {dist} apart, reach {reach}");
+        assert!(
+            f_ij.is_none(),
+            "force between beads {dist} apart, reach {reach}"
+        );
     }
     if dist < reach - tol {
-        assert!(f_ij.is_some(), "no force at distance {dist} < reach {reach}");
+        assert!(
+            f_ij.is_some(),
+            "no force at distance {dist} < reach {reach}"
+        );
     }
     let Some(f) = f_ij else { return };
     let f_back = f_ji.unwrap_or_default();
@@ -98,7 +121,10 @@ fn check<S: Probe>(inp: &Input) {
         }
         if dist > S::TINY {
             let mag = norm(f64s(f));
-            assert!(mag <= bound * (1.0 + 1e-5), "|f| = {mag} above k reach + gamma |v| = {bound}");
+            assert!(
+                mag <= bound * (1.0 + 1e-5),
+                "|f| = {mag} above k reach + gamma |v| = {bound}"
+            );
         }
         if gamma == 0.0 && p_i != p_j {
             let push = f.x.to_f64() * delta[0] + f.y.to_f64() * delta[1];
@@ -107,21 +133,36 @@ fn check<S: Probe>(inp: &Input) {
         return;
     }
     // Fixed-point: compare with the same law evaluated in f64.
-    let n = if dist > 0.0 { [delta[0] / dist, delta[1] / dist] } else { [1.0, 0.0] };
+    let n = if dist > 0.0 {
+        [delta[0] / dist, delta[1] / dist]
+    } else {
+        [1.0, 0.0]
+    };
     let rate = -(dv[0] * n[0] + dv[1] * n[1]);
     let mag = k * (reach - dist) + gamma * rate;
     let want = [n[0] * mag, n[1] * mag];
-    let inside = bound.max(k * reach).max(gamma * norm(dv)).max(reach * reach) < S::RANGE / 4.0;
+    let inside = bound
+        .max(k * reach)
+        .max(gamma * norm(dv))
+        .max(reach * reach)
+        < S::RANGE / 4.0;
     if inside && dist > 1e-3 {
         assert!(f.is_finite(), "spurious saturation: {f:?}, want {want:?}");
     }
     if f.is_finite() && dist > 1e-3 {
         let err = norm([f.x.to_f64() - want[0], f.y.to_f64() - want[1]]);
         let allowed = 1e3 * S::ULP * (1.0 + bound) * (1.0 + 1.0 / (dist * dist));
-        assert!(err <= allowed, "fixed-point force {f:?} vs {want:?}: error {err} > {allowed}");
+        assert!(
+            err <= allowed,
+            "fixed-point force {f:?} vs {want:?}: error {err} > {allowed}"
+        );
     }
     if f.is_finite() && f_back.is_finite() && p_i != p_j {
-        assert_eq!(bits(f), bits(-f_back), "third law (fixed): {f:?} vs {f_back:?}");
+        assert_eq!(
+            bits(f),
+            bits(-f_back),
+            "third law (fixed): {f:?} vs {f_back:?}"
+        );
     }
 }
 

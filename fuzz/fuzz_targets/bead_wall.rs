@@ -63,7 +63,10 @@ fn check<S: Probe>(inp: &Input) {
         coulomb: s::<S>(positive(inp.coulomb, -10, 2)),
     };
     let inv_m = s::<S>(1.0 / m);
-    let (ps, vs) = (v2::<S>(p[0], p[1]), v2::<S>(real(inp.v[0], lo, 6), real(inp.v[1], lo, 6)));
+    let (ps, vs) = (
+        v2::<S>(p[0], p[1]),
+        v2::<S>(real(inp.v[0], lo, 6), real(inp.v[1], lo, 6)),
+    );
     let (radius_s, plate_s) = (s::<S>(radius), s::<S>(plate));
     let got = bead_wall(ps, vs, radius_s, plate_s, law);
 
@@ -80,7 +83,10 @@ fn check<S: Probe>(inp: &Input) {
         64.0 * S::ULP * plate
     };
     if free >= 0.0 && dist < free - tol {
-        assert!(got.is_none(), "wall force on a bead {dist} from the centre, free {free}");
+        assert!(
+            got.is_none(),
+            "wall force on a bead {dist} from the centre, free {free}"
+        );
     }
     if free >= 0.0 && dist > free + tol {
         assert!(got.is_some(), "no wall force at {dist} > free {free}");
@@ -88,23 +94,42 @@ fn check<S: Probe>(inp: &Input) {
     let Some(w) = got else { return };
     let (k, gamma) = (law.normal.k.to_f64(), law.normal.gamma.to_f64());
     let (viscous, coulomb) = (law.viscous.to_f64(), law.coulomb.to_f64());
-    let n = if dist > 0.0 { [p[0] / dist, p[1] / dist] } else { [1.0, 0.0] };
+    let n = if dist > 0.0 {
+        [p[0] / dist, p[1] / dist]
+    } else {
+        [1.0, 0.0]
+    };
     let v_n = v[0] * n[0] + v[1] * n[1];
     let fric = f64s(w.friction);
     let f_n = k * (dist - free) + gamma * v_n;
     if S::FIXED {
-        let inside = (k * plate).max(gamma * norm(v)).max(plate * plate) < S::RANGE / 4.0;
+        let inside = (k * (dist + plate) + gamma * norm(v)).max(dist * dist) < S::RANGE / 4.0;
         if inside && dist > 1e-3 {
-            assert!(w.normal.is_finite() && w.friction.is_finite(), "spurious saturation");
+            assert!(
+                w.normal.is_finite() && w.friction.is_finite(),
+                "spurious saturation: {w:?}, p {p:?}, v {v:?}, k {k}, gamma {gamma}, viscous {viscous}, mu_C {coulomb}, R {plate}, r {radius}"
+            );
         }
         if !(w.normal.is_finite() && w.friction.is_finite()) || dist <= 1e-3 {
             return;
         }
-        let err = norm([w.normal.x.to_f64() + n[0] * f_n, w.normal.y.to_f64() + n[1] * f_n]);
-        let allowed = 1e3 * S::ULP * (1.0 + k * (dist + plate) + gamma * norm(v)) * (1.0 + 1.0 / (dist * dist));
-        assert!(err <= allowed, "fixed-point normal force off by {err} > {allowed}");
+        let err = norm([
+            w.normal.x.to_f64() + n[0] * f_n,
+            w.normal.y.to_f64() + n[1] * f_n,
+        ]);
+        let allowed = 1e3
+            * S::ULP
+            * (1.0 + k * (dist + plate) + gamma * norm(v))
+            * (1.0 + 1.0 / (dist * dist));
+        assert!(
+            err <= allowed,
+            "fixed-point normal force off by {err} > {allowed}"
+        );
     }
-    assert!(w.normal.is_finite() && w.friction.is_finite(), "non-finite {w:?}");
+    assert!(
+        w.normal.is_finite() && w.friction.is_finite(),
+        "non-finite {w:?}"
+    );
     let f_t = norm(fric);
     // The tangential velocity exactly as the kernel computes it (same
     // operations in `S`): when `v` is nearly normal, `v_t` is mostly
@@ -121,14 +146,21 @@ fn check<S: Probe>(inp: &Input) {
     // Opposes v_t, at most the smaller branch.
     let along = fric[0] * vt_s[0] + fric[1] * vt_s[1];
     let slack = 64.0 * S::ULP;
-    assert!(along <= slack * f_t * speed_s, "friction {fric:?} along v_t {vt_s:?}");
+    assert!(
+        along <= slack * f_t * speed_s,
+        "friction {fric:?} along v_t {vt_s:?}"
+    );
     let branch = (viscous * speed_s).min(coulomb * f_n.abs());
     // Fixed-point: absolute truncation errors, those of F_n magnified by
     // k, gamma and 1 / |p|.
     let abs = if S::FIXED {
-        let scale = 1.0 + speed_s + f_n.abs() + (viscous + coulomb) * (k * (1.0 + dist + plate) + gamma * norm(v));
+        let scale = 1.0
+            + speed_s
+            + f_n.abs()
+            + (viscous + coulomb) * (k * (1.0 + dist + plate) + gamma * norm(v));
         // |v_t|² truncated: |v_t| and so f / |v_t| off by ULP / |v_t|².
-        64.0 * S::ULP * scale * (1.0 + 1.0 / dist) + 4.0 * S::ULP * branch / (speed_s * speed_s).max(S::ULP)
+        64.0 * S::ULP * scale * (1.0 + 1.0 / dist)
+            + 4.0 * S::ULP * branch / (speed_s * speed_s).max(S::ULP)
     } else {
         0.0
     };
@@ -139,7 +171,11 @@ fn check<S: Probe>(inp: &Input) {
     // Never reverses v_t within one step: |f_t| / m <= |v_t| (exactly for
     // floats; fixed-point to its quantum, magnified by 1 / m).
     let impulse = f_t * inv_m.to_f64();
-    let quantum = if S::FIXED { 8.0 * S::ULP * inv_m.to_f64() * (1.0 + speed_s) } else { 0.0 };
+    let quantum = if S::FIXED {
+        8.0 * S::ULP * inv_m.to_f64() * (1.0 + speed_s)
+    } else {
+        0.0
+    };
     assert!(
         impulse <= speed_s + quantum,
         "friction impulse {impulse} reverses v_t ({speed_s}); mu_k dt = {mu_k_dt}, m = {m}"

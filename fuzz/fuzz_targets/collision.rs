@@ -34,7 +34,9 @@ struct Input {
 
 fn check<S: Probe>(inp: &Input) {
     let base = Params::default();
-    let Ok(resolved) = base.validate() else { return };
+    let Ok(resolved) = base.validate() else {
+        return;
+    };
     let eps = 0.05 + 0.94 * unit(u32::from(inp.eps) << 16);
     let n_c = 10.0 + 190.0 * unit(u32::from(inp.steps_per_contact) << 16);
     let params = Params {
@@ -45,13 +47,16 @@ fn check<S: Probe>(inp: &Input) {
         time_step: TimeStep::PerContact(n_c),
         ..base
     };
-    let Ok(mut world) = World::<S, 2>::new(&params) else { return };
+    let Ok(mut world) = World::<S, 2>::new(&params) else {
+        return;
+    };
     let (d, m) = (params.bead_radius, params.bead_mass);
     let radius = d * 2f64.powf(-1.0 + 3.0 * unit(u32::from(inp.radius) << 16));
     let mass = m * 2f64.powf(-1.0 + 5.0 * unit(u32::from(inp.mass) << 16));
     let reach = d + radius;
     let b = 0.95 * reach * unit(u32::from(inp.impact) << 16);
-    let speed = base.amplitude * base.omega * 2f64.powf(-3.0 + 4.0 * unit(u32::from(inp.speed) << 16));
+    let speed =
+        base.amplitude * base.omega * 2f64.powf(-3.0 + 4.0 * unit(u32::from(inp.speed) << 16));
     let dt = world.resolved().dt;
     // Start apart along x by the distance covered in `phase` steps.
     let gap = speed * dt * 3.0 * unit(u32::from(inp.phase) << 16);
@@ -62,23 +67,35 @@ fn check<S: Probe>(inp: &Input) {
     let (x1, y1) = rot(x, b);
     let (vx, vy) = rot(-speed, 0.0);
     if world.add_bead(Bead::background(0.0, 0.0)).is_err()
-        || world.add_bead(Bead::intruder(x1, y1, radius, mass).moving(vx, vy)).is_err()
+        || world
+            .add_bead(Bead::intruder(x1, y1, radius, mass).moving(vx, vy))
+            .is_err()
     {
         return;
     }
     let m_eff = m * mass / (m + mass);
     let ke = |w: &World<S, 2>| {
-        let (Some(p), Some(q)) = (w.bead(0), w.bead(1)) else { return (0.0, 0.0, 0.0) };
+        let (Some(p), Some(q)) = (w.bead(0), w.bead(1)) else {
+            return (0.0, 0.0, 0.0);
+        };
         let dv = [q.velocity[0] - p.velocity[0], q.velocity[1] - p.velocity[1]];
         let dp = [q.position[0] - p.position[0], q.position[1] - p.position[1]];
         let dist = dp[0].hypot(dp[1]);
-        (0.5 * m_eff * (dv[0] * dv[0] + dv[1] * dv[1]), dist, dp[0] * dv[0] + dp[1] * dv[1])
+        (
+            0.5 * m_eff * (dv[0] * dv[0] + dv[1] * dv[1]),
+            dist,
+            dp[0] * dv[0] + dp[1] * dv[1],
+        )
     };
     let (before, _, _) = ke(&world);
     // Fixed-point rounds every half kick to its quantum `q` (a velocity of
     // `q d / dt`): over `k` steps the relative velocity may drift by up to
     // `2 sqrt(2) k q d / dt`, an energy of `m_eff |v| that`. Floats: none.
-    let quantum = if S::FIXED { 2.0 * 2f64.sqrt() * S::ULP * d / dt } else { 0.0 };
+    let quantum = if S::FIXED {
+        2.0 * 2f64.sqrt() * S::ULP * d / dt
+    } else {
+        0.0
+    };
     let mut touched = false;
     for k in 1..(4.0 * n_c) as usize + 40 {
         if world.step().is_err() {

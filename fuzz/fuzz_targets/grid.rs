@@ -58,7 +58,10 @@ fn check<S: Probe, const N: usize>(inp: &Input) {
     for (i, b) in inp.beads.iter().take(n).enumerate() {
         let span = 1.3 * half;
         pos[i] = match b.mode % 4 {
-            0 | 3 => v2((2.0 * unit(b.a) - 1.0) * span, (2.0 * unit(b.b) - 1.0) * span),
+            0 | 3 => v2(
+                (2.0 * unit(b.a) - 1.0) * span,
+                (2.0 * unit(b.b) - 1.0) * span,
+            ),
             1 => {
                 let prev = if i > 0 { pos[i - 1] } else { Vec2::ZERO };
                 prev + v2(real(b.offset[0], -30, 3), real(b.offset[1], -30, 3))

@@ -30,7 +30,9 @@ const N: usize = 8;
 
 fn check<S: Scalar>(inp: &Input) {
     let params = inp.params.params();
-    let Ok(mut world) = World::<S, N>::new(&params) else { return };
+    let Ok(mut world) = World::<S, N>::new(&params) else {
+        return;
+    };
     for b in &inp.beads {
         let _ = world.add_bead(b.bead(&params));
     }
@@ -65,8 +67,14 @@ fn check<S: Scalar>(inp: &Input) {
     }
     let Ok(mut back) = result else { return };
     let mut again = vec![0u8; World::<S, N>::MAX_STATE_LEN];
-    let m = back.write_state(&mut again).expect("MAX_STATE_LEN suffices");
-    assert_eq!(&again[..m], &bytes[..], "state read back writes different bytes");
+    let m = back
+        .write_state(&mut again)
+        .expect("MAX_STATE_LEN suffices");
+    assert_eq!(
+        &again[..m],
+        &bytes[..],
+        "state read back writes different bytes"
+    );
     let _ = back.run(4);
     let _ = back.observe();
 }

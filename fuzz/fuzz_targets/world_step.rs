@@ -72,7 +72,10 @@ fn check<S: Scalar>(inp: &Input) {
         }
         for (p, v) in world.positions().iter().zip(world.velocities()) {
             assert!(p.is_finite() && v.is_finite(), "Ok step left {p:?} {v:?}");
-            assert!(v.x.abs() <= limit && v.y.abs() <= limit, "Ok step with runaway {v:?}");
+            assert!(
+                v.x.abs() <= limit && v.y.abs() <= limit,
+                "Ok step with runaway {v:?}"
+            );
         }
         // The observables convert to physical units: with extreme (valid)
         // units, `m d² / dt²` itself overflows or vanishes.
@@ -84,7 +87,10 @@ fn check<S: Scalar>(inp: &Input) {
         let o = world.observe();
         // (An intruder of mass 1e300 g may overflow the kinetic energy: inf,
         // but never NaN.)
-        assert!(!o.kinetic_energy.is_nan() && o.r_cm.is_finite() && o.spin.is_finite(), "{o:?}");
+        assert!(
+            !o.kinetic_energy.is_nan() && o.r_cm.is_finite() && o.spin.is_finite(),
+            "{o:?}"
+        );
     }
 }
 

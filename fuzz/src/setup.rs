@@ -101,7 +101,12 @@ impl RawBead {
                 let (fr, fm) = INTRUDERS[k as usize - 1];
                 Bead::intruder(x, y, fr * d, fm * m)
             }
-            _ => Bead::intruder(x, y, f64::from_bits(self.raw[0]), f64::from_bits(self.raw[1])),
+            _ => Bead::intruder(
+                x,
+                y,
+                f64::from_bits(self.raw[0]),
+                f64::from_bits(self.raw[1]),
+            ),
         };
         b.moving(vx, vy)
     }

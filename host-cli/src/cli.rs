@@ -302,14 +302,19 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
         .transpose()
         .map_err(CliError::bad_input)?;
     let (scenario, origin) = match &resumed {
-        Some(c) => (c.scenario().map_err(CliError::bad_input)?, resumed_origin(c)),
+        Some(c) => (
+            c.scenario().map_err(CliError::bad_input)?,
+            resumed_origin(c),
+        ),
         None => {
             let (table, origin) = scenario_table(&args)?;
             (Scenario::from_table(table)?, origin)
         }
     };
     if args.checkpoint_every == Some(0) {
-        return Err(CliError::bad_input("--checkpoint-every 0: must be at least 1 step"));
+        return Err(CliError::bad_input(
+            "--checkpoint-every 0: must be at least 1 step",
+        ));
     }
     if args.dump_every.is_some() && (args.checkpoint_every.is_some() || resumed.is_some()) {
         return Err(CliError::bad_input(
