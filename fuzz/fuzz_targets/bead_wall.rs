@@ -41,7 +41,7 @@ fn check<S: Probe>(inp: &Input) {
     let lo = S::MIN_EXP;
     let radius = positive(inp.radius, -6, 5);
     let plate = radius + positive(inp.plate, -6, 8);
-    let p = if inp.mode % 2 == 0 {
+    let p = if inp.mode.is_multiple_of(2) {
         [real(inp.p[0], lo, 9), real(inp.p[1], lo, 9)]
     } else {
         let u = direction(inp.angle);

@@ -362,7 +362,7 @@ pub fn run(
             index += 1;
             next_sample = plan.sample_step(index);
         }
-        if every.is_some_and(|k| done % k == 0) && done < plan.total_steps {
+        if every.is_some_and(|k| done.is_multiple_of(k)) && done < plan.total_steps {
             save(sim, &samples, index)?;
         }
         progress(done);
