@@ -156,7 +156,7 @@ pub struct RunArgs {
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub set: Vec<String>,
     /// Kernel scalar type (the `scalar` key).
-    #[arg(long, value_parser = ["f32", "f64"])]
+    #[arg(long, value_parser = ["f32", "f64", "fixed"])]
     pub scalar: Option<String>,
     /// Run length in drive periods (the `periods` key).
     #[arg(long, value_name = "P", allow_negative_numbers = true)]

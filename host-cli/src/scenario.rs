@@ -110,7 +110,7 @@ pub const KEYS: &[KeyDoc] = &[
     key(
         "scalar",
         "\"f32\"",
-        "kernel scalar type: \"f32\" or \"f64\"",
+        "kernel scalar type: \"f32\", \"f64\" or \"fixed\" (I16F48)",
     ),
     key("intruder", "[]", "array of [[intruder]] tables, keys below"),
 ];
@@ -183,14 +183,17 @@ pub enum ScalarKind {
     F32,
     /// `f64`.
     F64,
+    /// Fixed point, `swirl_kernel::Fixed` (I16F48).
+    Fixed,
 }
 
 impl ScalarKind {
-    /// `"f32"` or `"f64"`.
+    /// `"f32"`, `"f64"` or `"fixed"`.
     pub fn name(self) -> &'static str {
         match self {
             ScalarKind::F32 => "f32",
             ScalarKind::F64 => "f64",
+            ScalarKind::Fixed => "fixed",
         }
     }
 }

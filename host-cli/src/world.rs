@@ -164,6 +164,7 @@ pub fn build(
     match scalar {
         ScalarKind::F32 => with_scalar::<f32>(scenario, seed),
         ScalarKind::F64 => with_scalar::<f64>(scenario, seed),
+        ScalarKind::Fixed => with_scalar::<swirl_kernel::Fixed>(scenario, seed),
     }
 }
 
@@ -178,6 +179,7 @@ pub fn restore(
     match scenario.run.scalar {
         ScalarKind::F32 => restore_scalar::<f32>(cap, state),
         ScalarKind::F64 => restore_scalar::<f64>(cap, state),
+        ScalarKind::Fixed => restore_scalar::<swirl_kernel::Fixed>(cap, state),
     }
 }
 
@@ -192,7 +194,7 @@ mod tests {
     #[test]
     fn builds_in_both_scalars_deterministically() {
         let s = small();
-        for scalar in [ScalarKind::F32, ScalarKind::F64] {
+        for scalar in [ScalarKind::F32, ScalarKind::F64, ScalarKind::Fixed] {
             let a = build(&s, 7, scalar).unwrap();
             let b = build(&s, 7, scalar).unwrap();
             let c = build(&s, 8, scalar).unwrap();

@@ -21,7 +21,7 @@ pub struct ValidateArgs {
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub set: Vec<String>,
     /// Kernel scalar type to validate.
-    #[arg(long, value_parser = ["f32", "f64"], default_value = "f64")]
+    #[arg(long, value_parser = ["f32", "f64", "fixed"], default_value = "f64")]
     pub scalar: String,
     /// CI length: ensembles of 2 periods (means over the second) and a
     /// shorter horizon.
@@ -80,10 +80,10 @@ fn write_whole(path: &Path, text: &str) -> Result<(), CliError> {
 /// Runs the checks, prints them, writes the JSON and the plot if asked.
 pub fn command(args: ValidateArgs) -> Result<(), CliError> {
     let scenario = scenario(&args)?;
-    let scalar = if args.scalar == "f32" {
-        ScalarKind::F32
-    } else {
-        ScalarKind::F64
+    let scalar = match args.scalar.as_str() {
+        "f32" => ScalarKind::F32,
+        "fixed" => ScalarKind::Fixed,
+        _ => ScalarKind::F64,
     };
     let opts = Options {
         seeds: args.seeds,

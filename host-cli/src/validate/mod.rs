@@ -360,6 +360,7 @@ pub fn validate(
     let result = match scalar {
         ScalarKind::F64 => by_capacity!(beads, untampered, f64, scenario, opts),
         ScalarKind::F32 => by_capacity!(beads, untampered, f32, scenario, opts),
+        ScalarKind::Fixed => by_capacity!(beads, untampered, swirl_kernel::Fixed, scenario, opts),
     };
     result.map_err(|e| scenario.kernel_error(e))
 }
