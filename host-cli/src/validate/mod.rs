@@ -32,6 +32,28 @@ pub fn unit_roundoff<S: Scalar>() -> f64 {
     u
 }
 
+/// The force tolerance for scalar `S`: the 1e-12 for f64 and
+/// 1e-5 for f32, and for any other format the f32 tolerance scaled to its
+/// resolution. That resolution is relative for floats (the unit roundoff
+/// `u`) but absolute for fixed point (the smallest step `q` of the scaled
+/// state), so it is taken at the typical force: `r = max(u, q / F_typ)`
+/// with `F_typ` in the kernel's scaled units; f64 (`r < 1e-12`) keeps 1e-12;
+/// f32 has `r = 2^-24`, so the rule is `1e-5 * r / 2^-24` (about 170 units
+/// of resolution). For I16F48 at the default stiffness this is ~3e-8: its
+/// forces are ~2e-5 in scaled units, where `q = 2^-48` leaves only ~2e-10
+/// relative precision.
+pub fn force_tolerance<S: Scalar>(typical_force: f64, resolved: &swirl_kernel::Resolved) -> f64 {
+    let p = resolved.params;
+    let scaled = typical_force * resolved.dt * resolved.dt / (p.bead_mass * p.bead_radius);
+    let u = unit_roundoff::<S>();
+    let resolution = u.max(S::from_bits_u64(1).to_f64() / scaled);
+    if resolution < 1e-12 {
+        1e-12
+    } else {
+        1e-5 * resolution / f64::from(f32::EPSILON / 2.0)
+    }
+}
+
 /// What to run.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Options {
@@ -214,9 +236,9 @@ pub fn run<S: Scalar, const N: usize>(
     bar.finish_and_clear();
 
     // f64-class precision (f64, I16F48 fixed point) is held to the f64
-    // tolerances, anything coarser (f32) to the f32 ones.
+    // horizon, anything coarser (f32) to the f32 one.
     let f64_kernel = unit_roundoff::<S>() < 1e-12;
-    let force_tol = if f64_kernel { 1e-12 } else { 1e-5 };
+    let force_tol = force_tolerance::<S>(f.typical_force, &params.validate()?);
     let mut checks = vec![
         Check {
             name: "forces: contact force".into(),
@@ -391,4 +413,22 @@ pub fn divergence_curves(
         out.push(r.map_err(|e| scenario.kernel_error(e))?);
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tolerance_tests {
+    use super::force_tolerance;
+    use crate::scenario::Scenario;
+
+    #[test]
+    fn force_tolerance_per_scalar() {
+        let s = Scenario::preset("swirl375").expect("preset");
+        let r = s.resolved().expect("resolved");
+        let p = r.params;
+        let f_typ = (r.stiffness * p.bead_mass).sqrt() * p.amplitude * p.omega;
+        assert_eq!(force_tolerance::<f64>(f_typ, &r), 1e-12);
+        assert_eq!(force_tolerance::<f32>(f_typ, &r), 1e-5);
+        let fixed = force_tolerance::<swirl_kernel::Fixed>(f_typ, &r);
+        assert!(fixed > 1e-8 && fixed < 1e-7, "{fixed}");
+    }
 }
