@@ -200,7 +200,11 @@ mod tests {
             let c = build(&s, 8, scalar).unwrap();
             assert_eq!(a.len(), 40);
             assert_eq!(a.capacity(), 256);
-            assert_eq!(a.scalar_name(), scalar.name());
+            let kernel_name = match scalar {
+                ScalarKind::Fixed => "I16F48",
+                other => other.name(),
+            };
+            assert_eq!(a.scalar_name(), kernel_name);
             assert_eq!(a.state_digest(), b.state_digest());
             assert_ne!(a.state_digest(), c.state_digest());
         }
