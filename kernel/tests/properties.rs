@@ -7,8 +7,9 @@
 //! - Wall friction `min(mu_k m |v_t|, mu_C |F_n|)`: opposes `v_t`, never
 //!   reverses it within one step.
 //! - Cell list: exactly the brute-force contact set.
-//! - A completed two-body collision with `eps <= 0.99` never gains kinetic
-//!   energy of relative motion (continuous time: `dE/dt = -gamma xi_dot²`).
+//! - A completed two-body collision with `eps <= 0.95` never gains kinetic
+//!   energy of relative motion (continuous time: `dE/dt = -gamma xi_dot²`;
+//!   the discrete step can gain closer to `eps = 1`, see below).
 //! - Invalid parameters are errors, never panics; snapshots continue bit for
 //!   bit.
 
@@ -116,7 +117,7 @@ proptest! {
 
     #[test]
     fn collisions_never_gain_energy(
-        eps in 0.05f64..=0.99,
+        eps in 0.05f64..=0.95,
         n_c in 10.0f64..60.0,
         radius in 0.5f64..3.0,
         mass in 0.5f64..16.0,
@@ -365,25 +366,35 @@ fn friction_rate_limit_has_a_rounding_margin() {
 
 /// What is, and is not, exactly true of energy in a collision. Continuous
 /// time: every `eps < 1` loses energy. The discrete step starts and ends the
-/// contact between steps, which moves the rebound by up to `~2 / n³` either
-/// way (`n` steps per contact): at the coarsest allowed `n = 10` an
-/// `eps = 0.999` collision can come out faster than it went in. This pins
-/// that down (and its size), so that the `eps <= 0.99` bound of the energy
-/// property above is not an accident.
+/// contact between steps and evaluates the normal at discrete points, which
+/// moves the rebound either way: head-on by up to `~2 / n³` in speed (`n`
+/// steps per contact), oblique and with unequal beads by more — at the
+/// coarsest allowed `n = 10`, `eps = 0.999` collisions gained up to 1.9 % of
+/// their kinetic energy, `eps = 0.99` up to 0.2 %, and the `collision` fuzz
+/// target found `eps = 0.9889` gaining 0.037 % (pinned here). At `eps =
+/// 0.95` the worst seen is 0.9933, hence the bound of the property above.
+/// At the default 50 steps per contact the same scans lose energy.
 #[test]
 fn near_elastic_collisions_at_coarse_steps_can_gain_a_little() {
-    let worst = (0..60)
-        .filter_map(|i| collide::<f64>(0.999, 10.0, 1.0, 1.0, 0.0, f64::from(i) / 20.0, 0.3))
-        .map(|(before, after)| (after / before).sqrt())
-        .fold(0.0f64, f64::max);
-    // Rebound speed ratio: above 1, but by less than 2.5e-3 (2 / n³ = 2e-3).
-    assert!(worst > 1.0 && worst < 1.0025, "worst rebound {worst}");
-    // With 50 steps per contact the same collisions lose energy.
-    let worst = (0..60)
-        .filter_map(|i| collide::<f64>(0.999, 50.0, 1.0, 1.0, 0.0, f64::from(i) / 20.0, 0.3))
-        .map(|(before, after)| (after / before).sqrt())
-        .fold(0.0f64, f64::max);
-    assert!(worst < 1.0, "worst rebound at 50 steps {worst}");
+    let head_on = |n_c: f64| {
+        (0..60)
+            .filter_map(|i| collide::<f64>(0.999, n_c, 1.0, 1.0, 0.0, f64::from(i) / 20.0, 0.3))
+            .map(|(before, after)| (after / before).sqrt())
+            .fold(0.0f64, f64::max)
+    };
+    // Head-on rebound speed ratio: above 1, but by less than 2.5e-3.
+    let worst = head_on(10.0);
+    assert!(
+        worst > 1.0 && worst < 1.0025,
+        "worst head-on rebound {worst}"
+    );
+    assert!(head_on(50.0) < 1.0);
+    // The fuzzer's oblique case: a 0.5 d, 1.17 m intruder at impact
+    // parameter 0.527, eps 0.9889, 10.01 steps per contact.
+    let (before, after) = collide::<f64>(0.98889, 10.0145, 0.5, 1.1722, 0.52733, 0.0, 1.46e-4)
+        .expect("the collision completes");
+    let gain = after / before;
+    assert!(gain > 1.0 && gain < 1.002, "oblique gain {gain}");
 }
 
 /// A snapshot taken mid-run continues bit for bit (every scalar).
