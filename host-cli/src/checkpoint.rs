@@ -13,7 +13,7 @@
 //! magic [`MAGIC`] (8 bytes), version `u32`, body length `u64`, the body,
 //! then the FNV-1a 64 of everything before it. The body: label, preset,
 //! file and scenario TOML as length-prefixed (`u32`) UTF-8 strings, the
-//! next sample index `u64`, the sample count `u32` and each sample's twelve
+//! next sample index `u64`, the sample count `u32` and each sample's eleven
 //! observables and intruder distances as `f64` bits, the kernel state
 //! (length-prefixed bytes).
 //!
@@ -77,7 +77,7 @@ fn put_f64(out: &mut Vec<u8>, x: f64) {
 }
 
 /// The observables of a sample, in a fixed order.
-fn observables(o: &Observables) -> [f64; 12] {
+fn observables(o: &Observables) -> [f64; 11] {
     [
         o.time,
         o.cm[0],
@@ -90,7 +90,6 @@ fn observables(o: &Observables) -> [f64; 12] {
         o.e_cm,
         o.v_r_mean,
         o.kinetic_energy,
-        0.0,
     ]
 }
 
@@ -207,7 +206,7 @@ impl Checkpoint {
         let count = r.u32()? as usize;
         let mut samples = Vec::with_capacity(count.min(1 << 20));
         for _ in 0..count {
-            let mut x = [0.0; 12];
+            let mut x = [0.0; 11];
             for v in x.iter_mut() {
                 *v = r.f64()?;
             }
