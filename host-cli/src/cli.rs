@@ -343,23 +343,22 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
     let start = Instant::now();
     let dump = match args.dump_every {
         Some(p) if !(p.is_finite() && p > 0.0) => {
-            return Err(CliError::bad_input(format!("--dump-every {p}: must be positive")));
+            return Err(CliError::bad_input(format!(
+                "--dump-every {p}: must be positive"
+            )));
         }
         Some(p) => Some((p, dump_path(&target))),
         None => None,
     };
     let result = match &dump {
-        Some((p, path)) => crate::xyz::run_with_dump(
-            sim.as_mut(),
-            &plan,
-            *p,
-            scenario.period(),
-            path,
-            |done| progress.update(done),
-        )
-        .inspect_err(|_| {
-            let _ = std::fs::remove_file(path);
-        }),
+        Some((p, path)) => {
+            crate::xyz::run_with_dump(sim.as_mut(), &plan, *p, scenario.period(), path, |done| {
+                progress.update(done)
+            })
+            .inspect_err(|_| {
+                let _ = std::fs::remove_file(path);
+            })
+        }
         None if args.checkpoint_every.is_some() || resumed.is_some() => {
             let path = checkpoint::path_for(&target);
             let start = resumed.as_ref().map(|c| checkpoint::Start {
@@ -392,7 +391,9 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
                 },
             )
         }
-        None => run_plan(sim.as_mut(), &plan, |done| progress.update(done)).map_err(|e| e.to_string()),
+        None => {
+            run_plan(sim.as_mut(), &plan, |done| progress.update(done)).map_err(|e| e.to_string())
+        }
     };
     let wall = start.elapsed().as_secs_f64();
     progress.finish();

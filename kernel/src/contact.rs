@@ -234,7 +234,10 @@ mod tests {
             viscous: 0.1,
             coulomb: 0.5,
         };
-        assert_eq!(bead_wall(Vec2::new(8.99, 0.0), Vec2::ZERO, 1.0, 10.0, w), None);
+        assert_eq!(
+            bead_wall(Vec2::new(8.99, 0.0), Vec2::ZERO, 1.0, 10.0, w),
+            None
+        );
         assert!(bead_wall(Vec2::new(9.01, 0.0), Vec2::ZERO, 1.0, 10.0, w).is_some());
     }
 }

@@ -74,7 +74,10 @@ impl<'a> Lattice<'a> {
                     continue;
                 }
                 let clear = self.intruders.iter().all(|b| {
-                    let (bx, by) = (b.distance * libm::cos(b.angle), b.distance * libm::sin(b.angle));
+                    let (bx, by) = (
+                        b.distance * libm::cos(b.angle),
+                        b.distance * libm::sin(b.angle),
+                    );
                     let (dx, dy) = (x - bx, y - by);
                     libm::sqrt(dx * dx + dy * dy) > b.radius + self.d + self.jitter
                 });
@@ -160,7 +163,10 @@ impl<S: Scalar, const N: usize> World<S, N> {
                 if take {
                     needed -= 1;
                     let h = lattice.jitter * core::f64::consts::FRAC_1_SQRT_2;
-                    let (jx, jy) = ((2.0 * uniform(rng) - 1.0) * h, (2.0 * uniform(rng) - 1.0) * h);
+                    let (jx, jy) = (
+                        (2.0 * uniform(rng) - 1.0) * h,
+                        (2.0 * uniform(rng) - 1.0) * h,
+                    );
                     result = world.add_bead(Bead::background(x + jx, y + jy)).map(|_| ());
                 }
             });
