@@ -46,10 +46,51 @@ fn unit_or_x<S: Scalar>(delta: Vec2<S>, dist: S) -> Vec2<S> {
     }
 }
 
+/// The contact distance `r_i + r_j` of a pair as the exact sum `sum + err`
+/// of two scalars (`err` is the rounding of `sum`, zero in fixed point and
+/// whenever the sum is representable).
+///
+/// ```
+/// use swirl_kernel::contact::Reach;
+/// assert_eq!(Reach::new(1.0_f32, 1.0), Reach::from(2.0));
+/// let r = Reach::new(1.0_f32, 1e-8);
+/// assert_eq!((r.sum, r.err), (1.0, 1e-8)); // the sum rounds to 1; err keeps the rest
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Reach<S> {
+    /// `r_i + r_j` rounded.
+    pub sum: S,
+    /// `(r_i + r_j) - sum`, exactly.
+    pub err: S,
+}
+
+impl<S: Scalar> Reach<S> {
+    /// The reach of radii `r_i` and `r_j` (Knuth's two-sum: exact for any
+    /// two floats that do not overflow).
+    #[inline]
+    pub fn new(r_i: S, r_j: S) -> Self {
+        let sum = r_i + r_j;
+        let t = sum - r_i;
+        Self {
+            sum,
+            err: (r_i - (sum - t)) + (r_j - t),
+        }
+    }
+}
+
+impl<S: Scalar> From<S> for Reach<S> {
+    /// An exactly known reach.
+    fn from(sum: S) -> Self {
+        Self { sum, err: S::ZERO }
+    }
+}
+
 /// Force on bead `i` from bead `j` (the force on `j` is its exact negation),
 /// or `None` when they do not overlap (`|p_i - p_j| >= r_i + r_j`).
 ///
-/// `reach` is the contact distance `r_i + r_j`.
+/// `reach` is the contact distance `r_i + r_j` ([`Reach`], or a scalar
+/// known exactly). The overlap is [`Scalar::pair_overlap`]: compensated in
+/// `f32`, `reach - dist` otherwise.
 ///
 /// ```
 /// use swirl_kernel::{Vec2, contact::{bead_bead, NormalLaw}};
@@ -64,9 +105,10 @@ pub fn bead_bead<S: Scalar>(
     p_j: Vec2<S>,
     v_i: Vec2<S>,
     v_j: Vec2<S>,
-    reach: S,
+    reach: impl Into<Reach<S>>,
     law: NormalLaw<S>,
 ) -> Option<Vec2<S>> {
+    let Reach { sum: reach, err } = reach.into();
     let delta = p_i - p_j;
     let dist2 = delta.norm2();
     // NaN compares false, so a non-finite state never touches.
@@ -75,8 +117,12 @@ pub fn bead_bead<S: Scalar>(
         return None;
     }
     let dist = dist2.sqrt();
+    // The rounded test above only preselects: the overlap decides.
+    let overlap = S::pair_overlap(p_i, p_j, delta, dist, reach, err);
+    if overlap <= S::ZERO {
+        return None;
+    }
     let n = unit_or_x(delta, dist);
-    let overlap = reach - dist;
     // Approaching (v_i - v_j against n) increases the overlap.
     let overlap_rate = -(v_i - v_j).dot(n);
     Some(n.scale(law.force(overlap, overlap_rate)))
@@ -142,8 +188,13 @@ pub fn bead_wall<S: Scalar>(
         return None;
     }
     let dist = dist2.sqrt();
+    // The rounded test above only preselects: the compensated overlap
+    // decides (NaN goes on, so that a non-finite state is reported).
+    let overlap = S::wall_overlap(p.x, p.y, dist, radius, plate_radius);
+    if overlap <= S::ZERO {
+        return None;
+    }
     let n = unit_or_x(p, dist);
-    let overlap = dist - free;
     let v_n = v.dot(n);
     let f_n = law.normal.force(overlap, v_n);
     let normal = n.scale(-f_n);

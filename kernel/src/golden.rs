@@ -38,8 +38,8 @@ pub const SPEED: f64 = 15.0;
 /// changes any bit of the trajectory changes these; update them only on
 /// purpose (and say why in the commit).
 pub const GOLDEN: [(&str, u64); 4] = [
-    ("f32", 0xb985_0959_c74e_4d43),
-    ("f64", 0xf7ea_6591_4b64_28dd),
+    ("f32", 0x81c1_639d_bd4e_52c4),
+    ("f64", 0x7840_4856_4e2c_f6c1),
     ("I16F48", 0xac1b_bb00_9188_b231),
     ("I32F32", 0xb10d_611c_740f_3f72),
 ];

@@ -37,6 +37,7 @@ mod fixed;
 pub mod golden;
 pub mod grid;
 mod observe;
+mod overlap;
 pub mod params;
 mod place;
 mod scalar;

@@ -11,6 +11,7 @@
 //! `libm` gives the same bits on every target (x86, Cortex-M, WASM), which is
 //! what the kernel's determinism promise rests on.
 
+use crate::Vec2;
 use core::fmt::Debug;
 use core::ops::{Add, AddAssign, Div, Mul, Neg, Sub, SubAssign};
 
@@ -94,6 +95,36 @@ pub trait Scalar:
     fn hypot(x: Self, y: Self) -> Self {
         (x * x + y * y).sqrt()
     }
+    /// Overlap `sqrt(x² + y²) - (plate - radius)` of a bead of `radius` at
+    /// `(x, y)` with the wall of radius `plate`, given `dist`, the rounded
+    /// `sqrt(x² + y²)`. The default subtracts, `dist - (plate - radius)`
+    /// (exact in fixed point up to `dist`'s own truncation); the floats
+    /// override it with a compensated form whose error is a few units of
+    /// roundoff of the overlap itself rather than of `plate` (see
+    /// `overlap.rs`).
+    #[inline]
+    fn wall_overlap(x: Self, y: Self, dist: Self, radius: Self, plate: Self) -> Self {
+        let _ = (x, y);
+        dist - (plate - radius)
+    }
+    /// Overlap `(reach + reach_err) - |p_i - p_j|` of two beads, given the
+    /// rounded `delta = p_i - p_j` and `dist = |delta|`; `reach_err` is the
+    /// rounding error of the contact distance `reach = r_i + r_j` (see
+    /// [`Reach`](crate::contact::Reach)). Must give the same bits with the
+    /// beads swapped. The default is `reach - dist`; `f32` overrides it
+    /// with a compensated form (see `overlap.rs`).
+    #[inline]
+    fn pair_overlap(
+        p_i: Vec2<Self>,
+        p_j: Vec2<Self>,
+        delta: Vec2<Self>,
+        dist: Self,
+        reach: Self,
+        reach_err: Self,
+    ) -> Self {
+        let _ = (p_i, p_j, delta, reach_err);
+        reach - dist
+    }
 }
 
 /// `floor(x)` clamped into `0..len`: below 1 (negatives and NaN too) maps to
@@ -144,6 +175,10 @@ impl Scalar for f64 {
     fn floor_index(self, len: usize) -> usize {
         clamp_index!(self, len)
     }
+    #[inline]
+    fn wall_overlap(x: Self, y: Self, dist: Self, radius: Self, plate: Self) -> Self {
+        crate::overlap::wall_overlap_f64(x, y, dist, radius, plate)
+    }
 }
 
 impl Scalar for f32 {
@@ -178,6 +213,21 @@ impl Scalar for f32 {
     #[inline]
     fn floor_index(self, len: usize) -> usize {
         clamp_index!(self, len)
+    }
+    #[inline]
+    fn wall_overlap(x: Self, y: Self, dist: Self, radius: Self, plate: Self) -> Self {
+        crate::overlap::wall_overlap_f32(x, y, dist, radius, plate)
+    }
+    #[inline]
+    fn pair_overlap(
+        p_i: Vec2<Self>,
+        p_j: Vec2<Self>,
+        delta: Vec2<Self>,
+        dist: Self,
+        reach: Self,
+        reach_err: Self,
+    ) -> Self {
+        crate::overlap::pair_overlap_f32(p_i, p_j, delta, dist, reach, reach_err)
     }
 }
 

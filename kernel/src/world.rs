@@ -411,6 +411,32 @@ impl<S: Scalar, const N: usize> World<S, N> {
         })
     }
 
+    /// The plate radius the wall contacts use, in physical units: `R / d`
+    /// rounded to `S`, times `d` (equal to `params().plate_radius` up to
+    /// that rounding).
+    ///
+    /// ```
+    /// use swirl_kernel::{Params, World};
+    /// let p = Params { plate_radius: 6.9, ..Params::default() };
+    /// let w = World::<f32, 8>::new(&p)?;
+    /// assert!((w.plate_radius() - 6.9).abs() < 1e-6);
+    /// # Ok::<(), swirl_kernel::Error>(())
+    /// ```
+    pub fn plate_radius(&self) -> f64 {
+        self.plate_radius.to_f64() * self.resolved.params.bead_radius
+    }
+
+    /// Bead `i`'s radius as the contact laws use it, in physical units
+    /// (`r_i / d` rounded to `S`, times `d`); [`bead`](Self::bead) reports
+    /// the radius it was given.
+    pub fn contact_radius(&self, i: usize) -> Option<f64> {
+        if i >= self.len {
+            return None;
+        }
+        let s = self.kinds.get(*self.species.get(i)? as usize)?;
+        Some(s.radius.to_f64() * self.resolved.params.bead_radius)
+    }
+
     /// Bead `i`'s position in the lab frame: plate frame plus the plate
     /// offset `A (cos w t, sin w t)` (physical units).
     pub fn lab_position(&self, i: usize) -> Option<[f64; 2]> {

@@ -224,11 +224,23 @@ pub fn check<S: Scalar, const N: usize>(
             continue;
         }
         world.reevaluate_forces();
-        let state = bodies(&world);
+        // The reference evaluates the kernel's own geometry: plate and bead
+        // radii as rounded into `S`. (In `f32` that rounding moves the wall
+        // by up to half an ulp of `R`, 1e-4 of a typical overlap: part of
+        // representing the inputs, not of the contact arithmetic measured
+        // here; the horizon and statistics checks see it.)
+        let mut state = bodies(&world);
+        for (i, b) in state.iter_mut().enumerate() {
+            b.radius = world.contact_radius(i).unwrap_or(b.radius);
+        }
+        let geometry = Params {
+            plate_radius: world.plate_radius(),
+            ..*params
+        };
         let r_max = state.iter().map(|b| b.radius).fold(0.0, f64::max);
-        let band = 8.0 * unit_roundoff * (params.plate_radius + 2.0 * r_max);
+        let band = 8.0 * unit_roundoff * (geometry.plate_radius + 2.0 * r_max);
         st.touching_band = st.touching_band.max(band);
-        let reference = Reference::new(params, state.clone()).at_step(world.steps());
+        let reference = Reference::new(&geometry, state.clone()).at_step(world.steps());
         let mut theirs = ContactMap::new();
         let mut overlap = BTreeMap::new();
         for ct in reference.contacts() {
@@ -284,7 +296,7 @@ pub fn check<S: Scalar, const N: usize>(
         for k in ours.keys().filter(|k| !theirs.contains_key(k)) {
             let (i, partner) = *k;
             let gap = match partner {
-                Partner::Wall => params.plate_radius - state[i].radius - norm(state[i].pos),
+                Partner::Wall => geometry.plate_radius - state[i].radius - norm(state[i].pos),
                 Partner::Bead(j) => {
                     diff(state[i].pos, state[j].pos) - state[i].radius - state[j].radius
                 }

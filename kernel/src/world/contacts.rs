@@ -2,7 +2,7 @@
 //! the cell list, and every wall contact, with its force.
 
 use super::{Species, World};
-use crate::contact::{NormalLaw, bead_bead, bead_wall};
+use crate::contact::{NormalLaw, Reach, bead_bead, bead_wall};
 use crate::grid::{BACKGROUND, Grid};
 use crate::{MAX_SPECIES, Scalar, Vec2};
 
@@ -71,7 +71,7 @@ impl<S: Scalar, const N: usize> Contacts<'_, S, N> {
                 .unwrap_or_default()
         };
         let bb_law = law_of(BACKGROUND, BACKGROUND);
-        let bb_reach = self.radius(BACKGROUND) + self.radius(BACKGROUND);
+        let bb_reach = Reach::new(self.radius(BACKGROUND), self.radius(BACKGROUND));
         self.grid
             .for_each_pair(pos, species, self.reach_cells, |i, j, both_background| {
                 let (Some(&pi), Some(&pj)) = (pos.get(i), pos.get(j)) else {
@@ -82,10 +82,10 @@ impl<S: Scalar, const N: usize> Contacts<'_, S, N> {
                 } else {
                     let si = species.get(i).copied().unwrap_or(BACKGROUND);
                     let sj = species.get(j).copied().unwrap_or(BACKGROUND);
-                    (self.radius(si) + self.radius(sj), law_of(si, sj))
+                    (Reach::new(self.radius(si), self.radius(sj)), law_of(si, sj))
                 };
                 // Cheap rejection before the velocities are touched.
-                let near = (pi - pj).norm2() < reach * reach;
+                let near = (pi - pj).norm2() < reach.sum * reach.sum;
                 if !near {
                     return;
                 }
