@@ -1,22 +1,29 @@
 //! A completed two-body collision in the world (velocity Verlet, unclamped
-//! spring-dashpot) never gains kinetic energy of relative motion.
+//! spring-dashpot) with `eps < 1` never gains kinetic energy of relative
+//! motion when the step resolves it; and never gains more than the
+//! discretisation's bound when it does not.
 //!
 //! What is exactly true: in continuous time `dE/dt = -gamma xi_dot² <= 0`,
-//! so any `eps < 1` loses energy. The discrete step is not exact: the
-//! contact starts and ends between steps and the normal is sampled, which
-//! moves the rebound either way; at `n = 10` steps per contact an
-//! oblique `eps = 0.9889` collision gained 0.037 % (this target found it)
-//! and `eps = 0.999` up to 1.9 % (docs/robustness.md,
-//! `kernel/tests/properties.rs`). So this target checks `eps <= 0.95`,
-//! where the worst rebound seen at `n = 10` keeps 0.9933 of the energy. Head-on and oblique, equal and unequal
-//! beads, any entry phase, every scalar type (fixed-point: up to the drift
-//! its rounding of each kick allows; `Q32_32` at fine time steps and slow
-//! grazing contacts does gain that much, ~0.1 %).
+//! so any `eps < 1` loses energy. The discrete step starts and ends the
+//! contact between steps, which moves the rebound either way by up to
+//! `DISCRETE_COLLISION_GAIN / n²` of the normal energy (`n` the pair's
+//! steps per contact; measured 3.71 / n², bound 6 / n²). So: when
+//! `collisions_dissipate(eps, n)` (the dashpot's loss `1 - eps²` exceeds
+//! that), the energy after is at most the energy before; otherwise (`eps`
+//! up to 1, coarse steps) at most `1 + 6 / n²` times it. Head-on and
+//! oblique, equal and unequal beads, any entry phase, 10..200 steps per
+//! contact, every scalar type (fixed-point: plus the drift its rounding of
+//! each kick allows; `Q32_32` at fine time steps and slow grazing contacts
+//! does gain that much, ~0.1 %). The first version of this target, with a
+//! bare `eps <= 0.99`, found the gain (docs/robustness.md).
 #![no_main]
 
 use arbitrary::Arbitrary;
 use libfuzzer_sys::fuzz_target;
 use swirl_fuzz::{Probe, unit};
+use swirl_kernel::params::{
+    DISCRETE_COLLISION_GAIN, collision_rounding_gain, collisions_dissipate, contact_time,
+};
 use swirl_kernel::{Bead, Params, Q16_48, Q32_32, Stiffness, TimeStep, World};
 
 #[derive(Arbitrary, Debug)]
@@ -37,7 +44,7 @@ fn check<S: Probe>(inp: &Input) {
     let Ok(resolved) = base.validate() else {
         return;
     };
-    let eps = 0.05 + 0.90 * unit(u32::from(inp.eps) << 16);
+    let eps = (0.05 + 0.95 * unit(u32::from(inp.eps) << 16) * 1.000_1).min(1.0);
     let n_c = 10.0 + 190.0 * unit(u32::from(inp.steps_per_contact) << 16);
     let params = Params {
         plate_radius: 100.0 * base.bead_radius,
@@ -87,6 +94,22 @@ fn check<S: Probe>(inp: &Input) {
             dp[0] * dv[0] + dp[1] * dv[1],
         )
     };
+    // The pair's own steps per contact (a lighter pair's contact is shorter).
+    let n_pair = contact_time(m_eff, resolved.stiffness, eps) / dt;
+    // Floats round every position each step: allow the drift that can
+    // cause (`f32`: up to ~1e-3 at fine steps and slow impacts).
+    let rounding = if S::FIXED {
+        0.0
+    } else {
+        let w = (resolved.stiffness / m_eff).sqrt();
+        collision_rounding_gain(S::ULP / 2.0, w, x1.hypot(y1) + reach, speed)
+    };
+    let allowed = rounding
+        + if collisions_dissipate(eps, n_pair) {
+            1.0
+        } else {
+            1.0 + DISCRETE_COLLISION_GAIN / (n_pair * n_pair)
+        };
     let (before, _, _) = ke(&world);
     // Fixed-point rounds every half kick to its quantum `q` (a velocity of
     // `q d / dt`): over `k` steps the relative velocity may drift by up to
@@ -107,8 +130,8 @@ fn check<S: Probe>(inp: &Input) {
         } else if touched && closing > 0.0 {
             let noise = m_eff * (2.0 * before / m_eff).sqrt() * quantum * k as f64;
             assert!(
-                e <= before + noise,
-                "collision gained energy: {e} > {before} (ratio {}), eps {eps}, {n_c} steps per contact",
+                e <= before * allowed + noise,
+                "collision gained energy: {e} > {before} (ratio {}, allowed {allowed}), eps {eps}, {n_pair} steps per contact",
                 e / before
             );
             return;

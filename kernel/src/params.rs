@@ -102,6 +102,56 @@ pub struct Resolved {
 /// `bead_wall`, `docs/robustness.md`).
 pub const MU_K_DT_LIMIT: f64 = 1.0 - 1.0 / 1_048_576.0;
 
+/// The largest kinetic-energy gain of one completed two-body collision that
+/// the time discretisation causes, in units of `E_n / n²`: `E_n` the normal
+/// part of the relative kinetic energy at impact, `n` the pair's steps per
+/// contact. Velocity Verlet starts and ends each contact between steps, so
+/// even an elastic collision rebounds slightly faster or slower. A scan at
+/// `eps = 1` (7 size/mass pairs, 40 impact parameters, 24 entry phases,
+/// `n` from 10 to 200) measured at most 3.71 (close to `3 pi² / 8`); this
+/// is that with a margin of 1.6 (`docs/robustness.md`).
+pub const DISCRETE_COLLISION_GAIN: f64 = 6.0;
+
+/// `true` when a collision of restitution `eps`, resolved by
+/// `steps_per_contact` steps, loses more through its dashpot (`1 - eps²` of
+/// `E_n`) than the discretisation can add
+/// ([`DISCRETE_COLLISION_GAIN`]` / n²` of it): such a collision never gains
+/// kinetic energy (fuzz target `collision`). Otherwise it gains at most
+/// `DISCRETE_COLLISION_GAIN / n²` of `E_n`.
+///
+/// ```
+/// use swirl_kernel::params::collisions_dissipate;
+/// assert!(collisions_dissipate(0.96, 50.0)); // the paper's eps, default resolution
+/// assert!(collisions_dissipate(0.998, 50.0));
+/// assert!(!collisions_dissipate(0.999, 50.0)); // needs 55 steps per contact
+/// assert!(!collisions_dissipate(1.0, 1000.0)); // elastic: no margin at all
+/// ```
+pub fn collisions_dissipate(eps: f64, steps_per_contact: f64) -> bool {
+    1.0 - eps * eps >= DISCRETE_COLLISION_GAIN / (steps_per_contact * steps_per_contact)
+        && eps < 1.0
+}
+
+/// Bound on the relative kinetic-energy change of one two-body collision
+/// that rounding positions to a relative `unit_roundoff` can cause, for
+/// beads within `extent` of the origin meeting at relative speed `speed`
+/// with `w = sqrt(k / m_eff)` (any consistent units). Each step rounds
+/// every coordinate by up to `u |x|`, which moves the overlap by up to `2
+/// sqrt(2) u |x|`; over the contact (`pi / w`) the relative speed then
+/// drifts by up to `2 sqrt(2) pi w u |x|`, the energy by twice that
+/// relative to `speed`. Returned with a margin of 2: `8 sqrt(2) pi w u |x|
+/// / speed`. For `f32` near the origin at 150 steps per contact and slow
+/// impacts this is ~1e-3 (the `collision` fuzz target met 9e-4); for `f64`
+/// it is 1e-12 or less.
+///
+/// ```
+/// use swirl_kernel::params::collision_rounding_gain;
+/// let g = collision_rounding_gain(f32::EPSILON as f64 / 2.0, 100.0, 2.0, 1.0);
+/// assert!(g > 1e-4 && g < 1e-3);
+/// ```
+pub fn collision_rounding_gain(unit_roundoff: f64, w: f64, extent: f64, speed: f64) -> f64 {
+    8.0 * core::f64::consts::SQRT_2 * PI * w * unit_roundoff * extent / speed
+}
+
 fn finite(name: &'static str, value: f64) -> Result<f64, Error> {
     if value.is_finite() {
         Ok(value)

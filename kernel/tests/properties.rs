@@ -7,16 +7,20 @@
 //! - Wall friction `min(mu_k m |v_t|, mu_C |F_n|)`: opposes `v_t`, never
 //!   reverses it within one step.
 //! - Cell list: exactly the brute-force contact set.
-//! - A completed two-body collision with `eps <= 0.95` never gains kinetic
-//!   energy of relative motion (continuous time: `dE/dt = -gamma xi_dot²`;
-//!   the discrete step can gain closer to `eps = 1`, see below).
+//! - A completed two-body collision never gains kinetic energy of relative
+//!   motion when the step resolves its dissipation
+//!   (`params::collisions_dissipate`), and gains at most
+//!   `DISCRETE_COLLISION_GAIN / n²` when it does not (continuous time:
+//!   `dE/dt = -gamma xi_dot²`; see below).
 //! - Invalid parameters are errors, never panics; snapshots continue bit for
 //!   bit.
 
 use proptest::prelude::*;
 use swirl_kernel::contact::{NormalLaw, WallLaw, bead_bead, bead_wall};
 use swirl_kernel::grid::{BACKGROUND, Grid};
-use swirl_kernel::params::MU_K_DT_LIMIT;
+use swirl_kernel::params::{
+    DISCRETE_COLLISION_GAIN, MU_K_DT_LIMIT, collision_rounding_gain, collisions_dissipate,
+};
 use swirl_kernel::{Bead, Error, Params, Scalar, Stiffness, TimeStep, Vec2, World};
 
 /// Bit patterns, `-0` read as `+0` (`x - x` is `+0` both ways round).
@@ -116,8 +120,8 @@ proptest! {
     }
 
     #[test]
-    fn collisions_never_gain_energy(
-        eps in 0.05f64..=0.95,
+    fn resolved_collisions_never_gain_energy(
+        eps in 0.05f64..=1.0,
         n_c in 10.0f64..60.0,
         radius in 0.5f64..3.0,
         mass in 0.5f64..16.0,
@@ -125,11 +129,29 @@ proptest! {
         phase in 0.0f64..3.0,
         angle in 0.0f64..std::f64::consts::TAU,
     ) {
-        for (before, after) in [
-            collide::<f64>(eps, n_c, radius, mass, impact, phase, angle),
-            collide::<f32>(eps, n_c, radius, mass, impact, phase, angle),
-        ].into_iter().flatten() {
-            prop_assert!(after <= before, "gained: {after} > {before}");
+        // The pair's steps per contact: t_c scales with sqrt(m_eff), and
+        // the time step resolves two background beads (m_eff = m/2).
+        let n_pair = n_c * (2.0 * mass / (1.0 + mass)).sqrt();
+        let discrete = if collisions_dissipate(eps, n_pair) {
+            1.0
+        } else {
+            1.0 + DISCRETE_COLLISION_GAIN / (n_pair * n_pair)
+        };
+        // Rounding of f32 positions (the beads stay within 2 reaches of
+        // the origin; `collide` runs at the plate speed).
+        let p = Params::default();
+        let m_eff = p.bead_mass * mass / (1.0 + mass);
+        let w = (p.validate().unwrap().stiffness / m_eff).sqrt();
+        let extent = 2.0 * (1.0 + radius) * p.bead_radius;
+        let u32_ = f64::from(f32::EPSILON) / 2.0;
+        let rounding = collision_rounding_gain(u32_, w, extent, p.amplitude * p.omega);
+        for (result, allowed) in [
+            (collide::<f64>(eps, n_c, radius, mass, impact, phase, angle), discrete),
+            (collide::<f32>(eps, n_c, radius, mass, impact, phase, angle), discrete + rounding),
+        ] {
+            if let Some((before, after)) = result {
+                prop_assert!(after <= before * allowed, "gained: {after} > {before} * {allowed}");
+            }
         }
     }
 
@@ -366,14 +388,12 @@ fn friction_rate_limit_has_a_rounding_margin() {
 
 /// What is, and is not, exactly true of energy in a collision. Continuous
 /// time: every `eps < 1` loses energy. The discrete step starts and ends the
-/// contact between steps and evaluates the normal at discrete points, which
-/// moves the rebound either way: head-on by up to `~2 / n³` in speed (`n`
-/// steps per contact), oblique and with unequal beads by more — at the
-/// coarsest allowed `n = 10`, `eps = 0.999` collisions gained up to 1.9 % of
-/// their kinetic energy, `eps = 0.99` up to 0.2 %, and the `collision` fuzz
-/// target found `eps = 0.9889` gaining 0.037 % (pinned here). At `eps =
-/// 0.95` the worst seen is 0.9933, hence the bound of the property above.
-/// At the default 50 steps per contact the same scans lose energy.
+/// contact between steps, which moves the rebound either way: at the
+/// coarsest allowed `n = 10`, `eps = 0.999` collisions gain up to 1.9 % of
+/// their kinetic energy, and the `collision` fuzz target found `eps =
+/// 0.9889` gaining 0.037 % (pinned here). Both are unresolved in the sense
+/// of `collisions_dissipate`, and inside its gain bound `6 / n²`; at the
+/// default 50 steps per contact, `eps = 0.999` loses energy head-on.
 #[test]
 fn near_elastic_collisions_at_coarse_steps_can_gain_a_little() {
     let head_on = |n_c: f64| {
@@ -395,6 +415,41 @@ fn near_elastic_collisions_at_coarse_steps_can_gain_a_little() {
         .expect("the collision completes");
     let gain = after / before;
     assert!(gain > 1.0 && gain < 1.002, "oblique gain {gain}");
+    assert!(!collisions_dissipate(
+        0.98889,
+        10.0145 * (2.0 * 1.1722 / 2.1722f64).sqrt()
+    ));
+}
+
+/// The measured constant behind `DISCRETE_COLLISION_GAIN`: elastic
+/// collisions (`eps = 1`) over sizes, masses, impact parameters and entry
+/// phases gain at most ~3.71 / n² of their normal energy, below the bound 6
+/// (and the gain is real: above 2 / n² at its worst).
+#[test]
+fn elastic_gain_is_second_order_and_inside_its_bound() {
+    let kinds = [(1.0, 1.0), (0.5, 1.17), (2.0, 8.0), (3.0, 0.5)];
+    for n_c in [10.0, 20.0, 40.0, 100.0] {
+        let mut worst = 0.0f64;
+        for &(radius, mass) in &kinds {
+            for i in 0..12 {
+                let impact = 0.95 * f64::from(i) / 11.0;
+                for j in 0..8 {
+                    let phase = f64::from(j) / 8.0;
+                    if let Some((before, after)) =
+                        collide::<f64>(1.0, n_c, radius, mass, impact, phase, 0.3)
+                    {
+                        let n_pair = n_c * (2.0 * mass / (1.0 + mass)).sqrt();
+                        let normal = before * (1.0 - impact * impact);
+                        worst = worst.max((after - before) / normal * n_pair * n_pair);
+                    }
+                }
+            }
+        }
+        assert!(
+            worst > 2.0 && worst < DISCRETE_COLLISION_GAIN,
+            "n {n_c}: {worst}"
+        );
+    }
 }
 
 /// A snapshot taken mid-run continues bit for bit (every scalar).
