@@ -16,10 +16,9 @@
 #![no_std]
 #![no_main]
 
-use core::convert::Infallible;
 use core::hint::black_box;
 use core::panic::PanicInfo;
-use rand_core::TryRng;
+use swirl_kernel::golden::SplitMix64;
 use swirl_kernel::{Bead, IntruderAt, Params, World};
 
 #[cfg(not(feature = "fixed"))]
@@ -29,32 +28,6 @@ type S = swirl_kernel::Fixed;
 
 /// Capacity of the checked world.
 const N: usize = 64;
-
-/// A small generator for [`World::place`].
-struct SplitMix(u64);
-
-impl TryRng for SplitMix {
-    type Error = Infallible;
-    fn try_next_u32(&mut self) -> Result<u32, Infallible> {
-        Ok((self.try_next_u64()? >> 32) as u32)
-    }
-    fn try_next_u64(&mut self) -> Result<u64, Infallible> {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        Ok(z ^ (z >> 31))
-    }
-    fn try_fill_bytes(&mut self, dst: &mut [u8]) -> Result<(), Infallible> {
-        for chunk in dst.chunks_mut(8) {
-            let bytes = self.try_next_u64()?.to_le_bytes();
-            for (d, s) in chunk.iter_mut().zip(bytes) {
-                *d = s;
-            }
-        }
-        Ok(())
-    }
-}
 
 /// Everything a firmware does with the kernel, on opaque inputs.
 fn exercise() -> u64 {
@@ -74,7 +47,7 @@ fn exercise() -> u64 {
         distance: 5.0,
         angle: 0.5,
     });
-    let mut rng = SplitMix(black_box(7));
+    let mut rng = SplitMix64::new(black_box(7));
     let background = black_box(40);
     if let Ok(mut w) = World::<S, N>::place(&p, background, &[steel], &mut rng) {
         for _ in 0..black_box(1000) {
