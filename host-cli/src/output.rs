@@ -9,6 +9,7 @@ use serde::Serialize;
 use std::fs;
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};
+use swirl_kernel::Observables;
 
 /// The time-series file name.
 pub const TIMESERIES: &str = "timeseries.csv";
@@ -61,6 +62,21 @@ pub fn number(v: f64) -> String {
     }
 }
 
+/// The observables every table starts with, in [`csv_columns`]' order:
+/// time, CM position, `r_cm`, `theta`, `w_s`, `E_CM`, `<v_r>`.
+pub fn observable_row(o: &Observables) -> [f64; 8] {
+    [
+        o.time,
+        o.cm[0],
+        o.cm[1],
+        o.r_cm,
+        o.theta_deg,
+        o.spin,
+        o.e_cm,
+        o.v_r_mean,
+    ]
+}
+
 /// Writes the samples as CSV (header line, then one row per sample; full
 /// `f64` precision, shortest round-trip form, see [`number`]).
 pub fn write_timeseries(
@@ -70,20 +86,8 @@ pub fn write_timeseries(
 ) -> io::Result<()> {
     writeln!(out, "{}", csv_columns(intruders).join(","))?;
     for s in samples {
-        let o = &s.obs;
-        let mut row = [
-            o.time,
-            o.cm[0],
-            o.cm[1],
-            o.r_cm,
-            o.theta_deg,
-            o.spin,
-            o.e_cm,
-            o.v_r_mean,
-            o.kinetic_energy,
-        ]
-        .map(number)
-        .to_vec();
+        let mut row = observable_row(&s.obs).map(number).to_vec();
+        row.push(number(s.obs.kinetic_energy));
         row.extend(s.intruders.iter().copied().map(number));
         writeln!(out, "{}", row.join(","))?;
     }

@@ -145,18 +145,8 @@ fn row(sim: &dyn Simulation, tracked: &[usize]) -> Vec<f64> {
         n += 1.0;
     }
     let n: f64 = if n > 0.0 { n } else { 1.0 };
-    let mut v = vec![
-        o.time,
-        o.cm[0],
-        o.cm[1],
-        o.r_cm,
-        o.theta_deg,
-        o.spin,
-        o.e_cm,
-        o.v_r_mean,
-        abs / n,
-        (sq / n).sqrt(),
-    ];
+    let mut v = crate::output::observable_row(&o).to_vec();
+    v.extend([abs / n, (sq / n).sqrt()]);
     v.extend(sim.intruder_distances(&o));
     for &i in tracked {
         let p = sim.bead(i).map_or([0.0, 0.0], |b| b.position);
