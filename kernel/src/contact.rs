@@ -108,7 +108,20 @@ pub fn bead_bead<S: Scalar>(
     reach: impl Into<Reach<S>>,
     law: NormalLaw<S>,
 ) -> Option<Vec2<S>> {
-    let Reach { sum: reach, err } = reach.into();
+    pair_contact(p_i, p_j, v_i, v_j, reach.into(), law).map(|(f, _)| f)
+}
+
+/// [`bead_bead`]'s force together with the overlap `xi > 0`.
+#[inline]
+pub(crate) fn pair_contact<S: Scalar>(
+    p_i: Vec2<S>,
+    p_j: Vec2<S>,
+    v_i: Vec2<S>,
+    v_j: Vec2<S>,
+    reach: Reach<S>,
+    law: NormalLaw<S>,
+) -> Option<(Vec2<S>, S)> {
+    let Reach { sum: reach, err } = reach;
     let delta = p_i - p_j;
     let dist2 = delta.norm2();
     // NaN compares false, so a non-finite state never touches.
@@ -125,7 +138,7 @@ pub fn bead_bead<S: Scalar>(
     let n = unit_or_x(delta, dist);
     // Approaching (v_i - v_j against n) increases the overlap.
     let overlap_rate = -(v_i - v_j).dot(n);
-    Some(n.scale(law.force(overlap, overlap_rate)))
+    Some((n.scale(law.force(overlap, overlap_rate)), overlap))
 }
 
 /// The wall law of one bead kind.
@@ -146,6 +159,8 @@ pub struct WallForce<S> {
     pub normal: Vec2<S>,
     /// Friction, `-min(mu_k m |v_t|, mu_C |F_n|) v_t / |v_t|`.
     pub friction: Vec2<S>,
+    /// The overlap `xi > 0` with the wall.
+    pub overlap: S,
 }
 
 impl<S: Scalar> WallForce<S> {
@@ -206,7 +221,11 @@ pub fn bead_wall<S: Scalar>(
     } else {
         Vec2::ZERO
     };
-    Some(WallForce { normal, friction })
+    Some(WallForce {
+        normal,
+        friction,
+        overlap,
+    })
 }
 
 #[cfg(test)]

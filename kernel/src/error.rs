@@ -170,6 +170,13 @@ pub enum StepError {
         /// The first bead found.
         bead: usize,
     },
+    /// A contact overlapped by more than [`RUNAWAY_OVERLAP`](crate::RUNAWAY_OVERLAP)
+    /// `d`: beads are passing through each other or the wall (a time step
+    /// too large for the spring, or a spring too soft for the impacts).
+    Overlap {
+        /// A bead of the deepest contact.
+        bead: usize,
+    },
 }
 
 impl fmt::Display for StepError {
@@ -182,6 +189,10 @@ impl fmt::Display for StepError {
             StepError::Runaway { bead } => write!(
                 f,
                 "bead {bead} moved more than a tenth of its radius in one step; try a smaller time step"
+            ),
+            StepError::Overlap { bead } => write!(
+                f,
+                "bead {bead} overlaps a neighbour or the wall by more than half a bead radius; try a smaller time step or a stiffer spring"
             ),
         }
     }

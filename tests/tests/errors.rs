@@ -312,3 +312,38 @@ fn step_error_non_finite() {
         "bead 0 has a non-finite position or velocity; try a smaller time step"
     );
 }
+
+/// Two beads driven into each other on a spring 1e4 times too soft sink
+/// past half a bead radius long before either moves 0.1 d in a step:
+/// `StepError::Overlap`.
+#[test]
+fn step_error_overlap() {
+    let p = base();
+    let k = p.validate().expect("params").stiffness * 1e-4;
+    let soft = Params {
+        stiffness: swirl_kernel::Stiffness::Direct(k),
+        time_step: TimeStep::Direct(1e-5),
+        ..p
+    };
+    let mut w = World::<f64, 4>::new(&soft).expect("params");
+    let (d, v) = (p.bead_radius, p.amplitude * p.omega);
+    w.add_bead(Bead::background(-1.01 * d, 0.0).moving(v, 0.0))
+        .expect("bead");
+    w.add_bead(Bead::background(1.01 * d, 0.0).moving(-v, 0.0))
+        .expect("bead");
+    let e = w.run(20_000).unwrap_err();
+    let StepError::Overlap { bead } = e else {
+        panic!("{e:?}")
+    };
+    assert!(bead < 2);
+    let gap = w.bead(1).unwrap().position[0] - w.bead(0).unwrap().position[0];
+    let overlap = (2.0 * d - gap) / d;
+    assert!(overlap > 0.5 && overlap < 0.51, "overlap {overlap} d");
+    assert_eq!(
+        e.to_string(),
+        format!(
+            "bead {bead} overlaps a neighbour or the wall by more than half a bead radius; \
+             try a smaller time step or a stiffer spring"
+        )
+    );
+}

@@ -2,7 +2,7 @@
 //! the cell list, and every wall contact, with its force.
 
 use super::{Species, World};
-use crate::contact::{NormalLaw, Reach, bead_bead, bead_wall};
+use crate::contact::{NormalLaw, Reach, bead_wall, pair_contact};
 use crate::grid::{BACKGROUND, Grid};
 use crate::{MAX_SPECIES, Scalar, Vec2};
 
@@ -59,9 +59,14 @@ impl<S: Scalar, const N: usize> Contacts<'_, S, N> {
 
     /// Calls `visit(i, partner, force_on_i)` for every contact:
     /// `partner` is `Some(j)` for bead `j` (each pair once; the force on `j`
-    /// is the exact negation) and `None` for the wall.
+    /// is the exact negation) and `None` for the wall. Returns the deepest
+    /// overlap and a bead of its contact (zero and bead 0 without contacts).
     #[inline]
-    pub(super) fn for_each(&self, mut visit: impl FnMut(usize, Option<usize>, Vec2<S>)) {
+    pub(super) fn for_each(
+        &self,
+        mut visit: impl FnMut(usize, Option<usize>, Vec2<S>),
+    ) -> (S, usize) {
+        let mut deepest = (S::ZERO, 0);
         let (pos, vel, species) = (self.pos, self.vel, self.species);
         let law_of = |si: u8, sj: u8| {
             self.pair
@@ -92,7 +97,10 @@ impl<S: Scalar, const N: usize> Contacts<'_, S, N> {
                 let (Some(&vi), Some(&vj)) = (vel.get(i), vel.get(j)) else {
                     return;
                 };
-                if let Some(f) = bead_bead(pi, pj, vi, vj, reach, law) {
+                if let Some((f, overlap)) = pair_contact(pi, pj, vi, vj, reach, law) {
+                    if overlap > deepest.0 {
+                        deepest = (overlap, i);
+                    }
                     visit(i, Some(j), f);
                 }
             });
@@ -102,8 +110,12 @@ impl<S: Scalar, const N: usize> Contacts<'_, S, N> {
                 .get(*s as usize)
                 .and_then(|k| bead_wall(*p, *v, k.radius, self.plate_radius, k.wall))
             {
+                if w.overlap > deepest.0 {
+                    deepest = (w.overlap, i);
+                }
                 visit(i, None, w.total());
             }
         }
+        deepest
     }
 }
