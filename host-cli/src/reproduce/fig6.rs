@@ -36,8 +36,8 @@ pub fn ratios(k: usize, p: f64) -> (f64, f64) {
 
 /// Ensembles per p.
 pub fn jobs(sizes: &Sizes, seed: u64) -> Vec<Job> {
-    let runs = sizes.runs(2, 3);
-    let periods = sizes.periods(1.5, 8.0);
+    let runs = sizes.runs(2, 10);
+    let periods = sizes.periods(1.5, 12.0);
     let mut v = Vec::new();
     for (k, p) in p_values(sizes).into_iter().enumerate() {
         let (dd, mm) = ratios(k, p);
