@@ -30,7 +30,8 @@ fn n_values(sizes: &Sizes) -> Vec<usize> {
     if sizes.quick {
         vec![40, 100, 160]
     } else {
-        (1..=8).map(|k| 20 * k).collect()
+        // Below 20 too: the phase lock sets in at N <= 20 for every A.
+        [5, 10, 15].into_iter().chain((1..=8).map(|k| 20 * k)).collect()
     }
 }
 
