@@ -170,11 +170,12 @@ pub enum StepError {
         /// The first bead found.
         bead: usize,
     },
-    /// A contact overlapped by more than [`RUNAWAY_OVERLAP`](crate::RUNAWAY_OVERLAP)
-    /// `d`: beads are passing through each other or the wall (a time step
-    /// too large for the spring, or a spring too soft for the impacts).
+    /// A contact overlapped by more than the smaller radius of its two
+    /// bodies (the bead's own at the wall): a centre crossed into its
+    /// partner, beads are passing through each other or the wall (a spring
+    /// too soft for the impacts, or a time step too large for it).
     Overlap {
-        /// A bead of the deepest contact.
+        /// A bead of the first such contact found.
         bead: usize,
     },
 }
@@ -192,7 +193,7 @@ impl fmt::Display for StepError {
             ),
             StepError::Overlap { bead } => write!(
                 f,
-                "bead {bead} overlaps a neighbour or the wall by more than half a bead radius; try a smaller time step or a stiffer spring"
+                "bead {bead} overlaps a neighbour or the wall by more than a radius; try a stiffer spring or a smaller time step"
             ),
         }
     }

@@ -53,9 +53,7 @@ pub use params::{Params, Resolved, Stiffness, TimeStep};
 pub use place::IntruderAt;
 pub use scalar::Scalar;
 pub use vec2::Vec2;
-pub use world::{
-    Bead, BeadState, Kind, MAX_SPECIES, RUNAWAY_DISPLACEMENT, RUNAWAY_OVERLAP, Units, World,
-};
+pub use world::{Bead, BeadState, Kind, MAX_SPECIES, RUNAWAY_DISPLACEMENT, Units, World};
 
 /// The README's code examples, compiled and run as doctests.
 #[cfg(doctest)]

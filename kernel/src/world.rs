@@ -32,11 +32,6 @@ pub const MAX_SPECIES: usize = 8;
 /// time step is too large for the forces).
 pub const RUNAWAY_DISPLACEMENT: f64 = 0.1;
 
-/// A contact overlapping by more than this many `d` (50 times the design
-/// overlap of 1 % of `d`) means beads are passing through each other or the
-/// wall: the step reports [`StepError::Overlap`].
-pub const RUNAWAY_OVERLAP: f64 = 0.5;
-
 /// What a bead is.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Kind {
@@ -169,7 +164,6 @@ pub struct World<S, const N: usize> {
     plate_radius: S,
     half: S,
     runaway: S,
-    deepest_allowed: S,
     stiffness: S,
     damping: f64,
     pub(crate) steps: u64,
@@ -213,7 +207,6 @@ impl<S: Scalar, const N: usize> World<S, N> {
             plate_radius: S::from_f64(plate),
             half: S::from_f64(0.5),
             runaway: S::from_f64(RUNAWAY_DISPLACEMENT),
-            deepest_allowed: S::from_f64(RUNAWAY_OVERLAP),
             stiffness: S::from_f64(resolved.stiffness * dt * dt / params.bead_mass),
             damping: damping_factor(params.eps),
             steps: 0,
@@ -507,14 +500,14 @@ impl<S: Scalar, const N: usize> World<S, N> {
     }
 
     /// Evaluates every contact force at the current positions and
-    /// velocities into `force`; returns the deepest overlap and a bead of
-    /// its contact.
-    fn compute_forces(&mut self) -> (S, usize) {
+    /// velocities into `force`; returns a bead of a contact that overlaps
+    /// by more than the smaller radius, if any.
+    fn compute_forces(&mut self) -> Option<usize> {
         let (contacts, force) = self.contacts();
         for f in force.iter_mut() {
             *f = Vec2::ZERO;
         }
-        let deepest = contacts.for_each(|i, partner, f| {
+        let through = contacts.for_each(|i, partner, f| {
             if let Some(fi) = force.get_mut(i) {
                 *fi += f;
             }
@@ -523,7 +516,7 @@ impl<S: Scalar, const N: usize> World<S, N> {
             }
         });
         self.forces_current = true;
-        deepest
+        through
     }
 
     /// Advances the world by one time step (velocity Verlet: half kick,
@@ -532,8 +525,8 @@ impl<S: Scalar, const N: usize> World<S, N> {
     /// Errors, after the step is complete: [`StepError::NonFinite`] if any
     /// position or velocity is no longer finite, [`StepError::Runaway`] if a
     /// bead moved more than [`RUNAWAY_DISPLACEMENT`] `d` in the step,
-    /// [`StepError::Overlap`] if a contact overlaps by more than
-    /// [`RUNAWAY_OVERLAP`] `d`.
+    /// [`StepError::Overlap`] if a contact overlaps by more than the smaller
+    /// radius of its two bodies (a bead's centre crossed into its partner).
     pub fn step(&mut self) -> Result<(), StepError> {
         if !self.forces_current {
             let _ = self.compute_forces();
@@ -553,7 +546,7 @@ impl<S: Scalar, const N: usize> World<S, N> {
         }
         self.drive.advance();
         self.steps += 1;
-        let (deepest, deep_bead) = self.compute_forces();
+        let through = self.compute_forces();
         let g = self.drive.acceleration();
         let limit = self.runaway;
         let mut bad = None;
@@ -574,8 +567,7 @@ impl<S: Scalar, const N: usize> World<S, N> {
             }
         }
         match bad {
-            None if deepest > self.deepest_allowed => Err(StepError::Overlap { bead: deep_bead }),
-            None => Ok(()),
+            None => through.map_or(Ok(()), |bead| Err(StepError::Overlap { bead })),
             Some(bead) => {
                 let finite = self.pos.get(bead).is_some_and(|p| p.is_finite())
                     && self.vel.get(bead).is_some_and(|v| v.is_finite());

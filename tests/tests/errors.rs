@@ -313,13 +313,13 @@ fn step_error_non_finite() {
     );
 }
 
-/// Two beads driven into each other on a spring 1e4 times too soft sink
-/// past half a bead radius long before either moves 0.1 d in a step:
-/// `StepError::Overlap`.
+/// Two beads driven into each other on a spring 1e5 times too soft sink
+/// past a bead radius (a centre reaches the other's surface) long before
+/// either moves 0.1 d in a step: `StepError::Overlap`.
 #[test]
 fn step_error_overlap() {
     let p = base();
-    let k = p.validate().expect("params").stiffness * 1e-4;
+    let k = p.validate().expect("params").stiffness * 1e-5;
     let soft = Params {
         stiffness: swirl_kernel::Stiffness::Direct(k),
         time_step: TimeStep::Direct(1e-5),
@@ -338,12 +338,12 @@ fn step_error_overlap() {
     assert!(bead < 2);
     let gap = w.bead(1).unwrap().position[0] - w.bead(0).unwrap().position[0];
     let overlap = (2.0 * d - gap) / d;
-    assert!(overlap > 0.5 && overlap < 0.51, "overlap {overlap} d");
+    assert!(overlap > 1.0 && overlap < 1.01, "overlap {overlap} d");
     assert_eq!(
         e.to_string(),
         format!(
-            "bead {bead} overlaps a neighbour or the wall by more than half a bead radius; \
-             try a smaller time step or a stiffer spring"
+            "bead {bead} overlaps a neighbour or the wall by more than a radius; \
+             try a stiffer spring or a smaller time step"
         )
     );
 }

@@ -59,14 +59,16 @@ impl<S: Scalar, const N: usize> Contacts<'_, S, N> {
 
     /// Calls `visit(i, partner, force_on_i)` for every contact:
     /// `partner` is `Some(j)` for bead `j` (each pair once; the force on `j`
-    /// is the exact negation) and `None` for the wall. Returns the deepest
-    /// overlap and a bead of its contact (zero and bead 0 without contacts).
+    /// is the exact negation) and `None` for the wall. Returns a bead of the
+    /// first contact whose overlap exceeds the smaller radius of the two
+    /// bodies (the bead's own radius at the wall): a centre has crossed into
+    /// its partner.
     #[inline]
     pub(super) fn for_each(
         &self,
         mut visit: impl FnMut(usize, Option<usize>, Vec2<S>),
-    ) -> (S, usize) {
-        let mut deepest = (S::ZERO, 0);
+    ) -> Option<usize> {
+        let mut through = None;
         let (pos, vel, species) = (self.pos, self.vel, self.species);
         let law_of = |si: u8, sj: u8| {
             self.pair
@@ -76,18 +78,20 @@ impl<S: Scalar, const N: usize> Contacts<'_, S, N> {
                 .unwrap_or_default()
         };
         let bb_law = law_of(BACKGROUND, BACKGROUND);
-        let bb_reach = Reach::new(self.radius(BACKGROUND), self.radius(BACKGROUND));
+        let bb_radius = self.radius(BACKGROUND);
+        let bb_reach = Reach::new(bb_radius, bb_radius);
         self.grid
             .for_each_pair(pos, species, self.reach_cells, |i, j, both_background| {
                 let (Some(&pi), Some(&pj)) = (pos.get(i), pos.get(j)) else {
                     return;
                 };
-                let (reach, law) = if both_background {
-                    (bb_reach, bb_law)
+                let (reach, law, smaller) = if both_background {
+                    (bb_reach, bb_law, bb_radius)
                 } else {
                     let si = species.get(i).copied().unwrap_or(BACKGROUND);
                     let sj = species.get(j).copied().unwrap_or(BACKGROUND);
-                    (Reach::new(self.radius(si), self.radius(sj)), law_of(si, sj))
+                    let (ri, rj) = (self.radius(si), self.radius(sj));
+                    (Reach::new(ri, rj), law_of(si, sj), ri.min(rj))
                 };
                 // Cheap rejection before the velocities are touched.
                 let near = (pi - pj).norm2() < reach.sum * reach.sum;
@@ -98,24 +102,23 @@ impl<S: Scalar, const N: usize> Contacts<'_, S, N> {
                     return;
                 };
                 if let Some((f, overlap)) = pair_contact(pi, pj, vi, vj, reach, law) {
-                    if overlap > deepest.0 {
-                        deepest = (overlap, i);
+                    if overlap > smaller && through.is_none() {
+                        through = Some(i);
                     }
                     visit(i, Some(j), f);
                 }
             });
         for (i, ((p, v), s)) in pos.iter().zip(vel).zip(species).enumerate() {
-            if let Some(w) = self
-                .kinds
-                .get(*s as usize)
-                .and_then(|k| bead_wall(*p, *v, k.radius, self.plate_radius, k.wall))
-            {
-                if w.overlap > deepest.0 {
-                    deepest = (w.overlap, i);
+            let Some(kind) = self.kinds.get(*s as usize) else {
+                continue;
+            };
+            if let Some(w) = bead_wall(*p, *v, kind.radius, self.plate_radius, kind.wall) {
+                if w.overlap > kind.radius && through.is_none() {
+                    through = Some(i);
                 }
                 visit(i, None, w.total());
             }
         }
-        deepest
+        through
     }
 }
