@@ -31,7 +31,10 @@ fn n_values(sizes: &Sizes) -> Vec<usize> {
         vec![40, 100, 160]
     } else {
         // Below 20 too: the phase lock sets in at N <= 20 for every A.
-        [5, 10, 15].into_iter().chain((1..=8).map(|k| 20 * k)).collect()
+        [5, 10, 15]
+            .into_iter()
+            .chain((1..=8).map(|k| 20 * k))
+            .collect()
     }
 }
 
