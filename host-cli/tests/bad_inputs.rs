@@ -5,9 +5,10 @@
 //! large for the forces stops the run (exit 1) with a hint to make it
 //! smaller.
 
+mod common;
+
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
-use std::process::Command;
 use swirl_host::checkpoint::Checkpoint;
 
 /// A small valid scenario; each case edits it.
@@ -277,22 +278,11 @@ const CASES: &[Case] = &[
 ];
 
 fn swirl(dir: &Path, args: &[String]) -> (i32, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_swirl"))
-        .current_dir(dir)
-        .args(args)
-        .output()
-        .expect("swirl runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
+    common::swirl_in(Some(dir), args)
 }
 
 fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("swirl-bad-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+    common::scratch("bad", name)
 }
 
 fn listing(dir: &Path) -> BTreeSet<String> {

@@ -4,26 +4,17 @@
 //! the same time series, for every scalar type; checkpoints are written
 //! atomically and carry the step count and drive direction.
 
+mod common;
+
 use std::path::{Path, PathBuf};
-use std::process::Command;
 use swirl_host::checkpoint::{self, Checkpoint};
 
 fn swirl(args: &[&str]) -> (i32, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_swirl"))
-        .args(args)
-        .output()
-        .expect("swirl runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
+    common::swirl_in(None, args)
 }
 
 fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("swirl-ckpt-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+    common::scratch("ckpt", name)
 }
 
 /// `"key": value` of a summary.json, as text.

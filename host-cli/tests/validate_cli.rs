@@ -1,17 +1,10 @@
 //! `swirl validate` bad input: one line naming the problem, exit code 2,
 //! no JSON written.
 
-use std::process::Command;
+mod common;
 
 fn swirl(args: &[&str]) -> (i32, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_swirl"))
-        .args(args)
-        .output()
-        .expect("run swirl");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
+    common::swirl_in(None, args)
 }
 
 #[test]
