@@ -47,7 +47,7 @@ impl Bench {
         let mut cmd = self.pinning.command(run.cpus, &self.exe);
         cmd.arg("worker")
             .args(["--case", &run.case.name])
-            .args(["--scalar", run.precision.name()])
+            .args(["--scalar", run.precision.label()])
             .args(["--seed", &self.seed.to_string()])
             .args(["--warmup", &run.warmup.to_string()])
             .args(["--steps", &run.steps.to_string()])

@@ -28,6 +28,7 @@ use harness::Bench;
 use pin::Pinning;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+use worker::Precision;
 
 /// Side-by-side benchmark of swirl and LAMMPS on the same swirl-plate system.
 #[derive(Debug, Parser)]
@@ -39,6 +40,12 @@ struct Cli {
     /// `swirl375`), or `none`.
     #[arg(long, default_value = "fig7,swirl375")]
     cases: String,
+    /// swirl scalars to run against LAMMPS, comma separated (`f32`, `f64`,
+    /// `fixed`); must include `f64`, the trajectory check's reference.
+    /// Always run in the order f32, f64, fixed. `--scaling` and
+    /// `--ensemble` measure f32 and f64 regardless.
+    #[arg(long, value_enum, value_delimiter = ',', default_values_t = Precision::ALL)]
+    scalars: Vec<Precision>,
     /// Interleaved repetitions of every measurement; the median is reported.
     #[arg(long, default_value_t = 5)]
     runs: usize,
@@ -128,7 +135,22 @@ fn parse_cases(list: &str) -> Result<Vec<Case>, Failure> {
         .collect()
 }
 
-fn check_options(cli: &Cli) -> Result<Vec<Case>, Failure> {
+/// The `--scalars` in run order without repeats; `f64` must be among them
+/// when there are cases to compare.
+fn parse_scalars(given: &[Precision], cases: &[Case]) -> Result<Vec<Precision>, Failure> {
+    let mut scalars = given.to_vec();
+    scalars.sort();
+    scalars.dedup();
+    if !cases.is_empty() && !scalars.contains(&Precision::F64) {
+        return Err(usage(
+            "scalars: must include f64 (the reference of the trajectory check)".into(),
+        ));
+    }
+    Ok(scalars)
+}
+
+/// The cases and scalars to compare, once every option is checked.
+fn check_options(cli: &Cli) -> Result<(Vec<Case>, Vec<Precision>), Failure> {
     if cli.runs == 0 {
         return Err(usage("runs: must be at least 1".into()));
     }
@@ -149,7 +171,9 @@ fn check_options(cli: &Cli) -> Result<Vec<Case>, Failure> {
     if cli.bead_steps == 0 {
         return Err(usage("bead-steps: must be at least 1".into()));
     }
-    parse_cases(&cli.cases)
+    let cases = parse_cases(&cli.cases)?;
+    let scalars = parse_scalars(&cli.scalars, &cases)?;
+    Ok((cases, scalars))
 }
 
 fn machine() -> String {
@@ -169,7 +193,7 @@ fn machine() -> String {
 }
 
 fn bench(cli: &Cli) -> Result<(), Failure> {
-    let cases = check_options(cli)?;
+    let (cases, scalars) = check_options(cli)?;
     let exe = std::env::current_exe()
         .map_err(|e| Failure(format!("cannot find own executable: {e}"), 1))?;
     let dir = std::env::temp_dir().join(format!("swirl-bench-{}", std::process::id()));
@@ -187,7 +211,7 @@ fn bench(cli: &Cli) -> Result<(), Failure> {
         warmup: cli.warmup,
     };
     let machine_at_start = machine();
-    let result = sections(cli, &b, &cases);
+    let result = sections(cli, &b, &cases, &scalars);
     if cli.keep_scratch {
         eprintln!("swirl-bench: scratch files kept in {}", dir.display());
     } else {
@@ -214,7 +238,12 @@ fn bench(cli: &Cli) -> Result<(), Failure> {
 }
 
 /// The markdown sections asked for, and whether the physics check passed.
-fn sections(cli: &Cli, b: &Bench, cases: &[Case]) -> Result<(String, bool), String> {
+fn sections(
+    cli: &Cli,
+    b: &Bench,
+    cases: &[Case],
+    scalars: &[Precision],
+) -> Result<(String, bool), String> {
     let mut out = Vec::new();
     let mut same_physics = true;
     if !cases.is_empty() {
@@ -229,6 +258,7 @@ fn sections(cli: &Cli, b: &Bench, cases: &[Case]) -> Result<(String, bool), Stri
             b,
             &compare::Plan {
                 cases,
+                scalars,
                 runs: cli.runs,
                 steps: cli.steps,
                 check_steps: cli.check_steps,
@@ -260,4 +290,33 @@ fn write_atomically(path: &Path, text: &str) -> Result<(), String> {
     let tmp = path.with_extension("partial");
     std::fs::write(&tmp, text).map_err(|e| format!("cannot write {}: {e}", tmp.display()))?;
     std::fs::rename(&tmp, path).map_err(|e| format!("cannot write {}: {e}", path.display()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn scalars_sorted_deduplicated_and_need_f64() {
+        let cases = [Case::fig7()];
+        let given = [Precision::Fixed, Precision::F64, Precision::Fixed];
+        assert_eq!(
+            parse_scalars(&given, &cases).ok(),
+            Some(vec![Precision::F64, Precision::Fixed])
+        );
+        assert!(parse_scalars(&[Precision::F32, Precision::Fixed], &cases).is_err());
+        assert!(parse_scalars(&[Precision::F32], &[]).is_ok());
+    }
+
+    #[test]
+    fn scalars_default_to_all_and_parse_a_list() {
+        let cli = Cli::try_parse_from(["swirl-bench"]).map_err(|e| e.to_string());
+        assert_eq!(cli.map(|c| c.scalars), Ok(Precision::ALL.to_vec()));
+        let cli = Cli::try_parse_from(["swirl-bench", "--scalars", "f32,f64"]);
+        assert_eq!(
+            cli.map(|c| c.scalars).ok(),
+            Some(vec![Precision::F32, Precision::F64])
+        );
+        assert!(Cli::try_parse_from(["swirl-bench", "--scalars", "f16"]).is_err());
+    }
 }

@@ -15,27 +15,45 @@ use std::path::PathBuf;
 use std::sync::Barrier;
 use std::thread;
 use std::time::Instant;
-use swirl_kernel::{Bead, Scalar, World};
+use swirl_kernel::{Bead, Fixed, Scalar, World};
 
 /// Stack of each world's thread: a `World<f64, 5000>` is ~0.3 MB and
 /// placement moves it a few times.
 const STACK_BYTES: usize = 64 << 20;
 
-/// The kernel's scalar types the harness measures.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+/// The kernel's scalar types the harness measures, in the order the
+/// comparison runs them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, clap::ValueEnum)]
 pub enum Precision {
     /// `f32`.
     F32,
     /// `f64`.
     F64,
+    /// The kernel's default fixed-point scalar `Fixed` (`Fx<I16F48>`).
+    Fixed,
 }
 
 impl Precision {
-    /// `"f32"` or `"f64"`.
+    /// Every scalar, in run order.
+    pub const ALL: [Precision; 3] = [Precision::F32, Precision::F64, Precision::Fixed];
+
+    /// The scalar's own name, [`Scalar::NAME`]: `"f32"`, `"f64"`,
+    /// `"I16F48"`.
     pub fn name(self) -> &'static str {
         match self {
             Precision::F32 => <f32 as Scalar>::NAME,
             Precision::F64 => <f64 as Scalar>::NAME,
+            Precision::Fixed => <Fixed as Scalar>::NAME,
+        }
+    }
+
+    /// The command-line value (`--scalar`, `--scalars`) and table label:
+    /// `"f32"`, `"f64"`, `"fixed"`.
+    pub fn label(self) -> &'static str {
+        match self {
+            Precision::F32 => "f32",
+            Precision::F64 => "f64",
+            Precision::Fixed => "fixed",
         }
     }
 }
@@ -80,6 +98,7 @@ pub fn main(args: &WorkerArgs) -> Result<(), String> {
     let sample = match args.scalar {
         Precision::F32 => by_capacity::<f32>(&case, args)?,
         Precision::F64 => by_capacity::<f64>(&case, args)?,
+        Precision::Fixed => by_capacity::<Fixed>(&case, args)?,
     };
     println!("{}", sample.to_line());
     Ok(())
@@ -267,4 +286,19 @@ fn contacts_per_bead(state: &[[f64; 4]], reach: f64) -> f64 {
         }
     }
     contacts as f64 / state.len().max(1) as f64
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::ValueEnum;
+
+    #[test]
+    fn labels_are_the_command_line_values() {
+        for p in Precision::ALL {
+            assert_eq!(Precision::from_str(p.label(), false), Ok(p));
+        }
+        assert_eq!(Precision::Fixed.name(), <Fixed as Scalar>::NAME);
+        assert!(Precision::ALL.windows(2).all(|w| w[0] < w[1]));
+    }
 }

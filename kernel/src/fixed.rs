@@ -28,7 +28,7 @@
 //!   `World::new` refuses a plate with `(2 R / d)² >= 2^15` (`R > 90 d`).
 //! - [`Q32_32`] = `Fx<I32F32>`: 31 integer bits and 32 fraction bits.
 
-use crate::Scalar;
+use crate::{Scalar, Vec2};
 use core::ops::{Add, AddAssign, Div, Mul, Neg, Sub, SubAssign};
 use fixed::types::{I16F48, I32F32};
 
@@ -66,10 +66,46 @@ pub type Q32_32 = Fx<I32F32>;
 macro_rules! fixed_scalar {
     ($F:ty, $name:literal) => {
         impl Fx<$F> {
-            /// `true` at the saturated extremes `MIN` and `MAX`.
+            /// `true` at the saturated extremes `MIN` and `MAX`: exactly
+            /// the two bit patterns whose successor (wrapping) is `MIN` or
+            /// `MIN + 1`, one test instead of two.
             #[inline]
             fn is_saturated(self) -> bool {
-                self.0 == <$F>::MAX || self.0 == <$F>::MIN
+                (self.0.to_bits() as u64).wrapping_add(1) & !1 == 1 << 63
+            }
+
+            /// `true` when either operand is saturated.
+            #[inline]
+            fn either_saturated(self, o: Self) -> bool {
+                self.is_saturated() | o.is_saturated()
+            }
+
+            /// [`Add`] where an operand is saturated or the sum overflows
+            /// (out of line: the step never gets here).
+            #[cold]
+            #[inline(never)]
+            fn add_saturated(self, o: Self) -> Self {
+                if self.is_saturated() {
+                    self
+                } else if o.is_saturated() {
+                    o
+                } else {
+                    Fx(self.0.saturating_add(o.0))
+                }
+            }
+
+            /// [`Sub`] where an operand is saturated or the difference
+            /// overflows.
+            #[cold]
+            #[inline(never)]
+            fn sub_saturated(self, o: Self) -> Self {
+                if self.is_saturated() {
+                    self
+                } else if o.is_saturated() {
+                    -o
+                } else {
+                    Fx(self.0.saturating_sub(o.0))
+                }
             }
 
             /// The saturated value of the given sign.
@@ -90,12 +126,9 @@ macro_rules! fixed_scalar {
             type Output = Self;
             #[inline]
             fn add(self, o: Self) -> Self {
-                if self.is_saturated() {
-                    self
-                } else if o.is_saturated() {
-                    o
-                } else {
-                    Fx(self.0.saturating_add(o.0))
+                match self.0.checked_add(o.0) {
+                    Some(sum) if !self.either_saturated(o) => Fx(sum),
+                    _ => self.add_saturated(o),
                 }
             }
         }
@@ -104,12 +137,9 @@ macro_rules! fixed_scalar {
             type Output = Self;
             #[inline]
             fn sub(self, o: Self) -> Self {
-                if self.is_saturated() {
-                    self
-                } else if o.is_saturated() {
-                    -o
-                } else {
-                    Fx(self.0.saturating_sub(o.0))
+                match self.0.checked_sub(o.0) {
+                    Some(diff) if !self.either_saturated(o) => Fx(diff),
+                    _ => self.sub_saturated(o),
                 }
             }
         }
@@ -135,7 +165,7 @@ macro_rules! fixed_scalar {
             /// the plate (docs/fixed-point.md).
             #[inline]
             fn mul(self, o: Self) -> Self {
-                if self.is_saturated() || o.is_saturated() {
+                if self.either_saturated(o) {
                     return self.saturated_like(o);
                 }
                 const FRAC: u32 = <$F>::FRAC_NBITS;
@@ -157,7 +187,7 @@ macro_rules! fixed_scalar {
             /// Rounds towards zero; division by zero saturates.
             #[inline]
             fn div(self, o: Self) -> Self {
-                if self.is_saturated() || o.is_saturated() {
+                if self.either_saturated(o) {
                     return self.saturated_like(o);
                 }
                 match self.0.checked_div(o.0) {
@@ -209,9 +239,16 @@ macro_rules! fixed_scalar {
                 } else if self.0 <= <$F>::ZERO {
                     Self::ZERO
                 } else {
-                    match self.0.checked_sqrt() {
-                        Some(r) => Fx(r),
-                        None => Self::saturated(false),
+                    // The root of `bits / 2^F` is `isqrt(bits 2^F) / 2^F`,
+                    // truncated: `core`'s exact integer root, branch-light
+                    // (the `fixed` crate's own root runs a digit loop, the
+                    // step's most expensive operation). `bits 2^F < 2^(63+F)`
+                    // fits `u128`, and its root `< 2^((63+F)/2)` fits `i64`.
+                    let bits = self.0.to_bits().unsigned_abs();
+                    let root = (u128::from(bits) << <$F>::FRAC_NBITS).isqrt();
+                    match i64::try_from(root) {
+                        Ok(r) => Fx(<$F>::from_bits(r)),
+                        Err(_) => Self::saturated(false),
                     }
                 }
             }
@@ -240,6 +277,54 @@ macro_rules! fixed_scalar {
                 }
                 let (u, v) = (ax / m, ay / m);
                 m * (u * u + v * v).sqrt()
+            }
+            /// Shifts the bits, rounding ties to even: the same bits as
+            /// `self * 0.5` (a saturated value stays saturated).
+            #[inline]
+            fn half(self) -> Self {
+                if self.is_saturated() {
+                    return self;
+                }
+                let b = self.0.to_bits();
+                // b < MAX here, so b + 1 cannot overflow.
+                Fx(<$F>::from_bits((b + ((b >> 1) & 1)) >> 1))
+            }
+            /// Exact integer arithmetic on the bits, no saturation checks:
+            /// rejects when `|dx| >= |reach|` or `|dy| >= |reach|` (then the
+            /// rounded `dx²` alone is at least the rounded `reach²`), else
+            /// when `dx² + dy² >= reach² + 2 ulp` exactly: the rounded test
+            /// adds two products each rounded by at most half an ulp and
+            /// compares with a third, so it cannot pass there either. A
+            /// difference that overflows (or a saturated operand, whose
+            /// difference saturates) never touches either.
+            #[inline]
+            fn may_touch(p_i: Vec2<Self>, p_j: Vec2<Self>, reach: Self) -> bool {
+                let diff = |a: Self, b: Self| a.0.to_bits().overflowing_sub(b.0.to_bits());
+                let ((dx, ox), (dy, oy)) = (diff(p_i.x, p_j.x), diff(p_i.y, p_j.y));
+                let (ax, ay) = (dx.unsigned_abs(), dy.unsigned_abs());
+                let r = reach.0.to_bits().unsigned_abs();
+                if ox || oy || ax >= r || ay >= r {
+                    return false;
+                }
+                // ax, ay < r <= 2^63: each square < 2^126, no overflow.
+                let sq = |a: u64| u128::from(a) * u128::from(a);
+                sq(ax) + sq(ay) < sq(r) + (1u128 << (<$F>::FRAC_NBITS + 1))
+            }
+            /// Exact integer arithmetic on the bits, as
+            /// [`may_touch`](Scalar::may_touch): rejects when `plate <
+            /// radius` or `x² + y² <= (plate - radius)² - 2 ulp` exactly
+            /// (the rounded `|p|²` is then at least one ulp below the rounded
+            /// square of the free radius).
+            #[inline]
+            fn may_touch_wall(p: Vec2<Self>, radius: Self, plate: Self) -> bool {
+                let free = i128::from(plate.0.to_bits()) - i128::from(radius.0.to_bits());
+                let Ok(free) = u64::try_from(free) else {
+                    return false;
+                };
+                let sq = |a: u64| u128::from(a) * u128::from(a);
+                // Each square < 2^128; the two position squares <= 2^126 each.
+                let d2 = sq(p.x.0.to_bits().unsigned_abs()) + sq(p.y.0.to_bits().unsigned_abs());
+                d2 > sq(free).saturating_sub(1u128 << (<$F>::FRAC_NBITS + 1))
             }
             #[inline]
             fn floor_index(self, len: usize) -> usize {
@@ -357,5 +442,99 @@ mod tests {
         assert_eq!(Q32_32::from_f64(1.25).to_f64(), 1.25);
         assert_eq!(Q16_48::NAME, "I16F48");
         assert_eq!(Scalar::abs(Q16_48::from_f64(-2.0)).to_f64(), 2.0);
+    }
+
+    /// A small deterministic generator of raw bits.
+    fn lcg(state: &mut u64) -> u64 {
+        *state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        *state
+    }
+
+    #[test]
+    fn half_is_the_product_with_one_half() {
+        fn check<F: Copy>(q: impl Fn(i64) -> Fx<F>, half: Fx<F>)
+        where
+            Fx<F>: Scalar + PartialEq,
+        {
+            let mut s = 3;
+            let edges = [i64::MIN, i64::MIN + 1, -3, -2, -1, 0, 1, 2, 3, i64::MAX - 1];
+            let random = (0..2000).map(|_| lcg(&mut s) as i64 >> (lcg(&mut s) % 60));
+            for b in edges.into_iter().chain([i64::MAX]).chain(random) {
+                assert_eq!(q(b).half(), q(b) * half, "bits {b}");
+            }
+        }
+        check(|b| Fx(I16F48::from_bits(b)), Q16_48::from_f64(0.5));
+        check(|b| Fx(I32F32::from_bits(b)), Q32_32::from_f64(0.5));
+    }
+
+    #[test]
+    fn sqrt_truncates_like_the_fixed_crate() {
+        let mut s = 11;
+        for _ in 0..5000 {
+            let b = (lcg(&mut s) >> 1 >> (lcg(&mut s) % 62)) as i64;
+            let (x, y) = (I16F48::from_bits(b), I32F32::from_bits(b));
+            if Fx(x).is_finite() {
+                assert_eq!(Some(Fx(x).sqrt().0), x.checked_sqrt(), "I16F48 {b}");
+            }
+            if Fx(y).is_finite() {
+                assert_eq!(Some(Fx(y).sqrt().0), y.checked_sqrt(), "I32F32 {b}");
+            }
+        }
+    }
+
+    /// Pairs straddling the rounded contact test by a few ulps, and pairs
+    /// far from it: the exact preselection never rejects a pair the rounded
+    /// test accepts, and does reject the far ones.
+    #[test]
+    fn preselections_keep_every_pair_the_rounded_tests_keep() {
+        let q = |b: i64| Fx(I16F48::from_bits(b));
+        let v = |x: i64, y: i64| Vec2::new(q(x), q(y));
+        let mut s = 5;
+        let (mut kept, mut rejected) = (0, 0);
+        for _ in 0..20000 {
+            // A reach of 0.5..4 and a direction; a distance within +-8 ulp
+            // (of the squared distance) of it, or well off.
+            let reach = q((1 << 47) + (lcg(&mut s) >> 14) as i64);
+            let r = reach.to_f64();
+            let angle = (lcg(&mut s) >> 11) as f64 / (1u64 << 53) as f64 * core::f64::consts::TAU;
+            let off = if lcg(&mut s).is_multiple_of(4) {
+                1e-3
+            } else {
+                1e-14
+            };
+            let dist = r + off * (((lcg(&mut s) % 17) as f64) - 8.0);
+            let at = |c: f64| (c * (1u64 << 48) as f64) as i64;
+            let base = v(at(1.5), at(-2.25));
+            let other = v(
+                base.x.0.to_bits() + at(dist * libm::cos(angle)),
+                base.y.0.to_bits() + at(dist * libm::sin(angle)),
+            );
+            let rounded = (base - other).norm2() < reach * reach;
+            let exact = Q16_48::may_touch(base, other, reach);
+            assert!(
+                exact || !rounded,
+                "rejected a touching pair at {dist} for {r}"
+            );
+            if exact {
+                kept += 1
+            } else {
+                rejected += 1
+            }
+            // The wall: a bead of radius 1 on a plate whose free radius is `dist` off.
+            let plate = q(reach.0.to_bits() + (1 << 48) + at(dist - r));
+            let (p, one) = (other - base, Q16_48::ONE);
+            let free = plate - one;
+            let rounded = p.norm2() > free * free && free >= Q16_48::ZERO;
+            assert!(
+                Q16_48::may_touch_wall(p, one, plate) || !rounded,
+                "wall at {dist}"
+            );
+        }
+        assert!(
+            kept > 1000 && rejected > 1000,
+            "{kept} kept, {rejected} rejected"
+        );
     }
 }

@@ -125,6 +125,31 @@ pub trait Scalar:
         let _ = (p_i, p_j, delta, reach_err);
         reach - dist
     }
+    /// `self / 2`, rounded as `self * 0.5` rounds (exact in floats; ties to
+    /// even in fixed point, which overrides it to shift the bits instead of
+    /// multiplying). Used by the half kicks.
+    fn half(self) -> Self;
+    /// Preselection of a pair for [`bead_bead`](crate::contact::bead_bead):
+    /// `false` only where its own test `(p_i - p_j).norm2() < reach * reach`
+    /// (rounded as this type rounds) is false too, so a rejected pair never
+    /// touches. The default is that very test; fixed point overrides it with
+    /// exact integer arithmetic, which skips the saturation checks of every
+    /// operation.
+    #[inline]
+    fn may_touch(p_i: Vec2<Self>, p_j: Vec2<Self>, reach: Self) -> bool {
+        (p_i - p_j).norm2() < reach * reach
+    }
+    /// Preselection of a bead of `radius` at `p` for
+    /// [`bead_wall`](crate::contact::bead_wall) with a plate of radius
+    /// `plate`: `false` only where its own test (`|p|² > (plate - radius)²`
+    /// and `plate >= radius`, rounded as this type rounds) is false too. The
+    /// default is that very test; fixed point overrides it as
+    /// [`may_touch`](Scalar::may_touch).
+    #[inline]
+    fn may_touch_wall(p: Vec2<Self>, radius: Self, plate: Self) -> bool {
+        let free = plate - radius;
+        p.norm2() > free * free && free >= Self::ZERO
+    }
 }
 
 /// `floor(x)` clamped into `0..len`: below 1 (negatives and NaN too) maps to
@@ -146,6 +171,11 @@ impl Scalar for f64 {
     const ZERO: Self = 0.0;
     const ONE: Self = 1.0;
     const NAME: &'static str = "f64";
+
+    #[inline]
+    fn half(self) -> Self {
+        self * 0.5
+    }
 
     #[inline]
     fn from_f64(x: f64) -> Self {
@@ -185,6 +215,11 @@ impl Scalar for f32 {
     const ZERO: Self = 0.0;
     const ONE: Self = 1.0;
     const NAME: &'static str = "f32";
+
+    #[inline]
+    fn half(self) -> Self {
+        self * 0.5
+    }
 
     #[inline]
     fn from_f64(x: f64) -> Self {

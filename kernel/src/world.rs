@@ -162,7 +162,6 @@ pub struct World<S, const N: usize> {
     grid: Grid<S, N>,
     pub(crate) drive: Drive<S>,
     plate_radius: S,
-    half: S,
     runaway: S,
     stiffness: S,
     damping: f64,
@@ -205,7 +204,6 @@ impl<S: Scalar, const N: usize> World<S, N> {
                 params.amplitude * params.omega * params.omega * dt * dt / d,
             ),
             plate_radius: S::from_f64(plate),
-            half: S::from_f64(0.5),
             runaway: S::from_f64(RUNAWAY_DISPLACEMENT),
             stiffness: S::from_f64(resolved.stiffness * dt * dt / params.bead_mass),
             damping: damping_factor(params.eps),
@@ -531,7 +529,16 @@ impl<S: Scalar, const N: usize> World<S, N> {
         if !self.forces_current {
             let _ = self.compute_forces();
         }
-        let (g, half) = (self.drive.acceleration(), self.half);
+        let inv_mass = self.inv_mass;
+        // Half a kick, `(F / m + g) / 2`; `F / m` is `F` itself for the
+        // background's mass unit (bit for bit: `x * 1 = x`), which spares
+        // fixed point a product per component.
+        let kick = |f: Vec2<S>, s: u8, g: Vec2<S>| {
+            let inv_m = inv_mass.get(s as usize).copied().unwrap_or(S::ZERO);
+            let a = if inv_m == S::ONE { f } else { f.scale(inv_m) } + g;
+            Vec2::new(a.x.half(), a.y.half())
+        };
+        let g = self.drive.acceleration();
         for (((p, v), f), s) in self
             .pos
             .iter_mut()
@@ -540,8 +547,7 @@ impl<S: Scalar, const N: usize> World<S, N> {
             .zip(self.species.iter())
             .take(self.len)
         {
-            let inv_m = self.inv_mass.get(*s as usize).copied().unwrap_or(S::ZERO);
-            *v += (f.scale(inv_m) + g).scale(half);
+            *v += kick(*f, *s, g);
             *p += *v;
         }
         self.drive.advance();
@@ -558,8 +564,7 @@ impl<S: Scalar, const N: usize> World<S, N> {
             .take(self.len)
             .enumerate()
         {
-            let inv_m = self.inv_mass.get(*s as usize).copied().unwrap_or(S::ZERO);
-            *v += (f.scale(inv_m) + g).scale(half);
+            *v += kick(*f, *s, g);
             // NaN fails both comparisons: this catches non-finite values too.
             let bounded = v.x.abs() <= limit && v.y.abs() <= limit;
             if !bounded && bad.is_none() {

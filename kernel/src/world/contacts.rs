@@ -57,6 +57,53 @@ impl<S: Scalar, const N: usize> Contacts<'_, S, N> {
         self.kinds.get(s as usize).map_or(S::ONE, |k| k.radius)
     }
 
+    /// The law, reach and smaller radius of the pair of species `si`, `sj`.
+    fn pair_of(&self, si: u8, sj: u8) -> (NormalLaw<S>, Reach<S>, S) {
+        let law = self
+            .pair
+            .get(si as usize)
+            .and_then(|row| row.get(sj as usize))
+            .copied()
+            .unwrap_or_default();
+        let (ri, rj) = (self.radius(si), self.radius(sj));
+        (law, Reach::new(ri, rj), ri.min(rj))
+    }
+
+    /// Evaluates the candidate pair `(i, j)` and calls `visit` if it
+    /// touches, noting `i` in `through` if their overlap exceeds the smaller
+    /// radius. Kept out of line: the candidate sweep inlines only the cheap
+    /// preselection, where most candidates stop.
+    #[inline(never)]
+    fn touch(
+        &self,
+        (i, j): (usize, usize),
+        both_background: bool,
+        through: &mut Option<usize>,
+        visit: &mut impl FnMut(usize, Option<usize>, Vec2<S>),
+    ) {
+        let (si, sj) = if both_background {
+            (BACKGROUND, BACKGROUND)
+        } else {
+            let of = |k: usize| self.species.get(k).copied().unwrap_or(BACKGROUND);
+            (of(i), of(j))
+        };
+        let (law, reach, smaller) = self.pair_of(si, sj);
+        let (Some(&pi), Some(&pj), Some(&vi), Some(&vj)) = (
+            self.pos.get(i),
+            self.pos.get(j),
+            self.vel.get(i),
+            self.vel.get(j),
+        ) else {
+            return;
+        };
+        if let Some((f, overlap)) = pair_contact(pi, pj, vi, vj, reach, law) {
+            if overlap > smaller && through.is_none() {
+                *through = Some(i);
+            }
+            visit(i, Some(j), f);
+        }
+    }
+
     /// Calls `visit(i, partner, force_on_i)` for every contact:
     /// `partner` is `Some(j)` for bead `j` (each pair once; the force on `j`
     /// is the exact negation) and `None` for the wall. Returns a bead of the
@@ -70,48 +117,27 @@ impl<S: Scalar, const N: usize> Contacts<'_, S, N> {
     ) -> Option<usize> {
         let mut through = None;
         let (pos, vel, species) = (self.pos, self.vel, self.species);
-        let law_of = |si: u8, sj: u8| {
-            self.pair
-                .get(si as usize)
-                .and_then(|row| row.get(sj as usize))
-                .copied()
-                .unwrap_or_default()
-        };
-        let bb_law = law_of(BACKGROUND, BACKGROUND);
-        let bb_radius = self.radius(BACKGROUND);
-        let bb_reach = Reach::new(bb_radius, bb_radius);
+        let bb_reach = Reach::new(self.radius(BACKGROUND), self.radius(BACKGROUND)).sum;
         self.grid
             .for_each_pair(pos, species, self.reach_cells, |i, j, both_background| {
-                let (Some(&pi), Some(&pj)) = (pos.get(i), pos.get(j)) else {
-                    return;
-                };
-                let (reach, law, smaller) = if both_background {
-                    (bb_reach, bb_law, bb_radius)
-                } else {
-                    let si = species.get(i).copied().unwrap_or(BACKGROUND);
-                    let sj = species.get(j).copied().unwrap_or(BACKGROUND);
-                    let (ri, rj) = (self.radius(si), self.radius(sj));
-                    (Reach::new(ri, rj), law_of(si, sj), ri.min(rj))
-                };
-                // Cheap rejection before the velocities are touched.
-                let near = (pi - pj).norm2() < reach.sum * reach.sum;
-                if !near {
-                    return;
-                }
-                let (Some(&vi), Some(&vj)) = (vel.get(i), vel.get(j)) else {
-                    return;
-                };
-                if let Some((f, overlap)) = pair_contact(pi, pj, vi, vj, reach, law) {
-                    if overlap > smaller && through.is_none() {
-                        through = Some(i);
+                if both_background {
+                    // Cheap rejection before anything else is loaded.
+                    let (Some(&pi), Some(&pj)) = (pos.get(i), pos.get(j)) else {
+                        return;
+                    };
+                    if !S::may_touch(pi, pj, bb_reach) {
+                        return;
                     }
-                    visit(i, Some(j), f);
                 }
+                self.touch((i, j), both_background, &mut through, &mut visit);
             });
         for (i, ((p, v), s)) in pos.iter().zip(vel).zip(species).enumerate() {
             let Some(kind) = self.kinds.get(*s as usize) else {
                 continue;
             };
+            if !S::may_touch_wall(*p, kind.radius, self.plate_radius) {
+                continue;
+            }
             if let Some(w) = bead_wall(*p, *v, kind.radius, self.plate_radius, kind.wall) {
                 if w.overlap > kind.radius && through.is_none() {
                     through = Some(i);
