@@ -294,16 +294,20 @@ macro_rules! fixed_scalar {
             /// rounded `dx²` alone is at least the rounded `reach²`), else
             /// when `dx² + dy² >= reach² + 2 ulp` exactly: the rounded test
             /// adds two products each rounded by at most half an ulp and
-            /// compares with a third, so it cannot pass there either. A
-            /// difference that overflows (or a saturated operand, whose
-            /// difference saturates) never touches either.
+            /// compares with a third, so it cannot pass there either.
             #[inline]
             fn may_touch(p_i: Vec2<Self>, p_j: Vec2<Self>, reach: Self) -> bool {
-                let diff = |a: Self, b: Self| a.0.to_bits().overflowing_sub(b.0.to_bits());
-                let ((dx, ox), (dy, oy)) = (diff(p_i.x, p_j.x), diff(p_i.y, p_j.y));
-                let (ax, ay) = (dx.unsigned_abs(), dy.unsigned_abs());
+                // Wrapping: a difference that overflows wraps to some value;
+                // if that one passes, the rounded test (where the difference
+                // saturates) rejects the pair, so only rejections need to be
+                // exact, and a difference that fits is exact.
+                let diff = |a: Self, b: Self| a.0.to_bits().wrapping_sub(b.0.to_bits());
+                let (ax, ay) = (
+                    diff(p_i.x, p_j.x).unsigned_abs(),
+                    diff(p_i.y, p_j.y).unsigned_abs(),
+                );
                 let r = reach.0.to_bits().unsigned_abs();
-                if ox || oy || ax >= r || ay >= r {
+                if ax >= r || ay >= r {
                     return false;
                 }
                 // ax, ay < r <= 2^63: each square < 2^126, no overflow.

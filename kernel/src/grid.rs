@@ -103,7 +103,7 @@ impl<S: Scalar, const N: usize> Grid<S, N> {
     }
 
     /// Cell coordinates of a position (clamped into the grid).
-    #[inline]
+    #[inline(always)]
     fn coords(&self, p: Vec2<S>) -> (usize, usize) {
         (
             ((p.x + self.half_width) * self.inv_side).floor_index(self.dims),

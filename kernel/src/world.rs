@@ -169,6 +169,15 @@ pub struct World<S, const N: usize> {
     pub(crate) forces_current: bool,
 }
 
+/// Half a kick, `(F / m + g) / 2` (scaled units). `F / m` is `F` itself
+/// for the background's mass unit (bit for bit: `x * 1 = x`), which spares
+/// fixed point a product per component.
+#[inline(always)]
+fn half_kick<S: Scalar>(f: Vec2<S>, inv_m: S, g: Vec2<S>) -> Vec2<S> {
+    let a = if inv_m == S::ONE { f } else { f.scale(inv_m) } + g;
+    Vec2::new(a.x.half(), a.y.half())
+}
+
 impl<S: Scalar, const N: usize> World<S, N> {
     /// An empty world for the given parameters.
     ///
@@ -530,13 +539,8 @@ impl<S: Scalar, const N: usize> World<S, N> {
             let _ = self.compute_forces();
         }
         let inv_mass = self.inv_mass;
-        // Half a kick, `(F / m + g) / 2`; `F / m` is `F` itself for the
-        // background's mass unit (bit for bit: `x * 1 = x`), which spares
-        // fixed point a product per component.
         let kick = |f: Vec2<S>, s: u8, g: Vec2<S>| {
-            let inv_m = inv_mass.get(s as usize).copied().unwrap_or(S::ZERO);
-            let a = if inv_m == S::ONE { f } else { f.scale(inv_m) } + g;
-            Vec2::new(a.x.half(), a.y.half())
+            half_kick(f, inv_mass.get(s as usize).copied().unwrap_or(S::ZERO), g)
         };
         let g = self.drive.acceleration();
         for (((p, v), f), s) in self
