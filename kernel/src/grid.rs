@@ -2,10 +2,14 @@
 //!
 //! The square `[-R, R]²` around the plate is cut into `dims × dims` cells of
 //! side at least one background contact distance (`2 d`), with at most
-//! `N - 1` cells. Every step the background beads are counting-sorted into
-//! cells, row by row (O(N), no allocation, no per-cell capacity that could
-//! overflow); beads of every other species go into one extra bucket at the
-//! end. Beads that stray outside the square (overlapping the wall) are
+//! `N - 1` cells. The background beads are counting-sorted into cells, row
+//! by row (O(N), no allocation, no per-cell capacity that could overflow);
+//! beads of every other species go into one extra bucket at the end. The
+//! world re-sorts only when a bead may have moved more than the
+//! [`slack`](Grid::slack) (half the margin of the cell side over the
+//! contact reach) since the last sort: until then every pair within reach
+//! is still in neighbouring listed cells (a Verlet skin without a pair
+//! list, so no memory per bead). Beads that stray outside the square (overlapping the wall) are
 //! clamped into the edge cells, which keeps every contact within the
 //! searched neighbourhood.
 //!
@@ -123,20 +127,72 @@ impl<S: Scalar, const N: usize> Grid<S, N> {
         }
     }
 
+    /// Half the margin between the cell side and a contact reach `reach`
+    /// (scaled units, set-up only): how far every bead may move after a
+    /// rebuild before a pair within `reach` could lie outside the cells the
+    /// sweep pairs up. Zero when the cells are no wider than `reach`.
+    ///
+    /// ```
+    /// use swirl_kernel::grid::Grid;
+    /// let g = Grid::<f64, 101>::new(23.0, 2.0); // 10 cells of 4.6 per side
+    /// assert!((g.slack(2.0) - 1.3).abs() < 1e-12);
+    /// ```
+    pub fn slack(&self, reach: f64) -> f64 {
+        ((self.side() - reach) / 2.0).max(0.0)
+    }
+
     /// Counting-sorts the first `min(pos.len(), species.len(), N)` beads
     /// into buckets.
     pub fn rebuild(&mut self, pos: &[Vec2<S>], species: &[u8]) {
         let n = pos.len().min(species.len()).min(N);
-        let buckets = self.dims * self.dims + 1;
-        for s in self.start.iter_mut().take(buckets) {
-            *s = 0;
-        }
         for (i, (p, &s)) in pos.iter().zip(species).enumerate().take(n) {
             let b = self.bucket(*p, s);
             if let Some(slot) = self.bucket_of.get_mut(i) {
                 *slot = b as u16;
             }
-            if let Some(count) = self.start.get_mut(b) {
+        }
+        self.sort(n);
+    }
+
+    /// The bucket of each bead at the last rebuild (for snapshots).
+    pub(crate) fn buckets(&self) -> &[u16] {
+        self.bucket_of.get(..self.len).unwrap_or(&[])
+    }
+
+    /// Every bead's bucket slot, to be filled from a snapshot and then
+    /// checked and sorted by [`resort`](Self::resort).
+    pub(crate) fn buckets_mut(&mut self) -> &mut [u16] {
+        &mut self.bucket_of
+    }
+
+    /// Sorts the beads by the buckets written through
+    /// [`buckets_mut`](Self::buckets_mut): `false` (the list left unusable
+    /// until the next rebuild) unless every background bead of `species`
+    /// is in a cell and every other bead in the extra bucket.
+    pub(crate) fn resort(&mut self, species: &[u8]) -> bool {
+        let cells = self.dims * self.dims;
+        let n = species.len().min(N);
+        let valid = self.bucket_of.iter().zip(species).all(|(&b, &s)| {
+            let b = b as usize;
+            if s == BACKGROUND {
+                b < cells
+            } else {
+                b == cells
+            }
+        });
+        self.sort(if valid { n } else { 0 });
+        valid
+    }
+
+    /// Counting-sorts the first `n` beads by their `bucket_of`.
+    fn sort(&mut self, n: usize) {
+        let n = n.min(N);
+        let buckets = self.dims * self.dims + 1;
+        for s in self.start.iter_mut().take(buckets) {
+            *s = 0;
+        }
+        for &b in self.bucket_of.iter().take(n) {
+            if let Some(count) = self.start.get_mut(b as usize) {
                 *count = count.wrapping_add(1);
             }
         }

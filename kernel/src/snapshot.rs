@@ -6,8 +6,11 @@
 //! parameters, the species table in order, every bead's position, velocity,
 //! species and last contact force (the step reuses the forces of the
 //! previous evaluation, whose dashpot saw the half-step velocity), the drive
-//! direction and its renormalisation counter, the step count and whether
-//! the forces are current. A world read back continues bit for bit as the
+//! direction and its renormalisation counter, the step count, whether the
+//! forces are current, and the cell list as last built (each bead's bucket,
+//! and the drift bound since: the list is rebuilt only when the beads may
+//! have left their cells' reach, and the order in which forces add up
+//! follows it). A world read back continues bit for bit as the
 //! original would have (same scalar type `S`, same capacity `N`: the cell
 //! grid and so the order in which forces add up depend on `N`). Test-only
 //! faults (feature `fault-injection`) are not part of the state.
@@ -26,8 +29,9 @@
 //! | 8 | steps taken, `u64` |
 //! | 16 + 4 | drive direction `(x, y)`, steps since renormalisation `u32` |
 //! | 1 | forces current, `0` or `1` |
+//! | 1 + 8 | cell list built, `0` or `1`; drift bound since (scalar) |
 //! | 1 + 16 k | `k` species, each radius and mass (`f64`, physical units) |
-//! | 4 + 49 n | `n` beads, each `x, y, v_x, v_y, f_x, f_y` (scaled) and species `u8` |
+//! | 4 + 51 n | `n` beads, each `x, y, v_x, v_y, f_x, f_y` (scaled), species `u8` and cell-list bucket `u16` |
 //! | 8 | FNV-1a 64 of all bytes before it |
 
 use crate::params::positive;
@@ -37,19 +41,19 @@ use core::fmt;
 /// First four bytes of every state.
 pub const MAGIC: [u8; 4] = *b"SWKS";
 /// Layout version written by [`World::write_state`].
-pub const VERSION: u16 = 1;
+pub const VERSION: u16 = 2;
 
 const NAME_LEN: usize = 16;
-const FIXED_LEN: usize = 4 + 2 + NAME_LEN + 4 + 64 + 18 + 8 + 20 + 1 + 1 + 4 + 8;
+const FIXED_LEN: usize = 4 + 2 + NAME_LEN + 4 + 64 + 18 + 8 + 20 + 1 + 9 + 1 + 4 + 8;
 const KIND_LEN: usize = 16;
-const BEAD_LEN: usize = 6 * 8 + 1;
+const BEAD_LEN: usize = 6 * 8 + 1 + 2;
 
 /// Size in bytes of a state with `beads` beads and `species` species.
 ///
 /// ```
 /// use swirl_kernel::snapshot::state_size;
-/// assert_eq!(state_size(0, 1), 166);
-/// assert_eq!(state_size(2, 1) - state_size(1, 1), 49);
+/// assert_eq!(state_size(0, 1), 175);
+/// assert_eq!(state_size(2, 1) - state_size(1, 1), 51);
 /// ```
 pub const fn state_size(beads: usize, species: usize) -> usize {
     FIXED_LEN + KIND_LEN * species + BEAD_LEN * beads
@@ -323,24 +327,31 @@ impl<S: Scalar, const N: usize> World<S, N> {
         w.scalar(self.drive.dir.y);
         w.u32(self.drive.since_renormalised);
         w.u8(u8::from(self.forces_current));
+        w.u8(u8::from(self.grid_valid));
+        w.scalar(self.drift);
         w.u8(self.kinds.len() as u8);
         for k in &self.kinds {
             w.f64(k.radius_phys);
             w.f64(k.mass_phys);
         }
         w.u32(self.len as u32);
+        // A bead added since the last build has no bucket yet: 0 (the
+        // list is marked unbuilt then, and the bucket is never read).
+        let buckets = self.grid.buckets().iter().chain(core::iter::repeat(&0));
         let beads = self
             .pos
             .iter()
             .zip(&self.vel)
             .zip(&self.force)
             .zip(&self.species)
+            .zip(buckets)
             .take(self.len);
-        for (((p, v), f), s) in beads {
+        for ((((p, v), f), s), b) in beads {
             for c in [p.x, p.y, v.x, v.y, f.x, f.y] {
                 w.scalar(c);
             }
             w.u8(*s);
+            w.bytes(&b.to_le_bytes());
         }
         let body = w.at;
         let sum = fnv1a(w.out.get(..body).unwrap_or(&[]));
@@ -360,6 +371,9 @@ impl<S: Scalar, const N: usize> World<S, N> {
             if !values.unwrap_or(&[]).iter().all(|v| v.is_finite()) {
                 return Err(SnapshotError::Invalid { field });
             }
+        }
+        if !self.drift.is_finite() {
+            return Err(SnapshotError::Invalid { field: "drift" });
         }
         Ok(())
     }
@@ -422,6 +436,12 @@ impl<S: Scalar, const N: usize> World<S, N> {
                 });
             }
         };
+        world.grid_valid = match r.u8()? {
+            0 => false,
+            1 => true,
+            _ => return Err(SnapshotError::Invalid { field: "grid flag" }),
+        };
+        world.drift = r.scalar("drift")?;
         let kinds = r.u8()? as usize;
         if kinds == 0 {
             return Err(SnapshotError::Invalid { field: "species" });
@@ -448,8 +468,9 @@ impl<S: Scalar, const N: usize> World<S, N> {
             .zip(world.vel.iter_mut())
             .zip(world.force.iter_mut())
             .zip(world.species.iter_mut())
+            .zip(world.grid.buckets_mut().iter_mut())
             .take(len);
-        for (((p, v), f), s) in slots {
+        for ((((p, v), f), s), b) in slots {
             *p = r.vec2("position")?;
             *v = r.vec2("velocity")?;
             *f = r.vec2("force")?;
@@ -457,11 +478,16 @@ impl<S: Scalar, const N: usize> World<S, N> {
             if *s as usize >= world.kinds.len() {
                 return Err(SnapshotError::Invalid { field: "species" });
             }
+            *b = r.u16()?;
         }
         if r.at != body.len() {
             return Err(SnapshotError::Invalid { field: "length" });
         }
         world.len = len;
+        let species = world.species.get(..len).unwrap_or(&[]);
+        if world.grid_valid && !world.grid.resort(species) {
+            return Err(SnapshotError::Invalid { field: "cell list" });
+        }
         Ok(world)
     }
 }

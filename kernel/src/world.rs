@@ -23,6 +23,8 @@ mod contacts;
 #[cfg(feature = "fault-injection")]
 mod fault_hook;
 mod inspect;
+#[cfg(test)]
+mod lazy_grid;
 
 /// Most distinct (radius, mass) kinds of bead in one world, background
 /// included. Intruders of the same kind share an entry.
@@ -31,6 +33,10 @@ pub const MAX_SPECIES: usize = 8;
 /// A bead that moves more than this many `d` in one step is a runaway (the
 /// time step is too large for the forces).
 pub const RUNAWAY_DISPLACEMENT: f64 = 0.1;
+
+/// Allowance per step for the rounding of the drift `p + v`, relative to
+/// the plate radius (`2^-20`: eight units of roundoff of `f32` at the wall).
+const DRIFT_ROUNDING: f64 = 1.0 / 1_048_576.0;
 
 /// What a bead is.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -159,7 +165,18 @@ pub struct World<S, const N: usize> {
     reach_cells: [u8; MAX_SPECIES],
     /// Inverse mass per species, for the kicks (copied out of `kinds`).
     inv_mass: [S; MAX_SPECIES],
-    grid: Grid<S, N>,
+    pub(crate) grid: Grid<S, N>,
+    /// `false` until the cell list holds every bead (after a bead is added).
+    pub(crate) grid_valid: bool,
+    /// Bound on how far any bead has moved along `x` or `y` since the cell
+    /// list was built (scaled units): the sum over the drifts of the
+    /// largest velocity component plus [`drift_rounding`](Self::drift_rounding).
+    pub(crate) drift: S,
+    /// The cell list is rebuilt before the forces once `drift` exceeds
+    /// this: [`Grid::slack`] of the background reach, less a margin.
+    max_drift: S,
+    /// Per-drift allowance for the rounding of `p + v` (scaled units).
+    drift_rounding: S,
     pub(crate) drive: Drive<S>,
     plate_radius: S,
     runaway: S,
@@ -196,6 +213,9 @@ impl<S: Scalar, const N: usize> World<S, N> {
                 scalar: S::NAME,
             });
         }
+        let grid = Grid::new(plate, 2.0);
+        // 5 % of the slack covers the rounding of the cell coordinates.
+        let max_drift = 0.95 * grid.slack(2.0);
         let mut world = Self {
             resolved,
             len: 0,
@@ -207,7 +227,11 @@ impl<S: Scalar, const N: usize> World<S, N> {
             pair: [[NormalLaw::default(); MAX_SPECIES]; MAX_SPECIES],
             reach_cells: [1; MAX_SPECIES],
             inv_mass: [S::ZERO; MAX_SPECIES],
-            grid: Grid::new(plate, 2.0),
+            grid,
+            grid_valid: false,
+            drift: S::ZERO,
+            max_drift: S::from_f64(max_drift),
+            drift_rounding: S::from_f64(plate * DRIFT_ROUNDING),
             drive: Drive::new(
                 params.omega * dt,
                 params.amplitude * params.omega * params.omega * dt * dt / d,
@@ -322,8 +346,11 @@ impl<S: Scalar, const N: usize> World<S, N> {
             .iter()
             .map(|s| s.radius_phys / d)
             .fold(1.0, f64::max);
+        // Background beads may have drifted up to `max_drift` from the
+        // cells they are listed in.
+        let stale = self.max_drift.to_f64();
         for (reach, s) in self.reach_cells.iter_mut().zip(self.kinds.iter()) {
-            let cells = self.grid.cells_for_reach(s.radius_phys / d + r_max);
+            let cells = self.grid.cells_for_reach(s.radius_phys / d + r_max + stale);
             *reach = cells.min(u8::MAX as usize) as u8;
         }
         Ok(new as u8)
@@ -397,6 +424,7 @@ impl<S: Scalar, const N: usize> World<S, N> {
         }
         self.len = i + 1;
         self.forces_current = false;
+        self.grid_valid = false;
         Ok(i)
     }
 
@@ -543,6 +571,7 @@ impl<S: Scalar, const N: usize> World<S, N> {
             half_kick(f, inv_mass.get(s as usize).copied().unwrap_or(S::ZERO), g)
         };
         let g = self.drive.acceleration();
+        let mut fastest = S::ZERO;
         for (((p, v), f), s) in self
             .pos
             .iter_mut()
@@ -553,7 +582,10 @@ impl<S: Scalar, const N: usize> World<S, N> {
         {
             *v += kick(*f, *s, g);
             *p += *v;
+            fastest = fastest.max(v.x.abs()).max(v.y.abs());
         }
+        // NaN is dropped by `max` here; the step reports it below anyway.
+        self.drift += fastest + self.drift_rounding;
         self.drive.advance();
         self.steps += 1;
         let through = self.compute_forces();

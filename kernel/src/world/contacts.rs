@@ -19,8 +19,9 @@ pub(super) struct Contacts<'a, S, const N: usize> {
 }
 
 impl<S: Scalar, const N: usize> World<S, N> {
-    /// Rebuilds the cell list and splits the world into the contact view
-    /// and the force accumulators of its beads.
+    /// Rebuilds the cell list if a bead may have left the reach of its
+    /// listed cell (or one is missing from it), and splits the world into
+    /// the contact view and the force accumulators of its beads.
     pub(super) fn contacts(&mut self) -> (Contacts<'_, S, N>, &mut [Vec2<S>]) {
         let n = self.len;
         let Self {
@@ -32,12 +33,25 @@ impl<S: Scalar, const N: usize> World<S, N> {
             pair,
             reach_cells,
             grid,
+            grid_valid,
+            drift,
+            max_drift,
             plate_radius,
             ..
         } = self;
         let pos = pos.get(..n).unwrap_or(&[]);
         let species = species.get(..n).unwrap_or(&[]);
-        grid.rebuild(pos, species);
+        // Reused only while the drift is known to be small (a NaN drift
+        // rebuilds too).
+        let within = matches!(
+            (*drift).partial_cmp(max_drift),
+            Some(core::cmp::Ordering::Less | core::cmp::Ordering::Equal)
+        );
+        if !*grid_valid || !within {
+            grid.rebuild(pos, species);
+            *grid_valid = true;
+            *drift = S::ZERO;
+        }
         let view = Contacts {
             pos,
             vel: vel.get(..n).unwrap_or(&[]),

@@ -1,0 +1,145 @@
+//! Tests of the cell list rebuilt only when a bead may have left the reach
+//! of its listed cell: no contact is missed, the list is reused, and a
+//! snapshot carries it (the order in which forces add up follows it).
+
+use super::World;
+use crate::golden::SplitMix64;
+use crate::{Bead, IntruderAt, Params, Vec2};
+use rand_core::Rng;
+
+const N: usize = 400;
+
+/// The paper's beads and drive in a plate of `radius` cm (375 beads and a
+/// steel intruder: 71 % covered at 6.9 cm), every bead given a random
+/// velocity of up to `speed` cm/s per component, so that contacts start at
+/// once.
+fn dense(radius: f64, speed: f64) -> World<f64, N> {
+    let p = Params {
+        plate_radius: radius,
+        ..Params::default()
+    };
+    let mut rng = SplitMix64::new(42);
+    let steel = IntruderAt {
+        radius: 0.67,
+        mass: 10.04,
+        distance: 1.5,
+        angle: 0.3,
+    };
+    let placed = World::<f64, N>::place(&p, 375, &[steel], &mut rng).unwrap();
+    let mut w = World::new(&p).unwrap();
+    let mut symmetric = || ((rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0;
+    for b in (0..placed.len()).filter_map(|i| placed.bead(i)) {
+        let [x, y] = b.position;
+        let bead = if b.intruder {
+            Bead::intruder(x, y, b.radius, b.mass)
+        } else {
+            Bead::background(x, y)
+        };
+        w.add_bead(bead.moving(symmetric() * speed, symmetric() * speed))
+            .unwrap();
+    }
+    w
+}
+
+/// Contacts found by the search, and the force on every bead.
+fn contacts(w: &mut World<f64, N>) -> (usize, [Vec2<f64>; N]) {
+    let (view, _) = w.contacts();
+    let mut found = 0;
+    let mut force = [Vec2::ZERO; N];
+    view.for_each(|i, j, f| {
+        found += 1;
+        force[i] += f;
+        if let Some(j) = j {
+            force[j] -= f;
+        }
+    });
+    (found, force)
+}
+
+#[test]
+fn a_reused_cell_list_finds_every_contact() {
+    // A fast gas (9 % covered, up to 60 cm/s): beads pass each other and
+    // leave their listed cells' neighbourhoods within a few hundred steps.
+    let mut w = dense(10.0, 60.0);
+    let (mut reused, mut total) = (0, 0);
+    for _ in 0..3000 {
+        w.step().unwrap();
+        let mut fresh = w.clone();
+        fresh.grid_valid = false;
+        let (n_fresh, f_fresh) = contacts(&mut fresh);
+        let drift = w.drift;
+        let (n, f) = contacts(&mut w);
+        if w.drift == drift && drift > 0.0 {
+            reused += 1;
+        }
+        assert_eq!(n, n_fresh, "step {}", w.steps());
+        for (a, b) in f.iter().zip(&f_fresh) {
+            // The same contacts, summed in another order at most.
+            assert!(
+                (*a - *b).norm2() <= 1e-24 * (1.0 + b.norm2()),
+                "{a:?} {b:?}"
+            );
+        }
+        total += n;
+    }
+    assert!(total > 3000 * 10, "too few contacts to test: {total}");
+    assert!(
+        reused > 2500,
+        "the list was reused on {reused} of 3000 steps"
+    );
+}
+
+#[test]
+fn a_snapshot_carries_the_cell_list() {
+    let mut w = dense(6.9, 15.0);
+    w.run(1000).unwrap();
+    assert!(
+        w.grid_valid && w.drift > 0.0,
+        "the list should be stale here"
+    );
+    let mut buf = [0u8; World::<f64, N>::MAX_STATE_LEN];
+    let n = w.write_state(&mut buf).unwrap();
+    let mut back = World::<f64, N>::read_state(&buf[..n]).unwrap();
+    // The list as built 0..k steps ago, not one rebuilt from the positions.
+    let mut fresh = back.clone();
+    let len = fresh.len;
+    fresh.grid.rebuild(&fresh.pos[..len], &fresh.species[..len]);
+    assert_ne!(
+        fresh.grid.buckets(),
+        w.grid.buckets(),
+        "no bead changed cells"
+    );
+    assert_eq!(back.grid.buckets(), w.grid.buckets());
+    assert_eq!((back.grid_valid, back.drift), (w.grid_valid, w.drift));
+    for _ in 0..3000 {
+        w.step().unwrap();
+        back.step().unwrap();
+    }
+    assert_eq!(back.state_digest(), w.state_digest());
+    // A bead added since the last build: written and read as unbuilt.
+    let mut w = World::<f64, N>::new(&Params::default()).unwrap();
+    w.add_bead(Bead::background(1.0, 0.0)).unwrap();
+    w.run(10).unwrap();
+    assert!(w.grid_valid);
+    w.add_bead(Bead::background(-1.0, 0.0)).unwrap();
+    let n = w.write_state(&mut buf).unwrap();
+    assert!(!World::<f64, N>::read_state(&buf[..n]).unwrap().grid_valid);
+}
+
+#[test]
+fn a_snapshot_with_a_bead_in_the_wrong_bucket_is_rejected() {
+    let mut w = dense(6.9, 15.0);
+    w.run(10).unwrap();
+    let mut buf = [0u8; World::<f64, N>::MAX_STATE_LEN];
+    let n = w.write_state(&mut buf).unwrap();
+    // Bead 0 is the intruder: its bucket (the last two bytes of its record)
+    // must be the extra one; move it into cell 0 and fix the checksum.
+    let bead0 = n - 8 - 51 * w.len() + 49;
+    buf[bead0..bead0 + 2].copy_from_slice(&0u16.to_le_bytes());
+    let sum = crate::snapshot::fnv1a(&buf[..n - 8]);
+    buf[n - 8..n].copy_from_slice(&sum.to_le_bytes());
+    assert_eq!(
+        World::<f64, N>::read_state(&buf[..n]).err(),
+        Some(crate::snapshot::SnapshotError::Invalid { field: "cell list" })
+    );
+}
