@@ -91,17 +91,17 @@ impl<S: Scalar, const N: usize> Contacts<'_, S, N> {
     fn touch(
         &self,
         (i, j): (usize, usize),
-        both_background: bool,
+        background: Option<&(NormalLaw<S>, Reach<S>, S)>,
         through: &mut Option<usize>,
         visit: &mut impl FnMut(usize, Option<usize>, Vec2<S>),
     ) {
-        let (si, sj) = if both_background {
-            (BACKGROUND, BACKGROUND)
-        } else {
-            let of = |k: usize| self.species.get(k).copied().unwrap_or(BACKGROUND);
-            (of(i), of(j))
+        let (law, reach, smaller) = match background {
+            Some(pair) => *pair,
+            None => {
+                let of = |k: usize| self.species.get(k).copied().unwrap_or(BACKGROUND);
+                self.pair_of(of(i), of(j))
+            }
         };
-        let (law, reach, smaller) = self.pair_of(si, sj);
         let (Some(&pi), Some(&pj), Some(&vi), Some(&vj)) = (
             self.pos.get(i),
             self.pos.get(j),
@@ -131,7 +131,8 @@ impl<S: Scalar, const N: usize> Contacts<'_, S, N> {
     ) -> Option<usize> {
         let mut through = None;
         let (pos, vel, species) = (self.pos, self.vel, self.species);
-        let bb_reach = Reach::new(self.radius(BACKGROUND), self.radius(BACKGROUND)).sum;
+        let background = self.pair_of(BACKGROUND, BACKGROUND);
+        let bb_reach = background.1.sum;
         self.grid
             .for_each_pair(pos, species, self.reach_cells, |i, j, both_background| {
                 if both_background {
@@ -143,7 +144,8 @@ impl<S: Scalar, const N: usize> Contacts<'_, S, N> {
                         return;
                     }
                 }
-                self.touch((i, j), both_background, &mut through, &mut visit);
+                let pair = both_background.then_some(&background);
+                self.touch((i, j), pair, &mut through, &mut visit);
             });
         for (i, ((p, v), s)) in pos.iter().zip(vel).zip(species).enumerate() {
             let Some(kind) = self.kinds.get(*s as usize) else {
