@@ -278,6 +278,12 @@ macro_rules! fixed_scalar {
                 let (u, v) = (ax / m, ay / m);
                 m * (u * u + v * v).sqrt()
             }
+            /// `|self|` on the bits, branch-free: `saturating_abs` maps
+            /// `MIN` to `MAX` and keeps `MAX`, as the sticky negation does.
+            #[inline]
+            fn abs(self) -> Self {
+                Fx(self.0.saturating_abs())
+            }
             /// Shifts the bits, rounding ties to even: the same bits as
             /// `self * 0.5` (a saturated value stays saturated).
             #[inline]
@@ -374,6 +380,8 @@ mod tests {
         assert_eq!(max * Q16_48::ZERO, max);
         assert_eq!(-max, min);
         assert_eq!(-min, max);
+        assert_eq!(Scalar::abs(min), max);
+        assert_eq!(Scalar::abs(max), max);
         assert_eq!(one / max, max);
         assert_eq!(max.sqrt(), max);
     }
