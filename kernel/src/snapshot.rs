@@ -335,9 +335,14 @@ impl<S: Scalar, const N: usize> World<S, N> {
             w.f64(k.mass_phys);
         }
         w.u32(self.len as u32);
-        // A bead added since the last build has no bucket yet: 0 (the
-        // list is marked unbuilt then, and the bucket is never read).
-        let buckets = self.grid.buckets().iter().chain(core::iter::repeat(&0));
+        // An unbuilt list (a bead added since the last build) is written as
+        // zeros, so that equal states give equal bytes.
+        let built: &[u16] = if self.grid_valid {
+            self.grid.buckets()
+        } else {
+            &[]
+        };
+        let buckets = built.iter().chain(core::iter::repeat(&0));
         let beads = self
             .pos
             .iter()
@@ -485,7 +490,12 @@ impl<S: Scalar, const N: usize> World<S, N> {
         }
         world.len = len;
         let species = world.species.get(..len).unwrap_or(&[]);
-        if world.grid_valid && !world.grid.resort(species) {
+        let listed = if world.grid_valid {
+            world.grid.resort(species)
+        } else {
+            world.grid.buckets_mut().iter().all(|&b| b == 0)
+        };
+        if !listed {
             return Err(SnapshotError::Invalid { field: "cell list" });
         }
         Ok(world)

@@ -123,7 +123,11 @@ fn a_snapshot_carries_the_cell_list() {
     assert!(w.grid_valid);
     w.add_bead(Bead::background(-1.0, 0.0)).unwrap();
     let n = w.write_state(&mut buf).unwrap();
-    assert!(!World::<f64, N>::read_state(&buf[..n]).unwrap().grid_valid);
+    let back = World::<f64, N>::read_state(&buf[..n]).unwrap();
+    assert!(!back.grid_valid);
+    let mut again = [0u8; World::<f64, N>::MAX_STATE_LEN];
+    let m = back.write_state(&mut again).unwrap();
+    assert_eq!(buf[..n], again[..m], "equal states, equal bytes");
 }
 
 #[test]
