@@ -18,7 +18,7 @@
 //! assert_eq!(golden::expected("f64"), Some(golden::digest::<f64>().unwrap()));
 //! ```
 
-use crate::{Bead, Error, IntruderAt, Params, Scalar, StepError, World};
+use crate::{Error, IntruderAt, Params, Scalar, StepError, World};
 use core::convert::Infallible;
 use rand_core::{Rng, TryRng};
 
@@ -121,18 +121,7 @@ pub fn scene<S: Scalar>() -> Result<World<S, CAPACITY>, Error> {
         angle: 0.5,
     };
     let placed = World::<S, CAPACITY>::place(&p, BACKGROUND, &[steel], &mut rng)?;
-    let mut world = World::new(&p)?;
-    for b in (0..placed.len()).filter_map(|i| placed.bead(i)) {
-        let [x, y] = b.position;
-        let bead = if b.intruder {
-            Bead::intruder(x, y, b.radius, b.mass)
-        } else {
-            Bead::background(x, y)
-        };
-        let (vx, vy) = (symmetric(&mut rng) * SPEED, symmetric(&mut rng) * SPEED);
-        world.add_bead(bead.moving(vx, vy))?;
-    }
-    Ok(world)
+    placed.launched(|| [symmetric(&mut rng) * SPEED, symmetric(&mut rng) * SPEED])
 }
 
 /// The scene's digest after [`STEPS`] steps in scalar `S`.

@@ -178,4 +178,22 @@ impl<S: Scalar, const N: usize> World<S, N> {
             fit: best,
         })
     }
+
+    /// The same beads at the same positions in a new world, each given the
+    /// velocity `velocity()` (cm/s, plate frame), in bead order: placed
+    /// beads start at rest, test scenes want them moving.
+    pub(crate) fn launched(&self, mut velocity: impl FnMut() -> [f64; 2]) -> Result<Self, Error> {
+        let mut world = Self::new(self.params())?;
+        for b in (0..self.len()).filter_map(|i| self.bead(i)) {
+            let [x, y] = b.position;
+            let bead = if b.intruder {
+                Bead::intruder(x, y, b.radius, b.mass)
+            } else {
+                Bead::background(x, y)
+            };
+            let [vx, vy] = velocity();
+            world.add_bead(bead.moving(vx, vy))?;
+        }
+        Ok(world)
+    }
 }

@@ -26,19 +26,10 @@ fn dense(radius: f64, speed: f64) -> World<f64, N> {
         angle: 0.3,
     };
     let placed = World::<f64, N>::place(&p, 375, &[steel], &mut rng).unwrap();
-    let mut w = World::new(&p).unwrap();
     let mut symmetric = || ((rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0;
-    for b in (0..placed.len()).filter_map(|i| placed.bead(i)) {
-        let [x, y] = b.position;
-        let bead = if b.intruder {
-            Bead::intruder(x, y, b.radius, b.mass)
-        } else {
-            Bead::background(x, y)
-        };
-        w.add_bead(bead.moving(symmetric() * speed, symmetric() * speed))
-            .unwrap();
-    }
-    w
+    placed
+        .launched(|| [symmetric() * speed, symmetric() * speed])
+        .unwrap()
 }
 
 /// Contacts found by the search, and the force on every bead.
