@@ -176,6 +176,12 @@ impl Scalar for f64 {
     fn half(self) -> Self {
         self * 0.5
     }
+    /// Clears the sign bit (one instruction, no branch): the same value as
+    /// the default for every number; `-0.0` and NaN come out positive.
+    #[inline]
+    fn abs(self) -> Self {
+        libm::fabs(self)
+    }
 
     #[inline]
     fn from_f64(x: f64) -> Self {
@@ -219,6 +225,11 @@ impl Scalar for f32 {
     #[inline]
     fn half(self) -> Self {
         self * 0.5
+    }
+    /// Clears the sign bit, as for `f64`.
+    #[inline]
+    fn abs(self) -> Self {
+        libm::fabsf(self)
     }
 
     #[inline]

@@ -591,22 +591,24 @@ impl<S: Scalar, const N: usize> World<S, N> {
         let through = self.compute_forces();
         let g = self.drive.acceleration();
         let limit = self.runaway;
-        let mut bad = None;
-        for (i, ((v, f), s)) in self
+        // NaN fails both comparisons: this catches non-finite values too.
+        let bounded = |v: &Vec2<S>| v.x.abs() <= limit && v.y.abs() <= limit;
+        let mut all_bounded = true;
+        for ((v, f), s) in self
             .vel
             .iter_mut()
             .zip(self.force.iter())
             .zip(self.species.iter())
             .take(self.len)
-            .enumerate()
         {
             *v += kick(*f, *s, g);
-            // NaN fails both comparisons: this catches non-finite values too.
-            let bounded = v.x.abs() <= limit && v.y.abs() <= limit;
-            if !bounded && bad.is_none() {
-                bad = Some(i);
-            }
+            all_bounded &= bounded(v);
         }
+        let bad = if all_bounded {
+            None
+        } else {
+            self.velocities().iter().position(|v| !bounded(v))
+        };
         match bad {
             None => through.map_or(Ok(()), |bead| Err(StepError::Overlap { bead })),
             Some(bead) => {
