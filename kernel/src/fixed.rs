@@ -80,6 +80,18 @@ macro_rules! fixed_scalar {
                 self.is_saturated() | o.is_saturated()
             }
 
+            /// `true` when both bit patterns lie in `[-2^62, 2^62)` (the two
+            /// top bits of each are equal): neither is saturated, and their
+            /// sum or difference fits `i64` exactly.
+            #[inline]
+            fn both_quarter_range(a: Self, b: Self) -> bool {
+                let spread = |x: Self| {
+                    let bits = x.0.to_bits();
+                    bits ^ (bits << 1)
+                };
+                (spread(a) | spread(b)) >= 0
+            }
+
             /// [`Add`] where an operand is saturated or the sum overflows
             /// (out of line: the step never gets here).
             #[cold]
@@ -124,8 +136,17 @@ macro_rules! fixed_scalar {
 
         impl Add for Fx<$F> {
             type Output = Self;
+            /// Exact when it fits and neither operand is saturated; else
+            /// saturated (sticky). The common case costs one test: both
+            /// operands in `[-2^62, 2^62)` bits, so neither is `MIN`/`MAX`
+            /// and the sum cannot overflow.
             #[inline]
             fn add(self, o: Self) -> Self {
+                if Self::both_quarter_range(self, o) {
+                    return Fx(<$F>::from_bits(
+                        self.0.to_bits().wrapping_add(o.0.to_bits()),
+                    ));
+                }
                 match self.0.checked_add(o.0) {
                     Some(sum) if !self.either_saturated(o) => Fx(sum),
                     _ => self.add_saturated(o),
@@ -135,8 +156,14 @@ macro_rules! fixed_scalar {
 
         impl Sub for Fx<$F> {
             type Output = Self;
+            /// As [`Add`]: exact, or saturated, one test in the common case.
             #[inline]
             fn sub(self, o: Self) -> Self {
+                if Self::both_quarter_range(self, o) {
+                    return Fx(<$F>::from_bits(
+                        self.0.to_bits().wrapping_sub(o.0.to_bits()),
+                    ));
+                }
                 match self.0.checked_sub(o.0) {
                     Some(diff) if !self.either_saturated(o) => Fx(diff),
                     _ => self.sub_saturated(o),
@@ -294,6 +321,33 @@ macro_rules! fixed_scalar {
                 let b = self.0.to_bits();
                 // b < MAX here, so b + 1 cannot overflow.
                 Fx(<$F>::from_bits((b + ((b >> 1) & 1)) >> 1))
+            }
+            /// The default's bits without its tests when the unit mass
+            /// (`f * 1 = f`) meets inputs in `[-2^61, 2^61)` bits: then no
+            /// input is saturated, `f + g` fits `[-2^62, 2^62)`, its half
+            /// `[-2^61, 2^61)` and `v` plus that half fits `i64`.
+            #[inline(always)]
+            fn kicked(v: Vec2<Self>, f: Vec2<Self>, inv_mass: Self, g: Vec2<Self>) -> Vec2<Self> {
+                const OFFSET: u64 = 1 << 61;
+                let lifted = |x: Self| (x.0.to_bits() as u64).wrapping_add(OFFSET);
+                let small = lifted(v.x)
+                    | lifted(v.y)
+                    | lifted(f.x)
+                    | lifted(f.y)
+                    | lifted(g.x)
+                    | lifted(g.y);
+                if inv_mass != Self::ONE || small >= 2 * OFFSET {
+                    let a = f.scale(inv_mass) + g;
+                    return v + Vec2::new(a.x.half(), a.y.half());
+                }
+                let component = |v: Self, f: Self, g: Self| {
+                    // No sum here can wrap (the ranges above).
+                    let a = f.0.to_bits().wrapping_add(g.0.to_bits());
+                    // Halved with ties to even, as `half`.
+                    let half = a.wrapping_add((a >> 1) & 1) >> 1;
+                    Fx(<$F>::from_bits(v.0.to_bits().wrapping_add(half)))
+                };
+                Vec2::new(component(v.x, f.x, g.x), component(v.y, f.y, g.y))
             }
             /// Exact integer arithmetic on the bits, no saturation checks:
             /// rejects when `|dx| >= |reach|` or `|dy| >= |reach|` (then the
@@ -462,6 +516,153 @@ mod tests {
             .wrapping_mul(6364136223846793005)
             .wrapping_add(1442695040888963407);
         *state
+    }
+
+    #[test]
+    fn sums_take_the_fast_path_only_where_it_is_exact() {
+        // The fast path must give the bits of the checked formulation for
+        // every pair: straddle its range limit, the saturated patterns and
+        // overflow, and add random pairs.
+        let edges: [i64; 16] = [
+            0,
+            1,
+            -1,
+            (1 << 61) + 7,
+            (1 << 62) - 1,
+            1 << 62,
+            (1 << 62) + 1,
+            -(1 << 62),
+            -(1 << 62) - 1,
+            -(1 << 62) + 1,
+            i64::MAX,
+            i64::MAX - 1,
+            i64::MIN,
+            i64::MIN + 1,
+            i64::MAX / 3,
+            i64::MIN / 3,
+        ];
+        let mut state = 7;
+        let values: [i64; 2000] = core::array::from_fn(|k| match edges.get(k) {
+            Some(&e) => e,
+            None => lcg(&mut state) as i64 >> (lcg(&mut state) % 64),
+        });
+        let mut fast = 0;
+        for &a in &values {
+            for &b in values.iter().step_by(37).chain(&edges) {
+                let (x, y) = (Fx(I16F48::from_bits(a)), Fx(I16F48::from_bits(b)));
+                let sum = match x.0.checked_add(y.0) {
+                    Some(s) if !x.either_saturated(y) => Fx(s),
+                    _ => x.add_saturated(y),
+                };
+                let diff = match x.0.checked_sub(y.0) {
+                    Some(d) if !x.either_saturated(y) => Fx(d),
+                    _ => x.sub_saturated(y),
+                };
+                assert_eq!(x + y, sum, "{a} + {b}");
+                assert_eq!(x - y, diff, "{a} - {b}");
+                fast += usize::from(Q16_48::both_quarter_range(x, y));
+                let (x, y) = (Fx(I32F32::from_bits(a)), Fx(I32F32::from_bits(b)));
+                assert_eq!(
+                    (x + y).0.to_bits(),
+                    (Fx(I16F48::from_bits(a)) + Fx(I16F48::from_bits(b)))
+                        .0
+                        .to_bits()
+                );
+                assert_eq!(
+                    (x - y).0.to_bits(),
+                    (Fx(I16F48::from_bits(a)) - Fx(I16F48::from_bits(b)))
+                        .0
+                        .to_bits()
+                );
+            }
+        }
+        // Both paths were taken.
+        assert!(fast > 1000 && fast < values.len() * (values.len() / 37 + 17));
+    }
+
+    #[test]
+    fn kicks_take_the_fast_path_only_where_it_is_exact() {
+        // The operators' formulation, which the fast path must reproduce.
+        fn reference<F>(v: Vec2<Fx<F>>, f: Vec2<Fx<F>>, inv: Fx<F>, g: Vec2<Fx<F>>) -> Vec2<Fx<F>>
+        where
+            Fx<F>: Scalar,
+        {
+            let a = f.scale(inv) + g;
+            v + Vec2::new(a.x.half(), a.y.half())
+        }
+        let edges: [i64; 14] = [
+            0,
+            1,
+            -1,
+            3,
+            (1 << 61) - 1,
+            1 << 61,
+            -(1 << 61),
+            -(1 << 61) - 1,
+            i64::MAX,
+            i64::MIN,
+            i64::MAX - 1,
+            (1 << 62) + 5,
+            (1 << 62) - (1 << 59),
+            -(1 << 62) + (1 << 59),
+        ];
+        // Every combination of the edges in one component.
+        for &a in &edges {
+            for &b in &edges {
+                for &c in &edges {
+                    let q = |x: i64| Fx(I16F48::from_bits(x));
+                    let (v, f, g) = (
+                        Vec2::new(q(a), q(0)),
+                        Vec2::new(q(b), q(1)),
+                        Vec2::new(q(c), q(-1)),
+                    );
+                    let one = Q16_48::ONE;
+                    assert_eq!(
+                        Q16_48::kicked(v, f, one, g),
+                        reference(v, f, one, g),
+                        "{a} {b} {c}"
+                    );
+                }
+            }
+        }
+        let mut state = 11;
+        let mut pick = |k: u64| match edges.get((k % 24) as usize) {
+            Some(&e) => e,
+            None => lcg(&mut state) as i64 >> (lcg(&mut state) % 64),
+        };
+        let mut fast = 0;
+        for k in 0..200_000u64 {
+            let b: [i64; 6] = core::array::from_fn(|c| {
+                pick(k.wrapping_mul(7).wrapping_add(c as u64 * 13) ^ k >> 3)
+            });
+            let q = |x: i64| Fx(I16F48::from_bits(x));
+            let (v, f, g) = (
+                Vec2::new(q(b[0]), q(b[1])),
+                Vec2::new(q(b[2]), q(b[3])),
+                Vec2::new(q(b[4]), q(b[5])),
+            );
+            for inv in [Q16_48::ONE, Q16_48::from_f64(0.1)] {
+                assert_eq!(
+                    Q16_48::kicked(v, f, inv, g),
+                    reference(v, f, inv, g),
+                    "{b:?}"
+                );
+            }
+            fast += usize::from(b.iter().all(|x| x.unsigned_abs() < 1 << 60));
+            let q = |x: i64| Fx(I32F32::from_bits(x));
+            let (v, f, g) = (
+                Vec2::new(q(b[0]), q(b[1])),
+                Vec2::new(q(b[2]), q(b[3])),
+                Vec2::new(q(b[4]), q(b[5])),
+            );
+            assert_eq!(
+                Q32_32::kicked(v, f, Q32_32::ONE, g),
+                reference(v, f, Q32_32::ONE, g),
+                "{b:?}"
+            );
+        }
+        // Both paths were taken often.
+        assert!(fast > 2_000 && fast < 190_000, "{fast}");
     }
 
     #[test]

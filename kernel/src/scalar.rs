@@ -129,6 +129,18 @@ pub trait Scalar:
     /// even in fixed point, which overrides it to shift the bits instead of
     /// multiplying). Used by the half kicks.
     fn half(self) -> Self;
+    /// A velocity after a half kick, `v + (f inv_mass + g) / 2` per
+    /// component (scaled units: `f` the contact force, `inv_mass` the
+    /// bead's inverse mass, `g` the drive's acceleration). The default
+    /// rounds every operation as the operators do; fixed point overrides it
+    /// with a path of the same bits that skips the saturation tests when
+    /// every input is small, and the product for the unit mass (`x * 1 =
+    /// x` in floats too, so they just multiply).
+    #[inline(always)]
+    fn kicked(v: Vec2<Self>, f: Vec2<Self>, inv_mass: Self, g: Vec2<Self>) -> Vec2<Self> {
+        let a = f.scale(inv_mass) + g;
+        v + Vec2::new(a.x.half(), a.y.half())
+    }
     /// Preselection of a pair for [`bead_bead`](crate::contact::bead_bead):
     /// `false` only where its own test `(p_i - p_j).norm2() < reach * reach`
     /// (rounded as this type rounds) is false too, so a rejected pair never

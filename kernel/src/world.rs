@@ -186,15 +186,6 @@ pub struct World<S, const N: usize> {
     pub(crate) forces_current: bool,
 }
 
-/// Half a kick, `(F / m + g) / 2` (scaled units). `F / m` is `F` itself
-/// for the background's mass unit (bit for bit: `x * 1 = x`), which spares
-/// fixed point a product per component.
-#[inline(always)]
-fn half_kick<S: Scalar>(f: Vec2<S>, inv_m: S, g: Vec2<S>) -> Vec2<S> {
-    let a = if inv_m == S::ONE { f } else { f.scale(inv_m) } + g;
-    Vec2::new(a.x.half(), a.y.half())
-}
-
 impl<S: Scalar, const N: usize> World<S, N> {
     /// An empty world for the given parameters.
     ///
@@ -567,8 +558,13 @@ impl<S: Scalar, const N: usize> World<S, N> {
             let _ = self.compute_forces();
         }
         let inv_mass = self.inv_mass;
-        let kick = |f: Vec2<S>, s: u8, g: Vec2<S>| {
-            half_kick(f, inv_mass.get(s as usize).copied().unwrap_or(S::ZERO), g)
+        let kick = |v: Vec2<S>, f: Vec2<S>, s: u8, g: Vec2<S>| {
+            S::kicked(
+                v,
+                f,
+                inv_mass.get(s as usize).copied().unwrap_or(S::ZERO),
+                g,
+            )
         };
         let g = self.drive.acceleration();
         let mut fastest = S::ZERO;
@@ -580,7 +576,7 @@ impl<S: Scalar, const N: usize> World<S, N> {
             .zip(self.species.iter())
             .take(self.len)
         {
-            *v += kick(*f, *s, g);
+            *v = kick(*v, *f, *s, g);
             *p += *v;
             fastest = fastest.max(v.x.abs()).max(v.y.abs());
         }
@@ -601,7 +597,7 @@ impl<S: Scalar, const N: usize> World<S, N> {
             .zip(self.species.iter())
             .take(self.len)
         {
-            *v += kick(*f, *s, g);
+            *v = kick(*v, *f, *s, g);
             all_bounded &= bounded(v);
         }
         let bad = if all_bounded {
