@@ -32,6 +32,8 @@ use crate::{Scalar, Vec2};
 use core::ops::{Add, AddAssign, Div, Mul, Neg, Sub, SubAssign};
 use fixed::types::{I16F48, I32F32};
 
+mod exact;
+
 /// A fixed-point number with saturating, never-panicking arithmetic. `F` is
 /// a 64-bit signed type of the [`fixed`] crate; [`Scalar`] is implemented
 /// for [`I16F48`] ([`Fixed`], the default) and [`I32F32`].
@@ -217,6 +219,15 @@ macro_rules! fixed_scalar {
                 if self.either_saturated(o) {
                     return self.saturated_like(o);
                 }
+                // Neither is MIN, so both magnitudes are below 2^63.
+                let (a, b) = (self.0.to_bits(), o.0.to_bits());
+                let small =
+                    exact::small_quotient(a.unsigned_abs(), b.unsigned_abs(), <$F>::FRAC_NBITS);
+                if let Some(q) = small {
+                    // q < 2^53: the truncated quotient fits the type.
+                    let q = q as i64;
+                    return Fx(<$F>::from_bits(if (a < 0) != (b < 0) { -q } else { q }));
+                }
                 match self.0.checked_div(o.0) {
                     Some(q) => Fx(q),
                     None => self.saturated_like(o),
@@ -272,7 +283,7 @@ macro_rules! fixed_scalar {
                     // step's most expensive operation). `bits 2^F < 2^(63+F)`
                     // fits `u128`, and its root `< 2^((63+F)/2)` fits `i64`.
                     let bits = self.0.to_bits().unsigned_abs();
-                    let root = (u128::from(bits) << <$F>::FRAC_NBITS).isqrt();
+                    let root = exact::scaled_root(bits, <$F>::FRAC_NBITS);
                     match i64::try_from(root) {
                         Ok(r) => Fx(<$F>::from_bits(r)),
                         Err(_) => Self::saturated(false),
@@ -693,6 +704,25 @@ mod tests {
             }
             if Fx(y).is_finite() {
                 assert_eq!(Some(Fx(y).sqrt().0), y.checked_sqrt(), "I32F32 {b}");
+            }
+        }
+    }
+
+    #[test]
+    fn quotients_truncate_like_the_fixed_crate() {
+        let mut s = 13;
+        let mut value = || (lcg(&mut s) as i64) >> (lcg(&mut s) % 64);
+        for k in 0..100_000 {
+            let (a, b) = (value(), if k % 7 == 0 { 1 << (k % 60) } else { value() });
+            let (x, y) = (Fx(I16F48::from_bits(a)), Fx(I16F48::from_bits(b)));
+            if x.is_finite() && y.is_finite() {
+                let want = x.0.checked_div(y.0).map_or_else(|| x.saturated_like(y), Fx);
+                assert_eq!(x / y, want, "I16F48 {a} / {b}");
+            }
+            let (x, y) = (Fx(I32F32::from_bits(a)), Fx(I32F32::from_bits(b)));
+            if x.is_finite() && y.is_finite() {
+                let want = x.0.checked_div(y.0).map_or_else(|| x.saturated_like(y), Fx);
+                assert_eq!(x / y, want, "I32F32 {a} / {b}");
             }
         }
     }
