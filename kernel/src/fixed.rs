@@ -65,6 +65,14 @@ pub type Q16_48 = Fx<I16F48>;
 /// `Fx<I32F32>`: range `±2^31`, resolution `2^-32`.
 pub type Q32_32 = Fx<I32F32>;
 
+/// `|d| < r` for `1 <= r <= 2^63`, as one unsigned comparison: `d + r - 1`
+/// (wrapping) lies in `[0, 2r - 2]` exactly then, since it moves by less
+/// than `2^64` as `d` runs over `i64`.
+#[inline(always)]
+fn within(d: i64, r: u64) -> bool {
+    (d as u64).wrapping_add(r).wrapping_sub(1) < (r << 1).wrapping_sub(1)
+}
+
 macro_rules! fixed_scalar {
     ($F:ty, $name:literal) => {
         impl Fx<$F> {
@@ -373,14 +381,12 @@ macro_rules! fixed_scalar {
                 // saturates) rejects the pair, so only rejections need to be
                 // exact, and a difference that fits is exact.
                 let diff = |a: Self, b: Self| a.0.to_bits().wrapping_sub(b.0.to_bits());
-                let (ax, ay) = (
-                    diff(p_i.x, p_j.x).unsigned_abs(),
-                    diff(p_i.y, p_j.y).unsigned_abs(),
-                );
+                let (dx, dy) = (diff(p_i.x, p_j.x), diff(p_i.y, p_j.y));
                 let r = reach.0.to_bits().unsigned_abs();
-                if ax >= r || ay >= r {
+                if !(within(dx, r) && within(dy, r)) {
                     return false;
                 }
+                let (ax, ay) = (dx.unsigned_abs(), dy.unsigned_abs());
                 // ax, ay < r <= 2^63: each square < 2^126, no overflow.
                 let sq = |a: u64| u128::from(a) * u128::from(a);
                 sq(ax) + sq(ay) < sq(r) + (1u128 << (<$F>::FRAC_NBITS + 1))
@@ -674,6 +680,37 @@ mod tests {
         }
         // Both paths were taken often.
         assert!(fast > 2_000 && fast < 190_000, "{fast}");
+    }
+
+    #[test]
+    fn within_is_the_absolute_value_test() {
+        let edges = [
+            0,
+            1,
+            -1,
+            2,
+            -2,
+            i64::MAX,
+            i64::MIN,
+            i64::MIN + 1,
+            1 << 62,
+            -(1 << 62),
+        ];
+        let mut state = 17;
+        for k in 0..100_000u64 {
+            let d = edges
+                .get(k as usize % 20)
+                .copied()
+                .unwrap_or_else(|| lcg(&mut state) as i64 >> (k % 64));
+            let r = match k % 5 {
+                0 => 1 << 63,
+                1 => 1,
+                2 => d.unsigned_abs().max(1),
+                3 => d.unsigned_abs().saturating_add(1).min(1 << 63),
+                _ => (lcg(&mut state) >> (k % 64)).clamp(1, 1 << 63),
+            };
+            assert_eq!(within(d, r), d.unsigned_abs() < r, "{d} {r}");
+        }
     }
 
     #[test]
