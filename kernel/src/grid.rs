@@ -258,6 +258,11 @@ impl<S: Scalar, const N: usize> Grid<S, N> {
             let up = row + dims;
             for cx in 0..dims {
                 let (first, last) = (slot(row + cx), slot(row + cx + 1));
+                // About a third of the cells lie outside the plate or are
+                // empty: skip their neighbour runs.
+                if first == last {
+                    continue;
+                }
                 let pair_end = slot(row + (cx + 2).min(dims));
                 let above = if cy + 1 < dims {
                     let lo = up + cx.saturating_sub(1);
