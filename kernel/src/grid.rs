@@ -44,6 +44,11 @@ pub struct Grid<S, const N: usize> {
     sorted: [u16; N],
     /// Beads sorted at the last rebuild.
     len: usize,
+    /// Cells whose farthest corner lies within `sqrt(interior) / 2` cell
+    /// sides of the centre are interior (see
+    /// [`set_interior`](Self::set_interior)): their beads are far from the
+    /// wall. Zero: none.
+    interior: u64,
     /// Test-only fault: skip the upper-right neighbour cell of each search.
     #[cfg(feature = "fault-injection")]
     pub(crate) drop_neighbour_cell: bool,
@@ -84,6 +89,7 @@ impl<S: Scalar, const N: usize> Grid<S, N> {
             bucket_of: [0; N],
             sorted: [0; N],
             len: 0,
+            interior: 0,
             #[cfg(feature = "fault-injection")]
             drop_neighbour_cell: false,
         }
@@ -124,6 +130,87 @@ impl<S: Scalar, const N: usize> Grid<S, N> {
             cy * self.dims + cx
         } else {
             self.dims * self.dims
+        }
+    }
+
+    /// Marks as interior the cells that lie entirely inside the centred
+    /// disc of radius `radius` (scaled units, set-up only; none for
+    /// `radius <= 0`). [`for_each_rim_bead`](Self::for_each_rim_bead) skips
+    /// the background beads listed in them.
+    ///
+    /// ```
+    /// use swirl_kernel::grid::Grid;
+    /// let mut g = Grid::<f64, 101>::new(23.0, 2.0); // 10 × 10 cells of 4.6
+    /// g.set_interior(9.3 * 2f64.sqrt()); // the 4 × 4 cells around the centre
+    /// assert_eq!(g.interior_cells(), 16);
+    /// g.set_interior(6.4); // no whole cell (the central four reach 6.51)
+    /// assert_eq!(g.interior_cells(), 0);
+    /// ```
+    pub fn set_interior(&mut self, radius: f64) {
+        // In half cell sides, rounded down: a corner at (u, v) half sides
+        // from the centre is inside when u² + v² <= interior.
+        let half_sides = 2.0 * radius / self.side();
+        let q = libm::floor(half_sides * half_sides * (1.0 - 1e-12));
+        self.interior = if radius > 0.0 && q >= 1.0 {
+            q as u64
+        } else {
+            0
+        };
+    }
+
+    /// The interior cells of row `cy`, as a range of columns (empty if
+    /// none): the cells `cx` whose farthest corner `(|2 cx + 1 - dims| + 1,
+    /// |2 cy + 1 - dims| + 1)` half sides from the centre lies within the
+    /// interior disc.
+    #[inline]
+    fn interior_columns(&self, cy: usize) -> core::ops::Range<usize> {
+        let dims = self.dims as u64;
+        let far = |c: usize| (2 * c as u64 + 1).abs_diff(dims) + 1;
+        let Some(room) = self.interior.checked_sub(far(cy).pow(2)) else {
+            return 0..0;
+        };
+        // |2 cx + 1 - dims| + 1 <= m  <=>  cx in [(dims - m) / 2, (dims + m - 2) / 2]
+        // (rounded inwards); every column once m >= dims.
+        let m = room.isqrt().min(dims);
+        if m == 0 {
+            return 0..0;
+        }
+        let lo = (dims - m).div_ceil(2);
+        let hi = (dims + m - 2) / 2;
+        lo as usize..(hi + 1).max(lo) as usize
+    }
+
+    /// Number of interior cells (set-up and tests).
+    pub fn interior_cells(&self) -> usize {
+        (0..self.dims)
+            .map(|cy| self.interior_columns(cy).len())
+            .sum()
+    }
+
+    /// Calls `visit(i)` for every bead of the last rebuild except the
+    /// background beads listed in interior cells: the beads that may touch
+    /// the wall, in cell order.
+    pub fn for_each_rim_bead(&self, mut visit: impl FnMut(usize)) {
+        let dims = self.dims;
+        let slot = |c: usize| self.start.get(c).copied().unwrap_or(0) as usize;
+        let run = |a: usize, b: usize| self.sorted.get(slot(a)..slot(b)).unwrap_or(&[]);
+        for cy in 0..dims {
+            let row = cy * dims;
+            let inner = self.interior_columns(cy);
+            let (left, right) = if inner.is_empty() {
+                (run(row, row + dims), &[][..])
+            } else {
+                (
+                    run(row, row + inner.start),
+                    run(row + inner.end, row + dims),
+                )
+            };
+            for &i in left.iter().chain(right) {
+                visit(i as usize);
+            }
+        }
+        for &i in self.bucket_beads(dims * dims) {
+            visit(i as usize);
         }
     }
 
@@ -367,6 +454,69 @@ mod tests {
             }
         }
         assert!(contacts > 50 && visits < N * N / 4, "{contacts} {visits}");
+    }
+
+    #[test]
+    fn interior_cells_lie_inside_the_disc_and_rim_beads_are_the_rest() {
+        const N: usize = 500;
+        let mut s = 9u64;
+        for (half, radius) in [
+            (23.0, 21.0),
+            (23.0, 5.0),
+            (17.0, 16.9),
+            (40.0, 39.0),
+            (3.0, 2.5),
+        ] {
+            let mut g = Grid::<f64, N>::new(half, 2.0);
+            g.set_interior(radius);
+            let side = g.side();
+            // Brute force over the corners of every cell.
+            for cy in 0..g.dims() {
+                for cx in 0..g.dims() {
+                    let corner = |c: usize| {
+                        let (a, b) = (-half + c as f64 * side, -half + (c + 1) as f64 * side);
+                        a.abs().max(b.abs())
+                    };
+                    let inside = libm::hypot(corner(cx), corner(cy)) < radius * (1.0 - 1e-9);
+                    let outside = libm::hypot(corner(cx), corner(cy)) > radius * (1.0 + 1e-9);
+                    let interior = g.interior_columns(cy).contains(&cx);
+                    assert!(
+                        !interior || !outside,
+                        "cell ({cx}, {cy}) of {half} / {radius}"
+                    );
+                    assert!(
+                        !inside || interior,
+                        "cell ({cx}, {cy}) of {half} / {radius} missed"
+                    );
+                }
+            }
+            // Every bead is a rim bead once, or a background bead inside.
+            let mut pos = [Vec2::<f64>::ZERO; N];
+            let mut species = [BACKGROUND; N];
+            for (i, p) in pos.iter_mut().enumerate() {
+                *p = Vec2::new(
+                    (lcg(&mut s) * 2.0 - 1.0) * half,
+                    (lcg(&mut s) * 2.0 - 1.0) * half,
+                );
+                species[i] = u8::from(i % 50 == 0);
+            }
+            g.rebuild(&pos, &species);
+            let mut seen = [0u8; N];
+            g.for_each_rim_bead(|i| seen[i] += 1);
+            let mut skipped = 0;
+            for i in 0..N {
+                if seen[i] == 0 {
+                    skipped += 1;
+                    assert_eq!(species[i], BACKGROUND);
+                    assert!(pos[i].norm2().sqrt() <= radius, "bead {i} at {:?}", pos[i]);
+                } else {
+                    assert_eq!(seen[i], 1);
+                }
+            }
+            if radius > 20.0 {
+                assert!(skipped > N / 2, "{skipped} of {N} skipped");
+            }
+        }
     }
 
     #[test]

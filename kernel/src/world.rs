@@ -38,6 +38,11 @@ pub const RUNAWAY_DISPLACEMENT: f64 = 0.1;
 /// the plate radius (`2^-20`: eight units of roundoff of `f32` at the wall).
 const DRIFT_ROUNDING: f64 = 1.0 / 1_048_576.0;
 
+/// Distance (scaled units) by which a background bead in an interior cell
+/// of the cell list stays clear of the wall, beyond its drift: far more
+/// than the rounding of its cell coordinates (about `1e-6 d` in `f32`).
+const WALL_MARGIN: f64 = 1e-3;
+
 /// What a bead is.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Kind {
@@ -204,9 +209,14 @@ impl<S: Scalar, const N: usize> World<S, N> {
                 scalar: S::NAME,
             });
         }
-        let grid = Grid::new(plate, 2.0);
+        let mut grid = Grid::new(plate, 2.0);
         // 5 % of the slack covers the rounding of the cell coordinates.
         let max_drift = 0.95 * grid.slack(2.0);
+        // A background bead listed inside this disc, having moved at most
+        // `max_drift` along each axis since, is still WALL_MARGIN short of
+        // touching the wall (the margin covers the rounding of its cell).
+        let free = plate - 1.0 - WALL_MARGIN;
+        grid.set_interior(free - core::f64::consts::SQRT_2 * max_drift);
         let mut world = Self {
             resolved,
             len: 0,

@@ -147,20 +147,26 @@ impl<S: Scalar, const N: usize> Contacts<'_, S, N> {
                 let pair = both_background.then_some(&background);
                 self.touch((i, j), pair, &mut through, &mut visit);
             });
-        for (i, ((p, v), s)) in pos.iter().zip(vel).zip(species).enumerate() {
-            let Some(kind) = self.kinds.get(*s as usize) else {
-                continue;
+        // The lowest such bead at the wall, as a search in bead order finds.
+        let mut wall_through: Option<usize> = None;
+        self.grid.for_each_rim_bead(|i| {
+            let (Some(p), Some(v), Some(kind)) = (
+                pos.get(i),
+                vel.get(i),
+                species.get(i).and_then(|&s| self.kinds.get(s as usize)),
+            ) else {
+                return;
             };
             if !S::may_touch_wall(*p, kind.radius, self.plate_radius) {
-                continue;
+                return;
             }
             if let Some(w) = bead_wall(*p, *v, kind.radius, self.plate_radius, kind.wall) {
-                if w.overlap > kind.radius && through.is_none() {
-                    through = Some(i);
+                if w.overlap > kind.radius {
+                    wall_through = Some(wall_through.map_or(i, |t| t.min(i)));
                 }
                 visit(i, None, w.total());
             }
-        }
-        through
+        });
+        through.or(wall_through)
     }
 }

@@ -3,8 +3,9 @@
 //! snapshot carries it (the order in which forces add up follows it).
 
 use super::World;
+use crate::contact::bead_wall;
 use crate::golden::SplitMix64;
-use crate::{Bead, IntruderAt, Params, Vec2};
+use crate::{Bead, IntruderAt, Params, Scalar, Vec2};
 use rand_core::Rng;
 
 const N: usize = 400;
@@ -137,4 +138,54 @@ fn a_snapshot_with_a_bead_in_the_wrong_bucket_is_rejected() {
         World::<f64, N>::read_state(&buf[..n]).err(),
         Some(crate::snapshot::SnapshotError::Invalid { field: "cell list" })
     );
+}
+
+/// Steps `w` and checks after every step that the search finds exactly the
+/// wall contacts of a test of every bead: the beads skipped as interior
+/// (listed in cells well inside the plate, possibly since many steps) never
+/// touch the wall. Returns the wall contacts seen.
+fn wall_contacts_match<S: Scalar, const M: usize>(w: &mut World<S, M>, steps: usize) -> usize {
+    let mut seen = 0;
+    for _ in 0..steps {
+        w.step().unwrap();
+        let mut want = [false; M];
+        for (i, flag) in want.iter_mut().enumerate().take(w.len) {
+            let kind = w.kinds[w.species[i] as usize];
+            *flag = bead_wall(w.pos[i], w.vel[i], kind.radius, w.plate_radius, kind.wall).is_some();
+        }
+        let mut got = [false; M];
+        let (view, _) = w.contacts();
+        view.for_each(|i, j, _| {
+            if j.is_none() {
+                assert!(!got[i], "bead {i} at the wall twice");
+                got[i] = true;
+            }
+        });
+        assert_eq!(got, want, "step {}", w.steps());
+        seen += want.iter().filter(|&&b| b).count();
+    }
+    seen
+}
+
+#[test]
+fn the_wall_search_skips_only_beads_that_cannot_touch_it() {
+    // The fast gas (stale lists, beads crossing the plate) and the swirling
+    // monolayer, in f64 and in f32 (whose cell coordinates round most).
+    let mut gas = dense(10.0, 60.0);
+    let n = wall_contacts_match(&mut gas, 3000);
+    let mut dense64 = dense(6.9, 15.0);
+    let m = wall_contacts_match(&mut dense64, 3000);
+    let p = Params {
+        plate_radius: 10.0,
+        ..Params::default()
+    };
+    let mut rng = SplitMix64::new(7);
+    let placed = World::<f32, N>::place(&p, 375, &[], &mut rng).unwrap();
+    let mut symmetric = || ((rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0;
+    let mut gas32 = placed
+        .launched(|| [symmetric() * 60.0, symmetric() * 60.0])
+        .unwrap();
+    let k = wall_contacts_match(&mut gas32, 3000);
+    assert!(gas32.grid.interior_cells() > 100);
+    assert!(n > 3000 && m > 3000 && k > 3000, "{n} {m} {k}");
 }
