@@ -330,6 +330,12 @@ macro_rules! fixed_scalar {
             fn abs(self) -> Self {
                 Fx(self.0.saturating_abs())
             }
+            /// `-bound <= self <= bound`: the same answer as the default for
+            /// a non-saturated `bound >= 0` (`|MIN| = MAX` fails both).
+            #[inline]
+            fn within(self, bound: Self) -> bool {
+                (-bound <= self) & (self <= bound)
+            }
             /// Shifts the bits, rounding ties to even: the same bits as
             /// `self * 0.5` (a saturated value stays saturated).
             #[inline]
@@ -710,6 +716,35 @@ mod tests {
                 _ => (lcg(&mut state) >> (k % 64)).clamp(1, 1 << 63),
             };
             assert_eq!(within(d, r), d.unsigned_abs() < r, "{d} {r}");
+        }
+    }
+
+    #[test]
+    fn within_is_the_absolute_value_bound() {
+        let edges = [
+            0,
+            1,
+            -1,
+            i64::MAX,
+            i64::MIN,
+            i64::MIN + 1,
+            i64::MAX - 1,
+            1 << 40,
+            -(1 << 40),
+        ];
+        let mut state = 19;
+        for k in 0..20_000usize {
+            let x = edges
+                .get(k % 18)
+                .copied()
+                .unwrap_or_else(|| lcg(&mut state) as i64 >> (k % 64));
+            let b = match k % 3 {
+                0 => x.unsigned_abs().min(i64::MAX as u64 - 1) as i64,
+                1 => 1 << 40,
+                _ => (lcg(&mut state) >> (1 + k % 63)).min(i64::MAX as u64 - 1) as i64,
+            };
+            let (x, b) = (Fx(I16F48::from_bits(x)), Fx(I16F48::from_bits(b)));
+            assert_eq!(x.within(b), Scalar::abs(x) <= b, "{x:?} {b:?}");
         }
     }
 

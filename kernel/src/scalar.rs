@@ -87,6 +87,13 @@ pub trait Scalar:
     fn abs(self) -> Self {
         if self < Self::ZERO { -self } else { self }
     }
+    /// `|self| <= bound` for `bound >= 0`; `false` for NaN. Fixed point
+    /// overrides it with two comparisons against `±bound` (no absolute
+    /// value).
+    #[inline]
+    fn within(self, bound: Self) -> bool {
+        self.abs() <= bound
+    }
     /// Length `sqrt(x² + y²)` of the vector `(x, y)`. The default squares
     /// directly (what floats want: no extra rounding); fixed point
     /// overrides it to scale by the larger component first, because the

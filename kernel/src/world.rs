@@ -597,8 +597,8 @@ impl<S: Scalar, const N: usize> World<S, N> {
         let through = self.compute_forces();
         let g = self.drive.acceleration();
         let limit = self.runaway;
-        // NaN fails both comparisons: this catches non-finite values too.
-        let bounded = |v: &Vec2<S>| v.x.abs() <= limit && v.y.abs() <= limit;
+        // NaN fails every comparison: this catches non-finite values too.
+        let bounded = |v: &Vec2<S>| v.x.within(limit) & v.y.within(limit);
         let mut all_bounded = true;
         for ((v, f), s) in self
             .vel
