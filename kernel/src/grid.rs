@@ -164,20 +164,20 @@ impl<S: Scalar, const N: usize> Grid<S, N> {
     /// interior disc.
     #[inline]
     fn interior_columns(&self, cy: usize) -> core::ops::Range<usize> {
-        let dims = self.dims as u64;
-        let far = |c: usize| (2 * c as u64 + 1).abs_diff(dims) + 1;
-        let Some(room) = self.interior.checked_sub(far(cy).pow(2)) else {
+        let dims = self.dims;
+        let far2 = |c: usize| {
+            let far = (2 * c + 1).abs_diff(dims) as u64 + 1;
+            far * far
+        };
+        let Some(room) = self.interior.checked_sub(far2(cy)) else {
             return 0..0;
         };
-        // |2 cx + 1 - dims| + 1 <= m  <=>  cx in [(dims - m) / 2, (dims + m - 2) / 2]
-        // (rounded inwards); every column once m >= dims.
-        let m = room.isqrt().min(dims);
-        if m == 0 {
-            return 0..0;
-        }
-        let lo = (dims - m).div_ceil(2);
-        let hi = (dims + m - 2) / 2;
-        lo as usize..(hi + 1).max(lo) as usize
+        // The row is symmetric about the centre, where `far` is smallest:
+        // the first column from the left that fits sets both ends.
+        let lo = (0..dims.div_ceil(2))
+            .find(|&cx| far2(cx) <= room)
+            .unwrap_or(dims);
+        lo..dims.saturating_sub(lo).max(lo)
     }
 
     /// Number of interior cells (set-up and tests).
