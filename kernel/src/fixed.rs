@@ -18,9 +18,14 @@
 //! Division by zero saturates (sign of the dividend; `0 / 0` gives `MAX`).
 //! The square root of a negative number is `0` (the kernel never asks for
 //! one: its arguments are sums of squares). [`Scalar::floor_index`] works on
-//! the bits. Only [`Scalar::from_f64`] and [`Scalar::to_f64`] touch
-//! floating point, and the step calls neither: on a target without an FPU
-//! the step pulls in no soft-float routine (`ports/check-no-float.py`).
+//! the bits. Every result is a pure integer function of the operands' bits.
+//! Only [`Scalar::from_f64`] and [`Scalar::to_f64`] convert from and to
+//! floating point, and the step calls neither. Where `f64` is in hardware
+//! (x86 with SSE2, AArch64), square roots and quotients start from an `f64`
+//! estimate that exact integer steps correct to the same integer
+//! (`exact`); elsewhere that code is compiled out, so on a target without
+//! an FPU the step pulls in no soft-float routine
+//! (`ports/check-no-float.py`).
 //!
 //! Formats (see `docs/fixed-point.md` for the error analysis):
 //! - [`Fixed`] = [`Q16_48`] = `Fx<I16F48>`: 15 integer bits and 48 fraction
