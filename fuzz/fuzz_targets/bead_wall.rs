@@ -152,12 +152,15 @@ fn check<S: Probe>(inp: &Input) {
     );
     let branch = (viscous * speed_s).min(coulomb * f_n.abs());
     // Fixed-point: absolute truncation errors, those of F_n magnified by
-    // k, gamma and 1 / |p|.
+    // k, gamma and 1 / |p|. `v_n` carries an absolute error of about one
+    // quantum whatever |v| (its two products round), so gamma multiplies
+    // `1 + |v|`, not `|v|` alone (seed-regress-coulomb-fn-cancellation: a
+    // tiny F_n, gamma 256, off by 0.4 gamma quanta).
     let abs = if S::FIXED {
         let scale = 1.0
             + speed_s
             + f_n.abs()
-            + (viscous + coulomb) * (k * (1.0 + dist + plate) + gamma * norm(v));
+            + (viscous + coulomb) * (k * (1.0 + dist + plate) + gamma * (1.0 + norm(v)));
         // |v_t|² truncated: |v_t| and so f / |v_t| off by ULP / |v_t|².
         64.0 * S::ULP * scale * (1.0 + 1.0 / dist)
             + 4.0 * S::ULP * branch / (speed_s * speed_s).max(S::ULP)
