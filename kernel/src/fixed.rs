@@ -74,7 +74,7 @@ pub type Q32_32 = Fx<I32F32>;
 /// (wrapping) lies in `[0, 2r - 2]` exactly then, since it moves by less
 /// than `2^64` as `d` runs over `i64`.
 #[inline(always)]
-fn within(d: i64, r: u64) -> bool {
+fn abs_below(d: i64, r: u64) -> bool {
     (d as u64).wrapping_add(r).wrapping_sub(1) < (r << 1).wrapping_sub(1)
 }
 
@@ -394,7 +394,7 @@ macro_rules! fixed_scalar {
                 let diff = |a: Self, b: Self| a.0.to_bits().wrapping_sub(b.0.to_bits());
                 let (dx, dy) = (diff(p_i.x, p_j.x), diff(p_i.y, p_j.y));
                 let r = reach.0.to_bits().unsigned_abs();
-                if !(within(dx, r) && within(dy, r)) {
+                if !(abs_below(dx, r) && abs_below(dy, r)) {
                     return false;
                 }
                 let (ax, ay) = (dx.unsigned_abs(), dy.unsigned_abs());
@@ -694,7 +694,7 @@ mod tests {
     }
 
     #[test]
-    fn within_is_the_absolute_value_test() {
+    fn abs_below_is_the_absolute_value_test() {
         let edges = [
             0,
             1,
@@ -720,7 +720,7 @@ mod tests {
                 3 => d.unsigned_abs().saturating_add(1).min(1 << 63),
                 _ => (lcg(&mut state) >> (k % 64)).clamp(1, 1 << 63),
             };
-            assert_eq!(within(d, r), d.unsigned_abs() < r, "{d} {r}");
+            assert_eq!(abs_below(d, r), d.unsigned_abs() < r, "{d} {r}");
         }
     }
 
