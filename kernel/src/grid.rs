@@ -321,13 +321,8 @@ impl<S: Scalar, const N: usize> Grid<S, N> {
         self.bucket_beads(cy * self.dims + cx)
     }
 
-    /// Calls `visit(i, j, both_background)` once for every candidate pair.
-    ///
-    /// Background pairs come from the cell list with a half-shell sweep
-    /// (own cell, higher slot; then the right, upper-left, upper and
-    /// upper-right cells). Every bead of another species then searches the
-    /// background cells within `reach_cells[species]` of its own, and is
-    /// paired with every other non-background bead after it.
+    /// Calls `visit(i, j, both_background)` once for every candidate pair:
+    /// every pair of [`for_each_run`](Self::for_each_run), one at a time.
     #[inline]
     pub fn for_each_pair(
         &self,
@@ -336,47 +331,95 @@ impl<S: Scalar, const N: usize> Grid<S, N> {
         reach_cells: &[u8],
         mut visit: impl FnMut(usize, usize, bool),
     ) {
+        self.for_each_run(pos, species, reach_cells, |i, run, both_background| {
+            for &j in run {
+                visit(i, j as usize, both_background);
+            }
+        });
+    }
+
+    /// Calls `visit(i, run, both_background)` with runs of bead indices
+    /// `run` such that every candidate pair `(i, j)`, `j` in `run`, comes
+    /// once.
+    ///
+    /// Background pairs come from the cell list with a half-shell sweep
+    /// (own cell, higher slot, together with the right cell; then the
+    /// upper-left, upper and upper-right cells). Every bead of another
+    /// species then searches the background cells within
+    /// `reach_cells[species]` of its own, and is paired with every other
+    /// non-background bead after it.
+    ///
+    /// ```
+    /// use swirl_kernel::{Vec2, grid::Grid};
+    /// let pos = [Vec2::new(0.0, 0.0), Vec2::new(1.5, 0.0), Vec2::new(9.0, 9.0)];
+    /// let mut g = Grid::<f64, 101>::new(10.0, 2.0);
+    /// g.rebuild(&pos, &[0; 3]);
+    /// let mut pairs = 0;
+    /// g.for_each_run(&pos, &[0; 3], &[1], |i, run, _| {
+    ///     for &j in run {
+    ///         assert_eq!((i, j), (0, 1)); // the far bead is in no nearby cell
+    ///         pairs += 1;
+    ///     }
+    /// });
+    /// assert_eq!(pairs, 1);
+    /// ```
+    #[inline]
+    pub fn for_each_run(
+        &self,
+        pos: &[Vec2<S>],
+        species: &[u8],
+        reach_cells: &[u8],
+        mut visit: impl FnMut(usize, &[u16], bool),
+    ) {
         let dims = self.dims;
+        let cells = dims * dims;
+        let (Some(starts), Some(sorted)) = (self.start.get(..=cells), self.sorted.get(..self.len))
+        else {
+            return;
+        };
+        let slots = |a: u16, b: u16| sorted.get(a as usize..b as usize).unwrap_or(&[]);
         // Cells are stored row by row, so a cell and its right neighbour,
         // and the three cells above, are each one contiguous run of slots.
-        let slot = |c: usize| self.start.get(c).copied().unwrap_or(0) as usize;
         for cy in 0..dims {
-            let row = cy * dims;
-            let up = row + dims;
+            // The first slots of this row's cells and of the next row's
+            // (none above the top row), each closed by the next row's first.
+            let Some(row) = starts.get(cy * dims..=cy * dims + dims) else {
+                break;
+            };
+            let up = starts.get((cy + 1) * dims..=(cy + 1) * dims + dims);
             for cx in 0..dims {
-                let (first, last) = (slot(row + cx), slot(row + cx + 1));
+                let (Some(&first), Some(&last)) = (row.get(cx), row.get(cx + 1)) else {
+                    break;
+                };
                 // About a third of the cells lie outside the plate or are
                 // empty: skip their neighbour runs.
                 if first == last {
                     continue;
                 }
-                let pair_end = slot(row + (cx + 2).min(dims));
-                let above = if cy + 1 < dims {
-                    let lo = up + cx.saturating_sub(1);
-                    let hi = up + (cx + 2).min(dims);
+                let right_end = row.get(cx + 2).copied().unwrap_or(last);
+                let above = up.map_or(&[][..], |up| {
+                    let lo = up.get(cx.saturating_sub(1)).copied().unwrap_or(0);
+                    let hi = up.get(cx + 2).or(up.last()).copied().unwrap_or(0);
                     #[cfg(feature = "fault-injection")]
                     let hi = if self.drop_neighbour_cell {
-                        up + (cx + 1).min(dims)
+                        up.get(cx + 1).copied().unwrap_or(0)
                     } else {
                         hi
                     };
-                    self.sorted.get(slot(lo)..slot(hi)).unwrap_or(&[])
-                } else {
-                    &[]
-                };
-                for a in first..last {
-                    let Some(&i) = self.sorted.get(a) else { break };
-                    let beside = self.sorted.get(a + 1..pair_end).unwrap_or(&[]);
-                    for &j in beside {
-                        visit(i as usize, j as usize, true);
-                    }
-                    for &j in above {
-                        visit(i as usize, j as usize, true);
-                    }
+                    slots(lo, hi)
+                });
+                let mut rest = slots(first, right_end);
+                for _ in first..last {
+                    let Some((&i, beside)) = rest.split_first() else {
+                        break;
+                    };
+                    rest = beside;
+                    visit(i as usize, beside, true);
+                    visit(i as usize, above, true);
                 }
             }
         }
-        let large = self.bucket_beads(dims * dims);
+        let large = self.bucket_beads(cells);
         for (k, &i) in large.iter().enumerate() {
             let i = i as usize;
             let (Some(&p), Some(&s)) = (pos.get(i), species.get(i)) else {
@@ -386,14 +429,10 @@ impl<S: Scalar, const N: usize> Grid<S, N> {
             let reach = reach_cells.get(s as usize).copied().unwrap_or(1) as usize;
             for ny in cy.saturating_sub(reach)..=(cy + reach).min(dims - 1) {
                 for nx in cx.saturating_sub(reach)..=(cx + reach).min(dims - 1) {
-                    for &j in self.cell(nx, ny) {
-                        visit(i, j as usize, false);
-                    }
+                    visit(i, self.cell(nx, ny), false);
                 }
             }
-            for &j in large.get(k + 1..).unwrap_or(&[]) {
-                visit(i, j as usize, false);
-            }
+            visit(i, large.get(k + 1..).unwrap_or(&[]), false);
         }
     }
 }

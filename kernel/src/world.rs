@@ -23,6 +23,7 @@ mod contacts;
 #[cfg(feature = "fault-injection")]
 mod fault_hook;
 mod inspect;
+mod kick;
 #[cfg(test)]
 mod lazy_grid;
 
@@ -567,49 +568,33 @@ impl<S: Scalar, const N: usize> World<S, N> {
         if !self.forces_current {
             let _ = self.compute_forces();
         }
-        let inv_mass = self.inv_mass;
-        let kick = |v: Vec2<S>, f: Vec2<S>, s: u8, g: Vec2<S>| {
-            S::kicked(
-                v,
-                f,
-                inv_mass.get(s as usize).copied().unwrap_or(S::ZERO),
-                g,
-            )
-        };
-        let g = self.drive.acceleration();
-        let mut fastest = S::ZERO;
-        for (((p, v), f), s) in self
-            .pos
-            .iter_mut()
-            .zip(self.vel.iter_mut())
-            .zip(self.force.iter())
-            .zip(self.species.iter())
-            .take(self.len)
-        {
-            *v = kick(*v, *f, *s, g);
-            *p += *v;
-            fastest = fastest.max(v.x.abs()).max(v.y.abs());
-        }
-        // NaN is dropped by `max` here; the step reports it below anyway.
+        let n = self.len;
+        let inv_mass = kick::InverseMasses(self.inv_mass);
+        let species = self.species.get(..n).unwrap_or(&[]);
+        let fastest = kick::kick_and_drift(
+            self.pos.get_mut(..n).unwrap_or(&mut []),
+            self.vel.get_mut(..n).unwrap_or(&mut []),
+            self.force.get(..n).unwrap_or(&[]),
+            species,
+            &inv_mass,
+            self.drive.acceleration(),
+        );
+        // NaN is dropped by `max` there; the step reports it below anyway.
         self.drift += fastest + self.drift_rounding;
         self.drive.advance();
         self.steps += 1;
         let through = self.compute_forces();
-        let g = self.drive.acceleration();
         let limit = self.runaway;
         // NaN fails every comparison: this catches non-finite values too.
+        let all_bounded = kick::kick_within(
+            self.vel.get_mut(..n).unwrap_or(&mut []),
+            self.force.get(..n).unwrap_or(&[]),
+            self.species.get(..n).unwrap_or(&[]),
+            &inv_mass,
+            self.drive.acceleration(),
+            limit,
+        );
         let bounded = |v: &Vec2<S>| v.x.within(limit) & v.y.within(limit);
-        let mut all_bounded = true;
-        for ((v, f), s) in self
-            .vel
-            .iter_mut()
-            .zip(self.force.iter())
-            .zip(self.species.iter())
-            .take(self.len)
-        {
-            *v = kick(*v, *f, *s, g);
-            all_bounded &= bounded(v);
-        }
         let bad = if all_bounded {
             None
         } else {

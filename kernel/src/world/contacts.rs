@@ -134,18 +134,24 @@ impl<S: Scalar, const N: usize> Contacts<'_, S, N> {
         let background = self.pair_of(BACKGROUND, BACKGROUND);
         let bb_reach = background.1.sum;
         self.grid
-            .for_each_pair(pos, species, self.reach_cells, |i, j, both_background| {
-                if both_background {
-                    // Cheap rejection before anything else is loaded.
-                    let (Some(&pi), Some(&pj)) = (pos.get(i), pos.get(j)) else {
-                        return;
-                    };
-                    if !S::may_touch(pi, pj, bb_reach) {
-                        return;
+            .for_each_run(pos, species, self.reach_cells, |i, run, both_background| {
+                let Some(&pi) = pos.get(i) else {
+                    return;
+                };
+                for &j in run {
+                    let j = j as usize;
+                    if both_background {
+                        // Cheap rejection before anything else is loaded.
+                        let Some(&pj) = pos.get(j) else {
+                            continue;
+                        };
+                        if !S::may_touch(pi, pj, bb_reach) {
+                            continue;
+                        }
                     }
+                    let pair = both_background.then_some(&background);
+                    self.touch((i, j), pair, &mut through, &mut visit);
                 }
-                let pair = both_background.then_some(&background);
-                self.touch((i, j), pair, &mut through, &mut visit);
             });
         // The lowest such bead at the wall, as a search in bead order finds.
         let mut wall_through: Option<usize> = None;

@@ -1,0 +1,196 @@
+//! The two half kicks of velocity Verlet (and the drift between them).
+//! Every bead's arithmetic is that of [`Scalar::kicked`]; the loops are
+//! shaped for the compiler: the same operation on `x` and on `y` (two
+//! running maxima, two bounds), and a species lookup without a failure
+//! branch. Measured in `docs/performance.md`.
+
+use crate::{MAX_SPECIES, Scalar, Vec2};
+
+/// Inverse masses by species, looked up without a failure path: species
+/// indices are below [`MAX_SPECIES`], a power of two, and the mask keeps any
+/// other value in the table too.
+#[derive(Clone, Copy)]
+pub(super) struct InverseMasses<S>(pub(super) [S; MAX_SPECIES]);
+
+const _: () = assert!(MAX_SPECIES.is_power_of_two());
+
+impl<S: Scalar> InverseMasses<S> {
+    #[inline(always)]
+    fn of(&self, species: u8) -> S {
+        let k = species as usize & (MAX_SPECIES - 1);
+        self.0.get(k).copied().unwrap_or(S::ZERO)
+    }
+}
+
+/// First half kick and drift of every bead: `v <- kicked(v, f, 1 / m, g)`,
+/// `p <- p + v`. Returns the largest `|v_x|` or `|v_y|` after the kick,
+/// NaN dropped (both running maxima start at zero and `max` keeps them
+/// against NaN, so splitting them changes nothing).
+#[inline]
+pub(super) fn kick_and_drift<S: Scalar>(
+    pos: &mut [Vec2<S>],
+    vel: &mut [Vec2<S>],
+    force: &[Vec2<S>],
+    species: &[u8],
+    inv_mass: &InverseMasses<S>,
+    g: Vec2<S>,
+) -> S {
+    let (mut fastest_x, mut fastest_y) = (S::ZERO, S::ZERO);
+    for (((p, v), f), &s) in pos.iter_mut().zip(vel).zip(force).zip(species) {
+        *v = S::kicked(*v, *f, inv_mass.of(s), g);
+        *p += *v;
+        fastest_x = fastest_x.max(v.x.abs());
+        fastest_y = fastest_y.max(v.y.abs());
+    }
+    fastest_x.max(fastest_y)
+}
+
+/// Second half kick of every bead: `v <- kicked(v, f, 1 / m, g)`. Returns
+/// `true` if every velocity component ends within `limit` in magnitude
+/// (`false` for NaN).
+#[inline]
+pub(super) fn kick_within<S: Scalar>(
+    vel: &mut [Vec2<S>],
+    force: &[Vec2<S>],
+    species: &[u8],
+    inv_mass: &InverseMasses<S>,
+    g: Vec2<S>,
+    limit: S,
+) -> bool {
+    let (mut within_x, mut within_y) = (true, true);
+    for ((v, f), &s) in vel.iter_mut().zip(force).zip(species) {
+        *v = S::kicked(*v, *f, inv_mass.of(s), g);
+        within_x &= v.x.within(limit);
+        within_y &= v.y.within(limit);
+    }
+    within_x & within_y
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The plain loop of one running maximum, which the split one must equal
+    /// bit for bit.
+    fn reference(
+        pos: &mut [Vec2<f32>],
+        vel: &mut [Vec2<f32>],
+        force: &[Vec2<f32>],
+        species: &[u8],
+        inv: &[f32; MAX_SPECIES],
+        g: Vec2<f32>,
+    ) -> f32 {
+        let mut fastest = 0.0f32;
+        for (((p, v), f), &s) in pos.iter_mut().zip(vel).zip(force).zip(species) {
+            *v = f32::kicked(*v, *f, inv[s as usize], g);
+            *p += *v;
+            fastest = fastest.max(v.x.abs()).max(v.y.abs());
+        }
+        fastest
+    }
+
+    fn state(n: usize, seed: u32) -> ([Vec2<f32>; 11], [Vec2<f32>; 11], [Vec2<f32>; 11], [u8; 11]) {
+        let mut x = seed;
+        let mut next = || {
+            x = x.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+            (x >> 8) as f32 / (1u32 << 24) as f32 - 0.5
+        };
+        let mut p = [Vec2::ZERO; 11];
+        let mut v = [Vec2::ZERO; 11];
+        let mut f = [Vec2::ZERO; 11];
+        let mut s = [0u8; 11];
+        for k in 0..n {
+            p[k] = Vec2::new(next() * 40.0, next() * 40.0);
+            v[k] = Vec2::new(next() * 0.01, next() * 0.01);
+            f[k] = Vec2::new(next() * 1e-4, next() * 1e-4);
+            s[k] = u8::from(k % 5 == 3) * 2;
+        }
+        (p, v, f, s)
+    }
+
+    #[test]
+    fn split_maxima_equal_the_plain_loop_bit_for_bit() {
+        let mut inv = [0.0f32; MAX_SPECIES];
+        inv[0] = 1.0;
+        inv[2] = 0.0731;
+        let g = Vec2::new(3.1e-6, -2.7e-6);
+        for n in [0, 1, 3, 4, 5, 8, 11] {
+            let (mut p, mut v, f, s) = state(n, n as u32 + 7);
+            let (mut pr, mut vr) = (p, v);
+            let fastest = kick_and_drift(
+                &mut p[..n],
+                &mut v[..n],
+                &f[..n],
+                &s[..n],
+                &InverseMasses(inv),
+                g,
+            );
+            let expected = reference(&mut pr[..n], &mut vr[..n], &f[..n], &s[..n], &inv, g);
+            assert_eq!(fastest.to_bits(), expected.to_bits(), "n = {n}");
+            for k in 0..n {
+                assert_eq!(p[k].x.to_bits(), pr[k].x.to_bits(), "n = {n}, bead {k}");
+                assert_eq!(p[k].y.to_bits(), pr[k].y.to_bits(), "n = {n}, bead {k}");
+                assert_eq!(v[k].x.to_bits(), vr[k].x.to_bits(), "n = {n}, bead {k}");
+                assert_eq!(v[k].y.to_bits(), vr[k].y.to_bits(), "n = {n}, bead {k}");
+            }
+        }
+    }
+
+    #[test]
+    fn the_fastest_component_drops_nan_and_the_bound_catches_it() {
+        let mut inv = [0.0f32; MAX_SPECIES];
+        inv[0] = 1.0;
+        let g = Vec2::ZERO;
+        let (mut p, mut v, mut f, s) = state(9, 3);
+        v[6] = Vec2::new(0.25, -0.5);
+        f[6] = Vec2::ZERO;
+        f[2] = Vec2::new(f32::NAN, 0.0);
+        let fastest = kick_and_drift(
+            &mut p[..9],
+            &mut v[..9],
+            &f[..9],
+            &s[..9],
+            &InverseMasses(inv),
+            g,
+        );
+        assert_eq!(fastest, 0.5);
+        let (mut v2, f2) = (v, [Vec2::ZERO; 11]);
+        assert!(!kick_within(
+            &mut v2[..9],
+            &f2[..9],
+            &s[..9],
+            &InverseMasses(inv),
+            g,
+            1.0
+        ));
+        // Without the NaN bead every component is within 1 but not 0.4.
+        v2[2] = Vec2::ZERO;
+        assert!(kick_within(
+            &mut v2[..9],
+            &f2[..9],
+            &s[..9],
+            &InverseMasses(inv),
+            g,
+            1.0
+        ));
+        assert!(!kick_within(
+            &mut v2[..9],
+            &f2[..9],
+            &s[..9],
+            &InverseMasses(inv),
+            g,
+            0.4
+        ));
+        // The last bead is checked too.
+        v2[6] = Vec2::ZERO;
+        v2[8] = Vec2::new(0.0, -0.45);
+        assert!(!kick_within(
+            &mut v2[..9],
+            &f2[..9],
+            &s[..9],
+            &InverseMasses(inv),
+            g,
+            0.4
+        ));
+    }
+}
