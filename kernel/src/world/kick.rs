@@ -89,7 +89,10 @@ mod tests {
         fastest
     }
 
-    fn state(n: usize, seed: u32) -> ([Vec2<f32>; 11], [Vec2<f32>; 11], [Vec2<f32>; 11], [u8; 11]) {
+    /// Positions, velocities, forces and species of up to 11 beads.
+    type State = ([Vec2<f32>; 11], [Vec2<f32>; 11], [Vec2<f32>; 11], [u8; 11]);
+
+    fn state(n: usize, seed: u32) -> State {
         let mut x = seed;
         let mut next = || {
             x = x.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
