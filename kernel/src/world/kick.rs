@@ -157,43 +157,20 @@ mod tests {
             g,
         );
         assert_eq!(fastest, 0.5);
-        let (mut v2, f2) = (v, [Vec2::ZERO; 11]);
-        assert!(!kick_within(
-            &mut v2[..9],
-            &f2[..9],
-            &s[..9],
-            &InverseMasses(inv),
-            g,
-            1.0
-        ));
+        // Zero forces and drive: the second kick leaves `v` as it is.
+        let mut v2 = v;
+        let within = |v2: &mut [Vec2<f32>; 11], limit: f32| {
+            let f = [Vec2::ZERO; 9];
+            kick_within(&mut v2[..9], &f, &s[..9], &InverseMasses(inv), g, limit)
+        };
+        assert!(!within(&mut v2, 1.0));
         // Without the NaN bead every component is within 1 but not 0.4.
         v2[2] = Vec2::ZERO;
-        assert!(kick_within(
-            &mut v2[..9],
-            &f2[..9],
-            &s[..9],
-            &InverseMasses(inv),
-            g,
-            1.0
-        ));
-        assert!(!kick_within(
-            &mut v2[..9],
-            &f2[..9],
-            &s[..9],
-            &InverseMasses(inv),
-            g,
-            0.4
-        ));
+        assert!(within(&mut v2, 1.0));
+        assert!(!within(&mut v2, 0.4));
         // The last bead is checked too.
         v2[6] = Vec2::ZERO;
         v2[8] = Vec2::new(0.0, -0.45);
-        assert!(!kick_within(
-            &mut v2[..9],
-            &f2[..9],
-            &s[..9],
-            &InverseMasses(inv),
-            g,
-            0.4
-        ));
+        assert!(!within(&mut v2, 0.4));
     }
 }
