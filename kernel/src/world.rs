@@ -170,7 +170,7 @@ pub struct World<S, const N: usize> {
     /// Search reach in cells per species.
     reach_cells: [u8; MAX_SPECIES],
     /// Inverse mass per species, for the kicks (copied out of `kinds`).
-    inv_mass: [S; MAX_SPECIES],
+    inv_mass: kick::InverseMasses<S>,
     pub(crate) grid: Grid<S, N>,
     /// `false` until the cell list holds every bead (after a bead is added).
     pub(crate) grid_valid: bool,
@@ -228,7 +228,7 @@ impl<S: Scalar, const N: usize> World<S, N> {
             kinds: heapless::Vec::new(),
             pair: [[NormalLaw::default(); MAX_SPECIES]; MAX_SPECIES],
             reach_cells: [1; MAX_SPECIES],
-            inv_mass: [S::ZERO; MAX_SPECIES],
+            inv_mass: kick::InverseMasses([S::ZERO; MAX_SPECIES]),
             grid,
             grid_valid: false,
             drift: S::ZERO,
@@ -327,7 +327,7 @@ impl<S: Scalar, const N: usize> World<S, N> {
             mass_phys: mass,
         };
         let new = self.kinds.len();
-        if let Some(inv) = self.inv_mass.get_mut(new) {
+        if let Some(inv) = self.inv_mass.0.get_mut(new) {
             *inv = species.inv_mass;
         }
         self.kinds
@@ -569,14 +569,12 @@ impl<S: Scalar, const N: usize> World<S, N> {
             let _ = self.compute_forces();
         }
         let n = self.len;
-        let inv_mass = kick::InverseMasses(self.inv_mass);
-        let species = self.species.get(..n).unwrap_or(&[]);
         let fastest = kick::kick_and_drift(
             self.pos.get_mut(..n).unwrap_or(&mut []),
             self.vel.get_mut(..n).unwrap_or(&mut []),
             self.force.get(..n).unwrap_or(&[]),
-            species,
-            &inv_mass,
+            self.species.get(..n).unwrap_or(&[]),
+            &self.inv_mass,
             self.drive.acceleration(),
         );
         // NaN is dropped by `max` there; the step reports it below anyway.
@@ -590,7 +588,7 @@ impl<S: Scalar, const N: usize> World<S, N> {
             self.vel.get_mut(..n).unwrap_or(&mut []),
             self.force.get(..n).unwrap_or(&[]),
             self.species.get(..n).unwrap_or(&[]),
-            &inv_mass,
+            &self.inv_mass,
             self.drive.acceleration(),
             limit,
         );

@@ -9,7 +9,7 @@ use crate::{MAX_SPECIES, Scalar, Vec2};
 /// Inverse masses by species, looked up without a failure path: species
 /// indices are below [`MAX_SPECIES`], a power of two, and the mask keeps any
 /// other value in the table too.
-#[derive(Clone, Copy)]
+#[derive(Clone, Copy, Debug)]
 pub(super) struct InverseMasses<S>(pub(super) [S; MAX_SPECIES]);
 
 const _: () = assert!(MAX_SPECIES.is_power_of_two());
