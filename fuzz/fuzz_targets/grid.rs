@@ -3,7 +3,9 @@
 //! sizes anywhere in and around the plate (also far outside, and NaN or
 //! infinite).
 //!
-//! Invariants: every visited pair is two distinct beads in range, visited
+//! Invariants: the rebuild moves the beads into slots by a permutation
+//! that the grid's slot and bead maps describe and that the caller's other
+//! arrays follow exactly; every visited pair is two distinct beads in range, visited
 //! once (in either order), labelled background-background exactly when it
 //! is; the visited pairs that touch are exactly the
 //! pairs that touch by brute force (same contact test, same arithmetic as
@@ -74,8 +76,24 @@ fn check<S: Probe, const N: usize>(inp: &Input) {
         };
         species[i] = b.species % kinds as u8;
     }
-    let (pos, species) = (&pos[..n], &species[..n]);
-    grid.rebuild(pos, species);
+    let (pos, species) = (&mut pos[..n], &mut species[..n]);
+    let before: Vec<_> = pos.iter().zip(species.iter()).map(|(p, s)| (*p, *s)).collect();
+    let mut tag: Vec<usize> = (0..n).collect();
+    grid.rebuild(pos, species, |a, b| tag.swap(a, b));
+    // The beads moved into slots: a permutation, carried along exactly.
+    for (slot, &bead) in tag.iter().enumerate() {
+        assert_eq!(grid.bead(slot), bead, "slot {slot}");
+        assert_eq!(grid.slot(bead), slot, "bead {bead}");
+        let (p, s) = before[bead];
+        assert!(
+            s == species[slot]
+                && p.x.to_bits_u64() == pos[slot].x.to_bits_u64()
+                && p.y.to_bits_u64() == pos[slot].y.to_bits_u64(),
+            "bead {bead} stored wrongly"
+        );
+    }
+    // Pairs and the brute force below are over the slots.
+    let (pos, species) = (&*pos, &*species);
     let mut seen = vec![false; n * n];
     grid.for_each_pair(pos, species, &reach, |i, j, both_background| {
         assert!(i < n && j < n && i != j, "bad pair ({i}, {j}) of {n}");

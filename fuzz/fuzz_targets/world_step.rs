@@ -70,7 +70,7 @@ fn check<S: Scalar>(inp: &Input) {
         if result.is_err() {
             return;
         }
-        for (p, v) in world.positions().iter().zip(world.velocities()) {
+        for (p, v) in world.positions().zip(world.velocities()) {
             assert!(p.is_finite() && v.is_finite(), "Ok step left {p:?} {v:?}");
             assert!(
                 v.x.abs() <= limit && v.y.abs() <= limit,

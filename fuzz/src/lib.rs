@@ -135,8 +135,5 @@ pub fn norm(v: [f64; 2]) -> f64 {
 /// physical velocity can still overflow the scalar once scaled by `dt / d`
 /// (`add_bead` accepts it; the first step reports it as non-finite).
 pub fn finite<S: Scalar, const N: usize>(w: &World<S, N>) -> bool {
-    w.positions()
-        .iter()
-        .chain(w.velocities())
-        .all(|v| v.is_finite())
+    w.positions().chain(w.velocities()).all(|v| v.is_finite())
 }

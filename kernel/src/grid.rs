@@ -1,24 +1,34 @@
-//! Fixed-capacity cell list for the neighbour search.
+//! Fixed-capacity cell list for the neighbour search, which also keeps the
+//! beads' storage in cell order.
 //!
 //! The square `[-R, R]²` around the plate is cut into `dims × dims` cells of
 //! side at least one background contact distance (`2 d`), with at most
 //! `N - 1` cells. The background beads are counting-sorted into cells, row
 //! by row (O(N), no allocation, no per-cell capacity that could overflow);
-//! beads of every other species go into one extra bucket at the end. The
-//! world re-sorts only when a bead may have moved more than the
+//! beads of every other species go into one extra bucket at the end. A
+//! rebuild then moves the beads themselves into that order: the caller's
+//! per-bead arrays are permuted in place so that every cell is one
+//! contiguous run of *slots*, and the grid keeps the map between a bead's
+//! index (the order beads were added in, which never changes) and its slot.
+//! Within a bucket beads keep ascending index order, so the layout depends
+//! only on which bucket each bead is in.
+//!
+//! The world re-sorts only when a bead may have moved more than the
 //! [`slack`](Grid::slack) (half the margin of the cell side over the
 //! contact reach) since the last sort: until then every pair within reach
 //! is still in neighbouring listed cells (a Verlet skin without a pair
-//! list, so no memory per bead). Beads that stray outside the square (overlapping the wall) are
-//! clamped into the edge cells, which keeps every contact within the
-//! searched neighbourhood.
+//! list, so no memory per bead). Beads that stray outside the square
+//! (overlapping the wall) are clamped into the edge cells, which keeps
+//! every contact within the searched neighbourhood.
 //!
 //! Pairs are visited once each: background pairs by a half-shell sweep
 //! (a cell with its right neighbour, and the three cells above — each a
-//! single contiguous run of sorted slots); every larger bead (any other
+//! single contiguous range of slots); every larger bead (any other
 //! species) searches the background cells within its own reach and pairs
 //! with the large beads after it. This stays correct for intruders of any
 //! size.
+
+use core::ops::Range;
 
 use crate::{Scalar, Vec2};
 
@@ -34,14 +44,15 @@ pub struct Grid<S, const N: usize> {
     inv_side: S,
     /// Half width of the covered square (the plate radius).
     half_width: S,
-    /// After a rebuild: `start[c]` is the first slot of cell `c` in
-    /// `sorted`, for `c` in `0..=cells`; bucket `cells` holds every bead of
-    /// another species than the background.
+    /// After a rebuild: `start[c]` is the first slot of cell `c`, for `c` in
+    /// `0..=cells`; bucket `cells` holds every bead of another species than
+    /// the background and ends at `len`.
     start: [u16; N],
-    /// Bucket of each bead at the last rebuild.
-    bucket_of: [u16; N],
-    /// Bead indices ordered by bucket.
-    sorted: [u16; N],
+    /// Slot of each bead. Invariant: `slot_of` and `bead_at` are inverse
+    /// permutations of `0..N`, the identity from `len` on.
+    slot_of: [u16; N],
+    /// Bead in each slot.
+    bead_at: [u16; N],
     /// Beads sorted at the last rebuild.
     len: usize,
     /// Cells whose farthest corner lies within `sqrt(interior) / 2` cell
@@ -61,6 +72,88 @@ fn isqrt(n: usize) -> usize {
         r += 1;
     }
     r
+}
+
+/// Swaps `a[i]` and `a[j]`; nothing if either is out of range (no panic
+/// path, unlike `slice::swap`).
+pub(crate) fn swap_in<T>(a: &mut [T], i: usize, j: usize) {
+    let (lo, hi) = (i.min(j), i.max(j));
+    if let Some((first, rest)) = a.get_mut(lo..=hi).and_then(|w| w.split_first_mut())
+        && let Some(last) = rest.last_mut()
+    {
+        core::mem::swap(first, last);
+    }
+}
+
+/// Writes the identity permutation into `a` (`a.len() <= 65536`).
+fn fill_identity(a: &mut [u16]) {
+    for (k, slot) in a.iter_mut().enumerate() {
+        *slot = k as u16;
+    }
+}
+
+/// The identity permutation of `0..N` (`N <= 65536`).
+fn identity<const N: usize>() -> [u16; N] {
+    let mut a = [0u16; N];
+    fill_identity(&mut a);
+    a
+}
+
+/// Cell coordinates of `p` in a grid of `dims × dims` cells of side
+/// `1 / inv_side` over `[-half_width, half_width]²` (clamped into it).
+#[inline(always)]
+fn cell_coords<S: Scalar>(dims: usize, inv_side: S, half_width: S, p: Vec2<S>) -> (usize, usize) {
+    (
+        ((p.x + half_width) * inv_side).floor_index(dims),
+        ((p.y + half_width) * inv_side).floor_index(dims),
+    )
+}
+
+/// Bucket of a bead at `p` of species `species` in such a grid: its cell
+/// for the background, the extra bucket `dims²` for any other species.
+#[inline]
+fn bucket_at<S: Scalar>(dims: usize, inv_side: S, half_width: S, p: Vec2<S>, species: u8) -> usize {
+    if species == BACKGROUND {
+        let (cx, cy) = cell_coords(dims, inv_side, half_width, p);
+        cy * dims + cx
+    } else {
+        dims * dims
+    }
+}
+
+/// Counting sort of the first `n` beads by `bucket(bead, slot)` (`slot`:
+/// the bead's slot before the sort) into `0..buckets`: writes each bead's
+/// new slot into `slot_of`, ascending bead order within a bucket, and
+/// leaves `start[c]` as the first slot of bucket `c`.
+fn assign_slots(
+    start: &mut [u16],
+    slot_of: &mut [u16],
+    n: usize,
+    buckets: usize,
+    bucket: impl Fn(usize, usize) -> usize,
+) {
+    for s in start.iter_mut().take(buckets) {
+        *s = 0;
+    }
+    for (bead, &slot) in slot_of.iter().enumerate().take(n) {
+        if let Some(count) = start.get_mut(bucket(bead, slot as usize)) {
+            *count = count.wrapping_add(1);
+        }
+    }
+    // Inclusive prefix sum: start[c] = beads in buckets 0..=c.
+    let mut acc = 0u16;
+    for s in start.iter_mut().take(buckets) {
+        acc = acc.wrapping_add(*s);
+        *s = acc;
+    }
+    // Back to front: each bucket keeps ascending bead order and `start[c]`
+    // ends as the first slot of bucket `c`.
+    for (bead, slot) in slot_of.iter_mut().enumerate().take(n).rev() {
+        if let Some(first) = start.get_mut(bucket(bead, *slot as usize)) {
+            *first = first.wrapping_sub(1);
+            *slot = *first;
+        }
+    }
 }
 
 impl<S: Scalar, const N: usize> Grid<S, N> {
@@ -86,8 +179,8 @@ impl<S: Scalar, const N: usize> Grid<S, N> {
             inv_side: S::from_f64(dims as f64 / (2.0 * half_width)),
             half_width: S::from_f64(half_width),
             start: [0; N],
-            bucket_of: [0; N],
-            sorted: [0; N],
+            slot_of: identity(),
+            bead_at: identity(),
             len: 0,
             interior: 0,
             #[cfg(feature = "fault-injection")]
@@ -112,25 +205,33 @@ impl<S: Scalar, const N: usize> Grid<S, N> {
         if c >= 1.0 { c as usize } else { 1 }
     }
 
+    /// The slot bead `bead` is stored in (`bead` itself beyond the capacity).
+    ///
+    /// ```
+    /// use swirl_kernel::{Vec2, grid::Grid};
+    /// let mut pos = [Vec2::new(5.0, 5.0), Vec2::new(-5.0, -5.0)];
+    /// let mut g = Grid::<f64, 101>::new(10.0, 2.0);
+    /// g.rebuild(&mut pos, &mut [0; 2], |_, _| {});
+    /// // Bead 1 is in the lower cell, which comes first.
+    /// assert_eq!((g.slot(0), g.slot(1)), (1, 0));
+    /// assert_eq!(pos[g.slot(1)], Vec2::new(-5.0, -5.0));
+    /// assert_eq!(g.bead(0), 1);
+    /// ```
+    #[inline]
+    pub fn slot(&self, bead: usize) -> usize {
+        self.slot_of.get(bead).map_or(bead, |&k| k as usize)
+    }
+
+    /// The bead stored in slot `slot` (`slot` itself beyond the capacity).
+    #[inline]
+    pub fn bead(&self, slot: usize) -> usize {
+        self.bead_at.get(slot).map_or(slot, |&b| b as usize)
+    }
+
     /// Cell coordinates of a position (clamped into the grid).
     #[inline(always)]
     fn coords(&self, p: Vec2<S>) -> (usize, usize) {
-        (
-            ((p.x + self.half_width) * self.inv_side).floor_index(self.dims),
-            ((p.y + self.half_width) * self.inv_side).floor_index(self.dims),
-        )
-    }
-
-    /// Bucket of bead `i`: its cell for the background, the extra bucket
-    /// `dims²` for any other species.
-    #[inline]
-    fn bucket(&self, p: Vec2<S>, species: u8) -> usize {
-        if species == BACKGROUND {
-            let (cx, cy) = self.coords(p);
-            cy * self.dims + cx
-        } else {
-            self.dims * self.dims
-        }
+        cell_coords(self.dims, self.inv_side, self.half_width, p)
     }
 
     /// Marks as interior the cells that lie entirely inside the centred
@@ -163,7 +264,7 @@ impl<S: Scalar, const N: usize> Grid<S, N> {
     /// |2 cy + 1 - dims| + 1)` half sides from the centre lies within the
     /// interior disc.
     #[inline]
-    fn interior_columns(&self, cy: usize) -> core::ops::Range<usize> {
+    fn interior_columns(&self, cy: usize) -> Range<usize> {
         let dims = self.dims;
         let far2 = |c: usize| {
             let far = (2 * c + 1).abs_diff(dims) as u64 + 1;
@@ -187,31 +288,26 @@ impl<S: Scalar, const N: usize> Grid<S, N> {
             .sum()
     }
 
-    /// Calls `visit(i)` for every bead of the last rebuild except the
+    /// Calls `visit(slot)` for every bead of the last rebuild except the
     /// background beads listed in interior cells: the beads that may touch
-    /// the wall, in cell order.
+    /// the wall, in slot order.
     pub fn for_each_rim_bead(&self, mut visit: impl FnMut(usize)) {
         let dims = self.dims;
         let slot = |c: usize| self.start.get(c).copied().unwrap_or(0) as usize;
-        let run = |a: usize, b: usize| self.sorted.get(slot(a)..slot(b)).unwrap_or(&[]);
         for cy in 0..dims {
             let row = cy * dims;
             let inner = self.interior_columns(cy);
             let (left, right) = if inner.is_empty() {
-                (run(row, row + dims), &[][..])
+                (slot(row)..slot(row + dims), 0..0)
             } else {
                 (
-                    run(row, row + inner.start),
-                    run(row + inner.end, row + dims),
+                    slot(row)..slot(row + inner.start),
+                    slot(row + inner.end)..slot(row + dims),
                 )
             };
-            for &i in left.iter().chain(right) {
-                visit(i as usize);
-            }
+            left.chain(right).for_each(&mut visit);
         }
-        for &i in self.bucket_beads(dims * dims) {
-            visit(i as usize);
-        }
+        self.bucket_slots(dims * dims).for_each(visit);
     }
 
     /// Half the margin between the cell side and a contact reach `reach`
@@ -228,38 +324,88 @@ impl<S: Scalar, const N: usize> Grid<S, N> {
         ((self.side() - reach) / 2.0).max(0.0)
     }
 
-    /// Counting-sorts the first `min(pos.len(), species.len(), N)` beads
-    /// into buckets.
-    pub fn rebuild(&mut self, pos: &[Vec2<S>], species: &[u8]) {
+    /// Counting-sorts the first `n = min(pos.len(), species.len(), N)`
+    /// beads into buckets from their positions and moves them into bucket
+    /// order: `pos` and `species` (indexed by slot, as every per-bead array
+    /// of the caller) are permuted in place, and `carry(a, b)` is called for
+    /// every swap of slots `a` and `b` so that the caller's other arrays
+    /// follow (at most `n - 1` swaps). O(n) time, no extra memory.
+    ///
+    /// ```
+    /// use swirl_kernel::{Vec2, grid::Grid};
+    /// let mut pos = [Vec2::new(9.0, 9.0), Vec2::new(0.0, 0.0), Vec2::new(0.5, 0.0)];
+    /// let mut tag = ['a', 'b', 'c'];
+    /// let mut g = Grid::<f64, 101>::new(10.0, 2.0);
+    /// g.rebuild(&mut pos, &mut [0; 3], |a, b| tag.swap(a, b));
+    /// // Beads 1 and 2 share the central cell, bead 0 is in the last one.
+    /// assert_eq!(tag, ['b', 'c', 'a']);
+    /// assert_eq!(pos[0], Vec2::new(0.0, 0.0));
+    /// ```
+    pub fn rebuild(
+        &mut self,
+        pos: &mut [Vec2<S>],
+        species: &mut [u8],
+        carry: impl FnMut(usize, usize),
+    ) {
         let n = pos.len().min(species.len()).min(N);
-        for (i, (p, &s)) in pos.iter().zip(species).enumerate().take(n) {
-            let b = self.bucket(*p, s);
-            if let Some(slot) = self.bucket_of.get_mut(i) {
-                *slot = b as u16;
-            }
+        let (dims, inv_side, half_width) = (self.dims, self.inv_side, self.half_width);
+        let (now_pos, now_species) = (&*pos, &*species);
+        assign_slots(
+            &mut self.start,
+            &mut self.slot_of,
+            n,
+            dims * dims + 1,
+            |_, slot| match (now_pos.get(slot), now_species.get(slot)) {
+                (Some(&p), Some(&s)) => bucket_at(dims, inv_side, half_width, p, s),
+                _ => 0,
+            },
+        );
+        self.move_into_slots(n, pos, species, carry);
+    }
+
+    /// The bucket bead `bead` was sorted into at the last rebuild (for
+    /// snapshots; 0 beyond the sorted beads).
+    pub(crate) fn bucket_of(&self, bead: usize) -> u16 {
+        if bead >= self.len {
+            return 0;
         }
-        self.sort(n);
+        let slot = self.slot(bead);
+        let starts = self.start.get(..=self.dims * self.dims).unwrap_or(&[]);
+        // The last bucket starting at or before the slot holds it.
+        let after = starts.partition_point(|&s| s as usize <= slot);
+        after.saturating_sub(1) as u16
     }
 
-    /// The bucket of each bead at the last rebuild (for snapshots).
-    pub(crate) fn buckets(&self) -> &[u16] {
-        self.bucket_of.get(..self.len).unwrap_or(&[])
-    }
-
-    /// Every bead's bucket slot, to be filled from a snapshot and then
-    /// checked and sorted by [`resort`](Self::resort).
+    /// Scratch for the bucket of every bead, to be filled from a snapshot
+    /// and then checked and sorted by [`resort`](Self::resort).
     pub(crate) fn buckets_mut(&mut self) -> &mut [u16] {
-        &mut self.bucket_of
+        &mut self.bead_at
     }
 
-    /// Sorts the beads by the buckets written through
-    /// [`buckets_mut`](Self::buckets_mut): `false` (the list left unusable
-    /// until the next rebuild) unless every background bead of `species`
-    /// is in a cell and every other bead in the extra bucket.
-    pub(crate) fn resort(&mut self, species: &[u8]) -> bool {
+    /// For a list read as unbuilt: `true` if the first `n` buckets written
+    /// through [`buckets_mut`](Self::buckets_mut) are all zero. The scratch
+    /// is cleared either way.
+    pub(crate) fn unbuilt(&mut self, n: usize) -> bool {
+        let zero = self.bead_at.iter().take(n).all(|&b| b == 0);
+        fill_identity(&mut self.bead_at);
+        zero
+    }
+
+    /// Sorts the beads, stored in index order (a new world's), by the
+    /// buckets written through [`buckets_mut`](Self::buckets_mut) and moves
+    /// them into that order as [`rebuild`](Self::rebuild) does: `false` (the
+    /// list left unusable until the next rebuild, the beads in index order)
+    /// unless every background bead of `species` is in a cell and every
+    /// other bead in the extra bucket.
+    pub(crate) fn resort(
+        &mut self,
+        pos: &mut [Vec2<S>],
+        species: &mut [u8],
+        carry: impl FnMut(usize, usize),
+    ) -> bool {
         let cells = self.dims * self.dims;
-        let n = species.len().min(N);
-        let valid = self.bucket_of.iter().zip(species).all(|(&b, &s)| {
+        let n = pos.len().min(species.len()).min(N);
+        let valid = self.bead_at.iter().zip(species.iter()).all(|(&b, &s)| {
             let b = b as usize;
             if s == BACKGROUND {
                 b < cells
@@ -267,62 +413,73 @@ impl<S: Scalar, const N: usize> Grid<S, N> {
                 b == cells
             }
         });
-        self.sort(if valid { n } else { 0 });
+        fill_identity(&mut self.slot_of);
+        if valid {
+            let buckets = &self.bead_at;
+            assign_slots(
+                &mut self.start,
+                &mut self.slot_of,
+                n,
+                cells + 1,
+                |bead, _| buckets.get(bead).copied().unwrap_or(0) as usize,
+            );
+        }
+        fill_identity(&mut self.bead_at);
+        self.len = 0;
+        if valid {
+            self.move_into_slots(n, pos, species, carry);
+        }
         valid
     }
 
-    /// Counting-sorts the first `n` beads by their `bucket_of`.
-    fn sort(&mut self, n: usize) {
-        let n = n.min(N);
-        let buckets = self.dims * self.dims + 1;
-        for s in self.start.iter_mut().take(buckets) {
-            *s = 0;
-        }
-        for &b in self.bucket_of.iter().take(n) {
-            if let Some(count) = self.start.get_mut(b as usize) {
-                *count = count.wrapping_add(1);
-            }
-        }
-        // Inclusive prefix sum: start[c] = beads in buckets 0..=c.
-        let mut acc = 0u16;
-        for s in self.start.iter_mut().take(buckets) {
-            acc = acc.wrapping_add(*s);
-            *s = acc;
-        }
-        // Scatter back to front: each bucket keeps ascending bead order and
-        // `start[c]` ends as the first slot of bucket `c`.
-        for i in (0..n).rev() {
-            let b = self.bucket_of.get(i).copied().unwrap_or(0) as usize;
-            if let Some(slot) = self.start.get_mut(b) {
-                *slot = slot.wrapping_sub(1);
-                if let Some(entry) = self.sorted.get_mut(*slot as usize) {
-                    *entry = i as u16;
+    /// Moves every bead `b < n` from the slot `bead_at` says it is in to
+    /// `slot_of[b]`, by cycles of swaps, each of which puts one bead in
+    /// place; then `n` beads are sorted.
+    fn move_into_slots(
+        &mut self,
+        n: usize,
+        pos: &mut [Vec2<S>],
+        species: &mut [u8],
+        mut carry: impl FnMut(usize, usize),
+    ) {
+        for k in 0..n {
+            // At most `n` swaps in all; the bound only guards the loop.
+            for _ in 0..n {
+                let bead = self.bead(k);
+                let target = self.slot(bead);
+                if target == k || target >= n {
+                    break;
                 }
+                swap_in(pos, k, target);
+                swap_in(species, k, target);
+                swap_in(&mut self.bead_at, k, target);
+                carry(k, target);
             }
         }
         self.len = n;
     }
 
-    /// The beads in bucket `c` (empty if out of range).
+    /// The slots of bucket `c` (empty if out of range).
     #[inline]
-    fn bucket_beads(&self, c: usize) -> &[u16] {
+    fn bucket_slots(&self, c: usize) -> Range<usize> {
         let start = self.start.get(c).copied().unwrap_or(0) as usize;
         let end = if c < self.dims * self.dims {
             self.start.get(c + 1).copied().unwrap_or(0) as usize
         } else {
             self.len
         };
-        self.sorted.get(start..end).unwrap_or(&[])
+        start..end.max(start)
     }
 
-    /// The background beads in cell `(cx, cy)`.
+    /// The slots of the background beads in cell `(cx, cy)`.
     #[inline]
-    fn cell(&self, cx: usize, cy: usize) -> &[u16] {
-        self.bucket_beads(cy * self.dims + cx)
+    fn cell(&self, cx: usize, cy: usize) -> Range<usize> {
+        self.bucket_slots(cy * self.dims + cx)
     }
 
-    /// Calls `visit(i, j, both_background)` once for every candidate pair:
-    /// every pair of [`for_each_run`](Self::for_each_run), one at a time.
+    /// Calls `visit(i, j, both_background)` once for every candidate pair
+    /// of slots: every pair of [`for_each_run`](Self::for_each_run), one at
+    /// a time.
     #[inline]
     pub fn for_each_pair(
         &self,
@@ -332,15 +489,16 @@ impl<S: Scalar, const N: usize> Grid<S, N> {
         mut visit: impl FnMut(usize, usize, bool),
     ) {
         self.for_each_run(pos, species, reach_cells, |i, run, both_background| {
-            for &j in run {
-                visit(i, j as usize, both_background);
+            for j in run {
+                visit(i, j, both_background);
             }
         });
     }
 
-    /// Calls `visit(i, run, both_background)` with runs of bead indices
-    /// `run` such that every candidate pair `(i, j)`, `j` in `run`, comes
-    /// once.
+    /// Calls `visit(i, run, both_background)` with slot `i` and a range of
+    /// slots `run` such that every candidate pair `(i, j)`, `j` in `run`,
+    /// comes once (`pos` and `species` as [`rebuild`](Self::rebuild) left
+    /// them).
     ///
     /// Background pairs come from the cell list with a half-shell sweep
     /// (own cell, higher slot, together with the right cell; then the
@@ -351,13 +509,14 @@ impl<S: Scalar, const N: usize> Grid<S, N> {
     ///
     /// ```
     /// use swirl_kernel::{Vec2, grid::Grid};
-    /// let pos = [Vec2::new(0.0, 0.0), Vec2::new(1.5, 0.0), Vec2::new(9.0, 9.0)];
+    /// let mut pos = [Vec2::new(9.0, 9.0), Vec2::new(0.0, 0.0), Vec2::new(1.5, 0.0)];
     /// let mut g = Grid::<f64, 101>::new(10.0, 2.0);
-    /// g.rebuild(&pos, &[0; 3]);
+    /// g.rebuild(&mut pos, &mut [0; 3], |_, _| {});
     /// let mut pairs = 0;
     /// g.for_each_run(&pos, &[0; 3], &[1], |i, run, _| {
-    ///     for &j in run {
-    ///         assert_eq!((i, j), (0, 1)); // the far bead is in no nearby cell
+    ///     for j in run {
+    ///         // The far bead is in no nearby cell.
+    ///         assert_eq!((g.bead(i), g.bead(j)), (1, 2));
     ///         pairs += 1;
     ///     }
     /// });
@@ -369,17 +528,15 @@ impl<S: Scalar, const N: usize> Grid<S, N> {
         pos: &[Vec2<S>],
         species: &[u8],
         reach_cells: &[u8],
-        mut visit: impl FnMut(usize, &[u16], bool),
+        mut visit: impl FnMut(usize, Range<usize>, bool),
     ) {
         let dims = self.dims;
         let cells = dims * dims;
-        let (Some(starts), Some(sorted)) = (self.start.get(..=cells), self.sorted.get(..self.len))
-        else {
+        let Some(starts) = self.start.get(..=cells) else {
             return;
         };
-        let slots = |a: u16, b: u16| sorted.get(a as usize..b as usize).unwrap_or(&[]);
         // Cells are stored row by row, so a cell and its right neighbour,
-        // and the three cells above, are each one contiguous run of slots.
+        // and the three cells above, are each one contiguous range of slots.
         for cy in 0..dims {
             // The first slots of this row's cells and of the next row's
             // (none above the top row), each closed by the next row's first.
@@ -396,8 +553,8 @@ impl<S: Scalar, const N: usize> Grid<S, N> {
                 if first == last {
                     continue;
                 }
-                let right_end = row.get(cx + 2).copied().unwrap_or(last);
-                let above = up.map_or(&[][..], |up| {
+                let right_end = row.get(cx + 2).copied().unwrap_or(last) as usize;
+                let above = up.map_or(0..0, |up| {
                     let lo = up.get(cx.saturating_sub(1)).copied().unwrap_or(0);
                     let hi = up.get(cx + 2).or(up.last()).copied().unwrap_or(0);
                     #[cfg(feature = "fault-injection")]
@@ -406,22 +563,16 @@ impl<S: Scalar, const N: usize> Grid<S, N> {
                     } else {
                         hi
                     };
-                    slots(lo, hi)
+                    lo as usize..hi as usize
                 });
-                let mut rest = slots(first, right_end);
-                for _ in first..last {
-                    let Some((&i, beside)) = rest.split_first() else {
-                        break;
-                    };
-                    rest = beside;
-                    visit(i as usize, beside, true);
-                    visit(i as usize, above, true);
+                for i in first as usize..last as usize {
+                    visit(i, i + 1..right_end, true);
+                    visit(i, above.clone(), true);
                 }
             }
         }
-        let large = self.bucket_beads(cells);
-        for (k, &i) in large.iter().enumerate() {
-            let i = i as usize;
+        let large = self.bucket_slots(cells);
+        for i in large.clone() {
             let (Some(&p), Some(&s)) = (pos.get(i), species.get(i)) else {
                 continue;
             };
@@ -432,7 +583,7 @@ impl<S: Scalar, const N: usize> Grid<S, N> {
                     visit(i, self.cell(nx, ny), false);
                 }
             }
-            visit(i, large.get(k + 1..).unwrap_or(&[]), false);
+            visit(i, i + 1..large.end, false);
         }
     }
 }
@@ -474,7 +625,7 @@ mod tests {
             g.cells_for_reach(radius[1] + rmax) as u8,
             g.cells_for_reach(radius[2] + rmax) as u8,
         ];
-        g.rebuild(&pos, &species);
+        g.rebuild(&mut pos, &mut species, |_, _| {});
         let mut found = [[false; N]; N];
         let mut visits = 0;
         g.for_each_pair(&pos, &species, &reach, |i, j, _| {
@@ -539,7 +690,7 @@ mod tests {
                 );
                 species[i] = u8::from(i % 50 == 0);
             }
-            g.rebuild(&pos, &species);
+            g.rebuild(&mut pos, &mut species, |_, _| {});
             let mut seen = [0u8; N];
             g.for_each_rim_bead(|i| seen[i] += 1);
             let mut skipped = 0;
@@ -560,15 +711,76 @@ mod tests {
 
     #[test]
     fn survives_non_finite_positions() {
-        let pos = [
+        let mut pos = [
             Vec2::new(f64::NAN, 0.0),
             Vec2::new(f64::INFINITY, -f64::INFINITY),
             Vec2::new(1e300, 3.0),
         ];
         let mut g = Grid::<f64, 3>::new(10.0, 2.0);
-        g.rebuild(&pos, &[0; 3]);
+        g.rebuild(&mut pos, &mut [0; 3], |_, _| {});
         let mut n = 0;
         g.for_each_pair(&pos, &[0; 3], &[1], |_, _, _| n += 1);
         assert!(n <= 3);
+    }
+
+    #[test]
+    fn a_rebuild_stores_the_beads_in_bucket_order_whatever_order_they_were_in() {
+        const N: usize = 200;
+        let mut s = 3u64;
+        let mut pos = [Vec2::<f64>::ZERO; N];
+        let mut species = [BACKGROUND; N];
+        for (i, p) in pos.iter_mut().enumerate() {
+            *p = Vec2::new(
+                (lcg(&mut s) * 2.0 - 1.0) * 12.0,
+                (lcg(&mut s) * 2.0 - 1.0) * 12.0,
+            );
+            species[i] = u8::from(i % 23 == 0);
+        }
+        let (mut first_pos, first_species) = (pos, species);
+        // `tag` is a third per-bead array of the caller: it follows the swaps.
+        let mut tag: [usize; N] = core::array::from_fn(|i| i);
+        let mut g = Grid::<f64, N>::new(12.0, 2.0);
+        let cells = g.dims() * g.dims();
+        let mut layouts = [[0u16; N]; 2];
+        for layout in layouts.iter_mut() {
+            g.rebuild(&mut pos, &mut species, |a, b| tag.swap(a, b));
+            let mut last = 0;
+            for slot in 0..N {
+                let bead = g.bead(slot);
+                assert_eq!(g.slot(bead), slot);
+                assert_eq!(tag[slot], bead);
+                assert_eq!(
+                    (pos[slot], species[slot]),
+                    (first_pos[bead], first_species[bead])
+                );
+                let bucket = g.bucket_of(bead) as usize;
+                let want = if species[slot] == BACKGROUND {
+                    let (cx, cy) = g.coords(pos[slot]);
+                    cy * g.dims() + cx
+                } else {
+                    cells
+                };
+                assert_eq!(bucket, want, "slot {slot}");
+                // Buckets ascend with the slot, beads ascend within one.
+                assert!(bucket >= last);
+                if slot > 0 && bucket == g.bucket_of(g.bead(slot - 1)) as usize {
+                    assert!(g.bead(slot - 1) < bead);
+                }
+                last = bucket;
+                layout[bead] = slot as u16;
+            }
+            // Move every bead a little, within its cell, for the second pass:
+            // the layout must not depend on the order the beads were in.
+            let side = g.side();
+            for (slot, p) in pos.iter_mut().enumerate() {
+                let frac = |v: f64| ((v + 12.0) / side).fract();
+                if (0.1..0.9).contains(&frac(p.x)) {
+                    p.x += 0.01;
+                    first_pos[g.bead(slot)].x = p.x;
+                }
+            }
+        }
+        assert_eq!(layouts[0], layouts[1]);
+        assert!(g.bucket_of(N) == 0 && g.slot(N + 5) == N + 5);
     }
 }

@@ -34,6 +34,7 @@
 //! | 4 + 51 n | `n` beads, each `x, y, v_x, v_y, f_x, f_y` (scaled), species `u8` and cell-list bucket `u16` |
 //! | 8 | FNV-1a 64 of all bytes before it |
 
+use crate::grid::swap_in;
 use crate::params::positive;
 use crate::{Error, MAX_SPECIES, Params, Scalar, Stiffness, TimeStep, Vec2, World};
 use core::fmt;
@@ -335,27 +336,28 @@ impl<S: Scalar, const N: usize> World<S, N> {
             w.f64(k.mass_phys);
         }
         w.u32(self.len as u32);
-        // An unbuilt list (a bead added since the last build) is written as
+        // Beads in index order, whatever slots they are stored in. An
+        // unbuilt list (a bead added since the last build) is written as
         // zeros, so that equal states give equal bytes.
-        let built: &[u16] = if self.grid_valid {
-            self.grid.buckets()
-        } else {
-            &[]
-        };
-        let buckets = built.iter().chain(core::iter::repeat(&0));
-        let beads = self
-            .pos
-            .iter()
-            .zip(&self.vel)
-            .zip(&self.force)
-            .zip(&self.species)
-            .zip(buckets)
-            .take(self.len);
-        for ((((p, v), f), s), b) in beads {
+        for bead in 0..self.len {
+            let k = self.grid.slot(bead);
+            let (Some(p), Some(v), Some(f), Some(&s)) = (
+                self.pos.get(k),
+                self.vel.get(k),
+                self.force.get(k),
+                self.species.get(k),
+            ) else {
+                continue;
+            };
             for c in [p.x, p.y, v.x, v.y, f.x, f.y] {
                 w.scalar(c);
             }
-            w.u8(*s);
+            w.u8(s);
+            let b = if self.grid_valid {
+                self.grid.bucket_of(bead)
+            } else {
+                0
+            };
             w.bytes(&b.to_le_bytes());
         }
         let body = w.at;
@@ -489,11 +491,18 @@ impl<S: Scalar, const N: usize> World<S, N> {
             return Err(SnapshotError::Invalid { field: "length" });
         }
         world.len = len;
-        let species = world.species.get(..len).unwrap_or(&[]);
         let listed = if world.grid_valid {
-            world.grid.resort(species)
+            let (pos, vel, force) = (&mut world.pos, &mut world.vel, &mut world.force);
+            world.grid.resort(
+                pos.get_mut(..len).unwrap_or(&mut []),
+                world.species.get_mut(..len).unwrap_or(&mut []),
+                |a, b| {
+                    swap_in(vel, a, b);
+                    swap_in(force, a, b);
+                },
+            )
         } else {
-            world.grid.buckets_mut().iter().all(|&b| b == 0)
+            world.grid.unbuilt(len)
         };
         if !listed {
             return Err(SnapshotError::Invalid { field: "cell list" });

@@ -412,10 +412,12 @@ impl<S: Scalar, const N: usize> World<S, N> {
         }
         let s = self.species_of(radius, mass)?;
         let scale = dt / d;
+        // Slots from `len` on hold the beads of the same index.
+        let k = self.grid.slot(i);
         if let (Some(ps), Some(vs), Some(ss)) = (
-            self.pos.get_mut(i),
-            self.vel.get_mut(i),
-            self.species.get_mut(i),
+            self.pos.get_mut(k),
+            self.vel.get_mut(k),
+            self.species.get_mut(k),
         ) {
             *ps = at;
             *vs = Vec2::new(
@@ -435,8 +437,9 @@ impl<S: Scalar, const N: usize> World<S, N> {
         if i >= self.len {
             return None;
         }
-        let (p, v) = (*self.pos.get(i)?, *self.vel.get(i)?);
-        let s = self.kinds.get(*self.species.get(i)? as usize)?;
+        let k = self.grid.slot(i);
+        let (p, v, species) = (*self.pos.get(k)?, *self.vel.get(k)?, *self.species.get(k)?);
+        let s = self.kinds.get(species as usize)?;
         let Units { length, time, .. } = self.units();
         let speed = length / time;
         Some(BeadState {
@@ -444,7 +447,7 @@ impl<S: Scalar, const N: usize> World<S, N> {
             velocity: [v.x.to_f64() * speed, v.y.to_f64() * speed],
             radius: s.radius_phys,
             mass: s.mass_phys,
-            intruder: *self.species.get(i)? != BACKGROUND,
+            intruder: species != BACKGROUND,
         })
     }
 
@@ -470,7 +473,9 @@ impl<S: Scalar, const N: usize> World<S, N> {
         if i >= self.len {
             return None;
         }
-        let s = self.kinds.get(*self.species.get(i)? as usize)?;
+        let s = self
+            .kinds
+            .get(*self.species.get(self.grid.slot(i))? as usize)?;
         Some(s.radius.to_f64() * self.resolved.params.bead_radius)
     }
 
@@ -489,19 +494,49 @@ impl<S: Scalar, const N: usize> World<S, N> {
         [u.x.to_f64(), u.y.to_f64()]
     }
 
-    /// Scaled positions of all beads (units of `d`).
-    pub fn positions(&self) -> &[Vec2<S>] {
-        self.pos.get(..self.len).unwrap_or(&[])
+    /// Bead `i`'s scaled position (units of `d`), if it exists.
+    ///
+    /// ```
+    /// use swirl_kernel::{Bead, Params, Vec2, World};
+    /// let mut w = World::<f64, 8>::new(&Params::default()).unwrap();
+    /// w.add_bead(Bead::background(0.3, 0.0)).unwrap(); // d = 0.3 cm
+    /// assert_eq!(w.position(0), Some(Vec2::new(1.0, 0.0)));
+    /// assert_eq!(w.position(1), None);
+    /// ```
+    pub fn position(&self, i: usize) -> Option<Vec2<S>> {
+        self.scaled(&self.pos, i)
     }
 
-    /// Scaled velocities of all beads (`d` per step).
-    pub fn velocities(&self) -> &[Vec2<S>] {
-        self.vel.get(..self.len).unwrap_or(&[])
+    /// Bead `i`'s scaled velocity (`d` per step), if it exists.
+    pub fn velocity(&self, i: usize) -> Option<Vec2<S>> {
+        self.scaled(&self.vel, i)
     }
 
-    /// `true` for the intruders, per bead.
+    /// Entry of bead `i` in a per-slot array.
+    fn scaled(&self, of: &[Vec2<S>; N], i: usize) -> Option<Vec2<S>> {
+        if i >= self.len {
+            return None;
+        }
+        of.get(self.grid.slot(i)).copied()
+    }
+
+    /// Scaled positions of all beads in index order (units of `d`).
+    pub fn positions(&self) -> impl Iterator<Item = Vec2<S>> + '_ {
+        (0..self.len).filter_map(|i| self.position(i))
+    }
+
+    /// Scaled velocities of all beads in index order (`d` per step).
+    pub fn velocities(&self) -> impl Iterator<Item = Vec2<S>> + '_ {
+        (0..self.len).filter_map(|i| self.velocity(i))
+    }
+
+    /// `true` for the intruders, per bead in index order.
     pub fn intruder_flags(&self) -> impl Iterator<Item = bool> + '_ {
-        self.species.iter().take(self.len).map(|&s| s != BACKGROUND)
+        (0..self.len).map(|i| {
+            self.species
+                .get(self.grid.slot(i))
+                .is_some_and(|&s| s != BACKGROUND)
+        })
     }
 
     /// Bead `i`'s acceleration (contact forces over mass plus the drive) at
@@ -514,8 +549,9 @@ impl<S: Scalar, const N: usize> World<S, N> {
         if i >= self.len {
             return None;
         }
-        let s = self.kinds.get(*self.species.get(i)? as usize)?;
-        let a = self.force.get(i)?.scale(s.inv_mass) + self.drive.acceleration();
+        let k = self.grid.slot(i);
+        let s = self.kinds.get(*self.species.get(k)? as usize)?;
+        let a = self.force.get(k)?.scale(s.inv_mass) + self.drive.acceleration();
         let Units { length, time, .. } = self.units();
         let k = length / (time * time);
         Some([a.x.to_f64() * k, a.y.to_f64() * k])
@@ -526,7 +562,7 @@ impl<S: Scalar, const N: usize> World<S, N> {
     pub fn state_digest(&self) -> u64 {
         const PRIME: u64 = 0x0000_0100_0000_01b3;
         let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-        for (p, v) in self.positions().iter().zip(self.velocities()) {
+        for (p, v) in self.positions().zip(self.velocities()) {
             for c in [p.x, p.y, v.x, v.y] {
                 for byte in c.to_bits_u64().to_le_bytes() {
                     h = (h ^ u64::from(byte)).wrapping_mul(PRIME);
@@ -592,17 +628,17 @@ impl<S: Scalar, const N: usize> World<S, N> {
             self.drive.acceleration(),
             limit,
         );
-        let bounded = |v: &Vec2<S>| v.x.within(limit) & v.y.within(limit);
+        let bounded = |v: Vec2<S>| v.x.within(limit) & v.y.within(limit);
         let bad = if all_bounded {
             None
         } else {
-            self.velocities().iter().position(|v| !bounded(v))
+            (0..n).find(|&i| self.velocity(i).is_none_or(|v| !bounded(v)))
         };
         match bad {
             None => through.map_or(Ok(()), |bead| Err(StepError::Overlap { bead })),
             Some(bead) => {
-                let finite = self.pos.get(bead).is_some_and(|p| p.is_finite())
-                    && self.vel.get(bead).is_some_and(|v| v.is_finite());
+                let finite = self.position(bead).is_some_and(|p| p.is_finite())
+                    && self.velocity(bead).is_some_and(|v| v.is_finite());
                 Err(if finite {
                     StepError::Runaway { bead }
                 } else {

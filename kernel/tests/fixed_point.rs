@@ -17,7 +17,7 @@
 
 use core::f64::consts::PI;
 use swirl_kernel::{
-    Bead, Error, Params, Q16_48, Q32_32, Scalar, StepError, Stiffness, TimeStep, World,
+    Bead, Error, Params, Q16_48, Q32_32, Scalar, StepError, Stiffness, TimeStep, Vec2, World,
 };
 
 /// Bead radius `d` (cm), mass `m` (g), stiffness `k` (g/s²), impact speed (cm/s).
@@ -97,14 +97,9 @@ fn bead_bead<S: Scalar>(eps: f64, steps: f64, phase: f64) -> Rebound {
         .expect("bead 0");
     w.add_bead(Bead::background(half, 0.0).moving(-0.5 * V0, 0.0))
         .expect("bead 1");
-    let overlap = |w: &World<S, 4>| {
-        let p = w.positions();
-        2.0 - (p[1].x.to_f64() - p[0].x.to_f64()).abs()
-    };
-    let approach = |w: &World<S, 4>| {
-        let v = w.velocities();
-        v[0].x.to_f64() - v[1].x.to_f64()
-    };
+    let x = |p: Option<Vec2<S>>| p.map_or(f64::NAN, |p| p.x.to_f64());
+    let overlap = move |w: &World<S, 4>| 2.0 - (x(w.position(1)) - x(w.position(0))).abs();
+    let approach = move |w: &World<S, 4>| x(w.velocity(0)) - x(w.velocity(1));
     rebound(w, overlap, approach)
 }
 
@@ -116,8 +111,9 @@ fn bead_wall<S: Scalar>(eps: f64, steps: f64, phase: f64) -> Rebound {
     w.add_bead(Bead::background(x, 0.0).moving(V0, 0.0))
         .expect("bead");
     let free = (PLATE - D) / D;
-    let overlap = move |w: &World<S, 4>| w.positions()[0].x.to_f64() - free;
-    let approach = |w: &World<S, 4>| w.velocities()[0].x.to_f64();
+    let x = |p: Option<Vec2<S>>| p.map_or(f64::NAN, |p| p.x.to_f64());
+    let overlap = move |w: &World<S, 4>| x(w.position(0)) - free;
+    let approach = move |w: &World<S, 4>| x(w.velocity(0));
     rebound(w, overlap, approach)
 }
 
@@ -420,7 +416,7 @@ fn saturation_is_an_error() {
     let v = 2.0e4 * scale(&w);
     w.add_bead(Bead::background(0.0, 0.0).moving(v, 0.0))
         .expect("bead");
-    assert!(w.velocities()[0].is_finite());
+    assert!(w.velocity(0).unwrap().is_finite());
     assert_eq!(w.step(), Err(StepError::NonFinite { bead: 0 }));
 
     let mut w = World::<Q32_32, 4>::new(&p).expect("params");
@@ -431,6 +427,6 @@ fn saturation_is_an_error() {
     let mut w = World::<Q16_48, 4>::new(&p).expect("params");
     w.add_bead(Bead::background(0.0, 0.0).moving(1.0e12, 0.0))
         .expect("bead");
-    assert!(!w.velocities()[0].is_finite());
+    assert!(!w.velocity(0).unwrap().is_finite());
     assert_eq!(w.step(), Err(StepError::NonFinite { bead: 0 }));
 }

@@ -46,12 +46,12 @@ fn the_scene_is_busy() {
     // A digest of beads that never meet would prove little: most beads must
     // collide (velocity change well above the drive's 3e-8 d/step^2 * 2000).
     let mut w = golden::scene::<f64>().unwrap();
-    let before = w.velocities().to_vec();
+    let before: Vec<_> = w.velocities().collect();
     w.run(golden::STEPS).unwrap();
     let hit = before
         .iter()
         .zip(w.velocities())
-        .filter(|(a, b)| (**a - **b).norm2().sqrt() > 1e-4)
+        .filter(|(a, b)| (**a - *b).norm2().sqrt() > 1e-4)
         .count();
     assert!(hit > 60, "only {hit} beads changed velocity");
 }

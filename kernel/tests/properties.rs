@@ -244,8 +244,11 @@ fn grid_matches_brute_force<S: Scalar>(half: f64, seed: u64, big: f64, n: usize)
         };
         species[i] = u8::from(lcg(&mut s) < 0.1);
     }
-    let (pos, species) = (&pos[..n], &species[..n]);
-    grid.rebuild(pos, species);
+    let (pos, species) = (&mut pos[..n], &mut species[..n]);
+    // The rebuild stores the beads in slot order: the brute force below
+    // runs over the slots too.
+    grid.rebuild(pos, species, |_, _| {});
+    let (pos, species) = (&*pos, &*species);
     let mut seen = vec![false; n * n];
     grid.for_each_pair(pos, species, &reach, |i, j, _| {
         let (a, b) = (i.min(j), i.max(j));

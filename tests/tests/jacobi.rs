@@ -95,7 +95,7 @@ fn jacobi<const N: usize>(world: &World<f64, N>, p: &Params, k: f64) -> Jacobi {
 
 /// Pairs in contact, as a flat upper-triangle bitmap.
 fn contacts<const N: usize>(world: &World<f64, N>, into: &mut [bool]) {
-    let pos = world.positions();
+    let pos: Vec<_> = world.positions().collect();
     let n = pos.len();
     for i in 0..n {
         for j in i + 1..n {

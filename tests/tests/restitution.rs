@@ -124,8 +124,8 @@ fn bead_bead(eps: f64, steps: f64, phase: f64) -> (Rebound, f64) {
         .add_bead(Bead::background(half, 0.0).moving(-0.5 * V0, 0.0))
         .expect("bead 1");
     let overlap = |w: &World<f64, 4>| {
-        let p = w.positions();
-        let (dx, dy) = (p[1].x - p[0].x, p[1].y - p[0].y);
+        let (a, b) = (w.position(0).expect("0"), w.position(1).expect("1"));
+        let (dx, dy) = (b.x - a.x, b.y - a.y);
         2.0 - (dx * dx + dy * dy).sqrt()
     };
     let approach = |w: &World<f64, 4>| {
@@ -150,7 +150,7 @@ fn bead_wall(eps: f64, steps: f64, phase: f64) -> (Rebound, f64) {
         .add_bead(Bead::background(free - gap, 0.0).moving(V0, 0.0))
         .expect("bead");
     let overlap = |w: &World<f64, 4>| {
-        let p = w.positions()[0];
+        let p = w.position(0).expect("bead");
         (p.x * p.x + p.y * p.y).sqrt() - free / D
     };
     let approach = |w: &World<f64, 4>| {

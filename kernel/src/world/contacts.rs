@@ -3,7 +3,7 @@
 
 use super::{Species, World};
 use crate::contact::{NormalLaw, Reach, bead_wall, pair_contact};
-use crate::grid::{BACKGROUND, Grid};
+use crate::grid::{BACKGROUND, Grid, swap_in};
 use crate::{MAX_SPECIES, Scalar, Vec2};
 
 /// A read-only view of the state and laws the contact search needs.
@@ -39,8 +39,10 @@ impl<S: Scalar, const N: usize> World<S, N> {
             plate_radius,
             ..
         } = self;
-        let pos = pos.get(..n).unwrap_or(&[]);
-        let species = species.get(..n).unwrap_or(&[]);
+        let pos = pos.get_mut(..n).unwrap_or(&mut []);
+        let species = species.get_mut(..n).unwrap_or(&mut []);
+        let vel = vel.get_mut(..n).unwrap_or(&mut []);
+        let force = force.get_mut(..n).unwrap_or(&mut []);
         // Reused only while the drift is known to be small (a NaN drift
         // rebuilds too).
         let within = matches!(
@@ -48,13 +50,16 @@ impl<S: Scalar, const N: usize> World<S, N> {
             Some(core::cmp::Ordering::Less | core::cmp::Ordering::Equal)
         );
         if !*grid_valid || !within {
-            grid.rebuild(pos, species);
+            grid.rebuild(pos, species, |a, b| {
+                swap_in(vel, a, b);
+                swap_in(force, a, b);
+            });
             *grid_valid = true;
             *drift = S::ZERO;
         }
         let view = Contacts {
             pos,
-            vel: vel.get(..n).unwrap_or(&[]),
+            vel,
             species,
             kinds,
             pair,
@@ -62,11 +67,16 @@ impl<S: Scalar, const N: usize> World<S, N> {
             grid,
             plate_radius: *plate_radius,
         };
-        (view, force.get_mut(..n).unwrap_or(&mut []))
+        (view, force)
     }
 }
 
 impl<S: Scalar, const N: usize> Contacts<'_, S, N> {
+    /// The index of the bead in slot `slot`.
+    pub(super) fn bead(&self, slot: usize) -> usize {
+        self.grid.bead(slot)
+    }
+
     fn radius(&self, s: u8) -> S {
         self.kinds.get(s as usize).map_or(S::ONE, |k| k.radius)
     }
@@ -118,12 +128,13 @@ impl<S: Scalar, const N: usize> Contacts<'_, S, N> {
         }
     }
 
-    /// Calls `visit(i, partner, force_on_i)` for every contact:
-    /// `partner` is `Some(j)` for bead `j` (each pair once; the force on `j`
-    /// is the exact negation) and `None` for the wall. Returns a bead of the
-    /// first contact whose overlap exceeds the smaller radius of the two
-    /// bodies (the bead's own radius at the wall): a centre has crossed into
-    /// its partner.
+    /// Calls `visit(i, partner, force_on_i)` for every contact, `i` a
+    /// slot: `partner` is `Some(j)` for the bead in slot `j` (each pair
+    /// once; the force on `j` is the exact negation) and `None` for the
+    /// wall. Returns the index (not the slot) of a bead of the first
+    /// contact whose overlap exceeds the smaller radius of the two bodies
+    /// (the bead's own radius at the wall): a centre has crossed into its
+    /// partner.
     #[inline]
     pub(super) fn for_each(
         &self,
@@ -135,22 +146,19 @@ impl<S: Scalar, const N: usize> Contacts<'_, S, N> {
         let bb_reach = background.1.sum;
         self.grid
             .for_each_run(pos, species, self.reach_cells, |i, run, both_background| {
-                let Some(&pi) = pos.get(i) else {
+                let (Some(&pi), first) = (pos.get(i), run.start) else {
                     return;
                 };
-                for &j in run {
-                    let j = j as usize;
-                    if both_background {
-                        // Cheap rejection before anything else is loaded.
-                        let Some(&pj) = pos.get(j) else {
-                            continue;
-                        };
-                        if !S::may_touch(pi, pj, bb_reach) {
-                            continue;
-                        }
+                let Some(candidates) = pos.get(run) else {
+                    return;
+                };
+                for (k, &pj) in candidates.iter().enumerate() {
+                    // Cheap rejection before anything else is loaded.
+                    if both_background && !S::may_touch(pi, pj, bb_reach) {
+                        continue;
                     }
                     let pair = both_background.then_some(&background);
-                    self.touch((i, j), pair, &mut through, &mut visit);
+                    self.touch((i, first + k), pair, &mut through, &mut visit);
                 }
             });
         // The lowest such bead at the wall, as a search in bead order finds.
@@ -168,11 +176,12 @@ impl<S: Scalar, const N: usize> Contacts<'_, S, N> {
             }
             if let Some(w) = bead_wall(*p, *v, kind.radius, self.plate_radius, kind.wall) {
                 if w.overlap > kind.radius {
-                    wall_through = Some(wall_through.map_or(i, |t| t.min(i)));
+                    let bead = self.grid.bead(i);
+                    wall_through = Some(wall_through.map_or(bead, |t| t.min(bead)));
                 }
                 visit(i, None, w.total());
             }
         });
-        through.or(wall_through)
+        through.map(|slot| self.grid.bead(slot)).or(wall_through)
     }
 }

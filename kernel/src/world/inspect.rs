@@ -23,7 +23,8 @@ impl<S: Scalar, const N: usize> World<S, N> {
         let to_phys = u.mass * u.length / (u.time * u.time);
         let (contacts, _) = self.contacts();
         contacts.for_each(|i, partner, f| {
-            visit(i, partner, [f.x.to_f64() * to_phys, f.y.to_f64() * to_phys]);
+            let force = [f.x.to_f64() * to_phys, f.y.to_f64() * to_phys];
+            visit(contacts.bead(i), partner.map(|j| contacts.bead(j)), force);
         });
     }
 }

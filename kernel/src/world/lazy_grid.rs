@@ -38,11 +38,12 @@ fn contacts(w: &mut World<f64, N>) -> (usize, [Vec2<f64>; N]) {
     let (view, _) = w.contacts();
     let mut found = 0;
     let mut force = [Vec2::ZERO; N];
+    // By bead index: the two lists store the beads in different slots.
     view.for_each(|i, j, f| {
         found += 1;
-        force[i] += f;
+        force[view.bead(i)] += f;
         if let Some(j) = j {
-            force[j] -= f;
+            force[view.bead(j)] -= f;
         }
     });
     (found, force)
@@ -81,6 +82,11 @@ fn a_reused_cell_list_finds_every_contact() {
     );
 }
 
+/// The bucket of every bead at the last rebuild, in index order.
+fn buckets<S: Scalar, const M: usize>(w: &World<S, M>) -> [u16; M] {
+    core::array::from_fn(|i| w.grid.bucket_of(i))
+}
+
 #[test]
 fn a_snapshot_carries_the_cell_list() {
     let mut w = dense(6.9, 15.0);
@@ -95,13 +101,12 @@ fn a_snapshot_carries_the_cell_list() {
     // The list as built 0..k steps ago, not one rebuilt from the positions.
     let mut fresh = back.clone();
     let len = fresh.len;
-    fresh.grid.rebuild(&fresh.pos[..len], &fresh.species[..len]);
-    assert_ne!(
-        fresh.grid.buckets(),
-        w.grid.buckets(),
-        "no bead changed cells"
-    );
-    assert_eq!(back.grid.buckets(), w.grid.buckets());
+    let World {
+        grid, pos, species, ..
+    } = &mut fresh;
+    grid.rebuild(&mut pos[..len], &mut species[..len], |_, _| {});
+    assert_ne!(buckets(&fresh), buckets(&w), "no bead changed cells");
+    assert_eq!(buckets(&back), buckets(&w));
     assert_eq!((back.grid_valid, back.drift), (w.grid_valid, w.drift));
     for _ in 0..3000 {
         w.step().unwrap();
