@@ -537,7 +537,55 @@ impl<S: Scalar, const N: usize> Grid<S, N> {
         };
         // Cells are stored row by row, so a cell and its right neighbour,
         // and the three cells above, are each one contiguous range of slots.
-        for cy in 0..dims {
+        //
+        // Below the top two rows of a grid at least four cells wide, the
+        // ranges are read without clamping at the ends of the rows: for the
+        // first column the upper-left range starts at the last cell of its
+        // own row, for the last column the right range runs on into the
+        // first cell of the next row and the upper-right one into the first
+        // cell of the row after. Those extra cells are at least `dims - 2 >=
+        // 2` columns, so two cell sides and more than any background reach,
+        // from the bead: they add candidates that the contact test rejects,
+        // never a pair, and come before or after the true neighbours of each
+        // range, so the contacts are found in the same order.
+        let wrapped = if dims >= 4 { dims - 2 } else { 0 };
+        #[cfg(not(feature = "fault-injection"))]
+        let upper_right = dims + 2;
+        #[cfg(feature = "fault-injection")]
+        let upper_right = if self.drop_neighbour_cell {
+            dims + 1
+        } else {
+            dims + 2
+        };
+        for cy in 0..wrapped {
+            let base = cy * dims;
+            // Cell `cx` of the row: its first slot `here[cx]`, its end
+            // `next[cx]`, the end of its right neighbour `right[cx]`; the
+            // range above from `lo[cx]` to `hi[cx]`.
+            let w = starts.get(base..base + 2 * dims + 3).unwrap_or(&[]);
+            let (Some(here), Some(next), Some(right), Some(lo), Some(hi)) = (
+                w.get(..dims),
+                w.get(1..dims + 1),
+                w.get(2..dims + 2),
+                w.get(dims - 1..2 * dims - 1),
+                w.get(upper_right..upper_right + dims),
+            ) else {
+                break;
+            };
+            let row = here.iter().zip(next).zip(right).zip(lo).zip(hi);
+            for ((((&first, &last), &right_end), &lo), &hi) in row {
+                // About a third of the cells lie outside the plate or are
+                // empty: skip their neighbour runs.
+                if first == last {
+                    continue;
+                }
+                for i in first as usize..last as usize {
+                    visit(i, i + 1..right_end as usize, true);
+                    visit(i, lo as usize..hi as usize, true);
+                }
+            }
+        }
+        for cy in wrapped..dims {
             // The first slots of this row's cells and of the next row's
             // (none above the top row), each closed by the next row's first.
             let Some(row) = starts.get(cy * dims..=cy * dims + dims) else {
@@ -548,8 +596,6 @@ impl<S: Scalar, const N: usize> Grid<S, N> {
                 let (Some(&first), Some(&last)) = (row.get(cx), row.get(cx + 1)) else {
                     break;
                 };
-                // About a third of the cells lie outside the plate or are
-                // empty: skip their neighbour runs.
                 if first == last {
                     continue;
                 }
