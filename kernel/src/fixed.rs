@@ -38,6 +38,7 @@ use core::ops::{Add, AddAssign, Div, Mul, Neg, Sub, SubAssign};
 use fixed::types::{I16F48, I32F32};
 
 mod exact;
+mod kick;
 
 /// A fixed-point number with saturating, never-panicking arithmetic. `F` is
 /// a 64-bit signed type of the [`fixed`] crate; [`Scalar`] is implemented
@@ -378,6 +379,31 @@ macro_rules! fixed_scalar {
                     Fx(<$F>::from_bits(v.0.to_bits().wrapping_add(half)))
                 };
                 Vec2::new(component(v.x, f.x, g.x), component(v.y, f.y, g.y))
+            }
+            /// Plain integer kicks where no operation can saturate (see
+            /// `fixed/kick.rs`).
+            #[inline]
+            fn kick_and_drift_all(
+                pos: &mut [Vec2<Self>],
+                vel: &mut [Vec2<Self>],
+                force: &[Vec2<Self>],
+                species: &[u8],
+                inv_mass: &[Self; crate::MAX_SPECIES],
+                g: Vec2<Self>,
+            ) -> Option<Self> {
+                kick::and_drift(pos, vel, force, species, inv_mass, g)
+            }
+            /// As [`kick_and_drift_all`](Scalar::kick_and_drift_all).
+            #[inline]
+            fn kick_all_within(
+                vel: &mut [Vec2<Self>],
+                force: &[Vec2<Self>],
+                species: &[u8],
+                inv_mass: &[Self; crate::MAX_SPECIES],
+                g: Vec2<Self>,
+                limit: Self,
+            ) -> Option<bool> {
+                kick::within(vel, force, species, inv_mass, g, limit)
             }
             /// Exact integer arithmetic on the bits, no saturation checks:
             /// rejects when `|dx| >= |reach|` or `|dy| >= |reach|` (then the

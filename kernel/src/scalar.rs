@@ -148,6 +148,42 @@ pub trait Scalar:
         let a = f.scale(inv_mass) + g;
         v + Vec2::new(a.x.half(), a.y.half())
     }
+    /// The first half kick and drift of every bead `k` at once, where the
+    /// type has a faster way than bead by bead: `vel[k] = kicked(vel[k],
+    /// force[k], inv_mass[species[k] % MAX_SPECIES], g)`, then `pos[k] +=
+    /// vel[k]`, returning the largest `|v_x|` or `|v_y|` after the kicks
+    /// (zero for no beads), the same bits as that loop; `None` (the
+    /// default) when it has none, with nothing changed. Fixed point checks
+    /// first that every input is small enough that no operation can
+    /// saturate, then kicks in plain integer arithmetic.
+    #[inline]
+    fn kick_and_drift_all(
+        pos: &mut [Vec2<Self>],
+        vel: &mut [Vec2<Self>],
+        force: &[Vec2<Self>],
+        species: &[u8],
+        inv_mass: &[Self; crate::MAX_SPECIES],
+        g: Vec2<Self>,
+    ) -> Option<Self> {
+        let _ = (pos, vel, force, species, inv_mass, g);
+        None
+    }
+    /// The second half kick of every bead at once, as
+    /// [`kick_and_drift_all`](Scalar::kick_and_drift_all) without the
+    /// drift: `Some(true)` if every velocity component ends within `limit`
+    /// in magnitude; `None` (the default) with nothing changed.
+    #[inline]
+    fn kick_all_within(
+        vel: &mut [Vec2<Self>],
+        force: &[Vec2<Self>],
+        species: &[u8],
+        inv_mass: &[Self; crate::MAX_SPECIES],
+        g: Vec2<Self>,
+        limit: Self,
+    ) -> Option<bool> {
+        let _ = (vel, force, species, inv_mass, g, limit);
+        None
+    }
     /// Preselection of a pair for [`bead_bead`](crate::contact::bead_bead):
     /// `false` only where its own test `(p_i - p_j).norm2() < reach * reach`
     /// (rounded as this type rounds) is false too, so a rejected pair never

@@ -2,7 +2,9 @@
 //! Every bead's arithmetic is that of [`Scalar::kicked`]; the loops are
 //! shaped for the compiler: the same operation on `x` and on `y` (two
 //! running maxima, two bounds), and a species lookup without a failure
-//! branch. Measured in `docs/performance.md`.
+//! branch. A scalar type may take all beads at once its own way
+//! ([`Scalar::kick_and_drift_all`], [`Scalar::kick_all_within`]: fixed
+//! point does), with the same bits. Measured in `docs/performance.md`.
 
 use crate::{MAX_SPECIES, Scalar, Vec2};
 
@@ -35,6 +37,9 @@ pub(super) fn kick_and_drift<S: Scalar>(
     inv_mass: &InverseMasses<S>,
     g: Vec2<S>,
 ) -> S {
+    if let Some(fastest) = S::kick_and_drift_all(pos, vel, force, species, &inv_mass.0, g) {
+        return fastest;
+    }
     let (mut fastest_x, mut fastest_y) = (S::ZERO, S::ZERO);
     for (((p, v), f), &s) in pos.iter_mut().zip(vel).zip(force).zip(species) {
         *v = S::kicked(*v, *f, inv_mass.of(s), g);
@@ -57,6 +62,9 @@ pub(super) fn kick_within<S: Scalar>(
     g: Vec2<S>,
     limit: S,
 ) -> bool {
+    if let Some(within) = S::kick_all_within(vel, force, species, &inv_mass.0, g, limit) {
+        return within;
+    }
     let (mut within_x, mut within_y) = (true, true);
     for ((v, f), &s) in vel.iter_mut().zip(force).zip(species) {
         *v = S::kicked(*v, *f, inv_mass.of(s), g);
