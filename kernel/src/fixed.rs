@@ -390,8 +390,9 @@ macro_rules! fixed_scalar {
                 species: &[u8],
                 inv_mass: &[Self; crate::MAX_SPECIES],
                 g: Vec2<Self>,
+                unit: bool,
             ) -> Option<Self> {
-                kick::and_drift(pos, vel, force, species, inv_mass, g)
+                kick::and_drift(pos, vel, force, species, inv_mass, g, unit)
             }
             /// As [`kick_and_drift_all`](Scalar::kick_and_drift_all).
             #[inline]
@@ -402,8 +403,9 @@ macro_rules! fixed_scalar {
                 inv_mass: &[Self; crate::MAX_SPECIES],
                 g: Vec2<Self>,
                 limit: Self,
+                unit: bool,
             ) -> Option<bool> {
-                kick::within(vel, force, species, inv_mass, g, limit)
+                kick::within(vel, force, species, inv_mass, g, limit, unit)
             }
             /// Exact integer arithmetic on the bits, no saturation checks:
             /// rejects when `|dx| >= |reach|` or `|dy| >= |reach|` (then the

@@ -153,7 +153,8 @@ pub trait Scalar:
     /// force[k], inv_mass[species[k] % MAX_SPECIES], g)`, then `pos[k] +=
     /// vel[k]`, returning the largest `|v_x|` or `|v_y|` after the kicks
     /// (zero for no beads), the same bits as that loop; `None` (the
-    /// default) when it has none, with nothing changed. Fixed point checks
+    /// default) when it has none, with nothing changed. `unit` tells that
+    /// every bead is of species 0 with inverse mass one. Fixed point checks
     /// first that every input is small enough that no operation can
     /// saturate, then kicks in plain integer arithmetic.
     #[inline]
@@ -164,8 +165,9 @@ pub trait Scalar:
         species: &[u8],
         inv_mass: &[Self; crate::MAX_SPECIES],
         g: Vec2<Self>,
+        unit: bool,
     ) -> Option<Self> {
-        let _ = (pos, vel, force, species, inv_mass, g);
+        let _ = (pos, vel, force, species, inv_mass, g, unit);
         None
     }
     /// The second half kick of every bead at once, as
@@ -173,6 +175,7 @@ pub trait Scalar:
     /// drift: `Some(true)` if every velocity component ends within `limit`
     /// in magnitude; `None` (the default) with nothing changed.
     #[inline]
+    #[allow(clippy::too_many_arguments)]
     fn kick_all_within(
         vel: &mut [Vec2<Self>],
         force: &[Vec2<Self>],
@@ -180,8 +183,9 @@ pub trait Scalar:
         inv_mass: &[Self; crate::MAX_SPECIES],
         g: Vec2<Self>,
         limit: Self,
+        unit: bool,
     ) -> Option<bool> {
-        let _ = (vel, force, species, inv_mass, g, limit);
+        let _ = (vel, force, species, inv_mass, g, limit, unit);
         None
     }
     /// Preselection of a pair for [`bead_bead`](crate::contact::bead_bead):

@@ -9,8 +9,8 @@
 //! operation can saturate, none of the operators' tests can fire, and
 //! wrapping integer arithmetic gives their bits exactly (the same bits as
 //! [`Scalar::kicked`]'s own fast path, `+`, `abs`, `max` and `within`).
-//! In a world of background beads only, one loop does every bead so;
-//! otherwise beads of another mass take the operators' path inside it.
+//! In a world of background beads only (`unit`), one loop does every bead
+//! so; otherwise beads of another mass take the operators' path inside it.
 //! Otherwise (a saturated or huge value anywhere) nothing is changed and
 //! the world runs its generic loop.
 
@@ -89,13 +89,6 @@ fn inverse<S: Scalar>(inv_mass: &[S; MAX_SPECIES], s: u8) -> S {
         .unwrap_or(S::ZERO)
 }
 
-/// `true` if every bead is of species 0 and that species has unit mass
-/// (a world of background beads only: the beads' scaled mass is one).
-#[inline(always)]
-fn uniform<S: Scalar>(species: &[u8], inv_mass: &[S; MAX_SPECIES]) -> bool {
-    inverse(inv_mass, 0) == S::ONE && species.iter().fold(0, |a, &s| a | s) == 0
-}
-
 /// [`Scalar::kick_and_drift_all`] for `Fx<F>`.
 #[inline]
 pub(super) fn and_drift<F: Bits>(
@@ -105,6 +98,7 @@ pub(super) fn and_drift<F: Bits>(
     species: &[u8],
     inv_mass: &[Fx<F>; MAX_SPECIES],
     g: Vec2<Fx<F>>,
+    unit: bool,
 ) -> Option<Fx<F>>
 where
     Fx<F>: Scalar,
@@ -114,7 +108,7 @@ where
     }
     let (gx, gy) = (bits(g.x), bits(g.y));
     let (mut fastest_x, mut fastest_y) = (0i64, 0i64);
-    if uniform(species, inv_mass) {
+    if unit {
         for ((p, v), f) in pos.iter_mut().zip(vel).zip(force) {
             let vx = kicked(bits(v.x), bits(f.x), gx);
             let vy = kicked(bits(v.y), bits(f.y), gy);
@@ -159,6 +153,7 @@ pub(super) fn within<F: Bits>(
     inv_mass: &[Fx<F>; MAX_SPECIES],
     g: Vec2<Fx<F>>,
     limit: Fx<F>,
+    unit: bool,
 ) -> Option<bool>
 where
     Fx<F>: Scalar,
@@ -170,7 +165,7 @@ where
     // `within` is `-limit <= v <= limit` on the bits.
     let (lo, hi) = (bits(-limit), bits(limit));
     let (mut within_x, mut within_y) = (true, true);
-    if uniform(species, inv_mass) {
+    if unit {
         for (v, f) in vel.iter_mut().zip(force) {
             let vx = kicked(bits(v.x), bits(f.x), gx);
             let vy = kicked(bits(v.y), bits(f.y), gy);
@@ -290,7 +285,17 @@ mod tests {
                 limit,
             );
             let before = (p, v);
-            let got = and_drift(&mut p[..n], &mut v[..n], &f[..n], &species[..n], &inv, g);
+            // As the world tells it: species 0 has unit mass here.
+            let unit = species[..n].iter().all(|&s| s == 0);
+            let got = and_drift(
+                &mut p[..n],
+                &mut v[..n],
+                &f[..n],
+                &species[..n],
+                &inv,
+                g,
+                unit,
+            );
             match got {
                 None => {
                     declined += 1;
@@ -300,7 +305,7 @@ mod tests {
                     fast += 1;
                     assert_eq!(fastest, want_fastest, "round {round}");
                     assert_eq!(p, rp, "round {round}");
-                    let inside = within(&mut v[..n], &f[..n], &species[..n], &inv, g, limit);
+                    let inside = within(&mut v[..n], &f[..n], &species[..n], &inv, g, limit, unit);
                     if let Some(inside) = inside {
                         assert_eq!((v, inside), (rv, want_within), "round {round}");
                     }
@@ -329,10 +334,10 @@ mod tests {
         inv[0] = Q16_48::ONE;
         let g = Vec2::new(q(1e-6), q(-1e-6));
         let (p0, v0) = (pos, vel);
-        let got = Q16_48::kick_and_drift_all(&mut pos, &mut vel, &force, &[0, 0], &inv, g);
+        let got = Q16_48::kick_and_drift_all(&mut pos, &mut vel, &force, &[0, 0], &inv, g, true);
         assert_eq!((got, pos, vel), (None, p0, v0));
         assert_eq!(
-            Q16_48::kick_all_within(&mut vel, &force, &[0, 0], &inv, g, q(0.1)),
+            Q16_48::kick_all_within(&mut vel, &force, &[0, 0], &inv, g, q(0.1), true),
             None
         );
         // A heavy bead beside a light one, in I32F32: the heavy one's kick
@@ -347,8 +352,9 @@ mod tests {
         let g = Vec2::new(r(1e-6), r(-1e-6));
         let (mut rp, mut rv) = (pos, vel);
         let want = reference(&mut rp, &mut rv, &force, &[0, 1], &inv, g, r(0.1));
-        let fastest = Q32_32::kick_and_drift_all(&mut pos, &mut vel, &force, &[0, 1], &inv, g);
-        let inside = Q32_32::kick_all_within(&mut vel, &force, &[0, 1], &inv, g, r(0.1));
+        let s = [0, 1];
+        let fastest = Q32_32::kick_and_drift_all(&mut pos, &mut vel, &force, &s, &inv, g, false);
+        let inside = Q32_32::kick_all_within(&mut vel, &force, &s, &inv, g, r(0.1), false);
         assert_eq!((fastest, inside), (Some(want.0), Some(want.1)));
         assert_eq!((pos, vel), (rp, rv));
         assert_ne!(vel[0], vel[1]);

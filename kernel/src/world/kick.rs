@@ -8,6 +8,17 @@
 
 use crate::{MAX_SPECIES, Scalar, Vec2};
 
+/// Whether the generic loops get a copy for a background-only world: where
+/// the target has vector registers, that copy (no lookup, no product) packs
+/// two beads into one register (x86_64: 199 -> 190 instructions per
+/// bead-step in `f32`); elsewhere it only adds code (Cortex-M4F: 328 -> 336
+/// instructions per bead-step, wasm32 without `simd128`: +5 KB).
+const SPLIT_UNIT: bool = cfg!(any(
+    target_feature = "sse2",
+    target_feature = "neon",
+    target_feature = "simd128"
+));
+
 /// Inverse masses by species, looked up without a failure path: species
 /// indices are below [`MAX_SPECIES`], a power of two, and the mask keeps any
 /// other value in the table too.
@@ -21,6 +32,14 @@ impl<S: Scalar> InverseMasses<S> {
     fn of(&self, species: u8) -> S {
         let k = species as usize & (MAX_SPECIES - 1);
         self.0.get(k).copied().unwrap_or(S::ZERO)
+    }
+
+    /// `true` if every bead of `species` is of species 0 and that species
+    /// has inverse mass one: a world of background beads, whose kicks need
+    /// no lookup and no product (`f * 1 = f` exactly).
+    #[inline]
+    fn all_unit(&self, species: &[u8]) -> bool {
+        self.of(0) == S::ONE && species.iter().fold(0, |a, &s| a | s) == 0
     }
 }
 
@@ -37,12 +56,30 @@ pub(super) fn kick_and_drift<S: Scalar>(
     inv_mass: &InverseMasses<S>,
     g: Vec2<S>,
 ) -> S {
-    if let Some(fastest) = S::kick_and_drift_all(pos, vel, force, species, &inv_mass.0, g) {
+    let unit = inv_mass.all_unit(species);
+    if let Some(fastest) = S::kick_and_drift_all(pos, vel, force, species, &inv_mass.0, g, unit) {
         return fastest;
     }
+    if SPLIT_UNIT && unit {
+        drift_with(pos, vel, force, species, g, |_| S::ONE)
+    } else {
+        drift_with(pos, vel, force, species, g, |s| inv_mass.of(s))
+    }
+}
+
+/// [`kick_and_drift`] with the inverse mass of each species from `inv`.
+#[inline(always)]
+fn drift_with<S: Scalar>(
+    pos: &mut [Vec2<S>],
+    vel: &mut [Vec2<S>],
+    force: &[Vec2<S>],
+    species: &[u8],
+    g: Vec2<S>,
+    inv: impl Fn(u8) -> S,
+) -> S {
     let (mut fastest_x, mut fastest_y) = (S::ZERO, S::ZERO);
     for (((p, v), f), &s) in pos.iter_mut().zip(vel).zip(force).zip(species) {
-        *v = S::kicked(*v, *f, inv_mass.of(s), g);
+        *v = S::kicked(*v, *f, inv(s), g);
         *p += *v;
         fastest_x = fastest_x.max(v.x.abs());
         fastest_y = fastest_y.max(v.y.abs());
@@ -62,12 +99,30 @@ pub(super) fn kick_within<S: Scalar>(
     g: Vec2<S>,
     limit: S,
 ) -> bool {
-    if let Some(within) = S::kick_all_within(vel, force, species, &inv_mass.0, g, limit) {
+    let unit = inv_mass.all_unit(species);
+    if let Some(within) = S::kick_all_within(vel, force, species, &inv_mass.0, g, limit, unit) {
         return within;
     }
+    if SPLIT_UNIT && unit {
+        within_with(vel, force, species, g, limit, |_| S::ONE)
+    } else {
+        within_with(vel, force, species, g, limit, |s| inv_mass.of(s))
+    }
+}
+
+/// [`kick_within`] with the inverse mass of each species from `inv`.
+#[inline(always)]
+fn within_with<S: Scalar>(
+    vel: &mut [Vec2<S>],
+    force: &[Vec2<S>],
+    species: &[u8],
+    g: Vec2<S>,
+    limit: S,
+    inv: impl Fn(u8) -> S,
+) -> bool {
     let (mut within_x, mut within_y) = (true, true);
     for ((v, f), &s) in vel.iter_mut().zip(force).zip(species) {
-        *v = S::kicked(*v, *f, inv_mass.of(s), g);
+        *v = S::kicked(*v, *f, inv(s), g);
         within_x &= v.x.within(limit);
         within_y &= v.y.within(limit);
     }
