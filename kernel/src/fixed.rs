@@ -386,7 +386,7 @@ macro_rules! fixed_scalar {
             fn kick_and_drift_all(
                 pos: &mut [Vec2<Self>],
                 vel: &mut [Vec2<Self>],
-                force: &mut [Vec2<Self>],
+                force: &[Vec2<Self>],
                 species: &[u8],
                 inv_mass: &[Self; crate::MAX_SPECIES],
                 g: Vec2<Self>,

@@ -151,8 +151,8 @@ pub trait Scalar:
     /// The first half kick and drift of every bead `k` at once, where the
     /// type has a faster way than bead by bead: `vel[k] = kicked(vel[k],
     /// force[k], inv_mass[species[k] % MAX_SPECIES], g)`, then `pos[k] +=
-    /// vel[k]` and `force[k] = 0`, returning the largest `|v_x|` or `|v_y|`
-    /// after the kicks (zero for no beads), the same bits as that loop; `None` (the
+    /// vel[k]`, returning the largest `|v_x|` or `|v_y|` after the kicks
+    /// (zero for no beads), the same bits as that loop; `None` (the
     /// default) when it has none, with nothing changed. `unit` tells that
     /// every bead is of species 0 with inverse mass one. Fixed point checks
     /// first that every input is small enough that no operation can
@@ -161,7 +161,7 @@ pub trait Scalar:
     fn kick_and_drift_all(
         pos: &mut [Vec2<Self>],
         vel: &mut [Vec2<Self>],
-        force: &mut [Vec2<Self>],
+        force: &[Vec2<Self>],
         species: &[u8],
         inv_mass: &[Self; crate::MAX_SPECIES],
         g: Vec2<Self>,

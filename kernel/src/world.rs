@@ -576,16 +576,10 @@ impl<S: Scalar, const N: usize> World<S, N> {
     /// velocities into `force`; returns a bead of a contact that overlaps
     /// by more than the smaller radius, if any.
     fn compute_forces(&mut self) -> Option<usize> {
-        if let Some(force) = self.force.get_mut(..self.len) {
-            force.fill(Vec2::ZERO);
-        }
-        self.sum_forces()
-    }
-
-    /// [`compute_forces`](Self::compute_forces) onto accumulators that are
-    /// zero already.
-    fn sum_forces(&mut self) -> Option<usize> {
         let (contacts, force) = self.contacts();
+        for f in force.iter_mut() {
+            *f = Vec2::ZERO;
+        }
         let through = contacts.for_each(|i, partner, f| {
             if let Some(fi) = force.get_mut(i) {
                 *fi += f;
@@ -614,7 +608,7 @@ impl<S: Scalar, const N: usize> World<S, N> {
         let fastest = kick::kick_and_drift(
             self.pos.get_mut(..n).unwrap_or(&mut []),
             self.vel.get_mut(..n).unwrap_or(&mut []),
-            self.force.get_mut(..n).unwrap_or(&mut []),
+            self.force.get(..n).unwrap_or(&[]),
             self.species.get(..n).unwrap_or(&[]),
             &self.inv_mass,
             self.drive.acceleration(),
@@ -623,8 +617,7 @@ impl<S: Scalar, const N: usize> World<S, N> {
         self.drift += fastest + self.drift_rounding;
         self.drive.advance();
         self.steps += 1;
-        // The first kick left every accumulator at zero.
-        let through = self.sum_forces();
+        let through = self.compute_forces();
         let limit = self.runaway;
         // NaN fails every comparison: this catches non-finite values too.
         let all_bounded = kick::kick_within(

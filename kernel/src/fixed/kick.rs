@@ -94,7 +94,7 @@ fn inverse<S: Scalar>(inv_mass: &[S; MAX_SPECIES], s: u8) -> S {
 pub(super) fn and_drift<F: Bits>(
     pos: &mut [Vec2<Fx<F>>],
     vel: &mut [Vec2<Fx<F>>],
-    force: &mut [Vec2<Fx<F>>],
+    force: &[Vec2<Fx<F>>],
     species: &[u8],
     inv_mass: &[Fx<F>; MAX_SPECIES],
     g: Vec2<Fx<F>>,
@@ -103,14 +103,13 @@ pub(super) fn and_drift<F: Bits>(
 where
     Fx<F>: Scalar,
 {
-    if !all_small([&*pos, &*vel, &*force], g) {
+    if !all_small([&*pos, &*vel, force], g) {
         return None;
     }
     let (gx, gy) = (bits(g.x), bits(g.y));
     let (mut fastest_x, mut fastest_y) = (0i64, 0i64);
     if unit {
         for ((p, v), f) in pos.iter_mut().zip(vel).zip(force) {
-            let f = core::mem::take(f);
             let vx = kicked(bits(v.x), bits(f.x), gx);
             let vy = kicked(bits(v.y), bits(f.y), gy);
             *v = Vec2::new(of(vx), of(vy));
@@ -124,7 +123,6 @@ where
         return Some(of(fastest_x.max(fastest_y)));
     }
     for (((p, v), f), &s) in pos.iter_mut().zip(vel).zip(force).zip(species) {
-        let f = core::mem::take(f);
         let m = inverse(inv_mass, s);
         if m == Fx::<F>::ONE {
             let vx = kicked(bits(v.x), bits(f.x), gx);
@@ -137,7 +135,7 @@ where
             fastest_x = fastest_x.max(vx.wrapping_abs());
             fastest_y = fastest_y.max(vy.wrapping_abs());
         } else {
-            *v = Fx::kicked(*v, f, m, g);
+            *v = Fx::kicked(*v, *f, m, g);
             *p += *v;
             fastest_x = fastest_x.max(bits(v.x.abs()));
             fastest_y = fastest_y.max(bits(v.y.abs()));
@@ -286,13 +284,13 @@ mod tests {
                 g,
                 limit,
             );
-            let (before, mut fd) = ((p, v), f);
+            let before = (p, v);
             // As the world tells it: species 0 has unit mass here.
             let unit = species[..n].iter().all(|&s| s == 0);
             let got = and_drift(
                 &mut p[..n],
                 &mut v[..n],
-                &mut fd[..n],
+                &f[..n],
                 &species[..n],
                 &inv,
                 g,
@@ -301,14 +299,12 @@ mod tests {
             match got {
                 None => {
                     declined += 1;
-                    assert_eq!((p, v, fd), (before.0, before.1, f), "declined but changed");
+                    assert_eq!((p, v), before, "declined but changed");
                 }
                 Some(fastest) => {
                     fast += 1;
                     assert_eq!(fastest, want_fastest, "round {round}");
                     assert_eq!(p, rp, "round {round}");
-                    assert!(fd[..n].iter().all(|f| *f == Vec2::ZERO), "round {round}");
-                    assert_eq!(fd[n..], f[n..], "round {round}");
                     let inside = within(&mut v[..n], &f[..n], &species[..n], &inv, g, limit, unit);
                     if let Some(inside) = inside {
                         assert_eq!((v, inside), (rv, want_within), "round {round}");
@@ -333,15 +329,13 @@ mod tests {
             Vec2::new(q(0.01), q(-0.02)),
             Vec2::new(of(i64::MAX), q(0.0)),
         ];
-        let mut force = [Vec2::new(q(1e-4), q(0.0)); 2];
+        let force = [Vec2::new(q(1e-4), q(0.0)); 2];
         let mut inv = [Q16_48::ZERO; MAX_SPECIES];
         inv[0] = Q16_48::ONE;
         let g = Vec2::new(q(1e-6), q(-1e-6));
         let (p0, v0) = (pos, vel);
-        let f0 = force;
-        let got =
-            Q16_48::kick_and_drift_all(&mut pos, &mut vel, &mut force, &[0, 0], &inv, g, true);
-        assert_eq!((got, pos, vel, force), (None, p0, v0, f0));
+        let got = Q16_48::kick_and_drift_all(&mut pos, &mut vel, &force, &[0, 0], &inv, g, true);
+        assert_eq!((got, pos, vel), (None, p0, v0));
         assert_eq!(
             Q16_48::kick_all_within(&mut vel, &force, &[0, 0], &inv, g, q(0.1), true),
             None
@@ -359,11 +353,8 @@ mod tests {
         let (mut rp, mut rv) = (pos, vel);
         let want = reference(&mut rp, &mut rv, &force, &[0, 1], &inv, g, r(0.1));
         let s = [0, 1];
-        let mut cleared = force;
-        let fastest =
-            Q32_32::kick_and_drift_all(&mut pos, &mut vel, &mut cleared, &s, &inv, g, false);
+        let fastest = Q32_32::kick_and_drift_all(&mut pos, &mut vel, &force, &s, &inv, g, false);
         let inside = Q32_32::kick_all_within(&mut vel, &force, &s, &inv, g, r(0.1), false);
-        assert_eq!(cleared, [Vec2::ZERO; 2]);
         assert_eq!((fastest, inside), (Some(want.0), Some(want.1)));
         assert_eq!((pos, vel), (rp, rv));
         assert_ne!(vel[0], vel[1]);

@@ -44,17 +44,14 @@ impl<S: Scalar> InverseMasses<S> {
 }
 
 /// First half kick and drift of every bead: `v <- kicked(v, f, 1 / m, g)`,
-/// `p <- p + v`, and `f <- 0`: the accumulators are cleared for the next
-/// force sum while each bead's data is in the cache (at N = 5000 the state
-/// outgrows a 48 KB L1 and a separate clearing pass costs 4 % of the step).
-/// Returns the largest `|v_x|` or `|v_y|` after the kick, NaN dropped
-/// (both running maxima start at zero and `max` keeps them against NaN, so
-/// splitting them changes nothing).
+/// `p <- p + v`. Returns the largest `|v_x|` or `|v_y|` after the kick,
+/// NaN dropped (both running maxima start at zero and `max` keeps them
+/// against NaN, so splitting them changes nothing).
 #[inline]
 pub(super) fn kick_and_drift<S: Scalar>(
     pos: &mut [Vec2<S>],
     vel: &mut [Vec2<S>],
-    force: &mut [Vec2<S>],
+    force: &[Vec2<S>],
     species: &[u8],
     inv_mass: &InverseMasses<S>,
     g: Vec2<S>,
@@ -75,7 +72,7 @@ pub(super) fn kick_and_drift<S: Scalar>(
 fn drift_with<S: Scalar>(
     pos: &mut [Vec2<S>],
     vel: &mut [Vec2<S>],
-    force: &mut [Vec2<S>],
+    force: &[Vec2<S>],
     species: &[u8],
     g: Vec2<S>,
     inv: impl Fn(u8) -> S,
@@ -83,7 +80,6 @@ fn drift_with<S: Scalar>(
     let (mut fastest_x, mut fastest_y) = (S::ZERO, S::ZERO);
     for (((p, v), f), &s) in pos.iter_mut().zip(vel).zip(force).zip(species) {
         *v = S::kicked(*v, *f, inv(s), g);
-        *f = Vec2::ZERO;
         *p += *v;
         fastest_x = fastest_x.max(v.x.abs());
         fastest_y = fastest_y.max(v.y.abs());
@@ -184,30 +180,19 @@ mod tests {
         inv[0] = 1.0;
         inv[2] = 0.0731;
         let g = Vec2::new(3.1e-6, -2.7e-6);
-        // With heavy beads among them, and background beads only (the
-        // loop without a lookup where the target has vector registers).
-        for (n, background_only) in [0, 1, 3, 4, 5, 8, 11]
-            .into_iter()
-            .flat_map(|n| [(n, false), (n, true)])
-        {
-            let (mut p, mut v, f, mut s) = state(n, n as u32 + 7);
-            if background_only {
-                s = [0; 11];
-            }
-            let (mut pr, mut vr, mut fk) = (p, v, f);
+        for n in [0, 1, 3, 4, 5, 8, 11] {
+            let (mut p, mut v, f, s) = state(n, n as u32 + 7);
+            let (mut pr, mut vr) = (p, v);
             let fastest = kick_and_drift(
                 &mut p[..n],
                 &mut v[..n],
-                &mut fk[..n],
+                &f[..n],
                 &s[..n],
                 &InverseMasses(inv),
                 g,
             );
             let expected = reference(&mut pr[..n], &mut vr[..n], &f[..n], &s[..n], &inv, g);
             assert_eq!(fastest.to_bits(), expected.to_bits(), "n = {n}");
-            // The accumulators are cleared, and only the beads'.
-            assert!(fk[..n].iter().all(|f| *f == Vec2::ZERO), "n = {n}");
-            assert_eq!(fk[n..], f[n..], "n = {n}");
             for k in 0..n {
                 assert_eq!(p[k].x.to_bits(), pr[k].x.to_bits(), "n = {n}, bead {k}");
                 assert_eq!(p[k].y.to_bits(), pr[k].y.to_bits(), "n = {n}, bead {k}");
@@ -229,7 +214,7 @@ mod tests {
         let fastest = kick_and_drift(
             &mut p[..9],
             &mut v[..9],
-            &mut f[..9],
+            &f[..9],
             &s[..9],
             &InverseMasses(inv),
             g,
