@@ -80,6 +80,33 @@ fn kicked(v: i64, f: i64, g: i64) -> i64 {
     v.wrapping_add(a.wrapping_add((a >> 1) & 1) >> 1)
 }
 
+/// The unit-mass half kick of one bead on the bits (inputs as for
+/// [`kicked`]): stores the new velocity and returns its bits.
+#[inline(always)]
+fn kick_unit<F: Bits>(v: &mut Vec2<Fx<F>>, f: &Vec2<Fx<F>>, (gx, gy): (i64, i64)) -> (i64, i64)
+where
+    Fx<F>: Scalar,
+{
+    let vx = kicked(bits(v.x), bits(f.x), gx);
+    let vy = kicked(bits(v.y), bits(f.y), gy);
+    *v = Vec2::new(of(vx), of(vy));
+    (vx, vy)
+}
+
+/// The drift `p + v` on the bits, `p` in `[-2^61, 2^61)` and `v` a kicked
+/// velocity, in `(-2^62, 2^62)`: the sum fits `i64` with room to spare, so
+/// it is exact and never the saturated `MIN` or `MAX`.
+#[inline(always)]
+fn drift<F: Bits>(p: &mut Vec2<Fx<F>>, (vx, vy): (i64, i64))
+where
+    Fx<F>: Scalar,
+{
+    *p = Vec2::new(
+        of(bits(p.x).wrapping_add(vx)),
+        of(bits(p.y).wrapping_add(vy)),
+    );
+}
+
 /// The inverse mass of species `s`, looked up as the world does.
 #[inline(always)]
 fn inverse<S: Scalar>(inv_mass: &[S; MAX_SPECIES], s: u8) -> S {
@@ -110,13 +137,8 @@ where
     let (mut fastest_x, mut fastest_y) = (0i64, 0i64);
     if unit {
         for ((p, v), f) in pos.iter_mut().zip(vel).zip(force) {
-            let vx = kicked(bits(v.x), bits(f.x), gx);
-            let vy = kicked(bits(v.y), bits(f.y), gy);
-            *v = Vec2::new(of(vx), of(vy));
-            *p = Vec2::new(
-                of(bits(p.x).wrapping_add(vx)),
-                of(bits(p.y).wrapping_add(vy)),
-            );
+            let (vx, vy) = kick_unit(v, f, (gx, gy));
+            drift(p, (vx, vy));
             fastest_x = fastest_x.max(vx.wrapping_abs());
             fastest_y = fastest_y.max(vy.wrapping_abs());
         }
@@ -125,13 +147,8 @@ where
     for (((p, v), f), &s) in pos.iter_mut().zip(vel).zip(force).zip(species) {
         let m = inverse(inv_mass, s);
         if m == Fx::<F>::ONE {
-            let vx = kicked(bits(v.x), bits(f.x), gx);
-            let vy = kicked(bits(v.y), bits(f.y), gy);
-            *v = Vec2::new(of(vx), of(vy));
-            *p = Vec2::new(
-                of(bits(p.x).wrapping_add(vx)),
-                of(bits(p.y).wrapping_add(vy)),
-            );
+            let (vx, vy) = kick_unit(v, f, (gx, gy));
+            drift(p, (vx, vy));
             fastest_x = fastest_x.max(vx.wrapping_abs());
             fastest_y = fastest_y.max(vy.wrapping_abs());
         } else {
@@ -167,9 +184,7 @@ where
     let (mut within_x, mut within_y) = (true, true);
     if unit {
         for (v, f) in vel.iter_mut().zip(force) {
-            let vx = kicked(bits(v.x), bits(f.x), gx);
-            let vy = kicked(bits(v.y), bits(f.y), gy);
-            *v = Vec2::new(of(vx), of(vy));
+            let (vx, vy) = kick_unit(v, f, (gx, gy));
             within_x &= (lo <= vx) & (vx <= hi);
             within_y &= (lo <= vy) & (vy <= hi);
         }
@@ -178,9 +193,7 @@ where
     for ((v, f), &s) in vel.iter_mut().zip(force).zip(species) {
         let m = inverse(inv_mass, s);
         if m == Fx::<F>::ONE {
-            let vx = kicked(bits(v.x), bits(f.x), gx);
-            let vy = kicked(bits(v.y), bits(f.y), gy);
-            *v = Vec2::new(of(vx), of(vy));
+            let (vx, vy) = kick_unit(v, f, (gx, gy));
             within_x &= (lo <= vx) & (vx <= hi);
             within_y &= (lo <= vy) & (vy <= hi);
         } else {
