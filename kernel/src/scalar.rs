@@ -193,12 +193,10 @@ pub trait Scalar:
     /// (rounded as this type rounds) is false too, so a rejected pair never
     /// touches. The default is that very test; fixed point overrides it with
     /// exact integer arithmetic, which skips the saturation checks of every
-    /// operation. The default computes `p_j - p_i`, the exact negation of
-    /// `p_i - p_j` (rounding is symmetric), so the same square: in that
-    /// order the compiler need not copy `p_i` for each candidate.
+    /// operation.
     #[inline]
     fn may_touch(p_i: Vec2<Self>, p_j: Vec2<Self>, reach: Self) -> bool {
-        (p_j - p_i).norm2() < reach * reach
+        (p_i - p_j).norm2() < reach * reach
     }
     /// Preselection of a bead of `radius` at `p` for
     /// [`bead_wall`](crate::contact::bead_wall) with a plate of radius
