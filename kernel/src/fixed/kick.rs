@@ -26,27 +26,22 @@ pub(super) trait Bits: Copy {
     fn of_bits(bits: i64) -> Self;
 }
 
-impl Bits for I16F48 {
-    #[inline(always)]
-    fn bits(self) -> i64 {
-        self.to_bits()
-    }
-    #[inline(always)]
-    fn of_bits(bits: i64) -> Self {
-        Self::from_bits(bits)
-    }
+macro_rules! bits_of {
+    ($($F:ty),*) => {$(
+        impl Bits for $F {
+            #[inline(always)]
+            fn bits(self) -> i64 {
+                self.to_bits()
+            }
+            #[inline(always)]
+            fn of_bits(bits: i64) -> Self {
+                Self::from_bits(bits)
+            }
+        }
+    )*};
 }
 
-impl Bits for I32F32 {
-    #[inline(always)]
-    fn bits(self) -> i64 {
-        self.to_bits()
-    }
-    #[inline(always)]
-    fn of_bits(bits: i64) -> Self {
-        Self::from_bits(bits)
-    }
-}
+bits_of!(I16F48, I32F32);
 
 /// The lift of the test: `2^61`.
 const OFFSET: u64 = 1 << 61;
