@@ -31,6 +31,9 @@ pub struct SwirlRun<'a> {
     pub cpus: &'a str,
     /// Independent worlds in parallel threads.
     pub threads: usize,
+    /// Worlds stepped in turn on the one thread, and whether they are
+    /// copies of one world (see the worker's `--in-turn`).
+    pub in_turn: (usize, bool),
     /// Untimed steps before the timed window.
     pub warmup: u64,
     /// Timed steps.
@@ -51,7 +54,11 @@ impl Bench {
             .args(["--seed", &self.seed.to_string()])
             .args(["--warmup", &run.warmup.to_string()])
             .args(["--steps", &run.steps.to_string()])
-            .args(["--threads", &run.threads.to_string()]);
+            .args(["--threads", &run.threads.to_string()])
+            .args(["--in-turn", &run.in_turn.0.to_string()]);
+        if run.in_turn.1 {
+            cmd.arg("--copies");
+        }
         if let Some(path) = run.initial {
             cmd.arg("--initial").arg(path);
         }

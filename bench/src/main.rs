@@ -70,7 +70,9 @@ struct Cli {
     /// LAMMPS neighbour skin (cm).
     #[arg(long, default_value_t = 0.03)]
     skin: f64,
-    /// Also measure swirl's cost per bead-step for N = 185 ... 5000.
+    /// Also measure swirl's cost per bead-step for N = 185 ... 5000, and
+    /// the same work as one world, as copies, and as distinct worlds stepped
+    /// in turn (what the branch predictor learns).
     #[arg(long)]
     scaling: bool,
     /// Timed bead-steps per run of `--scaling` (steps = this / N).
@@ -272,6 +274,7 @@ fn sections(
     }
     if cli.scaling {
         out.push(scaling::sizes(b, cli.runs, cli.bead_steps)?);
+        out.push(scaling::predictor(b, cli.runs, cli.bead_steps)?);
     }
     if cli.ensemble {
         out.push(scaling::ensemble(b, cli.runs, cli.steps)?);

@@ -43,6 +43,7 @@ pub fn sizes(bench: &Bench, runs: usize, bead_steps: u64) -> Result<String, Stri
                     precision: *p,
                     cpus: "0",
                     threads: 1,
+                    in_turn: (1, false),
                     warmup: bench.warmup,
                     steps: steps_for(case.beads, bead_steps),
                     initial: Some(start),
@@ -120,6 +121,119 @@ pub fn sizes(bench: &Bench, runs: usize, bead_steps: u64) -> Result<String, Stri
     ))
 }
 
+/// Beads stepped in turn on one thread by [`predictor`]: about the largest
+/// size of [`SCALING_BEADS`].
+const IN_TURN_BEADS: usize = 5000;
+
+/// Worlds of `case` stepped in turn by [`predictor`].
+fn in_turn_worlds(case: &Case) -> usize {
+    (IN_TURN_BEADS / case.beads.max(1)).max(2)
+}
+
+/// Timed steps per world of every layout of `case` in [`predictor`], the
+/// same for all three so that each world's timed window covers the same
+/// stretch of its evolution: about `4 bead_steps` bead-steps for the worlds
+/// in turn.
+fn in_turn_steps(case: &Case, bead_steps: u64) -> u64 {
+    steps_for(case.beads * in_turn_worlds(case), 4 * bead_steps)
+}
+
+/// What the branch predictor learns: the cost per bead-step of `fig7` and
+/// `swirl375` as one world, as copies of that world stepped in turn, and as
+/// as many distinct worlds stepped in turn (about [`IN_TURN_BEADS`] beads
+/// in all), every scalar, interleaved `runs` times on core 0.
+///
+/// The copies do the same work as one world in a state as large as the
+/// distinct worlds', with a sequence of branches that repeats every step;
+/// the distinct worlds' does not. So copies against one world measure the
+/// cost of the memory, distinct worlds against copies that of the branches
+/// the predictor can no longer learn.
+pub fn predictor(bench: &Bench, runs: usize, bead_steps: u64) -> Result<String, String> {
+    let cases = [Case::fig7(), Case::swirl375()];
+    let layouts = |case: &Case| {
+        let k = in_turn_worlds(case);
+        [(1, false), (k, true), (k, false)]
+    };
+    let mut samples: Vec<Vec<Vec<Sample>>> = cases
+        .iter()
+        .map(|_| vec![Vec::new(); 3 * Precision::ALL.len()])
+        .collect();
+    for rep in 0..runs {
+        for (case, per) in cases.iter().zip(samples.iter_mut()) {
+            let runs_of = layouts(case)
+                .into_iter()
+                .flat_map(|l| Precision::ALL.map(|p| (l, p)));
+            for (((k, copies), p), out) in runs_of.zip(per.iter_mut()) {
+                let s = bench.swirl(&SwirlRun {
+                    case,
+                    precision: p,
+                    cpus: "0",
+                    threads: 1,
+                    in_turn: (k, copies),
+                    warmup: bench.warmup,
+                    steps: in_turn_steps(case, bead_steps),
+                    initial: None,
+                    dump: None,
+                })?;
+                eprintln!(
+                    "predictor {}/{runs} {} x{k}{} {}: {} CPU ns/bead-step",
+                    rep + 1,
+                    case.name,
+                    if copies { " copies" } else { "" },
+                    p.name(),
+                    sig(s.cpu_ns_per_bead_step())
+                );
+                out.push(s);
+            }
+        }
+    }
+    let mut header = vec![
+        "case".to_string(),
+        "worlds on the thread".to_string(),
+        "timed steps per world".to_string(),
+    ];
+    header.extend(
+        Precision::ALL
+            .iter()
+            .map(|p| format!("{} CPU ns/bead-step", p.name())),
+    );
+    let mut t = Table::new(header);
+    for (case, per) in cases.iter().zip(&samples) {
+        for (l, ((k, copies), row)) in layouts(case)
+            .into_iter()
+            .zip(per.chunks(Precision::ALL.len()))
+            .enumerate()
+        {
+            let what = match (l, copies) {
+                (0, _) => "1".to_string(),
+                (_, true) => format!("{k} copies of it, in turn"),
+                _ => format!("{k} distinct, in turn"),
+            };
+            let steps = in_turn_steps(case, bead_steps).to_string();
+            let mut cells = vec![case.name.clone(), what, steps];
+            cells.extend(
+                row.iter()
+                    .map(|s| sig(med(s, Sample::cpu_ns_per_bead_step))),
+            );
+            t.row(cells);
+        }
+    }
+    Ok(format!(
+        "### What the branch predictor learns (one core)\n\n\
+         Each case as one world, as copies of that world stepped in turn (one step each), \
+         and as as many distinct worlds (seeds {} on) stepped in turn: about {IN_TURN_BEADS} \
+         beads on the thread. The copies repeat one world's sequence of branches in a state \
+         as large as the distinct worlds'. Median of {runs} interleaved runs, {} warm-up \
+         steps per world, then the same timed steps per world in each layout of a case (about \
+         {} bead-steps for the worlds in turn), {}, time on the CPU.\n\n{}",
+        bench.seed,
+        bench.warmup,
+        4 * bead_steps,
+        bench.pinning.describe("0"),
+        t.render()
+    ))
+}
+
 /// Throughput of one world on core 0 against two independent worlds in
 /// two threads on cores 0 and 1, both scalars, interleaved `runs` times.
 pub fn ensemble(bench: &Bench, runs: usize, steps: u64) -> Result<String, String> {
@@ -133,6 +247,7 @@ pub fn ensemble(bench: &Bench, runs: usize, steps: u64) -> Result<String, String
                     precision: *p,
                     cpus: if threads == 1 { "0" } else { "0,1" },
                     threads,
+                    in_turn: (1, false),
                     warmup: bench.warmup,
                     steps,
                     initial: None,
@@ -185,6 +300,15 @@ pub fn ensemble(bench: &Bench, runs: usize, steps: u64) -> Result<String, String
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn worlds_in_turn_hold_about_the_largest_size() {
+        assert_eq!(in_turn_worlds(&Case::fig7()), 27);
+        assert_eq!(in_turn_worlds(&Case::swirl375()), 13);
+        assert_eq!(in_turn_worlds(&Case::scaled(5000)), 2);
+        // 4 * 7.5e6 bead-steps over 27 worlds of 185 beads.
+        assert_eq!(in_turn_steps(&Case::fig7(), 7_500_000), 6006);
+    }
 
     #[test]
     fn steps_keep_bead_steps_roughly_constant() {

@@ -4,7 +4,12 @@
 //!
 //! With `threads > 1` it runs that many independent worlds (seeds
 //! `seed, seed + 1, ...`) in parallel threads; the clock starts when all
-//! warm-ups are done and stops when the last world finishes.
+//! warm-ups are done and stops when the last world finishes. With
+//! `in_turn > 1` it steps that many worlds in turn on one thread instead
+//! (distinct seeds, or with `copies` bit-identical copies of one world):
+//! the same work per bead-step as one world, but a step's sequence of
+//! branches that no longer repeats from one step to the next unless the
+//! worlds are copies.
 
 use crate::cases::Case;
 use crate::sample::Sample;
@@ -79,6 +84,14 @@ pub struct WorkerArgs {
     /// Independent worlds run in parallel threads.
     #[arg(long, default_value_t = 1)]
     pub threads: usize,
+    /// Worlds stepped in turn on the one thread, one step each (seeds
+    /// `seed, seed + 1, ...`); only with one thread and no `initial`.
+    #[arg(long, default_value_t = 1)]
+    pub in_turn: usize,
+    /// With `in_turn`: copies of the seed's world instead of distinct
+    /// seeds.
+    #[arg(long)]
+    pub copies: bool,
     /// Start from this state (`x y vx vy` per bead, CGS, plate frame)
     /// instead of `World::place` with the seed (one world only).
     #[arg(long)]
@@ -94,6 +107,12 @@ pub fn main(args: &WorkerArgs) -> Result<(), String> {
     let case = Case::by_name(&args.case).ok_or_else(|| format!("case: unknown `{}`", args.case))?;
     if args.threads == 0 {
         return Err("threads: must be at least 1".into());
+    }
+    if args.in_turn == 0 {
+        return Err("in-turn: must be at least 1".into());
+    }
+    if args.in_turn > 1 && (args.threads > 1 || args.initial.is_some()) {
+        return Err("in-turn: only with one thread and without --initial".into());
     }
     let sample = match args.scalar {
         Precision::F32 => by_capacity::<f32>(&case, args)?,
@@ -157,6 +176,9 @@ fn ensemble<S: Scalar + Send, const N: usize>(
     case: &Case,
     args: &WorkerArgs,
 ) -> Result<Sample, String> {
+    if args.in_turn > 1 {
+        return in_turn::<S, N>(case, args);
+    }
     let initial = match &args.initial {
         Some(path) if args.threads == 1 => Some(crate::check::read_state(path)?),
         Some(_) => return Err("initial: only with one thread".into()),
@@ -248,17 +270,68 @@ fn one_world<S: Scalar, const N: usize>(
         .run(args.steps)
         .map_err(|e| format!("timed run: {e}"))?;
     let cpu_seconds = thread_cpu_seconds() - cpu_start;
+    Ok(outcome(case, &world, cpu_seconds))
+}
+
+/// What is reported of `world` after its timed steps.
+fn outcome<S: Scalar, const N: usize>(
+    case: &Case,
+    world: &World<S, N>,
+    cpu_seconds: f64,
+) -> Outcome {
     let obs = world.observe();
     let state: Vec<[f64; 4]> = (0..world.len())
         .filter_map(|i| world.bead(i))
         .map(|b| [b.position[0], b.position[1], b.velocity[0], b.velocity[1]])
         .collect();
-    Ok(Outcome {
+    Outcome {
         cpu_seconds,
         kinetic_energy: obs.kinetic_energy,
         r_cm: obs.r_cm,
         contacts_per_bead: contacts_per_bead(&state, 2.0 * case.params.bead_radius),
         state,
+    }
+}
+
+/// `args.in_turn` worlds on the calling thread, each warmed up, then
+/// stepped in turn, one step each, `args.steps` times.
+fn in_turn<S: Scalar, const N: usize>(case: &Case, args: &WorkerArgs) -> Result<Sample, String> {
+    let warm = |seed: u64| {
+        let mut w = start::<S, N>(case, seed, None)?;
+        w.run(args.warmup).map_err(|e| format!("warm-up: {e}"))?;
+        Ok::<_, String>(w)
+    };
+    let worlds: Result<Vec<_>, String> = if args.copies {
+        let w = warm(args.seed)?;
+        Ok(vec![w; args.in_turn])
+    } else {
+        (0..args.in_turn)
+            .map(|k| warm(args.seed.wrapping_add(k as u64)))
+            .collect()
+    };
+    let mut worlds = worlds?;
+    let (wall_start, cpu_start) = (Instant::now(), thread_cpu_seconds());
+    for _ in 0..args.steps {
+        for w in &mut worlds {
+            w.step().map_err(|e| format!("timed run: {e}"))?;
+        }
+    }
+    let cpu_seconds = thread_cpu_seconds() - cpu_start;
+    let seconds = wall_start.elapsed().as_secs_f64();
+    let first = worlds.first().ok_or("in-turn: no world ran")?;
+    let first = outcome(case, first, cpu_seconds);
+    if let Some(path) = &args.dump {
+        crate::check::write_state(path, &first.state).map_err(|e| format!("dump: {e}"))?;
+    }
+    Ok(Sample {
+        seconds,
+        cpu_seconds,
+        steps: args.steps,
+        worlds: args.in_turn,
+        beads: case.beads,
+        kinetic_energy: first.kinetic_energy,
+        r_cm: first.r_cm,
+        contacts_per_bead: first.contacts_per_bead,
     })
 }
 
