@@ -2,7 +2,7 @@
 //! `bench/lammps/swirl.in`), a data file with swirl's placed beads, one
 //! pinned `lmp` run, and what its log says.
 //!
-//! Mapping of the kernel's contact law (PHYSICS.md §1) onto LAMMPS's
+//! Mapping of the kernel's contact law (docs/physics.md §1) onto LAMMPS's
 //! `gran/hooke` (`F_n = k_n xi - m_eff gamma_n v_n`, `m_eff` the reduced
 //! mass for a pair and the bead mass against a wall): the same `k`, and
 //! `gamma_n = gamma / m_eff = c(eps) sqrt(k / m_eff)`, so bead-bead and
@@ -366,7 +366,7 @@ Dangerous builds = 0
         let c = Constants::of(&Case::swirl375()).unwrap();
         // gamma_n ∝ 1/sqrt(m_eff): the pair (m/2) is sqrt 2 above the wall (m).
         assert!((c.gn_pair / c.gn_wall - 2f64.sqrt()).abs() < 1e-12);
-        // m_eff gamma_n = c(eps) sqrt(m_eff k) (PHYSICS.md §1).
+        // m_eff gamma_n = c(eps) sqrt(m_eff k) (docs/physics.md §1).
         let r = Case::swirl375().params.validate().unwrap();
         let want = damping_factor(0.96) * (0.39 * r.stiffness).sqrt();
         assert!((0.39 * c.gn_wall / want - 1.0).abs() < 1e-12);

@@ -1,7 +1,7 @@
 //! Every variant of the kernel's set-up [`Error`] (and of [`StepError`])
 //! reached from a bad input through the public API, with its `Display`
-//! message. (Input validation of the kernel item 2; no PHYSICS.md
-//! formula, except the `t_c / 10` limit, which uses §1's
+//! message. (Input validation: no formula of `docs/physics.md` is tested
+//! here, except in the `t_c / 10` limit, which uses §1's
 //! `t_c = pi / w_d` with `m_eff` of the lightest pair.)
 
 use core::f64::consts::PI;

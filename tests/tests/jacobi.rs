@@ -1,4 +1,4 @@
-//! The Jacobi integral of PHYSICS.md §2(e): with `eps = 1` and no friction,
+//! The Jacobi integral of docs/physics.md §2e: with `eps = 1` and no friction,
 //! in the frame rotating with the drive the body force is static and the
 //! wall is still, so
 //! `J = sum(½ m |v'|² - ½ m w² |r'|² - m A w² x') + sum(½ k xi²)`

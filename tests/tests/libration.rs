@@ -1,4 +1,4 @@
-//! Frictionless libration of a single bead on the wall, PHYSICS.md §2(a):
+//! Frictionless libration of a single bead on the wall, docs/physics.md §2a:
 //! the angle `phi` to the drive direction obeys `l phi'' = -A w² sin(phi)`,
 //! so small librations have angular frequency `w sqrt(A / l)`, `l = R - a`.
 //!

@@ -1,4 +1,4 @@
-//! Newton's third law for the bead-bead contact of PHYSICS.md §1: the force
+//! Newton's third law for the bead-bead contact of docs/physics.md §1: the force
 //! on `j` from `i` is the exact negation of the force on `i` from `j`, so
 //! the bead-bead forces sum to zero and, away from the wall,
 //! `sum_i m_i (a_i - g) = 0` with `g = A w² u(t)` the drive's body

@@ -1,5 +1,5 @@
 //! Rebound restitution and contact duration of the linear spring-dashpot,
-//! PHYSICS.md §1, in the kernel's convention "contact ends when `xi = 0`"
+//! docs/physics.md §1, in the kernel's convention "contact ends when `xi = 0`"
 //! (force not clamped at zero):
 //!
 //! - the ratio of the normal velocities after and before a contact is
@@ -39,7 +39,7 @@ const PLATE: f64 = 6.9;
 const EPS_ALL: [f64; 5] = [0.3, 0.6, 0.9, 0.96, 1.0];
 const PHASES: usize = 40;
 
-/// `t_c = pi / w_d` of PHYSICS.md §1, computed here from the formulas.
+/// `t_c = pi / w_d` of docs/physics.md §1, computed here from the formulas.
 fn contact_duration(m_eff: f64, k: f64, eps: f64) -> f64 {
     let l = eps.ln();
     let gamma = -2.0 * l * (m_eff * k).sqrt() / (PI * PI + l * l).sqrt();
@@ -195,28 +195,28 @@ fn check(name: &str, case: fn(f64, f64, f64) -> (Rebound, f64), eps_set: &[f64],
     );
 }
 
-/// PHYSICS.md §1 (unclamped): bead-bead rebound `eps`, duration `pi / w_d`
+/// docs/physics.md §1 (unclamped): bead-bead rebound `eps`, duration `pi / w_d`
 /// with `m_eff = m / 2`, at 500 steps per contact.
 #[test]
 fn bead_bead_rebound_at_500_steps_per_contact() {
     check("bead-bead", bead_bead, &EPS_ALL, 500.0);
 }
 
-/// PHYSICS.md §1 (unclamped): bead-wall rebound `eps`, duration `pi / w_d`
+/// docs/physics.md §1 (unclamped): bead-wall rebound `eps`, duration `pi / w_d`
 /// with `m_eff = m`, at 500 steps per wall contact.
 #[test]
 fn bead_wall_rebound_at_500_steps_per_contact() {
     check("bead-wall", bead_wall, &EPS_ALL, 500.0);
 }
 
-/// PHYSICS.md §1 (unclamped), the paper's regime `eps` in {0.96, 1}, at the
+/// docs/physics.md §1 (unclamped), the paper's regime `eps` in {0.96, 1}, at the
 /// kernel's default 50 steps per bead-bead contact.
 #[test]
 fn bead_bead_rebound_at_default_resolution() {
     check("bead-bead", bead_bead, &[0.96, 1.0], 50.0);
 }
 
-/// PHYSICS.md §1 (unclamped), `eps` in {0.96, 1}, at 50 steps per *wall*
+/// docs/physics.md §1 (unclamped), `eps` in {0.96, 1}, at 50 steps per *wall*
 /// contact (the kernel's default gives the wall 50 √2 ≈ 71).
 #[test]
 fn bead_wall_rebound_at_default_resolution() {

@@ -5,7 +5,7 @@
 //!
 //! What it checks: every step succeeds, and the cluster ends pressed
 //! towards the wall. A close-packed disk of `N` beads has radius
-//! `rho = d sqrt(N eta)`, `eta = 2 sqrt(3) / pi` (PHYSICS.md §3), here
+//! `rho = d sqrt(N eta)`, `eta = 2 sqrt(3) / pi` (docs/physics.md §3), here
 //! `rho = 6.10 cm`; pressed against the wall, its centre of mass sits
 //! `R - rho = 0.80 cm` from the plate centre (a looser round cluster less,
 //! a crescent hugging the wall a little more). The beads start

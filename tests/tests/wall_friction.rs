@@ -1,4 +1,4 @@
-//! A single bead sliding on the wall with Coulomb friction, PHYSICS.md §2(b):
+//! A single bead sliding on the wall with Coulomb friction, docs/physics.md §2b:
 //! the steady lag behind the drive direction solves
 //! `sin(theta) - mu_C cos(theta) = mu_C l / A`, stable root
 //! `theta = atan(mu_C) + asin(mu_C l / (A sqrt(1 + mu_C²)))`, `l = R - a`,
