@@ -310,7 +310,7 @@ struct Ratio {
 
 /// The ratio columns that the plan's sides allow: f32 and f64 against
 /// LAMMPS (speed, > 1 = swirl faster), f32 against f64 (speed), and fixed
-/// against f32 as a cost (> 1 = fixed slower; issue 6 asks for at most 2).
+/// against f32 as a cost (> 1 = fixed slower; the goal is at most 2, docs/performance.md).
 fn ratios(plan: &Plan<'_>) -> Vec<Ratio> {
     let has = |p| plan.scalars.contains(&p);
     let mut out = Vec::new();

@@ -21,7 +21,7 @@ const TEMPLATE: &str = include_str!("../lammps/swirl.in");
 /// trajectory to round-off).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
 pub enum Drive {
-    /// `fix addforce` with equal-style variables (the set-up).
+    /// `fix addforce` with equal-style variables (the default).
     Addforce,
     /// `fix gravity` along a variable unit vector (cheaper in LAMMPS).
     Gravity,

@@ -59,7 +59,7 @@ struct Cli {
     /// Seed of the bead placement (`World::place`, `Pcg64Mcg`).
     #[arg(long, default_value_t = 1)]
     seed: u64,
-    /// How LAMMPS applies the drive: `addforce` (the set-up) or
+    /// How LAMMPS applies the drive: `addforce` (the default) or
     /// `gravity` (same force, cheaper in LAMMPS).
     #[arg(long, value_enum, default_value_t = lammps::Drive::Addforce)]
     lammps_drive: lammps::Drive,
