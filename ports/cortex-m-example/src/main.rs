@@ -92,9 +92,18 @@ fn main() -> ! {
     let period = 2.0 * core::f64::consts::PI / p.omega;
     // Whole steps per drive period, rounded (positive: `as` is exact here).
     let steps_per_period = (period / r.dt + 0.5) as u64;
-    log::start(S::NAME, N, core::mem::size_of::<World<S, N>>(), r.dt, steps_per_period);
+    log::start(
+        S::NAME,
+        N,
+        core::mem::size_of::<World<S, N>>(),
+        r.dt,
+        steps_per_period,
+    );
     let o = world.observe();
-    let first = world.intruder_distances(&o).next().map_or(f64::NAN, |(_, d)| d);
+    let first = world
+        .intruder_distances(&o)
+        .next()
+        .map_or(f64::NAN, |(_, d)| d);
     log::period(0, &o, first, 0.0, 0.0);
     let mut last = first;
     for k in 1..=PERIODS {
@@ -109,7 +118,10 @@ fn main() -> ! {
             }
         }
         let o = world.observe();
-        let to_cm = world.intruder_distances(&o).next().map_or(f64::NAN, |(_, d)| d);
+        let to_cm = world
+            .intruder_distances(&o)
+            .next()
+            .map_or(f64::NAN, |(_, d)| d);
         last = to_cm;
         let per_step = clock.cycles(ticks) / steps_per_period as f64;
         log::period(k, &o, to_cm, per_step, per_step / N as f64);

@@ -11,26 +11,30 @@
 //! with "undefined symbol: swirl_kernel_panic_path_survived". Every input
 //! passes through [`black_box`], so nothing is folded at compile time.
 //!
+//! Every scalar is checked: `f32`, `f64`, `Q16_48` and `Q32_32`, at
+//! capacity 64 and at the example firmware's 376.
+//!
+//! What it cannot see: code the target does not compile. The x86_64 path
+//! of the fixed-point multiplication (`kernel/src/fixed/exact.rs`, taken
+//! only on x86_64) is never built for a Cortex-M, so this proof says
+//! nothing about it; the kernel's host tests compare that path with the
+//! portable one instead.
+//!
 //! Never run: `check.sh` only builds it, for `thumbv7em-none-eabihf` and
-//! `thumbv6m-none-eabi`, in `f32` and (feature `fixed`) fixed-point.
+//! `thumbv6m-none-eabi`.
 #![no_std]
 #![no_main]
 
 use core::hint::black_box;
 use core::panic::PanicInfo;
 use swirl_kernel::golden::SplitMix64;
-use swirl_kernel::{Bead, IntruderAt, Params, World};
+use swirl_kernel::{Bead, IntruderAt, Params, Q16_48, Q32_32, Scalar, World};
 
-#[cfg(not(feature = "fixed"))]
-type S = f32;
-#[cfg(feature = "fixed")]
-type S = swirl_kernel::Fixed;
-
-/// Capacity of the checked world.
-const N: usize = 64;
-
-/// Everything a firmware does with the kernel, on opaque inputs.
-fn exercise() -> u64 {
+/// Everything a firmware does with the kernel, on opaque inputs, in scalar
+/// `S` at capacity `N`; `B` is `World::<S, N>::MAX_STATE_LEN` (a generic
+/// array length cannot be computed from `N` on stable Rust).
+#[inline(never)]
+fn exercise<S: Scalar, const N: usize, const B: usize>() -> u64 {
     let mut p = black_box(Params::default());
     p.plate_radius = black_box(p.plate_radius);
     let mut acc = 0u64;
@@ -66,7 +70,7 @@ fn exercise() -> u64 {
         if let Some(a) = w.acceleration(black_box(2)) {
             acc ^= a[1].to_bits();
         }
-        let mut buf = [0u8; World::<S, N>::MAX_STATE_LEN];
+        let mut buf = [0u8; B];
         if let Ok(n) = w.write_state(&mut buf) {
             let cut = black_box(n);
             if let Ok(mut back) = World::<S, N>::read_state(buf.get(..cut).unwrap_or(&[])) {
@@ -76,6 +80,24 @@ fn exercise() -> u64 {
         }
         acc ^= w.state_digest() ^ w.steps();
     }
+    acc
+}
+
+/// [`exercise`] in scalar `$s` at capacity `$n`.
+macro_rules! exercise {
+    ($s:ty, $n:literal) => {
+        exercise::<$s, $n, { World::<$s, $n>::MAX_STATE_LEN }>()
+    };
+}
+
+/// [`exercise`] for every scalar and capacity checked.
+fn exercise_all() -> u64 {
+    let mut acc = exercise!(f32, 64);
+    acc ^= exercise!(f64, 64);
+    acc ^= exercise!(Q16_48, 64);
+    acc ^= exercise!(Q32_32, 64);
+    acc ^= exercise!(f32, 376);
+    acc ^= exercise!(Q16_48, 376);
     #[cfg(feature = "canary")]
     {
         // A deliberate panic path (index out of bounds): this build must
@@ -89,7 +111,7 @@ fn exercise() -> u64 {
 /// The entry point (never run: the binary only has to link).
 #[unsafe(no_mangle)]
 pub extern "C" fn _start() -> ! {
-    black_box(exercise());
+    black_box(exercise_all());
     loop {
         core::hint::spin_loop();
     }
