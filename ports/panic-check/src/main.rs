@@ -14,14 +14,17 @@
 //! Every scalar is checked: `f32`, `f64`, `Q16_48` and `Q32_32`, at
 //! capacity 64 and at the example firmware's 376.
 //!
-//! What it cannot see: code the target does not compile. The x86_64 path
-//! of the fixed-point multiplication (`kernel/src/fixed/exact.rs`, taken
-//! only on x86_64) is never built for a Cortex-M, so this proof says
-//! nothing about it; the kernel's host tests compare that path with the
-//! portable one instead.
+//! A proof covers only the code its target compiles. The fixed-point
+//! roots and quotients take another path where `f64` is in hardware
+//! (`kernel/src/fixed/exact.rs`: an `f64` estimate corrected exactly), so
+//! `check.sh` links this proof for x86_64 Linux as well; other hosts
+//! (AArch64, which takes that path too) are not linked here. The proof
+//! also says nothing about results: that the estimate path gives the same
+//! bits as the integer path is the kernel's unit tests' job (edge values
+//! and random inputs) and the golden digests'.
 //!
-//! Never run: `check.sh` only builds it, for `thumbv7em-none-eabihf` and
-//! `thumbv6m-none-eabi`.
+//! Never run: `check.sh` only builds it, for `thumbv7em-none-eabihf`,
+//! `thumbv7m-none-eabi`, `thumbv6m-none-eabi` and x86_64 Linux.
 #![no_std]
 #![no_main]
 
@@ -127,3 +130,10 @@ fn panic(_: &PanicInfo) -> ! {
     // SAFETY: never executed; the link fails if this is reachable at all.
     unsafe { swirl_kernel_panic_path_survived() }
 }
+
+/// The x86_64 Linux build (`check.sh`: the fixed-point exact path) links
+/// without `std`; its prebuilt `compiler_builtins` still names an unwinding
+/// personality, which `panic = "abort"` never calls.
+#[cfg(target_os = "linux")]
+#[unsafe(no_mangle)]
+pub extern "C" fn rust_eh_personality() {}
