@@ -1,28 +1,38 @@
-//! Host-side tooling for swirl: scenarios, runs, outputs.
+//! Host-side tooling for swirl (the `swirl` binary): scenarios, runs and
+//! their outputs, validation against an independent reference, and the
+//! paper's figures. The whole map, one line per module; dependencies point
+//! down this list (a module uses only those above it, `cli` and the
+//! commands use everything):
 //!
-//! - [`scenario`]: scenario TOML ↔ [`scenario::Scenario`] (kernel
-//!   parameters, beads, run settings), `--set` overrides, key-named errors.
-//! - [`presets`]: the paper's set-ups as built-in scenarios.
-//! - [`world`]: a kernel world for a scenario and seed, any scalar and
-//!   capacity, behind [`world::Simulation`].
-//! - [`run`]: stepping a world through a run and sampling it.
-//! - [`mean`]: time means and circular means.
-//! - [`output`]: `timeseries.csv`, `summary.json`, staged output
-//!   directories.
-//! - [`progress`]: the stderr progress bar.
-//! - [`cli`]: the `swirl` subcommands, exit codes, one-line errors.
+//! - [`stats`]: Student-t intervals, Welch's test, circular means, line fits.
+//! - [`stats::mean`]: time means of sampled series, plain and circular.
+//! - [`scenario`]: scenario TOML ↔ [`scenario::Scenario`], key-named errors.
+//! - `scenario::keys`: every key, its default and meaning, listed once.
+//! - `scenario::parse`: text → table → validated scenario.
+//! - `scenario::set`: `--set KEY=VALUE` overrides on the table.
+//! - `scenario::error`: [`scenario::ScenarioError`], kernel errors → keys.
+//! - `scenario::write`: a scenario as commented TOML.
+//! - [`scenario::presets`]: the paper's set-ups as built-in scenarios.
+//! - [`run`]: a scenario's world stepped through its plan, with outputs.
+//! - [`run::world`]: the kernel world of a scenario behind
+//!   [`run::Simulation`]; the one scalar × capacity dispatch.
+//! - [`run::plan`]: a run's step count and sampling steps.
+//! - [`run::driver`]: the one run loop; samples, checkpoints and progress
+//!   are its hooks.
+//! - [`run::checkpoint`]: the checkpoint file (encode, decode, atomic save).
+//! - [`run::dump`]: extended XYZ trajectory frames (OVITO, ParaView).
+//! - [`run::output`]: `timeseries.csv`, `summary.json`, the time means.
+//! - [`run::staging`]: output directories that appear whole or not at all.
+//! - [`reference`]: the independent f64 reference integrator.
+//! - [`validate`]: `swirl validate`, the kernel against the reference.
+//! - [`reproduce`]: `swirl reproduce` and `swirl merge`, the paper's figures.
+//! - [`cli`]: exit codes, one-line errors, `swirl run` and `swirl presets`.
+//! - [`cli::progress`]: the stderr progress bar of a run.
 
-pub mod checkpoint;
 pub mod cli;
-pub mod mean;
-pub mod output;
-pub mod presets;
-pub mod progress;
 pub mod reference;
 pub mod reproduce;
 pub mod run;
 pub mod scenario;
 pub mod stats;
 pub mod validate;
-pub mod world;
-pub mod xyz;

@@ -9,7 +9,7 @@ mod common;
 
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
-use swirl_host::checkpoint::Checkpoint;
+use swirl_host::run::checkpoint::Checkpoint;
 
 /// A small valid scenario; each case edits it.
 const BASE: &str = "N = 40\nd = 0.3\nm = 0.39\nR = 4.5\nA = 1.5\nw = 7.54\neps = 0.96\nmu_k = 10000.0\nmu_c = 0.5\nmax_overlap = 0.01\nsteps_per_contact = 50.0\nperiods = 0.05\nsample_every = 0.01\nseed = 1\nscalar = \"f32\"\n";

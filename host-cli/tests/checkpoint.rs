@@ -7,7 +7,8 @@
 mod common;
 
 use std::path::{Path, PathBuf};
-use swirl_host::checkpoint::{self, Checkpoint};
+use swirl_host::run::checkpoint::{self, Checkpoint};
+use swirl_host::run::world;
 
 fn swirl(args: &[&str]) -> (i32, String) {
     common::swirl_in(None, args)
@@ -58,7 +59,7 @@ fn one_then_resumed(scalar: &str) {
     assert_eq!(run(&["--out", &parted, "--checkpoint-every", &k]).0, 0);
     let file = checkpoint::path_for(&dir.join("parted"));
     let c = Checkpoint::load(&file).unwrap();
-    let sim = checkpoint::restore(&c.scenario().unwrap(), &c.state).unwrap();
+    let sim = world::restore(&c.scenario().unwrap(), &c.state).unwrap();
     assert_eq!(sim.steps(), half, "the checkpoint holds step T");
     // No temporary file left beside it.
     let names: Vec<String> = std::fs::read_dir(&dir)

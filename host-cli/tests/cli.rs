@@ -5,7 +5,7 @@ use std::fs;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 use std::sync::atomic::{AtomicUsize, Ordering};
-use swirl_host::presets::PRESETS;
+use swirl_host::scenario::presets::PRESETS;
 use swirl_host::scenario::{KEYS, Scenario};
 
 /// A fresh empty directory for one test.
@@ -393,4 +393,42 @@ fn every_key_is_documented() {
             );
         }
     }
+}
+
+#[test]
+fn the_closing_report_lists_the_dump_and_keeps_it_when_run_longer() {
+    let dir = scratch("dump-report");
+    let args = [
+        "run",
+        "--preset",
+        "fig7",
+        "--set",
+        "N=20",
+        "--periods",
+        "0.1",
+    ];
+    let o = swirl(&dir, &[&args[..], &["--dump-every", "0.05"]].concat());
+    assert!(o.status.success(), "{}", stderr(&o));
+    let report = stdout(&o);
+    let outputs = report.lines().find(|l| l.starts_with("outputs:")).unwrap();
+    assert!(outputs.contains("trajectory.xyz"), "{report}");
+    let longer = report
+        .lines()
+        .find(|l| l.starts_with("run longer:"))
+        .unwrap();
+    assert!(longer.contains("--dump-every 0.05"), "{report}");
+    assert!(dir.join("out/fig7/trajectory.xyz").is_file());
+    let o = swirl(&dir, &[&args[..], &["--out", "plain"]].concat());
+    let report = stdout(&o);
+    assert!(!report.contains("trajectory.xyz"), "{report}");
+    assert!(!report.contains("--dump-every"), "{report}");
+}
+
+#[test]
+fn help_states_each_default_once() {
+    let dir = scratch("help");
+    let help = stdout(&swirl(&dir, &["reproduce", "--help"]));
+    let jobs = help.lines().find(|l| l.contains("--jobs")).unwrap();
+    assert!(!help.contains("[default: 0]"), "{help}");
+    assert!(help.contains("[default: all cores]"), "{jobs}\n{help}");
 }

@@ -5,9 +5,9 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use swirl_host::reproduce::fit::{Roulette, inverse_sqrt, line, trochoid};
+use swirl_host::run::dump::{Dumping, parse};
+use swirl_host::run::{Simulation, build};
 use swirl_host::scenario::{ScalarKind, Scenario};
-use swirl_host::world::{Simulation, build};
-use swirl_host::xyz::{Dumping, parse};
 
 /// Deterministic noise in [-1, 1] (SplitMix64).
 fn noise(i: u64) -> f64 {
@@ -41,7 +41,7 @@ fn line_recovers_slope_and_intercept_within_its_interval() {
 
 #[test]
 fn inverse_sqrt_recovers_r0_and_negative_beta() {
-    // PHYSICS.md §3: inward r(t) = r0 / sqrt(1 - beta t) with beta < 0.
+    // docs/physics.md §3: inward r(t) = r0 / sqrt(1 - beta t) with beta < 0.
     let (r0, beta) = (12.0, -0.08);
     let ts: Vec<f64> = (0..120).map(|i| f64::from(i) * 0.25).collect();
     let rs: Vec<f64> = ts
@@ -63,7 +63,7 @@ fn inverse_sqrt_recovers_r0_and_negative_beta() {
     assert!((0.7..1.3).contains(&red), "chi2/dof {red}");
 }
 
-/// PHYSICS.md §5 epitrochoid or hypotrochoid, sampled.
+/// docs/physics.md §5 epitrochoid or hypotrochoid, sampled.
 fn roulette(epi: bool, r0: f64, r: f64, h: f64) -> (Vec<f64>, Vec<[f64; 2]>) {
     let ts: Vec<f64> = (0..600).map(|i| f64::from(i) * 0.05).collect();
     let z = ts

@@ -7,7 +7,8 @@ use super::{
     FIGURES, SHARD_FORMAT, ShardFile, Sizes, all_jobs, analyse, combine, figures_of, shard_name,
 };
 use crate::cli::CliError;
-use crate::output::{SUMMARY, Staging, check_target};
+use crate::run::output::SUMMARY;
+use crate::run::staging::{Staging, check_target};
 use clap::Args;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -33,7 +34,7 @@ pub struct ReproduceArgs {
     #[arg(long, value_name = "S", default_value_t = 1)]
     pub seed: u64,
     /// Worker threads [default: all cores].
-    #[arg(long, value_name = "J", default_value_t = 0)]
+    #[arg(long, value_name = "J", default_value_t = 0, hide_default_value = true)]
     pub jobs: usize,
     /// Run only the job with this global index (see jobs.csv) and write
     /// its table.

@@ -7,9 +7,9 @@
 //! seed, same trajectory; `swirl run` records fewer columns).
 
 use crate::run::Plan;
+use crate::run::dump::{Dumping, dump_steps};
+use crate::run::{Simulation, build};
 use crate::scenario::{Scenario, apply_override, parse_table};
-use crate::world::{Simulation, build};
-use crate::xyz::{Dumping, dump_steps};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -145,7 +145,7 @@ fn row(sim: &dyn Simulation, tracked: &[usize]) -> Vec<f64> {
         n += 1.0;
     }
     let n: f64 = if n > 0.0 { n } else { 1.0 };
-    let mut v = crate::output::observable_row(&o).to_vec();
+    let mut v = crate::run::output::observable_row(&o).to_vec();
     v.extend([abs / n, (sq / n).sqrt()]);
     v.extend(sim.intruder_distances(&o));
     for &i in tracked {

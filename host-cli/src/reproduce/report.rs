@@ -1,7 +1,7 @@
 //! Output helpers of the reproduction: CSV tables, number formatting, the
 //! 95 % interval of an ensemble, and the combined `report.md`.
 
-use crate::output::number;
+use crate::run::output::number;
 use crate::stats::{mean_sem, t_quantile};
 use std::fmt::Write as _;
 use std::path::Path;

@@ -3,8 +3,8 @@
 //! kernel beads.
 
 use crate::reference::{Body, Reference};
+use crate::run::world::placement_rng;
 use crate::scenario::Scenario;
-use crate::world::placement_rng;
 use swirl_kernel::{Bead, Error, Params, Scalar, World};
 
 /// A test-only change applied to every kernel world right after it is

@@ -5,7 +5,7 @@
 //! contact). Run lengths are chosen so that each preset finishes in a
 //! few to a few tens of seconds in release builds; `--periods` runs longer.
 
-use crate::scenario::{Frequency, Intruder, RunSettings, ScalarKind, Scenario};
+use super::{Frequency, Intruder, RunSettings, ScalarKind, Scenario};
 use swirl_kernel::{Stiffness, TimeStep};
 
 /// A preset's name and one-line description.
@@ -65,6 +65,13 @@ fn base(name: &str, description: &str) -> Scenario {
             seed: 1,
             scalar: ScalarKind::F32,
         },
+    }
+}
+
+impl Scenario {
+    /// A built-in scenario by name (see [`PRESETS`]).
+    pub fn preset(name: &str) -> Option<Self> {
+        preset(name)
     }
 }
 

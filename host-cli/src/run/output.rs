@@ -1,14 +1,11 @@
 //! Run outputs: `timeseries.csv`, `summary.json` and the `scenario.toml`
-//! that was run, written into a staging directory beside the target and
-//! renamed into place at the end, so a failed run leaves no half-written
-//! output directory.
+//! that was run (written into a [`super::staging::Staging`] directory and
+//! renamed into place at the end), and the time means of the summary.
 
-use crate::mean::{circular_time_mean_deg, time_mean};
-use crate::run::Sample;
+use super::driver::Sample;
+use crate::stats::mean::{circular_time_mean_deg, time_mean};
 use serde::Serialize;
-use std::fs;
 use std::io::{self, Write};
-use std::path::{Path, PathBuf};
 use swirl_kernel::Observables;
 
 /// The time-series file name.
@@ -21,7 +18,7 @@ pub const SCENARIO: &str = "scenario.toml";
 /// The columns of `timeseries.csv` for `intruders` intruders.
 ///
 /// ```
-/// let h = swirl_host::output::csv_columns(1);
+/// let h = swirl_host::run::output::csv_columns(1);
 /// assert_eq!(h.first().map(String::as_str), Some("time"));
 /// assert_eq!(h.last().map(String::as_str), Some("r_intruder_0"));
 /// ```
@@ -48,7 +45,7 @@ pub fn csv_columns(intruders: usize) -> Vec<String> {
 /// tiny or huge (`1.5e-31`, not 31 zeros).
 ///
 /// ```
-/// use swirl_host::output::number;
+/// use swirl_host::run::output::number;
 /// assert_eq!(number(0.25), "0.25");
 /// assert_eq!(number(-2.5e-31), "-2.5e-31");
 /// assert_eq!(number(0.0), "0");
@@ -201,143 +198,6 @@ pub struct Summary {
     pub state_digest: String,
 }
 
-/// `Ok` if the absent `target` can be created: its nearest existing
-/// ancestor is a directory that takes a new entry (probed with an empty
-/// file, removed at once), so that an unwritable `--out` is bad input
-/// before the run rather than a failure after it.
-fn creatable(target: &Path) -> Result<(), String> {
-    let mut ancestor = target.parent();
-    while let Some(a) = ancestor {
-        if a.as_os_str().is_empty() || a.exists() {
-            break;
-        }
-        ancestor = a.parent();
-    }
-    let dir = match ancestor {
-        Some(a) if !a.as_os_str().is_empty() => a,
-        _ => Path::new("."),
-    };
-    let why = |reason: String| {
-        format!(
-            "cannot create output directory {}: {} {reason}",
-            target.display(),
-            dir.display()
-        )
-    };
-    if !dir.is_dir() {
-        return Err(why("is not a directory".into()));
-    }
-    let probe = dir.join(format!(".swirl-probe-{}", std::process::id()));
-    match fs::File::create(&probe) {
-        Ok(_) => {
-            let _ = fs::remove_file(&probe);
-            Ok(())
-        }
-        Err(e) => Err(why(format!("is not writable ({e})"))),
-    }
-}
-
-/// A staging directory beside `target`, renamed onto it by
-/// [`Staging::commit`]; removed when dropped uncommitted.
-#[derive(Debug)]
-pub struct Staging {
-    target: PathBuf,
-    dir: PathBuf,
-    committed: bool,
-}
-
-/// `Ok` if `target` may be written: absent, an empty directory, or — with
-/// `force` — a previous run's output directory (one holding
-/// `summary.json`). `--force` never deletes any other directory, and the
-/// target must have a name of its own (not `.`, `..` or `/`). The message
-/// says why not.
-pub fn check_target(target: &Path, force: bool) -> Result<(), String> {
-    let shown = target.display();
-    if target.file_name().is_none() {
-        return Err(format!(
-            "output directory {shown} has no name of its own; give --out a new directory"
-        ));
-    }
-    match fs::read_dir(target) {
-        Ok(mut entries) => {
-            if entries.next().is_none() || (force && target.join(SUMMARY).is_file()) {
-                Ok(())
-            } else if force {
-                Err(format!(
-                    "output directory {shown} is not a swirl output (no {SUMMARY}); --force replaces only those"
-                ))
-            } else {
-                Err(format!(
-                    "output directory {shown} exists and is not empty (use --force to replace it, or --out elsewhere)"
-                ))
-            }
-        }
-        Err(e) if e.kind() == io::ErrorKind::NotFound => creatable(target),
-        Err(_) if target.exists() => Err(format!(
-            "output path {shown} exists and is not a readable directory"
-        )),
-        Err(e) => Err(format!("cannot use output directory {shown}: {e}")),
-    }
-}
-
-impl Staging {
-    /// Creates the staging directory `.<name>.partial-<pid>` beside
-    /// `target` (and `target`'s parent if needed).
-    pub fn create(target: &Path) -> io::Result<Self> {
-        let name = target
-            .file_name()
-            .map_or_else(|| "out".into(), |n| n.to_string_lossy().into_owned());
-        let parent = match target.parent() {
-            Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
-            _ => PathBuf::from("."),
-        };
-        fs::create_dir_all(&parent)?;
-        let dir = parent.join(format!(".{name}.partial-{}", std::process::id()));
-        if dir.exists() {
-            fs::remove_dir_all(&dir)?;
-        }
-        fs::create_dir(&dir)?;
-        Ok(Self {
-            target: target.to_path_buf(),
-            dir,
-            committed: false,
-        })
-    }
-
-    /// Path of `file` inside the staging directory.
-    pub fn path(&self, file: &str) -> PathBuf {
-        self.dir.join(file)
-    }
-
-    /// Writes `contents` to `file` in the staging directory.
-    pub fn write(&self, file: &str, contents: &[u8]) -> io::Result<()> {
-        fs::write(self.path(file), contents)
-    }
-
-    /// Replaces `target` (absent, empty, or — with `force` — anything)
-    /// by the staging directory.
-    pub fn commit(mut self, force: bool) -> io::Result<PathBuf> {
-        if self.target.is_dir() {
-            if force {
-                fs::remove_dir_all(&self.target)?;
-            } else {
-                fs::remove_dir(&self.target)?;
-            }
-        }
-        fs::rename(&self.dir, &self.target)?;
-        self.committed = true;
-        Ok(self.target.clone())
-    }
-}
-
-impl Drop for Staging {
-    fn drop(&mut self) {
-        if !self.committed {
-            let _ = fs::remove_dir_all(&self.dir);
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -377,28 +237,5 @@ mod tests {
         assert_eq!(m.r_cm, 3.5);
         assert!((m.theta_deg.abs() - 180.0).abs() < 1e-9, "{}", m.theta_deg);
         assert!(means(&s, 4.0).is_none());
-    }
-
-    #[test]
-    fn staging_is_removed_unless_committed() {
-        let base = std::env::temp_dir().join(format!("swirl-staging-{}", std::process::id()));
-        let target = base.join("run");
-        let st = Staging::create(&target).unwrap();
-        st.write("a.txt", b"x").unwrap();
-        let partial = st.path("");
-        drop(st);
-        assert!(!partial.exists());
-        assert!(!target.exists());
-        let st = Staging::create(&target).unwrap();
-        st.write("a.txt", b"x").unwrap();
-        st.commit(false).unwrap();
-        assert!(target.join("a.txt").exists());
-        assert!(check_target(&target, false).is_err());
-        assert!(check_target(&target, true).is_err(), "not a run's output");
-        fs::write(target.join(SUMMARY), "{}").unwrap();
-        assert!(check_target(&target, true).is_ok());
-        assert!(check_target(Path::new("."), true).is_err());
-        assert!(check_target(Path::new("/"), true).is_err());
-        fs::remove_dir_all(&base).unwrap();
     }
 }

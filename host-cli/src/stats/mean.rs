@@ -18,7 +18,7 @@ fn weights(times: &[f64], from: f64) -> impl Iterator<Item = f64> + '_ {
 /// `(from, last time]`. `None` if that window holds no time.
 ///
 /// ```
-/// use swirl_host::mean::time_mean;
+/// use swirl_host::stats::mean::time_mean;
 /// let t = [0.0, 1.0, 2.0, 3.0, 4.0];
 /// let v = [9.0, 9.0, 1.0, 3.0, 5.0];
 /// assert_eq!(time_mean(&t, &v, 1.0), Some(3.0));
@@ -46,7 +46,7 @@ pub fn circular_time_mean_deg(times: &[f64], angles_deg: &[f64], from: f64) -> O
 /// for no angles or a vanishing mean vector.
 ///
 /// ```
-/// use swirl_host::mean::circular_mean_deg;
+/// use swirl_host::stats::mean::circular_mean_deg;
 /// let m = circular_mean_deg(&[170.0, -170.0]).unwrap();
 /// assert!((m - 180.0).abs() < 1e-9);
 /// ```

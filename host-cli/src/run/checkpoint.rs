@@ -7,7 +7,8 @@
 //! ([`swirl_kernel::snapshot`]: positions, velocities, last forces, drive
 //! direction and step count, bit for bit). A resumed run therefore ends in
 //! the same state (same `state_digest`) and writes the same time series as
-//! one that was never interrupted.
+//! one that was never interrupted. [`super::world::restore`] rebuilds the
+//! world from the state, [`super::driver::drive`] goes on from there.
 //!
 //! File layout, version [`VERSION`], integers little-endian:
 //! magic [`MAGIC`] (8 bytes), version `u32`, body length `u64`, the body,
@@ -22,22 +23,18 @@
 //! one, never half of one. The file sits beside the output directory,
 //! `<out>.checkpoint`, and stays there after the run (delete it when done).
 
-use crate::run::{Plan, RunFailure, Sample};
+use super::driver::Sample;
 use crate::scenario::Scenario;
-use crate::world::{CAPACITIES, Simulation, capacity_for};
 use std::fs;
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};
-use swirl_kernel::snapshot::{SnapshotError, fnv1a};
-use swirl_kernel::{Observables, Scalar, World};
+use swirl_kernel::Observables;
+use swirl_kernel::snapshot::fnv1a;
 
 /// First eight bytes of every checkpoint file.
 pub const MAGIC: [u8; 8] = *b"SWIRLCKP";
 /// Layout version written.
 pub const VERSION: u32 = 1;
-
-/// Steps between progress callbacks, at most.
-const CHUNK: u64 = 8192;
 
 /// A run's resumable state.
 #[derive(Clone, Debug, PartialEq)]
@@ -50,11 +47,11 @@ pub struct Checkpoint {
     pub file: Option<String>,
     /// The scenario, overrides applied, as TOML.
     pub scenario: String,
-    /// Index of the next sample ([`Plan::sample_step`]).
+    /// Index of the next sample ([`super::Plan::sample_step`]).
     pub next_sample: u64,
     /// Samples taken so far.
     pub samples: Vec<Sample>,
-    /// The kernel state ([`World::write_state`]).
+    /// The kernel state ([`swirl_kernel::World::write_state`]).
     pub state: Vec<u8>,
 }
 
@@ -129,6 +126,28 @@ impl Reader<'_> {
     fn optional(&mut self) -> Result<Option<String>, String> {
         let s = self.string()?;
         Ok((!s.is_empty()).then_some(s))
+    }
+    /// A sample: the observables in [`observables`]' order, then the
+    /// intruder distances.
+    fn sample(&mut self) -> Result<Sample, String> {
+        let mut x = [0.0; 11];
+        for v in x.iter_mut() {
+            *v = self.f64()?;
+        }
+        let obs = Observables {
+            time: x[0],
+            cm: [x[1], x[2]],
+            cm_velocity: [x[3], x[4]],
+            r_cm: x[5],
+            theta_deg: x[6],
+            spin: x[7],
+            e_cm: x[8],
+            v_r_mean: x[9],
+            kinetic_energy: x[10],
+        };
+        let k = self.u32()? as usize;
+        let intruders = (0..k).map(|_| self.f64()).collect::<Result<Vec<_>, _>>()?;
+        Ok(Sample { obs, intruders })
     }
 }
 
@@ -206,24 +225,7 @@ impl Checkpoint {
         let count = r.u32()? as usize;
         let mut samples = Vec::with_capacity(count.min(1 << 20));
         for _ in 0..count {
-            let mut x = [0.0; 11];
-            for v in x.iter_mut() {
-                *v = r.f64()?;
-            }
-            let obs = Observables {
-                time: x[0],
-                cm: [x[1], x[2]],
-                cm_velocity: [x[3], x[4]],
-                r_cm: x[5],
-                theta_deg: x[6],
-                spin: x[7],
-                e_cm: x[8],
-                v_r_mean: x[9],
-                kinetic_energy: x[10],
-            };
-            let k = r.u32()? as usize;
-            let intruders = (0..k).map(|_| r.f64()).collect::<Result<Vec<_>, _>>()?;
-            samples.push(Sample { obs, intruders });
+            samples.push(r.sample()?);
         }
         let state = r.bytes()?;
         if !r.bytes.is_empty() {
@@ -271,102 +273,6 @@ impl Checkpoint {
         Scenario::from_toml_str(&self.scenario)
             .map_err(|e| format!("the checkpoint's scenario is invalid: {e}"))
     }
-}
-
-fn restore_in<S: Scalar + 'static, const CAP: usize>(
-    state: &[u8],
-) -> Result<Box<dyn Simulation>, SnapshotError> {
-    Ok(Box::new(World::<S, CAP>::read_state(state)?))
-}
-
-/// The world of a kernel state in scalar `S` and capacity `cap` (one of
-/// [`CAPACITIES`]); [`crate::world::restore`] picks `S`.
-pub fn restore_scalar<S: Scalar + 'static>(
-    cap: usize,
-    state: &[u8],
-) -> Result<Box<dyn Simulation>, SnapshotError> {
-    const C: [usize; 6] = CAPACITIES;
-    match cap {
-        c if c == C[0] => restore_in::<S, { C[0] }>(state),
-        c if c == C[1] => restore_in::<S, { C[1] }>(state),
-        c if c == C[2] => restore_in::<S, { C[2] }>(state),
-        c if c == C[3] => restore_in::<S, { C[3] }>(state),
-        c if c == C[4] => restore_in::<S, { C[4] }>(state),
-        _ => restore_in::<S, { C[5] }>(state),
-    }
-}
-
-/// The world of a checkpoint's kernel state, in the scenario's scalar and
-/// the capacity the run used (the smallest that holds its beads); the
-/// state must have been written by that scenario's run.
-pub fn restore(scenario: &Scenario, state: &[u8]) -> Result<Box<dyn Simulation>, String> {
-    let cap = capacity_for(scenario.total_beads()).ok_or("too many beads for any world")?;
-    let sim =
-        crate::world::restore(scenario, cap, state).map_err(|e| format!("kernel state: {e}"))?;
-    if sim.resolved().params != scenario.params() || sim.len() != scenario.total_beads() {
-        return Err("the kernel state does not belong to the checkpoint's scenario".into());
-    }
-    Ok(sim)
-}
-
-/// Where a run starts: samples so far and the next sample's index (a fresh
-/// run: none and 1, after the sample at step 0 it takes itself).
-pub struct Start {
-    /// Samples taken before.
-    pub samples: Vec<Sample>,
-    /// Index of the next sample.
-    pub next_sample: u64,
-}
-
-fn sample(sim: &dyn Simulation) -> Sample {
-    let obs = sim.observe();
-    let intruders = sim.intruder_distances(&obs);
-    Sample { obs, intruders }
-}
-
-/// Runs `plan` on `sim` like [`crate::run::run`] (same samples at the same
-/// steps), from `start` if resuming, and every `every` steps (if given)
-/// calls `save(sim, samples, next_sample)` — never at the last step, so
-/// the file always holds a state the run can be resumed from.
-pub fn run(
-    sim: &mut dyn Simulation,
-    plan: &Plan,
-    every: Option<u64>,
-    start: Option<Start>,
-    mut progress: impl FnMut(u64),
-    mut save: impl FnMut(&dyn Simulation, &[Sample], u64) -> Result<(), String>,
-) -> Result<Vec<Sample>, String> {
-    let (mut samples, mut index) = match start {
-        Some(s) => (s.samples, s.next_sample),
-        None => (vec![sample(sim)], 1),
-    };
-    let mut done = sim.steps();
-    let mut next_sample = plan.sample_step(index);
-    let next_checkpoint = |done: u64| every.map_or(u64::MAX, |k| (done / k + 1).saturating_mul(k));
-    while done < plan.total_steps {
-        let stop = next_sample
-            .min(done + CHUNK)
-            .min(next_checkpoint(done))
-            .min(plan.total_steps);
-        sim.run_steps(stop - done).map_err(|error| {
-            RunFailure {
-                time: sim.time(),
-                error,
-            }
-            .to_string()
-        })?;
-        done = stop;
-        if done == next_sample {
-            samples.push(sample(sim));
-            index += 1;
-            next_sample = plan.sample_step(index);
-        }
-        if every.is_some_and(|k| done.is_multiple_of(k)) && done < plan.total_steps {
-            save(sim, &samples, index)?;
-        }
-        progress(done);
-    }
-    Ok(samples)
 }
 
 #[cfg(test)]

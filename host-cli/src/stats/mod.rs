@@ -1,6 +1,8 @@
-//! Small statistics for validation: means with Student-t intervals, Welch's
-//! two-sample interval of a difference, circular means, a least-squares
-//! line.
+//! Small statistics for validation and the reports: means with Student-t
+//! intervals, Welch's two-sample interval of a difference, circular means,
+//! a least-squares line; [`mean`] holds the time means of sampled series.
+
+pub mod mean;
 
 use std::f64::consts::PI;
 

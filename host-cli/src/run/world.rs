@@ -1,10 +1,11 @@
-//! Building a kernel world for a scenario: pick the scalar and a const
-//! capacity, place the beads from a seeded RNG, and hide the concrete type
-//! behind [`Simulation`].
+//! A kernel world for a scenario: pick the scalar and a const capacity
+//! (one dispatch, for new worlds and restored ones alike), place the beads
+//! from a seeded RNG, and hide the concrete type behind [`Simulation`].
 
 use crate::scenario::{MAX_BEADS, ScalarKind, Scenario, ScenarioError};
 use rand_core::SeedableRng;
 use rand_pcg::Pcg64Mcg;
+use swirl_kernel::snapshot::SnapshotError;
 use swirl_kernel::{BeadState, Observables, Resolved, Scalar, StepError, World};
 
 /// The const capacities the host instantiates; a scenario gets the
@@ -14,8 +15,8 @@ pub const CAPACITIES: [usize; 6] = [256, 512, 1024, 2048, 4096, MAX_BEADS];
 /// The smallest capacity in [`CAPACITIES`] that holds `beads`.
 ///
 /// ```
-/// assert_eq!(swirl_host::world::capacity_for(376), Some(512));
-/// assert_eq!(swirl_host::world::capacity_for(9000), None);
+/// assert_eq!(swirl_host::run::world::capacity_for(376), Some(512));
+/// assert_eq!(swirl_host::run::world::capacity_for(9000), None);
 /// ```
 pub fn capacity_for(beads: usize) -> Option<usize> {
     CAPACITIES.into_iter().find(|&c| c >= beads)
@@ -126,31 +127,80 @@ pub fn build_world<S: Scalar, const CAP: usize>(
     .map_err(|e| scenario.kernel_error(e))
 }
 
-fn boxed<S: Scalar + 'static, const CAP: usize>(
-    scenario: &Scenario,
-    seed: u64,
-) -> Result<Box<dyn Simulation>, ScenarioError> {
-    Ok(build_world::<S, CAP>(scenario, seed)?)
+/// Makes a world once [`dispatch`] has picked its scalar and capacity.
+trait Make {
+    type Error;
+    fn make<S: Scalar + 'static, const CAP: usize>(
+        self,
+    ) -> Result<Box<dyn Simulation>, Self::Error>;
 }
 
-fn with_scalar<S: Scalar + 'static>(
-    scenario: &Scenario,
-    seed: u64,
-) -> Result<Box<dyn Simulation>, ScenarioError> {
-    match capacity_for(scenario.total_beads()) {
-        Some(256) => boxed::<S, 256>(scenario, seed),
-        Some(512) => boxed::<S, 512>(scenario, seed),
-        Some(1024) => boxed::<S, 1024>(scenario, seed),
-        Some(2048) => boxed::<S, 2048>(scenario, seed),
-        Some(4096) => boxed::<S, 4096>(scenario, seed),
-        Some(MAX_BEADS) => boxed::<S, MAX_BEADS>(scenario, seed),
-        _ => Err(ScenarioError::at(
+/// The one capacity dispatch: `make` instantiated for the scalar `kind`
+/// and the capacity `cap` (one of [`CAPACITIES`]).
+fn dispatch<M: Make>(
+    kind: ScalarKind,
+    cap: usize,
+    make: M,
+) -> Result<Box<dyn Simulation>, M::Error> {
+    fn in_capacity<S: Scalar + 'static, M: Make>(
+        cap: usize,
+        make: M,
+    ) -> Result<Box<dyn Simulation>, M::Error> {
+        const C: [usize; 6] = CAPACITIES;
+        match cap {
+            c if c == C[0] => make.make::<S, { C[0] }>(),
+            c if c == C[1] => make.make::<S, { C[1] }>(),
+            c if c == C[2] => make.make::<S, { C[2] }>(),
+            c if c == C[3] => make.make::<S, { C[3] }>(),
+            c if c == C[4] => make.make::<S, { C[4] }>(),
+            _ => make.make::<S, { C[5] }>(),
+        }
+    }
+    match kind {
+        ScalarKind::F32 => in_capacity::<f32, M>(cap, make),
+        ScalarKind::F64 => in_capacity::<f64, M>(cap, make),
+        ScalarKind::Fixed => in_capacity::<swirl_kernel::Fixed, M>(cap, make),
+    }
+}
+
+/// The capacity a scenario's world gets; an error blamed on `N` if none
+/// holds its beads.
+fn capacity_of(scenario: &Scenario) -> Result<usize, ScenarioError> {
+    capacity_for(scenario.total_beads()).ok_or_else(|| {
+        ScenarioError::at(
             "N",
             format!(
                 "{} beads exceed the largest world ({MAX_BEADS})",
                 scenario.total_beads()
             ),
-        )),
+        )
+    })
+}
+
+/// A new world: a scenario placed from a seed.
+struct Place<'a> {
+    scenario: &'a Scenario,
+    seed: u64,
+}
+
+impl Make for Place<'_> {
+    type Error = ScenarioError;
+    fn make<S: Scalar + 'static, const CAP: usize>(
+        self,
+    ) -> Result<Box<dyn Simulation>, ScenarioError> {
+        Ok(build_world::<S, CAP>(self.scenario, self.seed)?)
+    }
+}
+
+/// A world read back from its kernel state.
+struct Read<'a>(&'a [u8]);
+
+impl Make for Read<'_> {
+    type Error = SnapshotError;
+    fn make<S: Scalar + 'static, const CAP: usize>(
+        self,
+    ) -> Result<Box<dyn Simulation>, SnapshotError> {
+        Ok(Box::new(World::<S, CAP>::read_state(self.0)?))
     }
 }
 
@@ -161,26 +211,20 @@ pub fn build(
     seed: u64,
     scalar: ScalarKind,
 ) -> Result<Box<dyn Simulation>, ScenarioError> {
-    match scalar {
-        ScalarKind::F32 => with_scalar::<f32>(scenario, seed),
-        ScalarKind::F64 => with_scalar::<f64>(scenario, seed),
-        ScalarKind::Fixed => with_scalar::<swirl_kernel::Fixed>(scenario, seed),
-    }
+    dispatch(scalar, capacity_of(scenario)?, Place { scenario, seed })
 }
 
-/// The world of a kernel state (a checkpoint's) in the scenario's scalar
-/// and capacity `cap`.
-pub fn restore(
-    scenario: &Scenario,
-    cap: usize,
-    state: &[u8],
-) -> Result<Box<dyn Simulation>, swirl_kernel::snapshot::SnapshotError> {
-    use crate::checkpoint::restore_scalar;
-    match scenario.run.scalar {
-        ScalarKind::F32 => restore_scalar::<f32>(cap, state),
-        ScalarKind::F64 => restore_scalar::<f64>(cap, state),
-        ScalarKind::Fixed => restore_scalar::<swirl_kernel::Fixed>(cap, state),
+/// The world of a kernel state (a checkpoint's), in the scenario's scalar
+/// and the capacity its run used (the smallest that holds its beads). The
+/// state must belong to the scenario: same parameters, same bead count.
+pub fn restore(scenario: &Scenario, state: &[u8]) -> Result<Box<dyn Simulation>, String> {
+    let cap = capacity_of(scenario).map_err(|e| e.to_string())?;
+    let sim = dispatch(scenario.run.scalar, cap, Read(state))
+        .map_err(|e| format!("kernel state: {e}"))?;
+    if sim.resolved().params != scenario.params() || sim.len() != scenario.total_beads() {
+        return Err("the kernel state does not belong to the checkpoint's scenario".into());
     }
+    Ok(sim)
 }
 
 #[cfg(test)]

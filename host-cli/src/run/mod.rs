@@ -1,0 +1,19 @@
+//! Running a scenario: build its world, step it through the plan with the
+//! samples, checkpoints and dumps it asks for, and write its outputs.
+//!
+//! Dependencies point one way: `plan` and `world` know only the scenario,
+//! `driver` steps a `world` through a `plan`, `checkpoint`, `dump` and
+//! `output` build on `driver`'s samples, `staging` on nothing but the file
+//! names.
+
+pub mod checkpoint;
+pub mod driver;
+pub mod dump;
+pub mod output;
+pub mod plan;
+pub mod staging;
+pub mod world;
+
+pub use driver::{Hooks, RunFailure, Sample, drive, run};
+pub use plan::Plan;
+pub use world::{Simulation, build};
