@@ -1,4 +1,4 @@
-//! Host cost of one step per bead (issue 4, point 6): the swirl plate at
+//! Host cost of one step per bead: the swirl plate at
 //! constant coverage (`R / d = 23 sqrt(N / 375)`, the paper's Fig. 1 plate
 //! for N = 375) for N = 185, 375 and 1000 background beads, in `f32`, `f64`
 //! and (with `--features fixed`) each fixed-point format, the beads given

@@ -1,6 +1,6 @@
 //! Contact laws as pure functions of the two bodies' states.
 //!
-//! Convention (PHYSICS.md §1, "contact ends when `xi = 0`"): the normal
+//! Convention (docs/physics.md §1, "contact ends when `xi = 0`"): the normal
 //! force is `F = k xi + gamma xi_dot` with overlap `xi > 0` and its rate
 //! `xi_dot`, **not** clamped at zero, so the force may turn slightly
 //! attractive at the end of a damped contact. The rebound then follows

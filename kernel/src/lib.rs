@@ -49,11 +49,11 @@ mod world;
 pub use self::fixed::{Fixed, Fx, Q16_48, Q32_32};
 pub use error::{Error, StepError};
 pub use observe::Observables;
-pub use params::{Params, Resolved, Stiffness, TimeStep};
+pub use params::{MAX_SPECIES, Params, Resolved, Stiffness, TimeStep};
 pub use place::IntruderAt;
 pub use scalar::Scalar;
 pub use vec2::Vec2;
-pub use world::{Bead, BeadState, Kind, MAX_SPECIES, RUNAWAY_DISPLACEMENT, Units, World};
+pub use world::{Bead, BeadState, Kind, RUNAWAY_DISPLACEMENT, Units, World};
 
 /// The README's code examples, compiled and run as doctests.
 #[cfg(doctest)]

@@ -1,4 +1,4 @@
-//! Observables of PHYSICS.md §4, computed from the state without
+//! Observables of docs/physics.md §4, computed from the state without
 //! allocation, in `f64` and physical units (plate frame).
 //!
 //! These are diagnostics, not part of the step: they convert the scaled

@@ -83,6 +83,12 @@ impl Default for Params {
     }
 }
 
+/// Most distinct (radius, mass) kinds of bead in one world, background
+/// included: the background and up to seven kinds of intruder. Intruders of
+/// the same radius and mass share an entry; one more kind is
+/// [`Error::TooManySpecies`].
+pub const MAX_SPECIES: usize = 8;
+
 /// Validated parameters with `k` and `dt` resolved (physical units).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Resolved {
@@ -179,7 +185,7 @@ fn non_negative(name: &'static str, value: f64) -> Result<f64, Error> {
 
 /// Damping factor `c` of the unclamped linear spring-dashpot,
 /// `gamma = c sqrt(m_eff k)`, with `c = -2 ln(eps) / sqrt(pi² + ln² eps)`
-/// (PHYSICS.md §1, contact ending at zero overlap).
+/// (docs/physics.md §1, contact ending at zero overlap).
 ///
 /// ```
 /// use swirl_kernel::params::damping_factor;
@@ -192,7 +198,7 @@ pub fn damping_factor(eps: f64) -> f64 {
 }
 
 /// Contact duration `t_c = sqrt(m_eff / k) sqrt(pi² + ln² eps)` of the
-/// unclamped law (PHYSICS.md §1).
+/// unclamped law (docs/physics.md §1).
 ///
 /// ```
 /// use swirl_kernel::params::contact_time;
@@ -286,7 +292,7 @@ mod tests {
 
     #[test]
     fn closed_forms_agree() {
-        // PHYSICS.md §1: k = m_eff (pi^2 + ln^2 eps) / t_c^2.
+        // docs/physics.md §1: k = m_eff (pi^2 + ln^2 eps) / t_c^2.
         for eps in [0.3, 0.6, 0.9, 0.96, 1.0] {
             let (m_eff, k) = (0.195, 7.9e6);
             let t = contact_time(m_eff, k, eps);

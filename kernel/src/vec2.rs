@@ -1,6 +1,7 @@
-//! A 2-vector over any [`Scalar`].
+//! A 2-vector over any number type with the arithmetic operators (in the
+//! kernel, a [`Scalar`](crate::Scalar); its zero and finiteness test are in
+//! `scalar`, which builds on this module).
 
-use crate::Scalar;
 use core::ops::{Add, AddAssign, Mul, Neg, Sub, SubAssign};
 
 /// A 2D vector (position, velocity, force) in the kernel's scaled units.
@@ -20,18 +21,15 @@ pub struct Vec2<S> {
     pub y: S,
 }
 
-impl<S: Scalar> Vec2<S> {
-    /// The zero vector.
-    pub const ZERO: Self = Self {
-        x: S::ZERO,
-        y: S::ZERO,
-    };
-
+impl<S> Vec2<S> {
     /// A vector from its components.
     #[inline]
     pub const fn new(x: S, y: S) -> Self {
         Self { x, y }
     }
+}
+
+impl<S: Copy + Add<Output = S> + Sub<Output = S> + Mul<Output = S>> Vec2<S> {
     /// Scalar product.
     #[inline]
     pub fn dot(self, o: Self) -> S {
@@ -52,48 +50,43 @@ impl<S: Scalar> Vec2<S> {
     pub fn scale(self, k: S) -> Self {
         Self::new(self.x * k, self.y * k)
     }
-    /// `true` if both components are finite.
-    #[inline]
-    pub fn is_finite(self) -> bool {
-        self.x.is_finite() && self.y.is_finite()
-    }
 }
 
-impl<S: Scalar> Add for Vec2<S> {
+impl<S: Add<Output = S>> Add for Vec2<S> {
     type Output = Self;
     #[inline]
     fn add(self, o: Self) -> Self {
         Self::new(self.x + o.x, self.y + o.y)
     }
 }
-impl<S: Scalar> Sub for Vec2<S> {
+impl<S: Sub<Output = S>> Sub for Vec2<S> {
     type Output = Self;
     #[inline]
     fn sub(self, o: Self) -> Self {
         Self::new(self.x - o.x, self.y - o.y)
     }
 }
-impl<S: Scalar> Neg for Vec2<S> {
+impl<S: Neg<Output = S>> Neg for Vec2<S> {
     type Output = Self;
     #[inline]
     fn neg(self) -> Self {
         Self::new(-self.x, -self.y)
     }
 }
-impl<S: Scalar> Mul<S> for Vec2<S> {
+impl<S: Copy + Add<Output = S> + Sub<Output = S> + Mul<Output = S>> Mul<S> for Vec2<S> {
     type Output = Self;
     #[inline]
     fn mul(self, k: S) -> Self {
         self.scale(k)
     }
 }
-impl<S: Scalar> AddAssign for Vec2<S> {
+impl<S: Copy + Add<Output = S>> AddAssign for Vec2<S> {
     #[inline]
     fn add_assign(&mut self, o: Self) {
         *self = *self + o;
     }
 }
-impl<S: Scalar> SubAssign for Vec2<S> {
+impl<S: Copy + Sub<Output = S>> SubAssign for Vec2<S> {
     #[inline]
     fn sub_assign(&mut self, o: Self) {
         *self = *self - o;

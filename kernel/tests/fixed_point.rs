@@ -1,11 +1,11 @@
-//! The fixed-point scalars against PHYSICS.md and against `f64` (issue 4,
-//! points 1 to 3; the error analysis is in `docs/fixed-point.md`).
+//! The fixed-point scalars against docs/physics.md and against `f64` (the
+//! error analysis is in `docs/fixed-point.md`).
 //!
-//! - Rebound restitution, PHYSICS.md §1 (contact ends when `xi = 0`: the
+//! - Rebound restitution, docs/physics.md §1 (contact ends when `xi = 0`: the
 //!   ratio of normal velocities after and before is `eps` exactly): within
 //!   1 % of `eps` for every entry phase, bead-bead and bead-wall, and
 //!   within 1e-4 of what `f64` measures in the same set-up.
-//! - Single-bead Coulomb lag, PHYSICS.md §2(b): `theta = atan(mu_C) +
+//! - Single-bead Coulomb lag, docs/physics.md §2b: `theta = atan(mu_C) +
 //!   asin(mu_C l / (A sqrt(1 + mu_C²)))`, within 1° (and within 0.05° of
 //!   `f64`).
 //! - Drive phase error per period (the rotation `u *= (cos w dt, sin w dt)`
@@ -30,7 +30,7 @@ const PLATE: f64 = 6.9;
 /// of one step's travel.
 const PHASES: usize = 8;
 
-/// `t_c = pi / w_d` (PHYSICS.md §1).
+/// `t_c = pi / w_d` (docs/physics.md §1).
 fn contact_duration(m_eff: f64, eps: f64) -> f64 {
     let l = eps.ln();
     let gamma = -2.0 * l * (m_eff * K).sqrt() / (PI * PI + l * l).sqrt();
@@ -154,7 +154,7 @@ fn rounding_bound(q: f64, steps: f64, v: f64) -> f64 {
 /// error of zero), the rebound moves by up to the integrator's own phase
 /// sensitivity: the unclamped dashpot force `gamma xi_dot` jumps at the
 /// boundary, sampling it one step more or less changes `e` by up to
-/// `2 b dt = -2 ln(eps) / steps` (`b t_c = -ln eps`, PHYSICS.md §1).
+/// `2 b dt = -2 ln(eps) / steps` (`b t_c = -ln eps`, docs/physics.md §1).
 fn one_step_bound(eps: f64, steps: f64) -> f64 {
     -2.0 * eps.ln() / steps
 }
@@ -221,13 +221,13 @@ fn check_restitution<S: Scalar>() {
     }
 }
 
-/// PHYSICS.md §1 in I16F48.
+/// docs/physics.md §1 in I16F48.
 #[test]
 fn restitution_i16f48() {
     check_restitution::<Q16_48>();
 }
 
-/// PHYSICS.md §1 in I32F32.
+/// docs/physics.md §1 in I32F32.
 #[test]
 fn restitution_i32f32() {
     check_restitution::<Q32_32>();
@@ -340,13 +340,13 @@ fn check_lag<S: Scalar>() {
     }
 }
 
-/// PHYSICS.md §2(b) in I16F48.
+/// docs/physics.md §2b in I16F48.
 #[test]
 fn coulomb_lag_i16f48() {
     check_lag::<Q16_48>();
 }
 
-/// PHYSICS.md §2(b) in I32F32.
+/// docs/physics.md §2b in I32F32.
 #[test]
 fn coulomb_lag_i32f32() {
     check_lag::<Q32_32>();

@@ -1,4 +1,4 @@
-//! Golden digests (issue 4): the scene of `swirl_kernel::golden`, stepped in
+//! Golden digests: the scene of `swirl_kernel::golden`, stepped in
 //! every scalar compiled in, must hash to the committed digests. CI runs
 //! this in the test profile (debug assertions and overflow checks on) and
 //! with `--release` (off), with and without `--features fixed`; the ports

@@ -2,7 +2,7 @@
 //! (`fuzz/`, `docs/robustness.md`), small enough for the ordinary test
 //! suite, and regression tests for what the fuzzers found.
 //!
-//! - Contact laws (PHYSICS.md §1, `F = k xi + gamma xi_dot`): Newton's third
+//! - Contact laws (docs/physics.md §1, `F = k xi + gamma xi_dot`): Newton's third
 //!   law bit for bit, no force apart, a force when overlapping, finite.
 //! - Wall friction `min(mu_k m |v_t|, mu_C |F_n|)`: opposes `v_t`, never
 //!   reverses it within one step.

@@ -15,6 +15,7 @@
 //! the world runs its generic loop.
 
 use super::Fx;
+use crate::scalar::Hooks;
 use crate::{MAX_SPECIES, Scalar, Vec2};
 use fixed::types::{I16F48, I32F32};
 

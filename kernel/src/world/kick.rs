@@ -132,6 +132,7 @@ fn within_with<S: Scalar>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::scalar::Hooks;
 
     /// The plain loop of one running maximum, which the split one must equal
     /// bit for bit.

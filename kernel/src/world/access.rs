@@ -1,0 +1,148 @@
+//! Reading the state: beads in physical units, scaled positions and
+//! velocities in index order, accelerations and the state digest.
+
+use super::{BeadState, Units, World};
+use crate::grid::BACKGROUND;
+use crate::{Scalar, Vec2};
+
+impl<S: Scalar, const N: usize> World<S, N> {
+    /// Bead `i`'s state in physical units (plate frame), if it exists.
+    pub fn bead(&self, i: usize) -> Option<BeadState> {
+        if i >= self.len {
+            return None;
+        }
+        let k = self.grid.slot(i);
+        let (p, v, species) = (*self.pos.get(k)?, *self.vel.get(k)?, *self.species.get(k)?);
+        let s = self.kinds.get(species as usize)?;
+        let Units { length, time, .. } = self.units();
+        let speed = length / time;
+        Some(BeadState {
+            position: [p.x.to_f64() * length, p.y.to_f64() * length],
+            velocity: [v.x.to_f64() * speed, v.y.to_f64() * speed],
+            radius: s.radius_phys,
+            mass: s.mass_phys,
+            intruder: species != BACKGROUND,
+        })
+    }
+
+    /// The plate radius the wall contacts use, in physical units: `R / d`
+    /// rounded to `S`, times `d` (equal to `params().plate_radius` up to
+    /// that rounding).
+    ///
+    /// ```
+    /// use swirl_kernel::{Params, World};
+    /// let p = Params { plate_radius: 6.9, ..Params::default() };
+    /// let w = World::<f32, 8>::new(&p)?;
+    /// assert!((w.plate_radius() - 6.9).abs() < 1e-6);
+    /// # Ok::<(), swirl_kernel::Error>(())
+    /// ```
+    pub fn plate_radius(&self) -> f64 {
+        self.plate_radius.to_f64() * self.resolved.params.bead_radius
+    }
+
+    /// Bead `i`'s radius as the contact laws use it, in physical units
+    /// (`r_i / d` rounded to `S`, times `d`); [`bead`](Self::bead) reports
+    /// the radius it was given.
+    pub fn contact_radius(&self, i: usize) -> Option<f64> {
+        if i >= self.len {
+            return None;
+        }
+        let s = self
+            .kinds
+            .get(*self.species.get(self.grid.slot(i))? as usize)?;
+        Some(s.radius.to_f64() * self.resolved.params.bead_radius)
+    }
+
+    /// Bead `i`'s position in the lab frame: plate frame plus the plate
+    /// offset `A (cos w t, sin w t)` (physical units).
+    pub fn lab_position(&self, i: usize) -> Option<[f64; 2]> {
+        let b = self.bead(i)?;
+        let u = self.drive_direction();
+        let a = self.resolved.params.amplitude;
+        Some([b.position[0] + a * u[0], b.position[1] + a * u[1]])
+    }
+
+    /// The drive direction `(cos w t, sin w t)` as the step holds it.
+    pub fn drive_direction(&self) -> [f64; 2] {
+        let u = self.drive.direction();
+        [u.x.to_f64(), u.y.to_f64()]
+    }
+
+    /// Bead `i`'s scaled position (units of `d`), if it exists.
+    ///
+    /// ```
+    /// use swirl_kernel::{Bead, Params, Vec2, World};
+    /// let mut w = World::<f64, 8>::new(&Params::default()).unwrap();
+    /// w.add_bead(Bead::background(0.3, 0.0)).unwrap(); // d = 0.3 cm
+    /// assert_eq!(w.position(0), Some(Vec2::new(1.0, 0.0)));
+    /// assert_eq!(w.position(1), None);
+    /// ```
+    pub fn position(&self, i: usize) -> Option<Vec2<S>> {
+        self.scaled(&self.pos, i)
+    }
+
+    /// Bead `i`'s scaled velocity (`d` per step), if it exists.
+    pub fn velocity(&self, i: usize) -> Option<Vec2<S>> {
+        self.scaled(&self.vel, i)
+    }
+
+    /// Entry of bead `i` in a per-slot array.
+    fn scaled(&self, of: &[Vec2<S>; N], i: usize) -> Option<Vec2<S>> {
+        if i >= self.len {
+            return None;
+        }
+        of.get(self.grid.slot(i)).copied()
+    }
+
+    /// Scaled positions of all beads in index order (units of `d`).
+    pub fn positions(&self) -> impl Iterator<Item = Vec2<S>> + '_ {
+        (0..self.len).filter_map(|i| self.position(i))
+    }
+
+    /// Scaled velocities of all beads in index order (`d` per step).
+    pub fn velocities(&self) -> impl Iterator<Item = Vec2<S>> + '_ {
+        (0..self.len).filter_map(|i| self.velocity(i))
+    }
+
+    /// `true` for the intruders, per bead in index order.
+    pub fn intruder_flags(&self) -> impl Iterator<Item = bool> + '_ {
+        (0..self.len).map(|i| {
+            self.species
+                .get(self.grid.slot(i))
+                .is_some_and(|&s| s != BACKGROUND)
+        })
+    }
+
+    /// Bead `i`'s acceleration (contact forces over mass plus the drive) at
+    /// the current state, physical units. Evaluates the forces if the state
+    /// changed since the last step.
+    pub fn acceleration(&mut self, i: usize) -> Option<[f64; 2]> {
+        if !self.forces_current {
+            self.compute_forces();
+        }
+        if i >= self.len {
+            return None;
+        }
+        let k = self.grid.slot(i);
+        let s = self.kinds.get(*self.species.get(k)? as usize)?;
+        let a = self.force.get(k)?.scale(s.inv_mass) + self.drive.acceleration();
+        let Units { length, time, .. } = self.units();
+        let k = length / (time * time);
+        Some([a.x.to_f64() * k, a.y.to_f64() * k])
+    }
+
+    /// FNV-1a hash over the bit patterns of every position and velocity
+    /// component, in bead order: equal digests mean bit-identical states.
+    pub fn state_digest(&self) -> u64 {
+        const PRIME: u64 = 0x0000_0100_0000_01b3;
+        let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+        for (p, v) in self.positions().zip(self.velocities()) {
+            for c in [p.x, p.y, v.x, v.y] {
+                for byte in c.to_bits_u64().to_le_bytes() {
+                    h = (h ^ u64::from(byte)).wrapping_mul(PRIME);
+                }
+            }
+        }
+        h
+    }
+}

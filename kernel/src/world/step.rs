@@ -1,0 +1,91 @@
+//! The step: velocity Verlet over every bead, the forces between its two
+//! half kicks, and the checks after it.
+
+use super::{World, kick};
+use crate::{Scalar, StepError, Vec2};
+
+impl<S: Scalar, const N: usize> World<S, N> {
+    /// Evaluates every contact force at the current positions and
+    /// velocities into `force`; returns a bead of a contact that overlaps
+    /// by more than the smaller radius, if any.
+    pub(super) fn compute_forces(&mut self) -> Option<usize> {
+        let (contacts, force) = self.contacts();
+        for f in force.iter_mut() {
+            *f = Vec2::ZERO;
+        }
+        let through = contacts.for_each(|i, partner, f| {
+            if let Some(fi) = force.get_mut(i) {
+                *fi += f;
+            }
+            if let Some(fj) = partner.and_then(|j| force.get_mut(j)) {
+                *fj -= f;
+            }
+        });
+        self.forces_current = true;
+        through
+    }
+
+    /// Advances the world by one time step (velocity Verlet: half kick,
+    /// drift, new forces, half kick; each kick adds `(F / m + g) / 2`).
+    ///
+    /// Errors, after the step is complete: [`StepError::NonFinite`] if any
+    /// position or velocity is no longer finite, [`StepError::Runaway`] if a
+    /// bead moved more than [`RUNAWAY_DISPLACEMENT`](crate::RUNAWAY_DISPLACEMENT) `d` in the step,
+    /// [`StepError::Overlap`] if a contact overlaps by more than the smaller
+    /// radius of its two bodies (a bead's centre crossed into its partner).
+    pub fn step(&mut self) -> Result<(), StepError> {
+        if !self.forces_current {
+            let _ = self.compute_forces();
+        }
+        let n = self.len;
+        let fastest = kick::kick_and_drift(
+            self.pos.get_mut(..n).unwrap_or(&mut []),
+            self.vel.get_mut(..n).unwrap_or(&mut []),
+            self.force.get(..n).unwrap_or(&[]),
+            self.species.get(..n).unwrap_or(&[]),
+            &self.inv_mass,
+            self.drive.acceleration(),
+        );
+        // NaN is dropped by `max` there; the step reports it below anyway.
+        self.drift += fastest + self.drift_rounding;
+        self.drive.advance();
+        self.steps += 1;
+        let through = self.compute_forces();
+        let limit = self.runaway;
+        // NaN fails every comparison: this catches non-finite values too.
+        let all_bounded = kick::kick_within(
+            self.vel.get_mut(..n).unwrap_or(&mut []),
+            self.force.get(..n).unwrap_or(&[]),
+            self.species.get(..n).unwrap_or(&[]),
+            &self.inv_mass,
+            self.drive.acceleration(),
+            limit,
+        );
+        let bounded = |v: Vec2<S>| v.x.within(limit) & v.y.within(limit);
+        let bad = if all_bounded {
+            None
+        } else {
+            (0..n).find(|&i| self.velocity(i).is_none_or(|v| !bounded(v)))
+        };
+        match bad {
+            None => through.map_or(Ok(()), |bead| Err(StepError::Overlap { bead })),
+            Some(bead) => {
+                let finite = self.position(bead).is_some_and(|p| p.is_finite())
+                    && self.velocity(bead).is_some_and(|v| v.is_finite());
+                Err(if finite {
+                    StepError::Runaway { bead }
+                } else {
+                    StepError::NonFinite { bead }
+                })
+            }
+        }
+    }
+
+    /// Runs `steps` steps, stopping at the first error.
+    pub fn run(&mut self, steps: u64) -> Result<(), StepError> {
+        for _ in 0..steps {
+            self.step()?;
+        }
+        Ok(())
+    }
+}
