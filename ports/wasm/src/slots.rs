@@ -1,0 +1,268 @@
+//! Worlds in static slots, and the views JavaScript reads them through.
+//!
+//! A slot holds one world of any compiled scalar with capacity
+//! [`CAPACITY`]. After every create and step the slot's [`Views`] hold the
+//! beads in physical units (plate frame, bead index order: intruders first)
+//! and the observables, so JavaScript reads typed-array views of linear
+//! memory instead of copies.
+
+use crate::local::Local;
+use core::f64::consts::PI;
+use rand_core::SeedableRng;
+use rand_pcg::Pcg64Mcg;
+use swirl_kernel::{Error, IntruderAt, Params, Scalar, StepError, Stiffness, TimeStep, World};
+
+/// Beads per world, intruders included.
+pub const CAPACITY: usize = 1024;
+/// Worlds that can exist at once.
+pub const SLOTS: usize = 4;
+/// Intruders per world.
+pub const MAX_INTRUDERS: usize = 4;
+
+/// Parameter input, `f64` in CGS like the scenario files: `d, m, R, A, f
+/// (Hz), eps, mu_k, mu_c, max_overlap (fraction of d), steps_per_contact`,
+/// then `D, M, r0, angle (degrees)` per intruder.
+pub const INPUT_LEN: usize = 10 + 4 * MAX_INTRUDERS;
+
+/// Observables output, `f64`: `time, cm x, cm y, cm vx, cm vy, r_cm,
+/// theta (deg), w_s, E_cm, <v_r>, kinetic energy, drive direction x, y,
+/// steps, dt, k, t_c`, then each intruder's distance from the CM.
+pub const OBS_LEN: usize = 17 + MAX_INTRUDERS;
+
+/// A scalar type, by the code JavaScript passes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ScalarCode {
+    /// `f32`, code 0.
+    F32,
+    /// `f64`, code 1.
+    #[cfg(feature = "f64")]
+    F64,
+    /// `I16F48`, code 2.
+    #[cfg(feature = "fixed")]
+    Q16,
+    /// `I32F32`, code 3.
+    #[cfg(feature = "fixed")]
+    Q32,
+}
+
+impl ScalarCode {
+    /// The scalar of `code`, if this build has it.
+    pub fn from_code(code: u32) -> Option<Self> {
+        match code {
+            0 => Some(Self::F32),
+            #[cfg(feature = "f64")]
+            1 => Some(Self::F64),
+            #[cfg(feature = "fixed")]
+            2 => Some(Self::Q16),
+            #[cfg(feature = "fixed")]
+            3 => Some(Self::Q32),
+            _ => None,
+        }
+    }
+}
+
+/// A world in one of the compiled scalars.
+// The variants are tens of kilobytes each, and all live in statics.
+#[allow(clippy::large_enum_variant)]
+pub enum AnyWorld {
+    /// `f32`.
+    F32(World<f32, CAPACITY>),
+    /// `f64`.
+    #[cfg(feature = "f64")]
+    F64(World<f64, CAPACITY>),
+    /// `I16F48`.
+    #[cfg(feature = "fixed")]
+    Q16(World<swirl_kernel::Q16_48, CAPACITY>),
+    /// `I32F32`.
+    #[cfg(feature = "fixed")]
+    Q32(World<swirl_kernel::Q32_32, CAPACITY>),
+}
+
+/// `$body` with `$w` bound to the world inside `$any`, whatever its scalar.
+macro_rules! each {
+    ($any:expr, $w:ident => $body:expr) => {
+        match $any {
+            AnyWorld::F32($w) => $body,
+            #[cfg(feature = "f64")]
+            AnyWorld::F64($w) => $body,
+            #[cfg(feature = "fixed")]
+            AnyWorld::Q16($w) => $body,
+            #[cfg(feature = "fixed")]
+            AnyWorld::Q32($w) => $body,
+        }
+    };
+}
+
+/// What a slot shows JavaScript (`repr(C)`: fixed offsets).
+#[repr(C)]
+pub struct Views {
+    /// `x, y` per bead (cm, plate frame).
+    pub positions: [f32; 2 * CAPACITY],
+    /// Contact radius per bead (cm).
+    pub radii: [f32; CAPACITY],
+    /// Observables, [`OBS_LEN`] values.
+    pub observables: [f64; OBS_LEN],
+    /// 1 for an intruder, 0 for a background bead.
+    pub species: [u8; CAPACITY],
+}
+
+const EMPTY_VIEWS: Views = Views {
+    positions: [0.0; 2 * CAPACITY],
+    radii: [0.0; CAPACITY],
+    observables: [0.0; OBS_LEN],
+    species: [0; CAPACITY],
+};
+
+/// A slot's content. `repr(u32)` with `Empty` = 0 makes an empty slot
+/// all zero bytes, so the statics start in `.bss`, not as a quarter
+/// megabyte of data segment in the module (as `Option`'s tag would).
+#[repr(u32)]
+#[allow(clippy::large_enum_variant)] // it lives in a static: no copies to spare
+pub enum Slot {
+    /// No world.
+    Empty = 0,
+    /// A world.
+    World(AnyWorld),
+}
+
+/// The worlds.
+pub static WORLDS: Local<[Slot; SLOTS]> = Local::new([const { Slot::Empty }; SLOTS]);
+/// Their views.
+pub static VIEWS: Local<[Views; SLOTS]> = Local::new([EMPTY_VIEWS; SLOTS]);
+/// Parameter input of the next create.
+pub static INPUT: Local<[f64; INPUT_LEN]> = Local::new([0.0; INPUT_LEN]);
+
+/// The kernel parameters and intruder placements in `input`.
+pub fn decode(input: &[f64; INPUT_LEN], intruders: usize) -> (Params, [IntruderAt; MAX_INTRUDERS]) {
+    let [d, m, r, a, f, eps, mu_k, mu_c, overlap, per_contact, ..] = *input;
+    let params = Params {
+        bead_radius: d,
+        bead_mass: m,
+        plate_radius: r,
+        amplitude: a,
+        omega: 2.0 * PI * f,
+        eps,
+        mu_k,
+        mu_c,
+        stiffness: Stiffness::MaxOverlap(overlap),
+        time_step: TimeStep::PerContact(per_contact),
+    };
+    let mut placed = [IntruderAt {
+        radius: 0.0,
+        mass: 0.0,
+        distance: 0.0,
+        angle: 0.0,
+    }; MAX_INTRUDERS];
+    for (at, v) in placed
+        .iter_mut()
+        .zip(input[10..].chunks_exact(4))
+        .take(intruders)
+    {
+        *at = IntruderAt {
+            radius: v[0],
+            mass: v[1],
+            distance: v[2],
+            angle: v[3].to_radians(),
+        };
+    }
+    (params, placed)
+}
+
+/// A world of `background` beads and `intruders`, placed from `seed` with
+/// the host's RNG (`Pcg64Mcg::seed_from_u64`), so that a seed gives the
+/// same initial state as `swirl run --seed`.
+pub fn create(
+    scalar: ScalarCode,
+    params: &Params,
+    background: usize,
+    intruders: &[IntruderAt],
+    seed: u64,
+) -> Result<AnyWorld, Error> {
+    fn place<S: Scalar>(
+        p: &Params,
+        n: usize,
+        at: &[IntruderAt],
+        seed: u64,
+    ) -> Result<World<S, CAPACITY>, Error> {
+        World::place(p, n, at, &mut Pcg64Mcg::seed_from_u64(seed))
+    }
+    Ok(match scalar {
+        ScalarCode::F32 => AnyWorld::F32(place(params, background, intruders, seed)?),
+        #[cfg(feature = "f64")]
+        ScalarCode::F64 => AnyWorld::F64(place(params, background, intruders, seed)?),
+        #[cfg(feature = "fixed")]
+        ScalarCode::Q16 => AnyWorld::Q16(place(params, background, intruders, seed)?),
+        #[cfg(feature = "fixed")]
+        ScalarCode::Q32 => AnyWorld::Q32(place(params, background, intruders, seed)?),
+    })
+}
+
+impl AnyWorld {
+    /// Steps `steps` times, stopping at the first error.
+    pub fn run(&mut self, steps: u64) -> Result<(), StepError> {
+        each!(self, w => w.run(steps))
+    }
+
+    /// Beads in the world.
+    pub fn len(&self) -> usize {
+        each!(self, w => w.len())
+    }
+
+    /// `true` without beads.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The kernel's state digest.
+    pub fn digest(&self) -> u64 {
+        each!(self, w => w.state_digest())
+    }
+
+    /// Writes the beads and observables into `views`.
+    pub fn show(&self, views: &mut Views) {
+        each!(self, w => show(w, views))
+    }
+}
+
+fn show<S: Scalar, const N: usize>(w: &World<S, N>, v: &mut Views) {
+    let beads = (0..w.len()).filter_map(|i| w.bead(i));
+    let out = v
+        .positions
+        .chunks_exact_mut(2)
+        .zip(v.radii.iter_mut())
+        .zip(v.species.iter_mut());
+    for (b, ((p, r), s)) in beads.zip(out) {
+        p[0] = b.position[0] as f32;
+        p[1] = b.position[1] as f32;
+        *r = b.radius as f32;
+        *s = u8::from(b.intruder);
+    }
+    let o = w.observe();
+    let res = w.resolved();
+    let [ux, uy] = w.drive_direction();
+    let head = [
+        o.time,
+        o.cm[0],
+        o.cm[1],
+        o.cm_velocity[0],
+        o.cm_velocity[1],
+        o.r_cm,
+        o.theta_deg,
+        o.spin,
+        o.e_cm,
+        o.v_r_mean,
+        o.kinetic_energy,
+        ux,
+        uy,
+        w.steps() as f64,
+        res.dt,
+        res.stiffness,
+        res.contact_time,
+    ];
+    let (first, rest) = v.observables.split_at_mut(head.len());
+    first.copy_from_slice(&head);
+    rest.fill(f64::NAN);
+    for (slot, (_, r)) in rest.iter_mut().zip(w.intruder_distances(&o)) {
+        *slot = r;
+    }
+}
