@@ -1,0 +1,79 @@
+// The JavaScript API under Node.js: views are views (they change in place
+// on step), errors are SwirlError exceptions with the kernel's message (set-up,
+// capacity, a failed step) and never traps, slots are released by free(), the
+// f32-only module refuses the other scalars. Exit status 0 only if all hold.
+// Usage: node test/api.mjs   (after build.sh)
+import fs from "node:fs";
+import { load, SwirlError, migrationParameter } from "../pkg/swirl.js";
+
+const bytes = (m) => fs.readFileSync(new URL(`../pkg/${m}`, import.meta.url));
+const swirl = await load(bytes("swirl.wasm"));
+const f32only = await load(bytes("swirl-f32.wasm"));
+let failed = 0;
+function check(ok, what) {
+  console.log(`${ok ? "ok  " : "FAIL"} ${what}`);
+  if (!ok) failed++;
+}
+function throws(f, kind, says) {
+  try {
+    f();
+  } catch (e) {
+    return e instanceof SwirlError && e.kind === kind && e.message.includes(says) ? e.message : `wrong error: ${e}`;
+  }
+  return "no error";
+}
+
+const fig1 = { intruders: [{ D: 0.67, M: 10.04, r0: 6.0 }] };
+const w = swirl.create(fig1, { seed: 7 });
+const view = w.positions;
+const x0 = view[2];
+w.step(100);
+check(w.positions === view && view[2] !== x0, `positions is a live view (bead 1 x ${x0} -> ${view[2]} after step(100))`);
+check(w.length === 376 && view.length === 752 && w.radii[0] === Math.fround(0.67) && w.species[0] === 1 && w.species[1] === 0,
+  "376 beads, intruder first: radius 0.67 cm, species 1, then background beads");
+const o = w.observe();
+check(o.steps === 100 && Math.abs(o.time - 100 * w.dt) < 1e-12 && o.intruderDistances.length === 1, `observe(): t = ${o.time.toExponential(3)} s after 100 steps`);
+check(Math.abs(migrationParameter(0.67, 10.04) - 0.1209) < 1e-4, "migrationParameter(0.67, 10.04) = 0.121 (Fig. 1)");
+
+// Same scenario and seed, same bits; another seed, another world.
+const twin = swirl.create(fig1, { seed: 7 }).step(100);
+check(twin.digest() === w.digest(), `same seed, same digest (${w.digest()})`);
+twin.free();
+
+for (const [what, f, kind, says] of [
+  ["eps = 0", () => swirl.create({ eps: 0 }), "setup", "eps = 0 is outside (0, 1]"],
+  ["N above capacity", () => swirl.create({ N: 5000 }), "setup", "exceed the world's capacity of 1024"],
+  ["N that does not fit", () => swirl.create({ N: 500 }), "setup", "do not fit in the plate"],
+  ["R = NaN", () => swirl.create({ R: NaN }), "setup", "is not finite"],
+  ["intruder outside the plate", () => swirl.create({ intruders: [{ D: 1, M: 1, r0: 6.5 }] }), "setup", "outside the plate"],
+  ["an unknown key", () => swirl.create({ n: 3 }), "usage", 'unknown key "n"'],
+  ["a fixed-point world in the f32-only module", () => f32only.create({}, { scalar: "I16F48" }), "usage", "not in this build"],
+  ["a spring so soft that beads pass through each other", () => swirl.create({ max_overlap: 3, mu_k: 1 }).step(200000), "step", "overlaps a neighbour or the wall by more than a radius"],
+]) {
+  const r = throws(f, kind, says);
+  check(r.includes(says), `${what}: SwirlError(${kind}) "${r}"`);
+}
+
+// Slots: the failed world above still holds one; free() releases.
+const held = [];
+let full = "";
+try {
+  for (;;) held.push(swirl.create({ N: 10 }));
+} catch (e) {
+  full = e.message;
+}
+check(full.includes("slot"), `${held.length} more worlds, then "${full}"`);
+held.forEach((h) => h.free());
+check(swirl.create({ N: 10 }).length === 10, "free() releases slots");
+check(throws(() => { w.free(); w.step(1); }, "usage", "freed").includes("freed"), "a freed world refuses to step");
+
+// Every scalar gives its own deterministic world.
+for (const scalar of swirl.scalars) {
+  const a = swirl.create({ N: 50, R: 3 }, { scalar, seed: 3 }).step(500);
+  const b = swirl.create({ N: 50, R: 3 }, { scalar, seed: 3 }).step(500);
+  check(a.digest() === b.digest(), `${scalar}: reproducible (${a.digest()})`);
+  a.free();
+  b.free();
+}
+console.log(failed ? `${failed} FAILED` : "all API checks passed");
+process.exit(failed ? 1 : 0);
