@@ -5,12 +5,14 @@
 // control value is reported on the page while the previous world runs on;
 // over a fixed number of periods a p < 1 intruder ends closer to the CM
 // and a p > 1 one farther. Exit status 0 only if all hold.
-// Usage: node test/browser.mjs [--screenshot PATH]   (after build.sh)
+// Usage: node test/browser.mjs [--screenshot PATH [--screenshot-time S]]   (after build.sh)
 import fs from "node:fs";
 import { start } from "./chromium.mjs";
 
 const root = new URL("../../../", import.meta.url);
-const shotAt = process.argv.includes("--screenshot") ? process.argv[process.argv.indexOf("--screenshot") + 1] : null;
+const arg = (name) => (process.argv.includes(name) ? process.argv[process.argv.indexOf(name) + 1] : null);
+const shotAt = arg("--screenshot");
+const shotTime = Number(arg("--screenshot-time") ?? 1.5); // simulated s of Fig. 1 before the screenshot
 
 // The committed digests, read from the kernel's source, not from the module.
 const golden = Object.fromEntries(
@@ -25,7 +27,7 @@ function check(ok, what) {
 
 const t0 = performance.now();
 const s = await start();
-const page = await s.browser.newPage({ viewport: { width: 1040, height: 1090 } });
+const page = await s.browser.newPage({ viewport: { width: 1040, height: 1040 } });
 const errors = [];
 page.on("console", (m) => { if (m.type() === "error" || m.type() === "warning") errors.push(`console.${m.type()}: ${m.text()}`); });
 page.on("pageerror", (e) => errors.push(`page error: ${e.message}`));
@@ -60,6 +62,8 @@ const sb = await state();
 const moved = sa.positions.filter((v, i) => i % 2 === 0 && (v !== sb.positions[i] || sa.positions[i + 1] !== sb.positions[i + 1])).length;
 check(!a.equals(b), "the plate's pixels change between two screenshots 1 s apart");
 check(sb.time > sa.time && moved > 0, `simulated time ${sa.time.toFixed(3)} -> ${sb.time.toFixed(3)} s, ${moved} beads moved`);
+// Reported, not asserted (headless frame pacing is the browser's own).
+console.log(`     the page drew ${sb.frames - sa.frames} frames in that second`);
 
 // A bad control value: reported, the previous world keeps running.
 for (const [name, value, says] of [["N", "5000", "capacity"], ["eps", "0", "eps = 0"]]) {
@@ -110,9 +114,14 @@ for (const run of runs) {
 }
 
 if (shotAt) {
-  await page.click("[data-preset=fig1]");
-  await page.waitForFunction(() => swirlPage.frame?.obs.time > 1.5, null, { timeout: 60000 });
-  await page.screenshot({ path: shotAt });
+  // A fresh page (Fig. 1 by default), so that the readout is not that of
+  // a page whose thread just ran the migrations.
+  await page.close(); // its worker would share the core
+  const fresh = await s.browser.newPage({ viewport: { width: 1040, height: 1040 } });
+  fresh.on("pageerror", (e) => errors.push(`page error: ${e.message}`));
+  await fresh.goto(s.url);
+  await fresh.waitForFunction((t) => swirlPage.frame?.obs.time > t, shotTime, { timeout: 600000 });
+  await fresh.screenshot({ path: shotAt });
   console.log(`screenshot ${shotAt}`);
 }
 

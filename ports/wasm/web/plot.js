@@ -35,7 +35,7 @@ export class Plot {
     const g = c.getContext("2d");
     g.setTransform(dpr, 0, 0, dpr, 0, 0);
     g.clearRect(0, 0, w, h);
-    const pad = { l: 46, r: 10, t: 22, b: 22 };
+    const pad = { l: 46, r: 18, t: 22, b: 22 };
     const pw = w - pad.l - pad.r, ph = h - pad.t - pad.b;
     const tEnd = Math.max(this.span, this.t.at(-1) ?? 0);
     const tStart = tEnd - this.span;

@@ -1,0 +1,131 @@
+// Speed of the WASM kernel in Node.js and in headless Chromium: ns per
+// bead-step and the real-time factor (simulated s per s on one core) for
+// Fig. 1 (375 beads + the steel intruder) and swirl375, the native
+// harness's case (cargo run --release -p swirl-bench -- --cases swirl375).
+// Time on the CPU (this process's cpuUsage; in Chromium the schedstat run
+// time of every Chromium process under this one), so that other load on
+// the machine does not count; wall-clock figures beside. Median of --runs.
+// Usage: node bench.mjs [--runs 5] [--steps 20000] [--warmup 20000]
+//        [--module swirl.wasm] [--scalars f32,I16F48] [--no-browser]
+import fs from "node:fs";
+import { load } from "./pkg/swirl.js";
+
+const arg = (name, dflt) => (process.argv.includes(`--${name}`) ? process.argv[process.argv.indexOf(`--${name}`) + 1] : dflt);
+const runs = Number(arg("runs", 5));
+const steps = Number(arg("steps", 20000));
+const warmup = Number(arg("warmup", 20000));
+const module = arg("module", "swirl.wasm");
+const scalars = arg("scalars", "f32").split(",");
+const CASES = {
+  fig1: { N: 375, intruders: [{ D: 0.67, M: 10.04, r0: 6.0 }] },
+  swirl375: { N: 375 },
+};
+
+/** CPU time (ns) of every thread of `pids`. */
+function schedNs(pids) {
+  let ns = 0;
+  for (const pid of pids) {
+    let tasks = [];
+    try { tasks = fs.readdirSync(`/proc/${pid}/task`); } catch { continue; }
+    for (const t of tasks) {
+      try { ns += Number(fs.readFileSync(`/proc/${pid}/task/${t}/schedstat`, "utf8").split(" ")[0]); } catch {}
+    }
+  }
+  return ns;
+}
+
+/** Processes below this one (Chromium's and the server's). */
+function descendants() {
+  const parent = new Map();
+  for (const p of fs.readdirSync("/proc").filter((d) => /^\d+$/.test(d))) {
+    try { parent.set(p, fs.readFileSync(`/proc/${p}/stat`, "utf8").split(") ")[1].split(" ")[1]); } catch {}
+  }
+  const out = new Set([String(process.pid)]);
+  for (let grew = true; grew; ) {
+    grew = false;
+    for (const [p, pp] of parent) if (out.has(pp) && !out.has(p)) { out.add(p); grew = true; }
+  }
+  out.delete(String(process.pid));
+  return [...out];
+}
+
+const median = (v) => [...v].sort((a, b) => a - b)[Math.floor(v.length / 2)];
+const rows = [];
+function report(where, name, scalar, beads, dt, cpuNs, wallNs) {
+  const bs = beads * steps;
+  const row = {
+    where, name, scalar, beads,
+    cpu: median(cpuNs) / bs, wall: median(wallNs) / bs,
+    rtf: (steps * dt) / (median(cpuNs) / 1e9), rtfWall: (steps * dt) / (median(wallNs) / 1e9),
+    all: cpuNs.map((n) => (n / bs).toFixed(1)).join(", "),
+  };
+  rows.push(row);
+  console.error(`${where} ${name} ${scalar}: ${row.cpu.toFixed(1)} ns/bead-step CPU (${row.all}), ${row.wall.toFixed(1)} wall; ${row.rtf.toFixed(2)}x real time`);
+}
+
+// Node.js.
+const swirl = await load(fs.readFileSync(new URL(`pkg/${module}`, import.meta.url)));
+for (const [name, sc] of Object.entries(CASES)) {
+  for (const scalar of scalars) {
+    const cpu = [], wall = [];
+    let beads = 0, dt = 0;
+    for (let r = 0; r < runs; r++) {
+      const w = swirl.create(sc, { seed: 1, scalar }).step(warmup);
+      [beads, dt] = [w.length, w.dt];
+      const c0 = process.cpuUsage(), t0 = performance.now();
+      w.step(steps);
+      const t1 = performance.now(), c1 = process.cpuUsage(c0);
+      cpu.push((c1.user + c1.system) * 1e3);
+      wall.push((t1 - t0) * 1e6);
+      w.free();
+    }
+    report(`Node ${process.version}`, name, scalar, beads, dt, cpu, wall);
+  }
+}
+
+// Chromium.
+if (!process.argv.includes("--no-browser")) {
+  const { start } = await import("./test/chromium.mjs");
+  const s = await start();
+  const page = await s.browser.newPage();
+  await page.goto(s.url);
+  await page.evaluate(async (m) => {
+    const { load } = await import("/pkg/swirl.js");
+    window.bench = await load(new URL(`/pkg/${m}`, location.href));
+  }, module);
+  const version = s.browser.version();
+  for (const [name, sc] of Object.entries(CASES)) {
+    for (const scalar of scalars) {
+      const cpu = [], wall = [];
+      let beads = 0, dt = 0;
+      for (let r = 0; r < runs; r++) {
+        // Pause the page's own worker so that only the benchmark runs.
+        await page.click("#play");
+        ({ beads, dt } = await page.evaluate(({ sc, scalar, warmup }) => {
+          window.w = bench.create(sc, { seed: 1, scalar }).step(warmup);
+          return { beads: w.length, dt: w.dt };
+        }, { sc, scalar, warmup }));
+        const pids = descendants();
+        const c0 = schedNs(pids);
+        const ms = await page.evaluate((n) => {
+          const t0 = performance.now();
+          w.step(n);
+          return performance.now() - t0;
+        }, steps);
+        cpu.push(schedNs(pids) - c0);
+        wall.push(ms * 1e6);
+        await page.evaluate(() => w.free());
+        await page.click("#play");
+      }
+      report(`Chromium ${version}`, name, scalar, beads, dt, cpu, wall);
+    }
+  }
+  await s.close();
+}
+
+console.log(`Median of ${runs} runs of ${steps} steps after ${warmup} warm-up steps, seed 1, module ${module}.\n`);
+console.log("| where | case | scalar | beads | CPU ns/bead-step | real-time factor (CPU) | wall ns/bead-step | real-time factor (wall) |");
+console.log("| --- | --- | --- | --- | --- | --- | --- | --- |");
+for (const r of rows) {
+  console.log(`| ${r.where} | ${r.name} | ${r.scalar} | ${r.beads} | ${r.cpu.toFixed(1)} | ${r.rtf.toFixed(2)}× | ${r.wall.toFixed(1)} | ${r.rtfWall.toFixed(2)}× |`);
+}
