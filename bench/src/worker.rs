@@ -22,10 +22,6 @@ use std::thread;
 use std::time::Instant;
 use swirl_kernel::{Bead, Fixed, Scalar, World};
 
-/// Stack of each world's thread: a `World<f64, 5000>` is ~0.3 MB and
-/// placement moves it a few times.
-const STACK_BYTES: usize = 64 << 20;
-
 /// The kernel's scalar types the harness measures, in the order the
 /// comparison runs them.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, clap::ValueEnum)]
@@ -149,7 +145,8 @@ pub fn placed_positions(case: &Case, seed: u64) -> Result<Vec<[f64; 2]>, String>
 }
 
 fn placed<S: Scalar, const N: usize>(case: &Case, seed: u64) -> Result<Vec<[f64; 2]>, String> {
-    let w = World::<S, N>::place(
+    let mut w = Box::new(World::<S, N>::empty());
+    w.place_into(
         &case.params,
         case.beads,
         &[],
@@ -192,7 +189,6 @@ fn ensemble<S: Scalar + Send, const N: usize>(
             let seed = args.seed.wrapping_add(t as u64);
             let barrier = &barrier;
             let handle = thread::Builder::new()
-                .stack_size(STACK_BYTES)
                 .spawn_scoped(scope, move || {
                     one_world::<S, N>(case, args, start::<S, N>(case, seed, initial), barrier)
                 })
@@ -227,22 +223,25 @@ fn ensemble<S: Scalar + Send, const N: usize>(
     })
 }
 
-/// The starting world: `initial` if given, else placed with `seed`.
+/// The starting world: `initial` if given, else placed with `seed`. Set up
+/// in place on the heap: a `World<f64, 5000>` is about 0.3 MB.
 fn start<S: Scalar, const N: usize>(
     case: &Case,
     seed: u64,
     initial: Option<&[[f64; 4]]>,
-) -> Result<World<S, N>, String> {
+) -> Result<Box<World<S, N>>, String> {
+    let mut w = Box::new(World::<S, N>::empty());
     let Some(rows) = initial else {
-        return World::<S, N>::place(
+        w.place_into(
             &case.params,
             case.beads,
             &[],
             &mut Pcg64Mcg::seed_from_u64(seed),
         )
-        .map_err(|e| format!("placement: {e}"));
+        .map_err(|e| format!("placement: {e}"))?;
+        return Ok(w);
     };
-    let mut w = World::<S, N>::new(&case.params).map_err(|e| format!("initial: {e}"))?;
+    w.init(&case.params).map_err(|e| format!("initial: {e}"))?;
     for r in rows {
         w.add_bead(Bead::background(r[0], r[1]).moving(r[2], r[3]))
             .map_err(|e| format!("initial: {e}"))?;
@@ -256,7 +255,7 @@ fn start<S: Scalar, const N: usize>(
 fn one_world<S: Scalar, const N: usize>(
     case: &Case,
     args: &WorkerArgs,
-    start: Result<World<S, N>, String>,
+    start: Result<Box<World<S, N>>, String>,
     barrier: &Barrier,
 ) -> Result<Outcome, String> {
     let ready = start.and_then(|mut w| {

@@ -22,6 +22,12 @@ pub struct NormalLaw<S> {
 }
 
 impl<S: Scalar> NormalLaw<S> {
+    /// No spring, no dashpot.
+    pub(crate) const ZERO: Self = Self {
+        k: S::ZERO,
+        gamma: S::ZERO,
+    };
+
     /// Normal force magnitude `k xi + gamma xi_dot` (repulsive positive).
     #[inline]
     pub fn force(self, overlap: S, overlap_rate: S) -> S {

@@ -27,6 +27,18 @@ pub struct Drive<S> {
 }
 
 impl<S: Scalar> Drive<S> {
+    /// No drive at all, every bit zero: what an unconfigured world holds.
+    pub(crate) const fn idle() -> Self {
+        Self {
+            dir: Vec2::ZERO,
+            turn: Vec2::ZERO,
+            accel: S::ZERO,
+            half: S::ZERO,
+            three_halves: S::ZERO,
+            since_renormalised: 0,
+        }
+    }
+
     /// A drive at phase zero, turning by `angle_per_step` (`w dt`, radians)
     /// per step, with acceleration `accel` (`A w²`). Set-up only: evaluates
     /// `cos` and `sin` once, in `f64`.

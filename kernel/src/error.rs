@@ -98,6 +98,11 @@ pub enum Error {
         /// [`Scalar::NAME`](crate::Scalar::NAME) of the scalar.
         scalar: &'static str,
     },
+    /// The world has no parameters yet: it was made by
+    /// [`World::empty`](crate::World::empty) and not set up since (by
+    /// [`World::init`](crate::World::init), [`World::place_into`](crate::World::place_into)
+    /// or [`World::read_state_into`](crate::World::read_state_into)).
+    Unconfigured,
 }
 
 impl fmt::Display for Error {
@@ -141,6 +146,10 @@ impl fmt::Display for Error {
             } => write!(
                 f,
                 "R = {plate_radius} is too large for the {scalar} scalar: (2 R / d)^2 overflows it"
+            ),
+            Error::Unconfigured => write!(
+                f,
+                "the world has no parameters yet (set it up with init, place_into or read_state_into)"
             ),
         }
     }

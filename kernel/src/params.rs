@@ -102,6 +102,29 @@ pub struct Resolved {
     pub contact_time: f64,
 }
 
+impl Resolved {
+    /// Every field zero: the parameters of an unconfigured world, which
+    /// holds no species and so refuses every bead
+    /// ([`Error::Unconfigured`]).
+    pub(crate) const UNSET: Resolved = Resolved {
+        params: Params {
+            bead_radius: 0.0,
+            bead_mass: 0.0,
+            plate_radius: 0.0,
+            amplitude: 0.0,
+            omega: 0.0,
+            eps: 0.0,
+            mu_k: 0.0,
+            mu_c: 0.0,
+            stiffness: Stiffness::Direct(0.0),
+            time_step: TimeStep::Direct(0.0),
+        },
+        stiffness: 0.0,
+        dt: 0.0,
+        contact_time: 0.0,
+    };
+}
+
 /// Largest `mu_k dt` accepted, exclusive: 1 less `2^-20`. At exactly below 1
 /// the rounding of `f32` (a few units of `2^-24`) could let one step's
 /// friction impulse exceed `|v_t|`; with this margin it cannot (fuzz target

@@ -97,13 +97,12 @@ impl<'a> Lattice<'a> {
 
 impl<S: Scalar, const N: usize> World<S, N> {
     /// A world with `intruders` placed as asked (at rest) and `background`
-    /// beads at rest on a random subset of a jittered hexagonal lattice.
-    /// The intruders come first (indices `0..intruders.len()`).
+    /// beads at rest on a random subset of a jittered hexagonal lattice, by
+    /// value (for the host; on a microcontroller prefer
+    /// [`place_into`](Self::place_into)). The intruders come first (indices
+    /// `0..intruders.len()`).
     ///
-    /// Errors: [`Error::CapacityExceeded`] if `background + intruders`
-    /// exceeds `N`; [`Error::BeadsDoNotFit`] if even the tightest lattice has
-    /// too few free sites; whatever [`World::new`] and [`World::add_bead`]
-    /// report (an intruder outside the plate or overlapping another).
+    /// Errors: as [`place_into`](Self::place_into).
     ///
     /// ```
     /// use swirl_kernel::{IntruderAt, Params, World};
@@ -119,9 +118,10 @@ impl<S: Scalar, const N: usize> World<S, N> {
     /// #     }
     /// # }
     /// let steel = IntruderAt { radius: 0.67, mass: 10.04, distance: 5.9, angle: 0.0 };
-    /// let w = World::<f32, 400>::place(&Params::default(), 375, &[steel], &mut Lcg(1)).unwrap();
+    /// let w = World::<f32, 400>::place(&Params::default(), 375, &[steel], &mut Lcg(1))?;
     /// assert_eq!(w.len(), 376);
     /// assert!(w.bead(0).unwrap().intruder);
+    /// # Ok::<(), swirl_kernel::Error>(())
     /// ```
     pub fn place<R: Rng + ?Sized>(
         params: &Params,
@@ -129,6 +129,56 @@ impl<S: Scalar, const N: usize> World<S, N> {
         intruders: &[IntruderAt],
         rng: &mut R,
     ) -> Result<Self, Error> {
+        let mut world = Self::empty();
+        world.place_into(params, background, intruders, rng)?;
+        Ok(world)
+    }
+
+    /// Sets this world up in place for `params` with `intruders` placed as
+    /// asked (at rest) and `background` beads at rest on a random subset
+    /// of a jittered hexagonal lattice, drawn from `rng`; the intruders
+    /// come first (indices `0..intruders.len()`). The same seed gives the
+    /// same beads as [`place`](Self::place). Nothing the size of the world
+    /// is built on the stack.
+    ///
+    /// Errors: [`Error::CapacityExceeded`] if `background + intruders`
+    /// exceeds `N`, and whatever [`init`](Self::init) reports, with the
+    /// world unchanged; [`Error::BeadsDoNotFit`] if even the tightest
+    /// lattice has too few free sites, and whatever
+    /// [`add_bead`](Self::add_bead) reports for an intruder (outside the
+    /// plate, overlapping another, a kind too light for the time step),
+    /// with the world left empty for `params`.
+    ///
+    /// ```
+    /// use swirl_kernel::{Error, IntruderAt, Params, World};
+    /// # struct Lcg(u64);
+    /// # impl rand_core::TryRng for Lcg {
+    /// #     type Error = core::convert::Infallible;
+    /// #     fn try_next_u32(&mut self) -> Result<u32, Self::Error> { Ok((self.try_next_u64()? >> 32) as u32) }
+    /// #     fn try_next_u64(&mut self) -> Result<u64, Self::Error> {
+    /// #         self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407); Ok(self.0)
+    /// #     }
+    /// #     fn try_fill_bytes(&mut self, dst: &mut [u8]) -> Result<(), Self::Error> {
+    /// #         for b in dst { *b = self.try_next_u64()? as u8; } Ok(())
+    /// #     }
+    /// # }
+    /// let mut w = World::<f32, 400>::empty();
+    /// let steel = IntruderAt { radius: 0.67, mass: 10.04, distance: 5.9, angle: 0.0 };
+    /// w.place_into(&Params::default(), 375, &[steel], &mut Lcg(1))?;
+    /// assert_eq!(w.len(), 376);
+    /// assert_eq!(
+    ///     w.place_into(&Params::default(), 400, &[steel], &mut Lcg(1)),
+    ///     Err(Error::CapacityExceeded { requested: 401, capacity: 400 })
+    /// );
+    /// # Ok::<(), Error>(())
+    /// ```
+    pub fn place_into<R: Rng + ?Sized>(
+        &mut self,
+        params: &Params,
+        background: usize,
+        intruders: &[IntruderAt],
+        rng: &mut R,
+    ) -> Result<(), Error> {
         let total = background.saturating_add(intruders.len());
         if total > N {
             return Err(Error::CapacityExceeded {
@@ -136,13 +186,30 @@ impl<S: Scalar, const N: usize> World<S, N> {
                 capacity: N,
             });
         }
-        let mut world = Self::new(params)?;
+        self.init(params)?;
+        let placed = self.place_beads(params, background, intruders, rng);
+        if placed.is_err() {
+            // Cannot fail: the same parameters were just accepted.
+            let _ = self.init(params);
+        }
+        placed
+    }
+
+    /// The beads of [`place_into`](Self::place_into), added to this world
+    /// just set up for `params`.
+    fn place_beads<R: Rng + ?Sized>(
+        &mut self,
+        params: &Params,
+        background: usize,
+        intruders: &[IntruderAt],
+        rng: &mut R,
+    ) -> Result<(), Error> {
         for b in intruders {
             let (x, y) = (
                 b.distance * libm::cos(b.angle),
                 b.distance * libm::sin(b.angle),
             );
-            world.add_bead(Bead::intruder(x, y, b.radius, b.mass))?;
+            self.add_bead(Bead::intruder(x, y, b.radius, b.mass))?;
         }
         let mut best = 0;
         for gap in GAPS {
@@ -167,11 +234,10 @@ impl<S: Scalar, const N: usize> World<S, N> {
                         (2.0 * uniform(rng) - 1.0) * h,
                         (2.0 * uniform(rng) - 1.0) * h,
                     );
-                    result = world.add_bead(Bead::background(x + jx, y + jy)).map(|_| ());
+                    result = self.add_bead(Bead::background(x + jx, y + jy)).map(|_| ());
                 }
             });
-            result?;
-            return Ok(world);
+            return result;
         }
         Err(Error::BeadsDoNotFit {
             requested: background,

@@ -189,7 +189,6 @@ macro_rules! fixed_ops {
                 *self = *self - o;
             }
         }
-
     };
 }
 

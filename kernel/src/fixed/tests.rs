@@ -224,9 +224,8 @@ fn kicks_take_the_fast_path_only_where_it_is_exact() {
     };
     let mut fast = 0;
     for k in 0..200_000u64 {
-        let b: [i64; 6] = core::array::from_fn(|c| {
-            pick(k.wrapping_mul(7).wrapping_add(c as u64 * 13) ^ k >> 3)
-        });
+        let b: [i64; 6] =
+            core::array::from_fn(|c| pick(k.wrapping_mul(7).wrapping_add(c as u64 * 13) ^ k >> 3));
         let q = |x: i64| Fx(I16F48::from_bits(x));
         let (v, f, g) = (
             Vec2::new(q(b[0]), q(b[1])),

@@ -98,13 +98,6 @@ fn fill_identity(a: &mut [u16]) {
     }
 }
 
-/// The identity permutation of `0..N` (`N <= 65536`).
-fn identity<const N: usize>() -> [u16; N] {
-    let mut a = [0u16; N];
-    fill_identity(&mut a);
-    a
-}
-
 /// Cell coordinates of `p` in a grid of `dims × dims` cells of side
 /// `1 / inv_side` over `[-half_width, half_width]²` (clamped into it).
 #[inline(always)]
@@ -119,6 +112,45 @@ impl<S: Scalar, const N: usize> Grid<S, N> {
     /// Bead indices are stored as `u16`: a larger capacity fails to compile.
     const INDEX_FITS: () = assert!(N <= u16::MAX as usize, "bead capacity above 65535");
 
+    /// A grid with no cells and no bead sorted, every bit zero (so that a
+    /// `static` world lands in `.bss`): what an unconfigured world holds
+    /// until [`init`](Self::init).
+    pub(crate) const fn empty() -> Self {
+        let () = Self::INDEX_FITS;
+        Self {
+            dims: 0,
+            inv_side: S::ZERO,
+            half_width: S::ZERO,
+            start: [0; N],
+            slot_of: [0; N],
+            bead_at: [0; N],
+            len: 0,
+            interior: 0,
+            #[cfg(feature = "fault-injection")]
+            drop_neighbour_cell: false,
+        }
+    }
+
+    /// Sets the grid up in place over `[-half_width, half_width]²` with
+    /// cells no smaller than `min_side` (both in scaled units; set-up
+    /// only), no bead sorted, no interior cell.
+    pub(crate) fn init(&mut self, half_width: f64, min_side: f64) {
+        let by_size = libm::floor(2.0 * half_width / min_side);
+        let by_size = if by_size >= 1.0 { by_size as usize } else { 1 };
+        self.dims = by_size.min(isqrt(N.saturating_sub(1))).max(1);
+        self.inv_side = S::from_f64(self.dims as f64 / (2.0 * half_width));
+        self.half_width = S::from_f64(half_width);
+        self.start.fill(0);
+        fill_identity(&mut self.slot_of);
+        fill_identity(&mut self.bead_at);
+        self.len = 0;
+        self.interior = 0;
+        #[cfg(feature = "fault-injection")]
+        {
+            self.drop_neighbour_cell = false;
+        }
+    }
+
     /// A grid over `[-half_width, half_width]²` with cells no smaller than
     /// `min_side` (both in scaled units; set-up only).
     ///
@@ -129,22 +161,9 @@ impl<S: Scalar, const N: usize> Grid<S, N> {
     /// assert!(g.side() >= 2.0);
     /// ```
     pub fn new(half_width: f64, min_side: f64) -> Self {
-        let () = Self::INDEX_FITS;
-        let by_size = libm::floor(2.0 * half_width / min_side);
-        let by_size = if by_size >= 1.0 { by_size as usize } else { 1 };
-        let dims = by_size.min(isqrt(N.saturating_sub(1))).max(1);
-        Self {
-            dims,
-            inv_side: S::from_f64(dims as f64 / (2.0 * half_width)),
-            half_width: S::from_f64(half_width),
-            start: [0; N],
-            slot_of: identity(),
-            bead_at: identity(),
-            len: 0,
-            interior: 0,
-            #[cfg(feature = "fault-injection")]
-            drop_neighbour_cell: false,
-        }
+        let mut grid = Self::empty();
+        grid.init(half_width, min_side);
+        grid
     }
 
     /// Cells per side.

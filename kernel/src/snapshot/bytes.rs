@@ -99,7 +99,10 @@ impl Reader<'_> {
             Err(SnapshotError::Invalid { field })
         }
     }
-    pub(super) fn vec2<S: Scalar>(&mut self, field: &'static str) -> Result<Vec2<S>, SnapshotError> {
+    pub(super) fn vec2<S: Scalar>(
+        &mut self,
+        field: &'static str,
+    ) -> Result<Vec2<S>, SnapshotError> {
         Ok(Vec2::new(self.scalar(field)?, self.scalar(field)?))
     }
 }

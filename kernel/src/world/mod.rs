@@ -24,6 +24,8 @@ mod bead;
 mod contacts;
 #[cfg(feature = "fault-injection")]
 mod fault_hook;
+#[cfg(test)]
+mod in_place;
 mod inspect;
 mod kick;
 #[cfg(test)]
@@ -109,11 +111,79 @@ pub struct World<S, const N: usize> {
 }
 
 impl<S: Scalar, const N: usize> World<S, N> {
-    /// An empty world for the given parameters.
+    /// An unconfigured world: no parameters, no beads, every bit zero, so
+    /// that it can be the initialiser of a `static` (which then takes no
+    /// flash: it lands in `.bss`) and be set up there in place with
+    /// [`init`](Self::init), [`place_into`](Self::place_into) or
+    /// [`read_state_into`](Self::read_state_into), without the world ever
+    /// passing through the stack. Until then [`add_bead`](Self::add_bead)
+    /// returns [`Error::Unconfigured`], [`params`](Self::params) reports
+    /// zeros, and [`step`](Self::step) and [`observe`](Self::observe) find
+    /// no bead.
     ///
-    /// Errors: whatever [`Params::validate`] reports;
-    /// [`Error::PlateTooLargeForScalar`] if `S` cannot hold `(2 R / d)²`.
-    pub fn new(params: &Params) -> Result<Self, Error> {
+    /// ```
+    /// use std::sync::Mutex;
+    /// use swirl_kernel::{Bead, Error, Params, World};
+    ///
+    /// static WORLD: Mutex<World<f32, 400>> = Mutex::new(World::empty());
+    ///
+    /// let mut world = WORLD.lock().unwrap();
+    /// assert_eq!(world.add_bead(Bead::background(0.0, 0.0)), Err(Error::Unconfigured));
+    /// world.init(&Params::default())?;
+    /// world.add_bead(Bead::background(0.0, 0.0))?;
+    /// world.step().unwrap();
+    /// assert_eq!(world.steps(), 1);
+    /// # Ok::<(), Error>(())
+    /// ```
+    pub const fn empty() -> Self {
+        Self {
+            resolved: Resolved::UNSET,
+            len: 0,
+            pos: [Vec2::ZERO; N],
+            vel: [Vec2::ZERO; N],
+            force: [Vec2::ZERO; N],
+            species: [BACKGROUND; N],
+            kinds: heapless::Vec::new(),
+            pair: [[NormalLaw::ZERO; MAX_SPECIES]; MAX_SPECIES],
+            reach_cells: [0; MAX_SPECIES],
+            inv_mass: kick::InverseMasses([S::ZERO; MAX_SPECIES]),
+            grid: Grid::empty(),
+            grid_valid: false,
+            drift: S::ZERO,
+            max_drift: S::ZERO,
+            drift_rounding: S::ZERO,
+            drive: Drive::idle(),
+            plate_radius: S::ZERO,
+            runaway: S::ZERO,
+            stiffness: S::ZERO,
+            damping: 0.0,
+            steps: 0,
+            forces_current: false,
+        }
+    }
+
+    /// Sets this world up, in place, as an empty world for `params`: no
+    /// beads, no steps taken, whatever it held before dropped (test-only
+    /// faults too). Nothing the size of the world is built on the stack.
+    ///
+    /// Errors (the world unchanged): whatever [`Params::validate`]
+    /// reports; [`Error::PlateTooLargeForScalar`] if `S` cannot hold
+    /// `(2 R / d)²`.
+    ///
+    /// ```
+    /// use swirl_kernel::{Bead, Error, Params, World};
+    /// let mut w = World::<f64, 8>::empty();
+    /// w.init(&Params::default())?;
+    /// w.add_bead(Bead::background(0.0, 0.0))?;
+    /// // Set up again: the bead is gone.
+    /// w.init(&Params { plate_radius: 5.0, ..Params::default() })?;
+    /// assert!(w.is_empty());
+    /// assert_eq!(w.init(&Params { eps: 2.0, ..Params::default() }),
+    ///            Err(Error::RestitutionOutOfRange { eps: 2.0 }));
+    /// assert_eq!(w.params().plate_radius, 5.0); // unchanged by the error
+    /// # Ok::<(), Error>(())
+    /// ```
+    pub fn init(&mut self, params: &Params) -> Result<(), Error> {
         let resolved = params.validate()?;
         let d = params.bead_radius;
         let dt = resolved.dt;
@@ -126,42 +196,60 @@ impl<S: Scalar, const N: usize> World<S, N> {
                 scalar: S::NAME,
             });
         }
-        let mut grid = Grid::new(plate, 2.0);
+        self.grid.init(plate, 2.0);
         // 5 % of the slack covers the rounding of the cell coordinates.
-        let max_drift = 0.95 * grid.slack(2.0);
+        let max_drift = 0.95 * self.grid.slack(2.0);
         // A background bead listed inside this disc, having moved at most
         // `max_drift` along each axis since, is still WALL_MARGIN short of
         // touching the wall (the margin covers the rounding of its cell).
         let free = plate - 1.0 - WALL_MARGIN;
-        grid.set_interior(free - core::f64::consts::SQRT_2 * max_drift);
-        let mut world = Self {
-            resolved,
-            len: 0,
-            pos: [Vec2::ZERO; N],
-            vel: [Vec2::ZERO; N],
-            force: [Vec2::ZERO; N],
-            species: [BACKGROUND; N],
-            kinds: heapless::Vec::new(),
-            pair: [[NormalLaw::default(); MAX_SPECIES]; MAX_SPECIES],
-            reach_cells: [1; MAX_SPECIES],
-            inv_mass: kick::InverseMasses([S::ZERO; MAX_SPECIES]),
-            grid,
-            grid_valid: false,
-            drift: S::ZERO,
-            max_drift: S::from_f64(max_drift),
-            drift_rounding: S::from_f64(plate * DRIFT_ROUNDING),
-            drive: Drive::new(
-                params.omega * dt,
-                params.amplitude * params.omega * params.omega * dt * dt / d,
-            ),
-            plate_radius: S::from_f64(plate),
-            runaway: S::from_f64(RUNAWAY_DISPLACEMENT),
-            stiffness: S::from_f64(resolved.stiffness * dt * dt / params.bead_mass),
-            damping: damping_factor(params.eps),
-            steps: 0,
-            forces_current: false,
-        };
-        world.species_of(d, params.bead_mass)?;
+        self.grid
+            .set_interior(free - core::f64::consts::SQRT_2 * max_drift);
+        self.resolved = resolved;
+        self.len = 0;
+        self.pos.fill(Vec2::ZERO);
+        self.vel.fill(Vec2::ZERO);
+        self.force.fill(Vec2::ZERO);
+        self.species.fill(BACKGROUND);
+        self.kinds.clear();
+        for row in self.pair.iter_mut() {
+            row.fill(NormalLaw::ZERO);
+        }
+        self.reach_cells.fill(1);
+        self.inv_mass.0.fill(S::ZERO);
+        self.grid_valid = false;
+        self.drift = S::ZERO;
+        self.max_drift = S::from_f64(max_drift);
+        self.drift_rounding = S::from_f64(plate * DRIFT_ROUNDING);
+        self.drive = Drive::new(
+            params.omega * dt,
+            params.amplitude * params.omega * params.omega * dt * dt / d,
+        );
+        self.plate_radius = S::from_f64(plate);
+        self.runaway = S::from_f64(RUNAWAY_DISPLACEMENT);
+        self.stiffness = S::from_f64(resolved.stiffness * dt * dt / params.bead_mass);
+        self.damping = damping_factor(params.eps);
+        self.steps = 0;
+        self.forces_current = false;
+        // Cannot fail: `validate` checked the background's contact time.
+        self.species_of(d, params.bead_mass).map(|_| ())
+    }
+
+    /// An empty world for the given parameters, by value (for the host;
+    /// on a microcontroller prefer [`empty`](Self::empty) and
+    /// [`init`](Self::init) in place).
+    ///
+    /// Errors: as [`init`](Self::init).
+    ///
+    /// ```
+    /// use swirl_kernel::{Params, World};
+    /// let w = World::<f32, 64>::new(&Params::default())?;
+    /// assert_eq!((w.len(), w.capacity()), (0, 64));
+    /// # Ok::<(), swirl_kernel::Error>(())
+    /// ```
+    pub fn new(params: &Params) -> Result<Self, Error> {
+        let mut world = Self::empty();
+        world.init(params)?;
         Ok(world)
     }
 

@@ -74,7 +74,8 @@ impl<S: Scalar, const N: usize> World<S, N> {
 
     /// Adds a bead and returns its index.
     ///
-    /// Errors: [`Error::CapacityExceeded`] when the world is full;
+    /// Errors: [`Error::Unconfigured`] before the world is set up;
+    /// [`Error::CapacityExceeded`] when the world is full;
     /// [`Error::NonFinite`]/[`Error::NonPositive`] for a bad position,
     /// velocity, intruder radius or mass; [`Error::TooManySpecies`];
     /// [`Error::TimeStepTooLargeForContact`] when a light intruder shortens
@@ -84,6 +85,9 @@ impl<S: Scalar, const N: usize> World<S, N> {
     /// species is added only once the bead itself has passed them (a
     /// failed species check adds nothing either).
     pub fn add_bead(&mut self, bead: Bead) -> Result<usize, Error> {
+        if self.kinds.is_empty() {
+            return Err(Error::Unconfigured);
+        }
         let i = self.len;
         if i >= N {
             return Err(Error::CapacityExceeded {
