@@ -93,6 +93,10 @@ export class Swirl {
     if (intruders.length > this.maxIntruders) {
       throw new SwirlError(`${intruders.length} intruders: the module holds at most ${this.maxIntruders}`, "usage");
     }
+    if (s.N > 0xffffffff) {
+      // The export takes a u32; say what the kernel says of any N too large.
+      throw new SwirlError(`${s.N + intruders.length} beads exceed the world's capacity of ${this.capacity}`, "setup");
+    }
     const x = this.#x;
     const input = new Float64Array(x.memory.buffer, x.swirl_input_ptr(), x.swirl_input_len());
     const head = ["d", "m", "R", "A", "f", "eps", "mu_k", "mu_c", "max_overlap", "steps_per_contact"];

@@ -43,6 +43,7 @@ twin.free();
 for (const [what, f, kind, says] of [
   ["eps = 0", () => swirl.create({ eps: 0 }), "setup", "eps = 0 is outside (0, 1]"],
   ["N above capacity", () => swirl.create({ N: 5000 }), "setup", "exceed the world's capacity of 1024"],
+  ["N = 2^32 + 10 (not wrapped to 10)", () => swirl.create({ N: 2 ** 32 + 10 }), "setup", "exceed the world's capacity of 1024"],
   ["N that does not fit", () => swirl.create({ N: 500 }), "setup", "do not fit in the plate"],
   ["R = NaN", () => swirl.create({ R: NaN }), "setup", "is not finite"],
   ["intruder outside the plate", () => swirl.create({ intruders: [{ D: 1, M: 1, r0: 6.5 }] }), "setup", "outside the plate"],
