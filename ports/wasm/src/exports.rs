@@ -5,7 +5,7 @@
 use crate::message;
 use crate::slots::{
     AnyWorld, CAPACITY, INPUT, INPUT_LEN, MAX_INTRUDERS, OBS_LEN, SLOTS, ScalarCode, Slot, VIEWS,
-    Views, WORLDS, create, decode,
+    Views, WORLDS, decode,
 };
 use core::mem::{offset_of, size_of};
 
@@ -66,7 +66,8 @@ fn usage(what: &str) -> u32 {
 
 /// Builds a world in `slot` from the parameter input: `background` beads
 /// and the first `intruders` intruders, placed from `seed`, in scalar
-/// `scalar`. On any error the slot keeps the world it had.
+/// `scalar`, in place. On a set-up error the slot is left empty; other
+/// slots are untouched.
 #[unsafe(no_mangle)]
 pub extern "C" fn swirl_create(
     slot: u32,
@@ -86,22 +87,33 @@ pub extern "C" fn swirl_create(
         return usage("the module is busy");
     };
     let (params, at) = decode(&input, k);
-    let world = match create(code, &params, background as usize, &at[..k], seed) {
-        Ok(w) => w,
-        Err(e) => {
+    // Set up in place in the slot, which JavaScript hands over free: the
+    // world it replaces on the page lives in another slot until this one
+    // succeeds.
+    let placed = WORLDS.with(|worlds| {
+        let cell = worlds.get_mut(slot as usize)?;
+        *cell = Slot::World(AnyWorld::empty(code));
+        let Slot::World(world) = cell else {
+            return None;
+        };
+        let result = world.place(
+            &params,
+            background as usize,
+            at.get(..k).unwrap_or(&[]),
+            seed,
+        );
+        if result.is_err() {
+            *cell = Slot::Empty;
+        }
+        Some(result)
+    });
+    match placed {
+        Some(Some(Ok(()))) => {}
+        Some(Some(Err(e))) => {
             message::set(e);
             return SETUP;
         }
-    };
-    let stored = WORLDS.with(|worlds| {
-        let Some(cell) = worlds.get_mut(slot as usize) else {
-            return false;
-        };
-        *cell = Slot::World(world);
-        true
-    });
-    if stored != Some(true) {
-        return usage("no such slot");
+        _ => return usage("no such slot"),
     }
     refresh(slot)
 }

@@ -168,36 +168,35 @@ pub fn decode(input: &[f64; INPUT_LEN], intruders: usize) -> (Params, [IntruderA
     (params, placed)
 }
 
-/// A world of `background` beads and `intruders`, placed from `seed` with
-/// the host's RNG (`Pcg64Mcg::seed_from_u64`), so that a seed gives the
-/// same initial state as `swirl run --seed`.
-pub fn create(
-    scalar: ScalarCode,
-    params: &Params,
-    background: usize,
-    intruders: &[IntruderAt],
-    seed: u64,
-) -> Result<AnyWorld, Error> {
-    fn place<S: Scalar>(
-        p: &Params,
-        n: usize,
-        at: &[IntruderAt],
-        seed: u64,
-    ) -> Result<World<S, CAPACITY>, Error> {
-        World::place(p, n, at, &mut Pcg64Mcg::seed_from_u64(seed))
-    }
-    Ok(match scalar {
-        ScalarCode::F32 => AnyWorld::F32(place(params, background, intruders, seed)?),
-        #[cfg(feature = "f64")]
-        ScalarCode::F64 => AnyWorld::F64(place(params, background, intruders, seed)?),
-        #[cfg(feature = "fixed")]
-        ScalarCode::Q16 => AnyWorld::Q16(place(params, background, intruders, seed)?),
-        #[cfg(feature = "fixed")]
-        ScalarCode::Q32 => AnyWorld::Q32(place(params, background, intruders, seed)?),
-    })
-}
-
 impl AnyWorld {
+    /// An unconfigured world in `scalar` (every bit zero).
+    pub const fn empty(scalar: ScalarCode) -> Self {
+        match scalar {
+            ScalarCode::F32 => AnyWorld::F32(World::empty()),
+            #[cfg(feature = "f64")]
+            ScalarCode::F64 => AnyWorld::F64(World::empty()),
+            #[cfg(feature = "fixed")]
+            ScalarCode::Q16 => AnyWorld::Q16(World::empty()),
+            #[cfg(feature = "fixed")]
+            ScalarCode::Q32 => AnyWorld::Q32(World::empty()),
+        }
+    }
+
+    /// Sets the world up in place with `background` beads and `intruders`,
+    /// placed from `seed` with the host's RNG (`Pcg64Mcg::seed_from_u64`),
+    /// so that a seed gives the same initial state as `swirl run --seed`.
+    /// On error the world is left unusable (the caller empties the slot).
+    pub fn place(
+        &mut self,
+        params: &Params,
+        background: usize,
+        intruders: &[IntruderAt],
+        seed: u64,
+    ) -> Result<(), Error> {
+        let rng = &mut Pcg64Mcg::seed_from_u64(seed);
+        each!(self, w => w.place_into(params, background, intruders, rng))
+    }
+
     /// Steps `steps` times, stopping at the first error.
     pub fn run(&mut self, steps: u64) -> Result<(), StepError> {
         each!(self, w => w.run(steps))
