@@ -17,6 +17,7 @@ use core::fmt;
 ///     "eps = 1.5 is outside (0, 1]"
 /// );
 /// ```
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[non_exhaustive]
 pub enum Error {
@@ -165,6 +166,7 @@ impl core::error::Error for Error {}
 /// let e = StepError::Runaway { bead: 3 };
 /// assert!(e.to_string().contains("smaller time step"));
 /// ```
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[non_exhaustive]
 pub enum StepError {

@@ -55,6 +55,19 @@ pub use scalar::Scalar;
 pub use vec2::Vec2;
 pub use world::{Bead, BeadState, Kind, RUNAWAY_DISPLACEMENT, Units, World};
 
+/// With feature `defmt`, the types a firmware logs implement
+/// `defmt::Format` (checked at compile time).
+#[cfg(feature = "defmt")]
+const _: () = {
+    const fn format<T: defmt::Format>() {}
+    format::<Error>();
+    format::<StepError>();
+    format::<snapshot::SnapshotError>();
+    format::<Params>();
+    format::<Resolved>();
+    format::<Observables>();
+};
+
 /// The README's code examples, compiled and run as doctests.
 #[cfg(doctest)]
 #[doc = include_str!("../../README.md")]

@@ -7,6 +7,7 @@
 use crate::{Scalar, World};
 
 /// One snapshot of the cluster's collective quantities.
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Observables {
     /// Simulated time.

@@ -9,6 +9,7 @@ use crate::Error;
 use core::f64::consts::PI;
 
 /// How the normal contact stiffness `k` is chosen.
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Stiffness {
     /// `k` given directly (force per length, e.g. g/s² in CGS).
@@ -19,6 +20,7 @@ pub enum Stiffness {
 }
 
 /// How the time step `dt` is chosen.
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum TimeStep {
     /// `dt` given directly (seconds in CGS).
@@ -40,6 +42,7 @@ pub enum TimeStep {
 /// assert!(r.dt <= r.contact_time / 10.0);
 /// assert!((r.contact_time / r.dt - 50.0).abs() < 1e-9);
 /// ```
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Params {
     /// Background bead radius `d` (the paper calls the radius `d`).
@@ -90,6 +93,7 @@ impl Default for Params {
 pub const MAX_SPECIES: usize = 8;
 
 /// Validated parameters with `k` and `dt` resolved (physical units).
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Resolved {
     /// The parameters as given.

@@ -65,6 +65,7 @@ pub const fn state_size(beads: usize, species: usize) -> usize {
 }
 
 /// Why a state could not be written or read.
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[non_exhaustive]
 pub enum SnapshotError {
