@@ -18,7 +18,7 @@ const canvas = $("plate");
 const page = (window.swirlPage = { frames: 0, created: 0, error: null, info: null, frame: null, preset: null });
 
 const plots = {
-  dist: new Plot($("plot-dist"), { label: "intruder distance to CM", unit: "cm", color: "#f08a4b" }),
+  dist: new Plot($("plot-dist"), { label: "intruder distance to CM", unit: "cm", color: "#f08a4b", empty: "no intruder" }),
   ws: new Plot($("plot-ws"), { label: "cluster spin w_s", unit: "rad/s", color: "#5fb3f3" }),
 };
 let trail = [];

@@ -1,8 +1,9 @@
 // A small line plot on a canvas: a time series with auto-scaled axes.
 
 export class Plot {
-  constructor(canvas, { label, unit, color, span = 20 }) {
+  constructor(canvas, { label, unit, color, span = 20, empty = "" }) {
     this.canvas = canvas;
+    this.empty = empty; // shown while there is no data
     this.label = label;
     this.unit = unit;
     this.color = color;
@@ -73,6 +74,12 @@ export class Plot {
     g.fillStyle = "#c9d1e0";
     g.font = "600 12px system-ui, sans-serif";
     g.fillText(`${this.label}${this.unit ? ` (${this.unit})` : ""}`, pad.l, 4);
+    if (!this.t.length && this.empty) {
+      g.textAlign = "center";
+      g.fillStyle = "#8a94a6";
+      g.font = "12px system-ui, sans-serif";
+      g.fillText(this.empty, pad.l + pw / 2, pad.t + ph / 2 - 6);
+    }
     g.save();
     g.beginPath(); g.rect(pad.l, pad.t, pw, ph); g.clip();
     g.strokeStyle = this.color;
@@ -97,6 +104,7 @@ function niceRange(lo, hi) {
 }
 
 function fmt(v, step) {
-  const digits = Math.max(0, -Math.floor(Math.log10(step) + 1e-9));
-  return (Math.abs(v) < step / 1e6 ? 0 : v).toFixed(Math.min(digits, 4));
+  let digits = 0; // fewest decimals that show the tick step exactly (0.25: 2)
+  while (digits < 4 && Math.abs(step * 10 ** digits - Math.round(step * 10 ** digits)) > 1e-6) digits++;
+  return (Math.abs(v) < step / 1e6 ? 0 : v).toFixed(digits);
 }
