@@ -35,4 +35,5 @@ pub mod reproduce;
 pub mod run;
 pub mod scenario;
 pub mod stats;
+pub mod sweep;
 pub mod validate;

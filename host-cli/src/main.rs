@@ -28,7 +28,11 @@ enum Command {
     /// Reproduce the paper's figures: runs, fits, plots and report.md
     /// (fig1, fig2, fig4, fig5, fig6, fig7 = Figs. 7 and 8, all).
     Reproduce(swirl_host::reproduce::cli::ReproduceArgs),
-    /// Combine the shard files of `swirl reproduce --shard K/N` runs.
+    /// Run a scenario over a grid of parameter values and seeds: tidy and
+    /// aggregated tables, plots (--grid KEY=VALUES, --seeds K).
+    Sweep(swirl_host::sweep::cli::SweepArgs),
+    /// Combine the shard files of `swirl reproduce` or `swirl sweep`
+    /// runs with --shard K/N.
     Merge(swirl_host::reproduce::cli::MergeArgs),
 }
 
@@ -42,6 +46,10 @@ fn main() -> ExitCode {
         Command::Presets(a) => cli::presets(a),
         Command::Validate(a) => swirl_host::validate::cli::command(a),
         Command::Reproduce(a) => swirl_host::reproduce::cli::command(a),
+        Command::Sweep(a) => swirl_host::sweep::cli::command(a),
+        Command::Merge(a) if swirl_host::sweep::shard::holds_sweep(&a.dirs) => {
+            swirl_host::sweep::cli::merge(&a.dirs, a.out, a.force)
+        }
         Command::Merge(a) => swirl_host::reproduce::cli::merge(a),
     })
 }

@@ -1,0 +1,93 @@
+//! The sweep's default plots: each observable's point means (with their
+//! 95 % intervals) against the first axis, one line per value of the
+//! second; with more axes, one chart per combination of the others. Drawn
+//! with the reproduction's charts ([`crate::reproduce::plot`]).
+
+use super::runs::Definition;
+use super::tables::Point;
+use crate::reproduce::plot::{BLACK_, Chart, GREY_, PALETTE, RED_, Series, Style};
+use std::path::Path;
+
+/// Line colours, in order (then repeated).
+const COLOURS: [(u8, u8, u8); 6] = [PALETTE[0], PALETTE[1], PALETTE[2], RED_, GREY_, BLACK_];
+
+/// Writes `dir/NAME[_KEY=VALUE...].svg` (and `.png` where the system has a
+/// font) per observable; returns the file stems, or why there are none.
+pub fn draw(
+    def: &Definition,
+    points: &[Point],
+    names: &[String],
+    dir: &Path,
+) -> Result<Result<Vec<String>, String>, String> {
+    let axes = &def.grid.axes;
+    let Some(first) = axes.first() else {
+        return Ok(Err("no axis to plot against".into()));
+    };
+    let Some(xs) = first.numbers() else {
+        return Ok(Err(format!(
+            "the first axis, {}, is not numeric",
+            first.key
+        )));
+    };
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    // Points grouped by the values of the axes after the second.
+    let rest = |p: &Point| p.indices.get(2..).unwrap_or(&[]).to_vec();
+    let mut groups: Vec<Vec<usize>> = Vec::new();
+    for p in points {
+        if !groups.contains(&rest(p)) {
+            groups.push(rest(p));
+        }
+    }
+    let mut stems = Vec::new();
+    for (o, name) in names.iter().enumerate() {
+        for g in &groups {
+            let fixed: Vec<String> = g
+                .iter()
+                .zip(axes.iter().skip(2))
+                .map(|(&i, a)| format!("{}={}", a.key, a.label(i)))
+                .collect();
+            let title = if fixed.is_empty() {
+                format!("{name} against {}", first.key)
+            } else {
+                format!("{name} against {} ({})", first.key, fixed.join(", "))
+            };
+            let mut chart = Chart::new(&title, &first.key, name);
+            let lines = axes.get(1).map_or(1, |a| a.values.len());
+            for line in 0..lines {
+                let mine: Vec<&Point> = points
+                    .iter()
+                    .filter(|p| rest(p) == *g && p.indices.get(1).copied().unwrap_or(0) == line)
+                    .collect();
+                let pts: Vec<(f64, f64)> =
+                    mine.iter().map(|p| (xs[p.indices[0]], p.mean[o])).collect();
+                let errs: Vec<f64> = mine.iter().map(|p| p.half_width[o]).collect();
+                let colour = COLOURS[line % COLOURS.len()];
+                let label = axes
+                    .get(1)
+                    .map_or(String::new(), |a| format!("{}={}", a.key, a.label(line)));
+                chart.add(Series::new(&label, pts.clone(), colour, Style::Line(2)));
+                chart.add(Series::new("", pts, colour, Style::Markers(3)).with_errors(errs));
+            }
+            let stem = std::iter::once(name.clone())
+                .chain(fixed.iter().map(|f| sanitize(f)))
+                .collect::<Vec<_>>()
+                .join("_");
+            chart.save(dir, &stem)?;
+            stems.push(stem);
+        }
+    }
+    Ok(Ok(stems))
+}
+
+/// A file-name-safe form of `KEY=VALUE`.
+fn sanitize(s: &str) -> String {
+    s.chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || "=.-_".contains(c) {
+                c
+            } else {
+                '-'
+            }
+        })
+        .collect()
+}

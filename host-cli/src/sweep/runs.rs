@@ -1,0 +1,242 @@
+//! The runs of a sweep: one per grid point and seed, each reduced to the
+//! time means of the observables and the intruders' drift; run in parallel
+//! (rayon) under one progress bar.
+//!
+//! Run `i` is grid point `i / seeds` with seed `base + i % seeds`, `base`
+//! the scenario's `seed` at that point; so every seed is reused at every
+//! point, and a run's result depends only on its point and seed, never on
+//! which thread, shard or machine ran it.
+
+use super::grid::Grid;
+use crate::output::means;
+use crate::run::{Plan, Sample, run};
+use crate::scenario::{Scenario, apply_override};
+use crate::stats::line_fit;
+use crate::world::build;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+use toml::Table;
+
+/// The observables every run reports, before the per-intruder ones:
+/// time means over the averaging window (`average_from` to the end).
+pub const OBSERVABLES: [&str; 7] = [
+    "r_cm",
+    "theta_deg",
+    "theta_resultant",
+    "w_s",
+    "e_cm",
+    "v_r",
+    "kinetic_energy",
+];
+
+/// The observable names of a sweep with `intruders` intruders: then, per
+/// intruder `k`, `r_intruder_k` (time mean of its distance from the
+/// background CM) and `drift_k` (least-squares slope of that distance over
+/// the averaging window, length/time).
+pub fn observables(intruders: usize) -> Vec<String> {
+    OBSERVABLES
+        .iter()
+        .map(|s| (*s).to_owned())
+        .chain((0..intruders).flat_map(|k| [format!("r_intruder_{k}"), format!("drift_{k}")]))
+        .collect()
+}
+
+/// What a sweep is: the base scenario, the grid and the seeds per point.
+/// Two shards belong together when their definitions are equal.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Definition {
+    /// The base scenario as TOML (overrides applied, no `[sweep]`).
+    pub scenario: String,
+    /// The grid.
+    pub grid: Grid,
+    /// Seeds per grid point (`>= 1`).
+    pub seeds: usize,
+}
+
+/// One run's outcome.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RunResult {
+    /// Run index (`point * seeds + replica`).
+    pub index: usize,
+    /// Placement seed.
+    pub seed: u64,
+    /// One value per observable ([`observables`]); empty if it failed.
+    pub values: Vec<f64>,
+    /// Step error, if the run failed.
+    pub failed: Option<String>,
+    /// Beads times steps (for the rate printed at the end).
+    pub bead_steps: f64,
+}
+
+impl Definition {
+    /// Runs in the sweep.
+    pub fn runs(&self) -> usize {
+        self.grid.len() * self.seeds
+    }
+
+    /// The scenario of run `i`: base, point overrides, seed.
+    pub fn scenario(&self, i: usize) -> Result<Scenario, String> {
+        let mut table: Table = self.scenario.parse().map_err(|e| format!("{e}"))?;
+        let point = i / self.seeds;
+        for s in self.grid.overrides(point) {
+            apply_override(&mut table, &s).map_err(|e| e.to_string())?;
+        }
+        let at = |e: String| {
+            let what = self.grid.overrides(point).join(" ");
+            if what.is_empty() {
+                e
+            } else {
+                format!("{what}: {e}")
+            }
+        };
+        let base = Scenario::from_table(table.clone()).map_err(|e| at(e.to_string()))?;
+        let seed = base.run.seed + (i % self.seeds) as u64;
+        apply_override(&mut table, &format!("seed={seed}")).map_err(|e| e.to_string())?;
+        Scenario::from_table(table).map_err(|e| at(e.to_string()))
+    }
+
+    /// Checks every point's scenario and that all have the same number of
+    /// intruders; returns that number.
+    pub fn check(&self) -> Result<usize, String> {
+        let mut intruders = None;
+        for p in 0..self.grid.len() {
+            let s = self.scenario(p * self.seeds + self.seeds - 1)?;
+            s.resolved()
+                .map_err(|e| format!("{}: {e}", self.grid.overrides(p).join(" ")))?;
+            match intruders {
+                None => intruders = Some(s.intruders.len()),
+                Some(k) if k != s.intruders.len() => {
+                    return Err("the sweep changes the number of intruders between points".into());
+                }
+                Some(_) => {}
+            }
+        }
+        Ok(intruders.unwrap_or(0))
+    }
+}
+
+/// Runs run `i` of `def`; `tick(n)` after each `n` steps.
+pub fn run_one(
+    def: &Definition,
+    i: usize,
+    tick: &(dyn Fn(u64) + Sync),
+) -> Result<RunResult, String> {
+    let s = def.scenario(i)?;
+    let mut sim = build(&s, s.run.seed, s.run.scalar).map_err(|e| e.to_string())?;
+    let plan = Plan::new(&s, sim.resolved().dt);
+    let mut done = 0;
+    let outcome = run(sim.as_mut(), &plan, |d| {
+        tick(d - done);
+        done = d;
+    });
+    let bead_steps = sim.steps() as f64 * sim.len() as f64;
+    let samples = match outcome {
+        Ok(samples) => samples,
+        Err(e) => {
+            tick(plan.total_steps.saturating_sub(done));
+            return Ok(RunResult {
+                index: i,
+                seed: s.run.seed,
+                values: Vec::new(),
+                failed: Some(e.to_string()),
+                bead_steps,
+            });
+        }
+    };
+    let from = s.average_from();
+    let m = means(&samples, from).ok_or("the averaging window holds no sample")?;
+    let mut values = vec![
+        m.r_cm,
+        m.theta_deg,
+        m.theta_resultant,
+        m.w_s,
+        m.e_cm,
+        m.v_r_mean,
+        m.kinetic_energy,
+    ];
+    for k in 0..s.intruders.len() {
+        values.extend(intruder(&samples, k, from));
+    }
+    Ok(RunResult {
+        index: i,
+        seed: s.run.seed,
+        values,
+        failed: None,
+        bead_steps,
+    })
+}
+
+/// Intruder `k`'s time-mean distance from the CM and the slope of that
+/// distance over the samples after `from`.
+fn intruder(samples: &[Sample], k: usize, from: f64) -> [f64; 2] {
+    let times: Vec<f64> = samples.iter().map(|s| s.obs.time).collect();
+    let dist: Vec<f64> = samples
+        .iter()
+        .map(|s| s.intruders.get(k).copied().unwrap_or(f64::NAN))
+        .collect();
+    let mean = crate::mean::time_mean(&times, &dist, from).unwrap_or(f64::NAN);
+    let (ts, ds): (Vec<f64>, Vec<f64>) = times
+        .iter()
+        .zip(&dist)
+        .filter(|(t, _)| **t >= from)
+        .map(|(t, d)| (*t, *d))
+        .unzip();
+    let slope = if ts.len() >= 2 {
+        line_fit(&ts, &ds).1
+    } else {
+        f64::NAN
+    };
+    [mean, slope]
+}
+
+/// Runs `indices` of `def` on `threads` threads (0: all cores) under one
+/// progress bar over their steps; results in the order of `indices`.
+pub fn run_all(
+    def: &Definition,
+    indices: &[usize],
+    threads: usize,
+    progress: bool,
+) -> Result<Vec<RunResult>, String> {
+    let mut cost = Vec::with_capacity(indices.len());
+    let mut total = 0;
+    for &i in indices {
+        let s = def.scenario(i)?;
+        let steps = Plan::new(&s, s.resolved().map_err(|e| e.to_string())?.dt).total_steps;
+        total += steps;
+        cost.push(steps.saturating_mul(s.total_beads() as u64));
+    }
+    let bar = if progress {
+        ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::stderr())
+    } else {
+        ProgressBar::hidden()
+    };
+    if let Ok(style) = ProgressStyle::with_template(
+        "{elapsed_precise} [{wide_bar}] {percent:>3}% of {human_len} steps ({msg}), ETA {eta}",
+    ) {
+        bar.set_style(style.progress_chars("=> "));
+    }
+    bar.set_message(format!("{} runs", indices.len()));
+    // Longest first, so that the last runs to finish are short ones.
+    let mut order: Vec<usize> = (0..indices.len()).collect();
+    order.sort_by_key(|&j| std::cmp::Reverse(cost[j]));
+    let tick = |n: u64| bar.inc(n);
+    let work = || -> Vec<(usize, Result<RunResult, String>)> {
+        order
+            .par_iter()
+            .map(|&j| (j, run_one(def, indices[j], &tick)))
+            .collect()
+    };
+    let mut done = if threads > 0 {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .map_err(|e| format!("cannot start {threads} threads: {e}"))?
+            .install(work)
+    } else {
+        work()
+    };
+    bar.finish_and_clear();
+    done.sort_by_key(|(j, _)| *j);
+    done.into_iter().map(|(_, r)| r).collect()
+}
