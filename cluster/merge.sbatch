@@ -25,7 +25,7 @@ if [ ${#missing[@]} -gt 0 ]; then
   for k in "${missing[@]}"; do
     echo "swirl merge: missing $out/shard-$k-of-$n.json (array task $k failed or did not run)" >&2
   done
-  echo "rerun only these with: sbatch --array=$list --export=ALL,SWIRL_SHARDS=$n cluster/shard.sbatch $out ARGS..." >&2
+  echo "rerun only these with: cluster/submit.sh --only $list $n $out $merged ARGS... (the same ARGS)" >&2
   exit 1
 fi
 exec "${SWIRL:-swirl}" merge "$out" --out "$merged"

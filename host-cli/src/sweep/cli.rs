@@ -232,13 +232,14 @@ pub fn command(args: SweepArgs) -> Result<(), CliError> {
     Ok(())
 }
 
-/// Runs per second and ns per bead-step, for the closing line.
+/// Runs and bead-steps per second of wall time, for the closing line.
 fn rate(results: &[RunResult], wall: f64) -> String {
     let bead_steps: f64 = results.iter().map(|r| r.bead_steps).sum();
+    let wall = wall.max(1e-9);
     format!(
-        "{:.2} runs/s, {:.0} ns/bead-step on all threads",
-        results.len() as f64 / wall.max(1e-9),
-        1e9 * wall / bead_steps.max(1.0)
+        "{:.2} runs/s, {:.2e} bead-steps/s",
+        results.len() as f64 / wall,
+        bead_steps / wall
     )
 }
 
