@@ -26,6 +26,8 @@
 //! - [`reference`]: the independent f64 reference integrator.
 //! - [`validate`]: `swirl validate`, the kernel against the reference.
 //! - [`reproduce`]: `swirl reproduce` and `swirl merge`, the paper's figures.
+//! - [`sweep`]: `swirl sweep`, a scenario over a grid of values and seeds,
+//!   its tables and plots; its shards for `swirl merge`.
 //! - [`cli`]: exit codes, one-line errors, `swirl run` and `swirl presets`.
 //! - [`cli::progress`]: the stderr progress bar of a run.
 

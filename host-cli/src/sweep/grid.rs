@@ -8,7 +8,7 @@
 //! The grid is the cartesian product of the axes, the first axis varying
 //! slowest.
 
-use crate::output::number;
+use crate::run::output::number;
 use serde::{Deserialize, Serialize};
 
 /// Values per axis, at most (a typo such as `N=1:1e9:1` is refused early).

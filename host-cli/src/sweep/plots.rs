@@ -46,12 +46,12 @@ pub fn draw(
                 .zip(axes.iter().skip(2))
                 .map(|(&i, a)| format!("{}={}", a.key, a.label(i)))
                 .collect();
-            let title = if fixed.is_empty() {
-                format!("{name} against {}", first.key)
-            } else {
-                format!("{name} against {} ({})", first.key, fixed.join(", "))
-            };
-            let mut chart = Chart::new(&title, &first.key, name);
+            let mut title = format!("{name} against {}", first.key);
+            if !fixed.is_empty() {
+                title += &format!(" ({})", fixed.join(", "));
+            }
+            title += &format!(", mean of {} seeds", def.seeds);
+            let mut chart = Chart::new(&title, &first.key, &format!("{name} ({})", unit(name)));
             let lines = axes.get(1).map_or(1, |a| a.values.len());
             for line in 0..lines {
                 let mine: Vec<&Point> = points
@@ -77,6 +77,19 @@ pub fn draw(
         }
     }
     Ok(Ok(stems))
+}
+
+/// The unit of an observable, in the scenario's units.
+fn unit(name: &str) -> &'static str {
+    match name {
+        "theta_deg" => "degrees",
+        "theta_resultant" => "1",
+        "w_s" => "rad/time",
+        "e_cm" | "kinetic_energy" => "energy",
+        "v_r" => "length/time",
+        n if n.starts_with("drift_") => "length/time",
+        _ => "length",
+    }
 }
 
 /// A file-name-safe form of `KEY=VALUE`.

@@ -8,11 +8,10 @@
 //! which thread, shard or machine ran it.
 
 use super::grid::Grid;
-use crate::output::means;
-use crate::run::{Plan, Sample, run};
+use crate::run::output::means;
+use crate::run::{Plan, Sample, build, run};
 use crate::scenario::{Scenario, apply_override};
 use crate::stats::line_fit;
-use crate::world::build;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -175,7 +174,7 @@ fn intruder(samples: &[Sample], k: usize, from: f64) -> [f64; 2] {
         .iter()
         .map(|s| s.intruders.get(k).copied().unwrap_or(f64::NAN))
         .collect();
-    let mean = crate::mean::time_mean(&times, &dist, from).unwrap_or(f64::NAN);
+    let mean = crate::stats::mean::time_mean(&times, &dist, from).unwrap_or(f64::NAN);
     let (ts, ds): (Vec<f64>, Vec<f64>) = times
         .iter()
         .zip(&dist)

@@ -5,7 +5,7 @@
 //! round-trip form, so the same results give the same bytes.
 
 use super::runs::{Definition, RunResult};
-use crate::output::number;
+use crate::run::output::number;
 use crate::stats::estimate;
 use serde_json::{Map, Value, json};
 use std::fmt::Write as _;
