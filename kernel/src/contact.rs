@@ -95,7 +95,7 @@ impl<S: Scalar> From<S> for Reach<S> {
 /// or `None` when they do not overlap (`|p_i - p_j| >= r_i + r_j`).
 ///
 /// `reach` is the contact distance `r_i + r_j` ([`Reach`], or a scalar
-/// known exactly). The overlap is [`Scalar::pair_overlap`]: compensated in
+/// known exactly). The overlap is the scalar's own (a private hook): compensated in
 /// `f32`, `reach - dist` otherwise.
 ///
 /// ```

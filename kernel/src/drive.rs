@@ -42,14 +42,6 @@ impl<S: Scalar> Drive<S> {
     /// A drive at phase zero, turning by `angle_per_step` (`w dt`, radians)
     /// per step, with acceleration `accel` (`A w²`). Set-up only: evaluates
     /// `cos` and `sin` once, in `f64`.
-    ///
-    /// ```
-    /// use swirl_kernel::drive::Drive;
-    /// let mut d = Drive::<f64>::new(core::f64::consts::FRAC_PI_2, 2.0);
-    /// d.advance();
-    /// let a = d.acceleration();
-    /// assert!(a.x.abs() < 1e-15 && (a.y - 2.0).abs() < 1e-15);
-    /// ```
     pub fn new(angle_per_step: f64, accel: f64) -> Self {
         Self {
             dir: Vec2::new(S::ONE, S::ZERO),
@@ -96,6 +88,14 @@ impl<S: Scalar> Drive<S> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_quarter_turn_per_step_points_the_acceleration_up() {
+        let mut d = Drive::<f64>::new(core::f64::consts::FRAC_PI_2, 2.0);
+        d.advance();
+        let a = d.acceleration();
+        assert!(a.x.abs() < 1e-15 && (a.y - 2.0).abs() < 1e-15);
+    }
 
     #[test]
     fn stays_on_the_unit_circle_and_in_phase() {

@@ -3,7 +3,7 @@
 //!
 //! Everything here is `f64` and runs once at set-up. The scaling into the
 //! step's dimensionless units (lengths in bead radii `d`, masses in bead
-//! masses `m`, times in time steps `dt`) lives in [`crate::world`].
+//! masses `m`, times in time steps `dt`) lives in [`World`](crate::World).
 
 use crate::Error;
 use core::f64::consts::PI;

@@ -1,5 +1,5 @@
 //! Fixed-point scalars (feature `fixed`): [`Fx`] wraps a 64-bit type of the
-//! [`fixed`] crate and implements [`Scalar`] with saturating arithmetic.
+//! [`fixed`] crate and implements [`Scalar`](crate::Scalar) with saturating arithmetic.
 //!
 //! The `fixed` operators panic on overflow when debug assertions are on and
 //! wrap silently when they are off; [`Fx`] calls only their explicit
@@ -12,14 +12,15 @@
 //! - an operation with a saturated operand returns a saturated result
 //!   (sticky, like infinity and NaN; even `MAX * 0` stays `MAX`), so a
 //!   saturation anywhere in a force reaches the positions and velocities;
-//! - [`Scalar::is_finite`] is `false` for both, which the step reports as
+//! - [`Scalar::is_finite`](crate::Scalar::is_finite) is `false` for both, which the step reports as
 //!   [`StepError::NonFinite`](crate::StepError::NonFinite).
 //!
 //! Division by zero saturates (sign of the dividend; `0 / 0` gives `MAX`).
 //! The square root of a negative number is `0` (the kernel never asks for
-//! one: its arguments are sums of squares). [`Scalar::floor_index`] works on
+//! one: its arguments are sums of squares). the cell index of a value works on
 //! the bits. Every result is a pure integer function of the operands' bits.
-//! Only [`Scalar::from_f64`] and [`Scalar::to_f64`] convert from and to
+//! Only [`Scalar::from_f64`](crate::Scalar::from_f64) and
+//! [`Scalar::to_f64`](crate::Scalar::to_f64) convert from and to
 //! floating point, and the step calls neither. Where `f64` is in hardware
 //! (x86 with SSE2, AArch64), square roots and quotients start from an `f64`
 //! estimate that exact integer steps correct to the same integer
@@ -43,13 +44,13 @@ mod scalar;
 mod tests;
 
 /// A fixed-point number with saturating, never-panicking arithmetic. `F` is
-/// a 64-bit signed type of the [`fixed`] crate; [`Scalar`] is implemented
+/// a 64-bit signed type of the [`fixed`] crate; [`Scalar`](crate::Scalar) is implemented
 /// for [`I16F48`] ([`Fixed`], the default) and [`I32F32`].
 ///
 /// Products round to nearest (ties to even), quotients and square roots
 /// truncate. `MIN` and `MAX` stand for overflow: every result that does not
 /// fit saturates, every operation on a saturated value stays saturated, and
-/// [`Scalar::is_finite`] is `false` there, so the step reports it as
+/// [`Scalar::is_finite`](crate::Scalar::is_finite) is `false` there, so the step reports it as
 /// [`StepError::NonFinite`](crate::StepError::NonFinite). Division by zero
 /// saturates; the square root of a negative value is 0. The error analysis
 /// behind the formats is in `docs/fixed-point.md`.

@@ -16,13 +16,13 @@
 //! faults (feature `fault-injection`) are not part of the state.
 //!
 //! Layout, version [`VERSION`], all integers little-endian, every scalar
-//! stored as its [`Scalar::to_bits_u64`] pattern in 8 bytes:
+//! stored as its [`Scalar::to_bits_u64`](crate::Scalar::to_bits_u64) pattern in 8 bytes:
 //!
 //! | bytes | content |
 //! |---|---|
 //! | 4 | magic [`MAGIC`] |
 //! | 2 | version `u16` |
-//! | 16 | [`Scalar::NAME`], zero-padded |
+//! | 16 | [`Scalar::NAME`](crate::Scalar::NAME), zero-padded |
 //! | 4 | capacity `N`, `u32` |
 //! | 64 | `d, m, R, A, w, eps, mu_k, mu_c` as `f64` bits |
 //! | 9 + 9 | stiffness and time step: tag `u8` (0 = direct, 1 = per overlap / per contact) and `f64` |
@@ -45,7 +45,7 @@ mod write;
 
 /// First four bytes of every state.
 pub const MAGIC: [u8; 4] = *b"SWKS";
-/// Layout version written by [`World::write_state`].
+/// Layout version written by [`World::write_state`](crate::World::write_state).
 pub const VERSION: u16 = 2;
 
 const NAME_LEN: usize = 16;

@@ -11,6 +11,14 @@ impl<S: Scalar, const N: usize> World<S, N> {
 
     /// Size in bytes of this world's state as [`World::write_state`] writes
     /// it.
+    ///
+    /// ```
+    /// use swirl_kernel::{Bead, Params, World, snapshot::state_size};
+    /// let mut w = World::<f32, 8>::new(&Params::default()).unwrap();
+    /// w.add_bead(Bead::background(0.0, 0.0)).unwrap();
+    /// assert_eq!(w.state_len(), state_size(1, 1));
+    /// assert!(w.state_len() <= World::<f32, 8>::MAX_STATE_LEN);
+    /// ```
     pub fn state_len(&self) -> usize {
         state_size(self.len, self.kinds.len())
     }

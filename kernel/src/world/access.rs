@@ -7,6 +7,16 @@ use crate::{Scalar, Vec2};
 
 impl<S: Scalar, const N: usize> World<S, N> {
     /// Bead `i`'s state in physical units (plate frame), if it exists.
+    ///
+    /// ```
+    /// use swirl_kernel::{Bead, Params, World};
+    /// let mut w = World::<f64, 8>::new(&Params::default()).unwrap();
+    /// w.add_bead(Bead::intruder(1.5, 0.0, 0.67, 10.04).moving(0.0, 2.0)).unwrap();
+    /// let b = w.bead(0).unwrap();
+    /// assert!(b.intruder && b.radius == 0.67);
+    /// assert_eq!((b.position, b.velocity), ([1.5, 0.0], [0.0, 2.0]));
+    /// assert!(w.bead(1).is_none());
+    /// ```
     pub fn bead(&self, i: usize) -> Option<BeadState> {
         if i >= self.len {
             return None;
@@ -95,6 +105,15 @@ impl<S: Scalar, const N: usize> World<S, N> {
     }
 
     /// Scaled positions of all beads in index order (units of `d`).
+    ///
+    /// ```
+    /// use swirl_kernel::{Bead, Params, World};
+    /// let mut w = World::<f64, 8>::new(&Params::default()).unwrap();
+    /// w.add_bead(Bead::background(0.6, 0.0)).unwrap(); // d = 0.3 cm
+    /// w.add_bead(Bead::background(-0.6, 0.0)).unwrap();
+    /// let xs: Vec<f64> = w.positions().map(|p| p.x).collect();
+    /// assert_eq!(xs, [2.0, -2.0]);
+    /// ```
     pub fn positions(&self) -> impl Iterator<Item = Vec2<S>> + '_ {
         (0..self.len).filter_map(|i| self.position(i))
     }
@@ -133,6 +152,16 @@ impl<S: Scalar, const N: usize> World<S, N> {
 
     /// FNV-1a hash over the bit patterns of every position and velocity
     /// component, in bead order: equal digests mean bit-identical states.
+    ///
+    /// ```
+    /// use swirl_kernel::{Bead, Params, World};
+    /// let mut a = World::<f32, 8>::new(&Params::default()).unwrap();
+    /// a.add_bead(Bead::background(0.0, 0.0).moving(3.0, 0.0)).unwrap();
+    /// let mut b = a.clone();
+    /// a.run(100).unwrap();
+    /// b.run(100).unwrap();
+    /// assert_eq!(a.state_digest(), b.state_digest()); // deterministic
+    /// ```
     pub fn state_digest(&self) -> u64 {
         const PRIME: u64 = 0x0000_0100_0000_01b3;
         let mut h: u64 = 0xcbf2_9ce4_8422_2325;

@@ -4,7 +4,7 @@
 /// What a bead is.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Kind {
-    /// A background bead: radius `d`, mass `m` of the [`Params`].
+    /// A background bead: radius `d`, mass `m` of the [`Params`](crate::Params).
     Background,
     /// An intruder with its own radius and mass (physical units).
     Intruder {

@@ -254,16 +254,41 @@ impl<S: Scalar, const N: usize> World<S, N> {
     }
 
     /// The validated parameters with `k` and `dt` resolved.
+    ///
+    /// ```
+    /// use swirl_kernel::{Params, World};
+    /// let w = World::<f32, 8>::new(&Params::default())?;
+    /// let r = w.resolved();
+    /// assert!((r.contact_time / r.dt - 50.0).abs() < 1e-9); // 50 steps per contact
+    /// # Ok::<(), swirl_kernel::Error>(())
+    /// ```
     pub fn resolved(&self) -> &Resolved {
         &self.resolved
     }
 
-    /// The parameters the world was built with.
+    /// The parameters the world was set up with (all zero before it is).
+    ///
+    /// ```
+    /// use swirl_kernel::{Params, World};
+    /// let p = Params { plate_radius: 5.0, ..Params::default() };
+    /// assert_eq!(World::<f32, 8>::new(&p)?.params(), &p);
+    /// # Ok::<(), swirl_kernel::Error>(())
+    /// ```
     pub fn params(&self) -> &Params {
         &self.resolved.params
     }
 
-    /// The scaled unit system.
+    /// The scaled unit system: the state holds lengths in `d`, times in
+    /// `dt`, masses in `m`.
+    ///
+    /// ```
+    /// use swirl_kernel::{Params, World};
+    /// let w = World::<f64, 8>::new(&Params::default())?;
+    /// let u = w.units();
+    /// assert_eq!((u.length, u.mass), (0.3, 0.39));
+    /// assert_eq!(u.time, w.resolved().dt);
+    /// # Ok::<(), swirl_kernel::Error>(())
+    /// ```
     pub fn units(&self) -> Units {
         Units {
             length: self.resolved.params.bead_radius,
@@ -273,6 +298,15 @@ impl<S: Scalar, const N: usize> World<S, N> {
     }
 
     /// Number of beads.
+    ///
+    /// ```
+    /// use swirl_kernel::{Bead, Params, World};
+    /// let mut w = World::<f32, 8>::new(&Params::default())?;
+    /// assert!(w.is_empty());
+    /// w.add_bead(Bead::background(0.0, 0.0))?;
+    /// assert_eq!((w.len(), w.capacity()), (1, 8));
+    /// # Ok::<(), swirl_kernel::Error>(())
+    /// ```
     pub fn len(&self) -> usize {
         self.len
     }
@@ -288,6 +322,14 @@ impl<S: Scalar, const N: usize> World<S, N> {
     }
 
     /// Steps taken.
+    ///
+    /// ```
+    /// use swirl_kernel::{Params, World};
+    /// let mut w = World::<f32, 8>::new(&Params::default()).unwrap();
+    /// w.run(50).unwrap();
+    /// assert_eq!(w.steps(), 50);
+    /// assert_eq!(w.time(), 50.0 * w.resolved().dt);
+    /// ```
     pub fn steps(&self) -> u64 {
         self.steps
     }

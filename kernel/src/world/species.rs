@@ -72,7 +72,20 @@ impl<S: Scalar, const N: usize> World<S, N> {
         Ok(new as u8)
     }
 
-    /// Adds a bead and returns its index.
+    /// Adds a bead and returns its index (beads keep their index for the
+    /// world's life).
+    ///
+    /// ```
+    /// use swirl_kernel::{Bead, Error, Params, World};
+    /// let mut w = World::<f32, 2>::new(&Params::default())?;
+    /// assert_eq!(w.add_bead(Bead::intruder(0.0, 0.0, 0.67, 10.04))?, 0);
+    /// assert_eq!(w.add_bead(Bead::background(1.0, 0.0).moving(0.0, 5.0))?, 1);
+    /// assert_eq!(
+    ///     w.add_bead(Bead::background(-1.0, 0.0)),
+    ///     Err(Error::CapacityExceeded { requested: 3, capacity: 2 })
+    /// );
+    /// # Ok::<(), Error>(())
+    /// ```
     ///
     /// Errors: [`Error::Unconfigured`] before the world is set up;
     /// [`Error::CapacityExceeded`] when the world is full;

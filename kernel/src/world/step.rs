@@ -33,6 +33,17 @@ impl<S: Scalar, const N: usize> World<S, N> {
     /// bead moved more than [`RUNAWAY_DISPLACEMENT`](crate::RUNAWAY_DISPLACEMENT) `d` in the step,
     /// [`StepError::Overlap`] if a contact overlaps by more than the smaller
     /// radius of its two bodies (a bead's centre crossed into its partner).
+    ///
+    /// ```
+    /// use swirl_kernel::{Bead, Params, StepError, World};
+    /// let mut w = World::<f32, 8>::new(&Params::default()).unwrap();
+    /// w.add_bead(Bead::background(0.0, 0.0)).unwrap();
+    /// assert_eq!(w.step(), Ok(()));
+    /// // Far too fast for the time step: the step says so, no panic.
+    /// let mut w = World::<f32, 8>::new(&Params::default()).unwrap();
+    /// w.add_bead(Bead::background(0.0, 0.0).moving(1e6, 0.0)).unwrap();
+    /// assert_eq!(w.step(), Err(StepError::Runaway { bead: 0 }));
+    /// ```
     pub fn step(&mut self) -> Result<(), StepError> {
         if !self.forces_current {
             let _ = self.compute_forces();
@@ -82,6 +93,14 @@ impl<S: Scalar, const N: usize> World<S, N> {
     }
 
     /// Runs `steps` steps, stopping at the first error.
+    ///
+    /// ```
+    /// use swirl_kernel::{Bead, Params, World};
+    /// let mut w = World::<f64, 8>::new(&Params::default()).unwrap();
+    /// w.add_bead(Bead::background(0.0, 0.0)).unwrap();
+    /// w.run(100).unwrap();
+    /// assert_eq!(w.steps(), 100);
+    /// ```
     pub fn run(&mut self, steps: u64) -> Result<(), StepError> {
         for _ in 0..steps {
             self.step()?;
