@@ -17,10 +17,10 @@ macro_rules! line {
 }
 
 /// The set-up: scalar, capacity, bytes of the world, time step (s), steps
-/// per drive period.
+/// between two lines.
 pub fn start(scalar: &str, capacity: usize, bytes: usize, dt: f64, steps: u64) {
     line!(
-        "swirl fig1 on {}: {} beads in {}, world {} bytes, dt {} s, {} steps per period",
+        "swirl fig1 on {}: {} beads in {}, world {} bytes, dt {} s, a line every {} steps",
         env!("SWIRL_BOARD"),
         capacity,
         scalar,
@@ -30,11 +30,25 @@ pub fn start(scalar: &str, capacity: usize, bytes: usize, dt: f64, steps: u64) {
     );
 }
 
-/// One drive period's observables (cm, deg, rad/s) and timing.
-pub fn period(k: u32, o: &Observables, to_cm: f64, per_step: f64, per_bead_step: f64) {
+/// The observables after `steps` steps (cm, deg, rad/s) and the cycles
+/// per step since the last line.
+pub fn report(steps: u64, o: &Observables, to_cm: f64, per_step: f64, per_bead_step: f64) {
+    #[cfg(not(feature = "defmt"))]
     line!(
-        "period {} t {} s: intruder-CM {} cm, r_cm {} cm, theta {} deg, w_s {} rad/s, {} cycles/step, {} cycles/bead-step",
-        k,
+        "step {} t {:.3} s: intruder-CM {:.3} cm, r_cm {:.3} cm, theta {:.1} deg, w_s {:.3} rad/s, {:.0} cycles/step, {:.1} cycles/bead-step",
+        steps,
+        o.time,
+        to_cm,
+        o.r_cm,
+        o.theta_deg,
+        o.spin,
+        per_step,
+        per_bead_step
+    );
+    #[cfg(feature = "defmt")]
+    line!(
+        "step {} t {} s: intruder-CM {} cm, r_cm {} cm, theta {} deg, w_s {} rad/s, {} cycles/step, {} cycles/bead-step",
+        steps,
         o.time as f32,
         to_cm as f32,
         o.r_cm as f32,
@@ -45,13 +59,14 @@ pub fn period(k: u32, o: &Observables, to_cm: f64, per_step: f64, per_bead_step:
     );
 }
 
-/// The intruder's first and last distance to the CM, the stack peak.
-pub fn end(first: f64, last: f64, stack: usize) {
+/// The intruder's first and last distance to the CM, the cycles of one
+/// `observe`, the stack peak.
+pub fn end(first: f64, last: f64, observe: f64, stack: usize) {
     line!(
-        "intruder-CM {} -> {} cm ({}), stack peak {} bytes",
+        "intruder-CM {} -> {} cm, observe {} cycles, stack peak {} bytes",
         first as f32,
         last as f32,
-        if last < first { "inward" } else { "not inward" },
+        observe as u32,
         stack
     );
 }

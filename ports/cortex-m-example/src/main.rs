@@ -7,13 +7,13 @@
 //! Cortex-M4F (`thumbv7em-none-eabihf`) and the fixed-point `Q16_48` on a
 //! Cortex-M3 (`thumbv7m-none-eabi`), whose 64 KiB of RAM hold the world.
 //!
-//! After every drive period it prints the intruder's distance to the
-//! background's centre of mass, `r_cm`, `theta`, `w_s` and the cycles per
-//! step (see [`cycles`]); after [`PERIODS`] periods, the stack peak (see
-//! [`stack`]), then it exits QEMU. `cargo run --release --target
-//! thumbv7m-none-eabi` boots QEMU's lm3s6965evb board,
-//! `--target thumbv7em-none-eabihf` the mps2-an386 board
-//! (`.cargo/config.toml`).
+//! The world is a static, set up and stepped in place. After every drive
+//! period it prints the intruder's distance to the background's centre of
+//! mass, `r_cm`, `theta`, `w_s` and the cycles per step (see [`cycles`]);
+//! after [`REPORTS`] periods, the stack peak (see [`stack`]), then it
+//! exits QEMU. `cargo run --release --target thumbv7m-none-eabi` boots
+//! QEMU's lm3s6965evb board, `--target thumbv7em-none-eabihf` the
+//! mps2-an386 board (`.cargo/config.toml`).
 //!
 //! With feature `defmt` the lines go out as defmt frames over semihosting:
 //! pipe QEMU's output into `defmt-print -e target/.../swirl-cortex-m-example`.
@@ -42,24 +42,6 @@ const BACKGROUND: usize = 375;
 /// The world's capacity: the background and the intruder. RAM grows
 /// linearly with it (`size_of::<World<S, N>>()`).
 const N: usize = BACKGROUND + 1;
-/// Drive periods to run before exiting: 4, or `SWIRL_PERIODS` at build
-/// time.
-const PERIODS: u32 = match option_env!("SWIRL_PERIODS") {
-    Some(s) => parse(s),
-    None => 4,
-};
-
-/// A decimal number at compile time (a build error on anything else).
-const fn parse(s: &str) -> u32 {
-    let (b, mut i, mut n) = (s.as_bytes(), 0, 0u32);
-    assert!(!b.is_empty(), "SWIRL_PERIODS: empty");
-    while i < b.len() {
-        assert!(b[i].is_ascii_digit(), "SWIRL_PERIODS: not a number");
-        n = n * 10 + (b[i] - b'0') as u32;
-        i += 1;
-    }
-    n
-}
 /// Seed of the placement of the background beads.
 const SEED: u64 = 1;
 /// The steel intruder near the rim (cm, g, rad).
@@ -69,6 +51,18 @@ const STEEL: IntruderAt = IntruderAt {
     distance: 6.0,
     angle: 0.0,
 };
+/// Lines printed after the one at the start: 4, or `SWIRL_REPORTS` at
+/// build time.
+const REPORTS: u64 = match option_env!("SWIRL_REPORTS") {
+    Some(s) => parse(s),
+    None => 4,
+};
+/// Steps between two lines: one drive period, or `SWIRL_REPORT_STEPS` at
+/// build time.
+const REPORT_STEPS: Option<u64> = match option_env!("SWIRL_REPORT_STEPS") {
+    Some(s) => Some(parse(s)),
+    None => None,
+};
 
 /// The Fig. 1 plate in CGS: `Params::default()` is that set-up.
 fn params() -> Params {
@@ -77,38 +71,34 @@ fn params() -> Params {
 
 #[entry]
 fn main() -> ! {
+    // cortex-m-rt turns this into a `&'static mut`: the world lives in RAM
+    // beside the other statics, built at compile time (`World::empty` is
+    // `const`), and is set up and stepped in place, never on the stack.
+    static mut WORLD: World<S, N> = World::empty();
     stack::paint();
     let clock = cycles::Clock::start();
+    let world = WORLD;
     let p = params();
-    let mut rng = SplitMix64::new(SEED);
-    let mut world = match World::<S, N>::place(&p, BACKGROUND, &[STEEL], &mut rng) {
-        Ok(w) => w,
-        Err(e) => {
-            log::setup_failed(&e);
-            exit(false);
-        }
-    };
-    let r = *world.resolved();
+    if let Err(e) = world.place_into(&p, BACKGROUND, &[STEEL], &mut SplitMix64::new(SEED)) {
+        log::setup_failed(&e);
+        exit(false);
+    }
     let period = 2.0 * core::f64::consts::PI / p.omega;
     // Whole steps per drive period, rounded (positive: `as` is exact here).
-    let steps_per_period = (period / r.dt + 0.5) as u64;
+    let every = REPORT_STEPS.unwrap_or((period / world.resolved().dt + 0.5) as u64);
     log::start(
         S::NAME,
         N,
         core::mem::size_of::<World<S, N>>(),
-        r.dt,
-        steps_per_period,
+        world.resolved().dt,
+        every,
     );
-    let o = world.observe();
-    let first = world
-        .intruder_distances(&o)
-        .next()
-        .map_or(f64::NAN, |(_, d)| d);
-    log::period(0, &o, first, 0.0, 0.0);
+    let (first, _) = report(world, &clock, 0.0);
     let mut last = first;
-    for k in 1..=PERIODS {
+    let mut observe = 0.0;
+    for _ in 0..REPORTS {
         let mut ticks = 0u64;
-        for _ in 0..steps_per_period {
+        for _ in 0..every {
             let t0 = clock.now();
             let stepped = world.step();
             ticks += clock.since(t0);
@@ -117,17 +107,36 @@ fn main() -> ! {
                 exit(false);
             }
         }
-        let o = world.observe();
-        let to_cm = world
-            .intruder_distances(&o)
-            .next()
-            .map_or(f64::NAN, |(_, d)| d);
-        last = to_cm;
-        let per_step = clock.cycles(ticks) / steps_per_period as f64;
-        log::period(k, &o, to_cm, per_step, per_step / N as f64);
+        (last, observe) = report(world, &clock, clock.cycles(ticks) / every as f64);
     }
-    log::end(first, last, stack::peak());
+    log::end(first, last, observe, stack::peak());
     exit(true);
+}
+
+/// Prints one line: the observables and `per_step` cycles; returns the
+/// intruder's distance to the CM and the cycles `observe` took.
+fn report(world: &World<S, N>, clock: &cycles::Clock, per_step: f64) -> (f64, f64) {
+    let t0 = clock.now();
+    let o = world.observe();
+    let observe = clock.cycles(clock.since(t0));
+    let to_cm = world
+        .intruder_distances(&o)
+        .next()
+        .map_or(f64::NAN, |(_, d)| d);
+    log::report(world.steps(), &o, to_cm, per_step, per_step / N as f64);
+    (to_cm, observe)
+}
+
+/// A decimal number at compile time (a build error on anything else).
+const fn parse(s: &str) -> u64 {
+    let (b, mut i, mut n) = (s.as_bytes(), 0, 0u64);
+    assert!(!b.is_empty(), "not a number");
+    while i < b.len() {
+        assert!(b[i].is_ascii_digit(), "not a number");
+        n = n * 10 + (b[i] - b'0') as u64;
+        i += 1;
+    }
+    n
 }
 
 /// Ends the QEMU session (semihosting) with status 0 or 1.
