@@ -73,18 +73,12 @@ pub fn end(first: f64, last: f64, observe: f64, stack: usize) {
 
 /// Set-up failed.
 pub fn setup_failed(e: &Error) {
-    #[cfg(not(feature = "defmt"))]
     line!("set-up failed: {}", e);
-    #[cfg(feature = "defmt")]
-    line!("set-up failed: {}", defmt::Display2Format(e));
 }
 
 /// Step `steps` failed.
 pub fn step_failed(e: &StepError, steps: u64) {
-    #[cfg(not(feature = "defmt"))]
     line!("step {} failed: {}", steps, e);
-    #[cfg(feature = "defmt")]
-    line!("step {} failed: {}", steps, defmt::Display2Format(e));
 }
 
 /// A panic (the kernel's step has no panic path; this is for user code).

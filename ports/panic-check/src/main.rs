@@ -1,7 +1,9 @@
 //! Proof by the linker that the kernel code a firmware calls keeps no panic
-//! path: set-up ([`World::new`], [`World::add_bead`], [`World::place`]),
-//! the step, the observables and snapshots ([`World::write_state`],
-//! [`World::read_state`]).
+//! path: set-up by value ([`World::new`], [`World::add_bead`],
+//! [`World::place`]) and in place ([`World::empty`], [`World::init`],
+//! [`World::place_into`]), the step, the observables and snapshots
+//! ([`World::write_state`], [`World::read_state`],
+//! [`World::read_state_into`]).
 //!
 //! The panic handler calls `swirl_kernel_panic_path_survived`, a symbol no
 //! library defines. After optimisation (release: LTO, one codegen unit,
@@ -82,6 +84,21 @@ fn exercise<S: Scalar, const N: usize, const B: usize>() -> u64 {
             }
         }
         acc ^= w.state_digest() ^ w.steps();
+        // The in-place set-up over a used world: restore, re-initialise,
+        // place again, step.
+        let mut again = World::<S, N>::empty();
+        let _ = again.add_bead(Bead::background(black_box(1.0), 0.0));
+        if let Ok(n) = w.write_state(&mut buf) {
+            let _ = again.read_state_into(buf.get(..black_box(n)).unwrap_or(&[]));
+            let _ = again.step();
+            acc ^= again.state_digest();
+        }
+        let _ = again.init(&p);
+        let _ = again.add_bead(Bead::background(black_box(0.5), 0.0));
+        if again.place_into(&p, background, &[steel], &mut rng).is_ok() {
+            let _ = again.run(black_box(10));
+        }
+        acc ^= again.state_digest() ^ again.observe().r_cm.to_bits();
     }
     acc
 }
