@@ -6,7 +6,18 @@
 
 use crate::{Scalar, World};
 
-/// One snapshot of the cluster's collective quantities.
+/// One snapshot of the cluster's collective quantities (physical units,
+/// plate frame; definitions in `docs/physics.md` §4), from
+/// [`World::observe`].
+///
+/// ```
+/// use swirl_kernel::{Bead, Params, World};
+/// let mut w = World::<f64, 4>::new(&Params::default()).unwrap();
+/// w.add_bead(Bead::background(2.0, 0.0).moving(0.0, 1.0)).unwrap();
+/// let o = w.observe();
+/// assert_eq!((o.cm, o.r_cm), ([2.0, 0.0], 2.0));
+/// assert_eq!(o.cm_velocity, [0.0, 1.0]);
+/// ```
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Observables {

@@ -9,6 +9,13 @@ use crate::Error;
 use core::f64::consts::PI;
 
 /// How the normal contact stiffness `k` is chosen.
+///
+/// ```
+/// use swirl_kernel::{Params, Stiffness};
+/// let p = Params { stiffness: Stiffness::Direct(2.0e5), ..Params::default() };
+/// assert_eq!(p.validate()?.stiffness, 2.0e5);
+/// # Ok::<(), swirl_kernel::Error>(())
+/// ```
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Stiffness {
@@ -20,6 +27,13 @@ pub enum Stiffness {
 }
 
 /// How the time step `dt` is chosen.
+///
+/// ```
+/// use swirl_kernel::{Params, TimeStep};
+/// let p = Params { time_step: TimeStep::Direct(1e-5), ..Params::default() };
+/// assert_eq!(p.validate()?.dt, 1e-5);
+/// # Ok::<(), swirl_kernel::Error>(())
+/// ```
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum TimeStep {
@@ -92,7 +106,16 @@ impl Default for Params {
 /// [`Error::TooManySpecies`].
 pub const MAX_SPECIES: usize = 8;
 
-/// Validated parameters with `k` and `dt` resolved (physical units).
+/// Validated parameters with `k` and `dt` resolved (physical units), from
+/// [`Params::validate`].
+///
+/// ```
+/// use swirl_kernel::Params;
+/// let r = Params::default().validate()?;
+/// assert_eq!(r.params, Params::default());
+/// assert!(r.stiffness > 0.0 && r.dt > 0.0);
+/// # Ok::<(), swirl_kernel::Error>(())
+/// ```
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Resolved {

@@ -11,7 +11,18 @@
 use crate::{Bead, Error, Params, Scalar, World};
 use rand_core::Rng;
 
-/// Where to put an intruder (physical units).
+/// Where to put an intruder (physical units), for
+/// [`World::place_into`](crate::World::place_into).
+///
+/// ```
+/// use swirl_kernel::{IntruderAt, Params, World, golden::SplitMix64};
+/// // The paper's steel disk, 5 cm from the centre along +y.
+/// let steel = IntruderAt { radius: 0.67, mass: 10.04, distance: 5.0, angle: core::f64::consts::FRAC_PI_2 };
+/// let w = World::<f32, 101>::place(&Params::default(), 100, &[steel], &mut SplitMix64::new(7))?;
+/// let p = w.bead(0).unwrap().position;
+/// assert!(p[0].abs() < 1e-6 && (p[1] - 5.0).abs() < 1e-6);
+/// # Ok::<(), swirl_kernel::Error>(())
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct IntruderAt {
     /// Radius `D`.

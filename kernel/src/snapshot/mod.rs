@@ -65,6 +65,16 @@ pub const fn state_size(beads: usize, species: usize) -> usize {
 }
 
 /// Why a state could not be written or read.
+///
+/// ```
+/// use swirl_kernel::{Params, World, snapshot::SnapshotError};
+/// let w = World::<f32, 8>::new(&Params::default()).unwrap();
+/// let mut small = [0u8; 16];
+/// assert!(matches!(w.write_state(&mut small), Err(SnapshotError::BufferTooSmall { .. })));
+/// assert_eq!(World::<f32, 8>::read_state(b"not a state").unwrap_err(), SnapshotError::Truncated);
+/// assert_eq!(SnapshotError::Checksum.to_string(),
+///            "the state's checksum does not match (corrupted or truncated)");
+/// ```
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[non_exhaustive]

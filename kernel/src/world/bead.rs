@@ -60,7 +60,16 @@ impl Bead {
     }
 }
 
-/// A bead's state read back, physical units, plate frame.
+/// A bead's state read back, physical units, plate frame, from
+/// [`World::bead`](crate::World::bead).
+///
+/// ```
+/// use swirl_kernel::{Bead, Params, World};
+/// let mut w = World::<f64, 4>::new(&Params::default()).unwrap();
+/// w.add_bead(Bead::background(1.0, 2.0)).unwrap();
+/// let b = w.bead(0).unwrap();
+/// assert_eq!((b.position, b.radius, b.mass, b.intruder), ([1.0, 2.0], 0.3, 0.39, false));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct BeadState {
     /// Position.
@@ -76,7 +85,17 @@ pub struct BeadState {
 }
 
 /// The unit system of the scaled state: one length, time and mass unit in
-/// physical units.
+/// physical units, from [`World::units`](crate::World::units).
+///
+/// ```
+/// use swirl_kernel::{Params, Vec2, World, Bead};
+/// let mut w = World::<f64, 4>::new(&Params::default()).unwrap();
+/// w.add_bead(Bead::background(0.0, 0.0).moving(3.0, 0.0)).unwrap();
+/// // A scaled velocity (d per step) back to cm/s.
+/// let u = w.units();
+/// let v: Vec2<f64> = w.velocity(0).unwrap();
+/// assert!((v.x * u.length / u.time - 3.0).abs() < 1e-12);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Units {
     /// `d`.
