@@ -113,6 +113,16 @@ impl<S: Scalar, const N: usize> World<S, N> {
 
     /// `(index, |r_intruder - r_cm|)` for every intruder, with the CM of
     /// `obs` (from [`World::observe`] on the same state).
+    ///
+    /// ```
+    /// use swirl_kernel::{Bead, Params, World};
+    /// let mut w = World::<f64, 4>::new(&Params::default()).unwrap();
+    /// w.add_bead(Bead::background(-2.0, 0.0)).unwrap();
+    /// w.add_bead(Bead::intruder(3.0, 0.0, 0.67, 10.04)).unwrap();
+    /// let obs = w.observe(); // the background beads' CM, at (-2, 0)
+    /// let d: Vec<(usize, f64)> = w.intruder_distances(&obs).collect();
+    /// assert_eq!(d, [(1, 5.0)]);
+    /// ```
     pub fn intruder_distances<'a>(
         &'a self,
         obs: &'a Observables,

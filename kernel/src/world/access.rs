@@ -65,6 +65,14 @@ impl<S: Scalar, const N: usize> World<S, N> {
 
     /// Bead `i`'s position in the lab frame: plate frame plus the plate
     /// offset `A (cos w t, sin w t)` (physical units).
+    ///
+    /// ```
+    /// use swirl_kernel::{Bead, Params, World};
+    /// let mut w = World::<f64, 4>::new(&Params::default()).unwrap();
+    /// w.add_bead(Bead::background(1.0, 0.0)).unwrap();
+    /// assert_eq!(w.drive_direction(), [1.0, 0.0]); // t = 0
+    /// assert_eq!(w.lab_position(0), Some([1.0 + 1.8, 0.0])); // A = 1.8 cm
+    /// ```
     pub fn lab_position(&self, i: usize) -> Option<[f64; 2]> {
         let b = self.bead(i)?;
         let u = self.drive_direction();
@@ -119,6 +127,15 @@ impl<S: Scalar, const N: usize> World<S, N> {
     }
 
     /// Scaled velocities of all beads in index order (`d` per step).
+    ///
+    /// ```
+    /// use swirl_kernel::{Bead, Params, World};
+    /// let mut w = World::<f32, 4>::new(&Params::default()).unwrap();
+    /// w.add_bead(Bead::background(1.0, 0.0).moving(2.0, 0.0)).unwrap();
+    /// w.add_bead(Bead::intruder(-2.0, 0.0, 0.67, 10.04)).unwrap();
+    /// assert!(w.velocities().next().unwrap().x > 0.0);
+    /// assert_eq!(w.intruder_flags().collect::<Vec<_>>(), [false, true]);
+    /// ```
     pub fn velocities(&self) -> impl Iterator<Item = Vec2<S>> + '_ {
         (0..self.len).filter_map(|i| self.velocity(i))
     }
@@ -135,6 +152,17 @@ impl<S: Scalar, const N: usize> World<S, N> {
     /// Bead `i`'s acceleration (contact forces over mass plus the drive) at
     /// the current state, physical units. Evaluates the forces if the state
     /// changed since the last step.
+    ///
+    /// ```
+    /// use swirl_kernel::{Bead, Params, World};
+    /// let p = Params::default();
+    /// let mut w = World::<f64, 4>::new(&p).unwrap();
+    /// w.add_bead(Bead::background(0.0, 0.0)).unwrap();
+    /// // A free bead feels only the drive, A w² along +x at t = 0.
+    /// let a = w.acceleration(0).unwrap();
+    /// let drive = p.amplitude * p.omega * p.omega;
+    /// assert!((a[0] - drive).abs() < 1e-9 * drive && a[1].abs() < 1e-9);
+    /// ```
     pub fn acceleration(&mut self, i: usize) -> Option<[f64; 2]> {
         if !self.forces_current {
             self.compute_forces();
