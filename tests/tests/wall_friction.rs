@@ -9,9 +9,12 @@
 //! stiffness from 1 % overlap at `A w`, 50 steps per bead-bead contact).
 //! The wall overlap under the steady normal force `m w² (A cos(theta) + l)`
 //! is `7e-6 cm` at `A = 2.5 cm` and `4e-6 cm` at `A = 4 cm`: it lengthens
-//! `l` by under 2e-6 of itself, which moves `theta` by ~1e-4 degrees, so the
-//! formula is used with `l = R - a` as it stands. (The measured lag does sit
-//! 1.1e-4° above it at `A = 2.5 cm` and 2.7e-5° at `A = 4 cm`: that shift.)
+//! `l` by under 2e-6 of itself and moves `theta` by
+//! `mu_C dl / (A (cos theta + mu_C sin theta))`: 1.1e-4° and 2.7e-5°,
+//! which is what the lag measured against `l = R - a` shows. The check
+//! therefore uses the formula at the bead's measured mean distance `l`
+//! from the plate centre, where the remaining difference is the
+//! integrator's (see `check_steady_lag` for its size and tolerance).
 
 use core::f64::consts::PI;
 use swirl_kernel::{Bead, Params, World};
@@ -34,9 +37,14 @@ fn params(amplitude: f64) -> Params {
     }
 }
 
-/// The stable steady lag of §2(b), radians.
+/// The stable steady lag of §2(b) at arm `l`, radians.
+fn lag_at(amplitude: f64, l: f64) -> f64 {
+    MU_C.atan() + (MU_C * l / (amplitude * (1.0 + MU_C * MU_C).sqrt())).asin()
+}
+
+/// The stable steady lag of §2(b) at `l = R - a`, radians.
 fn predicted_lag(amplitude: f64) -> f64 {
-    MU_C.atan() + (MU_C * L / (amplitude * (1.0 + MU_C * MU_C).sqrt())).asin()
+    lag_at(amplitude, L)
 }
 
 /// One bead on the wall at lag `lag` (radians) behind the drive direction
@@ -63,6 +71,8 @@ struct Period {
     lag_range: (f64, f64),
     /// Smallest distance of the bead centre from the plate centre.
     r_min: f64,
+    /// Mean distance of the bead centre from the plate centre.
+    r_mean: f64,
 }
 
 /// Lag of bead 0 behind the drive direction, in (-pi, pi].
@@ -77,7 +87,7 @@ fn run_periods(world: &mut World<f64, 4>, periods: usize) -> Vec<Period> {
     (0..periods)
         .map(|_| {
             let (mut c, mut s) = (0.0, 0.0);
-            let (mut lo, mut hi, mut r_min) = (f64::MAX, f64::MIN, f64::MAX);
+            let (mut lo, mut hi, mut r_min, mut r_sum) = (f64::MAX, f64::MIN, f64::MAX, 0.0);
             for _ in 0..per {
                 world.step().expect("step");
                 let t = lag(world);
@@ -85,21 +95,22 @@ fn run_periods(world: &mut World<f64, 4>, periods: usize) -> Vec<Period> {
                 (lo, hi) = (lo.min(t), hi.max(t));
                 let [x, y] = world.bead(0).expect("bead").position;
                 r_min = r_min.min((x * x + y * y).sqrt());
+                r_sum += (x * x + y * y).sqrt();
             }
             Period {
                 mean_lag: s.atan2(c),
                 lag_range: (lo, hi),
                 r_min,
+                r_mean: r_sum / per as f64,
             }
         })
         .collect()
 }
 
 /// Settles for 5 periods from lag `start`, then checks the mean lag over 3
-/// periods against §2(b) within 0.5°, and that the bead stayed on the wall
-/// at a steady lag.
+/// periods against §2(b) at the measured arm `l` (within 1e-6°), and that
+/// the bead stayed on the wall at a steady lag.
 fn check_steady_lag(amplitude: f64, start: f64) {
-    let want = predicted_lag(amplitude).to_degrees();
     let mut world = bead_on_wall(amplitude, start);
     let periods = run_periods(&mut world, 8);
     let measured = &periods[5..];
@@ -107,24 +118,37 @@ fn check_steady_lag(amplitude: f64, start: f64) {
         (c + p.mean_lag.cos(), s + p.mean_lag.sin())
     });
     let got = s.atan2(c).to_degrees();
+    let l = measured.iter().map(|p| p.r_mean).sum::<f64>() / measured.len() as f64;
+    let want = lag_at(amplitude, l).to_degrees();
     let spread = measured
         .iter()
         .map(|p| (p.lag_range.1 - p.lag_range.0).to_degrees())
         .fold(0.0, f64::max);
     let r_min = measured.iter().map(|p| p.r_min).fold(f64::MAX, f64::min);
     println!(
-        "A = {amplitude} cm, start lag {:.2} deg: lag {got:.5} deg, formula {want:.5} deg, \
-         difference {:.2e} deg, lag spread {spread:.2e} deg, r_min - l = {:.2e} cm",
+        "A = {amplitude} cm, start lag {:.2} deg: lag {got:.7} deg, formula at measured l {want:.7} deg \
+         (at R - a {:.7} deg), difference {:.2e} deg, lag spread {spread:.2e} deg, l - (R - a) = {:.2e} cm, \
+         r_min - (R - a) = {:.2e} cm",
         start.to_degrees(),
+        predicted_lag(amplitude).to_degrees(),
         got - want,
+        l - L,
         r_min - L
     );
+    // Measured differences at the measured arm: 1.6e-8° and 2.8e-9° when
+    // started at the predicted lag, 1.8e-7° and 3.1e-8° from lag 0 (the
+    // last of the transient): 1e-6° is about 5 times the worst. Against
+    // `l = R - a` the lag sits 1.1e-4° off: this check resolves the wall
+    // compliance.
     assert!(
-        (got - want).abs() < 0.5,
-        "lag {got} deg, formula {want} deg"
+        (got - want).abs() < 1e-6,
+        "lag {got} deg, formula at the measured l {want} deg"
     );
-    assert!(spread < 0.05, "lag not steady: spread {spread} deg");
-    assert!(r_min > L - 1e-4, "bead left the wall: r_min = {r_min} cm");
+    // Lag swing within a period: 4e-11° from the predicted lag, 2.3e-5°
+    // and 1.5e-5° from lag 0 (still settling); 1e-4° is 4 times the worst.
+    assert!(spread < 1e-4, "lag not steady: spread {spread} deg");
+    // On the wall means pressed into it at every step: r > R - a.
+    assert!(r_min > L, "bead left the wall: r_min - (R - a) = {} cm", r_min - L);
 }
 
 /// §2(b) at `A = 2.5 cm` (formula 75.270°), starting at the predicted lag.

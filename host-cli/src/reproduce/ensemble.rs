@@ -22,8 +22,12 @@ use std::time::Instant;
 const CHUNK: u64 = 8192;
 
 /// The fixed columns of every job's table (then `dist_k` per intruder and
-/// `x_i, y_i` per tracked bead).
-pub const COLUMNS: [&str; 10] = [
+/// `x_i, y_i` per tracked bead). Radial velocities, over background
+/// beads: `v_r` signed and `v_r_abs`, `v_r_rms` about the plate centre;
+/// `v_cm_r` the CM's own radial velocity about the plate centre (signed);
+/// `v_rel_abs` the mean over beads of `|(r - r_cm) . (v - v_cm)| / |r - r_cm|`,
+/// the radial speed relative to the CM (zero for a rigid cluster).
+pub const COLUMNS: [&str; 12] = [
     "t",
     "cm_x",
     "cm_y",
@@ -34,6 +38,8 @@ pub const COLUMNS: [&str; 10] = [
     "v_r",
     "v_r_abs",
     "v_r_rms",
+    "v_cm_r",
+    "v_rel_abs",
 ];
 
 /// One run to do.
@@ -130,7 +136,8 @@ impl JobResult {
 
 fn row(sim: &dyn Simulation, tracked: &[usize]) -> Vec<f64> {
     let o = sim.observe();
-    let (mut n, mut abs, mut sq) = (0.0, 0.0, 0.0);
+    let (c, vc) = (o.cm, o.cm_velocity);
+    let (mut n, mut abs, mut sq, mut rel) = (0.0, 0.0, 0.0, 0.0);
     for b in (0..sim.len()).filter_map(|i| sim.bead(i)) {
         if b.intruder {
             continue;
@@ -142,11 +149,21 @@ fn row(sim: &dyn Simulation, tracked: &[usize]) -> Vec<f64> {
             abs += vr.abs();
             sq += vr * vr;
         }
+        let (dx, dy) = (x - c[0], y - c[1]);
+        let dr = dx.hypot(dy);
+        if dr > 0.0 {
+            rel += (dx * (b.velocity[0] - vc[0]) + dy * (b.velocity[1] - vc[1])).abs() / dr;
+        }
         n += 1.0;
     }
     let n: f64 = if n > 0.0 { n } else { 1.0 };
+    let v_cm_r = if o.r_cm > 0.0 {
+        (c[0] * vc[0] + c[1] * vc[1]) / o.r_cm
+    } else {
+        0.0
+    };
     let mut v = crate::run::output::observable_row(&o).to_vec();
-    v.extend([abs / n, (sq / n).sqrt()]);
+    v.extend([abs / n, (sq / n).sqrt(), v_cm_r, rel / n]);
     v.extend(sim.intruder_distances(&o));
     for &i in tracked {
         let p = sim.bead(i).map_or([0.0, 0.0], |b| b.position);

@@ -30,17 +30,18 @@ fn n_values(sizes: &Sizes) -> Vec<usize> {
     if sizes.quick {
         vec![40, 100, 160]
     } else {
-        // Below 20 too: the phase lock sets in at N <= 20 for every A.
+        // Below 20 too: the phase lock sets in at N <= 20 for every A;
+        // steps of 10 above, to place the sign change of w_s.
         [5, 10, 15]
             .into_iter()
-            .chain((1..=8).map(|k| 20 * k))
+            .chain((2..=16).map(|k| 10 * k))
             .collect()
     }
 }
 
 /// The sweep: every amplitude x N x run.
 pub fn jobs(sizes: &Sizes, seed: u64) -> Vec<Job> {
-    let runs = sizes.runs(1, 2);
+    let runs = sizes.runs(1, 3);
     let periods = sizes.periods(2.0, 12.0);
     let mut v = Vec::new();
     for a in AMPLITUDES {
