@@ -98,10 +98,11 @@ fn run<S: Scalar>() {
     );
     // theta and w_s are one chaotic trajectory's period means: the two
     // scalars (different trajectories of the same physics) differ by 1.9°
-    // and 0.048 1/s, and a 8-period mean of f64 (periods 4-12, docs) gives
-    // w_s = -0.180 1/s. Bounds of about 5 times those differences around
-    // the runs' means: a change of the physics by more than that fails,
-    // a different realisation of the same physics does not.
+    // and 0.048 1/s, and an 8-period mean in f64 (periods 4-12, the Fig. 2
+    // reproduction) gives w_s = -0.180 1/s. Bounds around the runs' means:
+    // 5 times the theta difference, 2.5 times the w_s one (which keeps
+    // w_s < 0, the counter-rotation): a change of the physics by more than
+    // that fails, a different realisation of the same physics does not.
     assert!(
         (theta - 79.2).abs() < 10.0,
         "theta = {theta} deg, measured 78.3 (f32) and 80.2 (f64)"

@@ -262,8 +262,8 @@ pub fn finish(
     let failed = results.iter().filter(|r| r.failed.is_some()).count();
     let _ = writeln!(
         report,
-        "\n{} runs ({failed} stopped by a step error), {:.3e} bead-steps, {cpu:.1} s summed run time ({:.0} ns/bead-step){}.\n",
-        results.len(),
+        "\n{} ({failed} stopped by a step error), {:.3e} bead-steps, {cpu:.1} s summed run time ({:.0} ns/bead-step){}.\n",
+        super::report::count(results.len(), "run"),
         bead_steps,
         1e9 * cpu / bead_steps.max(1.0),
         wall.map_or(String::from(", merged from shards"), |w| format!(

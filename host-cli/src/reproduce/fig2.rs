@@ -182,7 +182,7 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
     );
     let _ = writeln!(
         md,
-        "| |a1| | {:.3} cm | R - rho = {:.3} cm for a compact disk (rho = d sqrt(N eta) = {rho:.3} cm) |",
+        "| \\|a1\\| | {:.3} cm | R - rho = {:.3} cm for a compact disk (rho = d sqrt(N eta) = {rho:.3} cm) |",
         f.radius1(),
         s.plate_radius - rho
     );

@@ -14,7 +14,7 @@ use super::Sizes;
 use super::ensemble::{Job, JobResult};
 use super::fit::{InverseSqrt, inverse_sqrt, line};
 use super::plot::{BLACK_, BLUE_, Chart, GREY_, RED_, Series, Style};
-use super::report::{interval, pm, t95, write_csv};
+use super::report::{count, interval, pm, t95, write_csv};
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -105,7 +105,8 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
     let periods = results.first().map_or(0.0, |r| r.job.periods);
     let _ = writeln!(
         md,
-        "Set-up: preset `fig7` (N = 185, R = 17 d, A = 1 cm, T = 1 s, eps = 0.96), {runs} runs per case ({periods} periods each; the paper: 60 runs), seeds base + index. Outward: D = 2 d, M = m (p = 1.5) from r0 = d. Inward: D = 2 d, M = 6 m (p = 0.43) from r0 = R - D - 0.1 d. Distances are |r_i - r_cm| in units of d; fits use t ≥ 1 period (the cluster first settles from the lattice). {}.\n",
+        "Set-up: preset `fig7` (N = 185, R = 17 d, A = 1 cm, T = 1 s, eps = 0.96), {} per case ({periods} periods each; the paper: 60 runs), seeds base + index. Outward: D = 2 d, M = m (p = 1.5) from r0 = d. Inward: D = 2 d, M = 6 m (p = 0.43) from r0 = R - D - 0.1 d. Distances are |r_i - r_cm| in units of d; fits use t ≥ 1 period (the cluster first settles from the lattice). {}.\n",
+        count(runs, "run"),
         sizes.describe()
     );
     for name in ["outward", "inward"] {
@@ -179,10 +180,10 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
             let chi = chi2_red(&ft, &fm, &fs, |x| f.intercept + f.slope * x, 2);
             let _ = writeln!(
                 md,
-                "| r = r0 + v t | v = {} d/s (LS on the mean); v = {} d/s (t interval of the {} runs' slopes) | R² = {:.3}, χ²/dof (SEM as σ) = {chi:.2} |",
+                "| r = r0 + v t | v = {} d/s (LS on the mean); v = {} d/s (t interval of the slopes of {}) | R² = {:.3}, χ²/dof (SEM as σ) = {chi:.2} |",
                 pm(f.slope, t95(f.dof) * f.se_slope),
                 pm(vm, vh),
-                slopes.len(),
+                count(slopes.len(), "run"),
                 f.r2
             );
         }

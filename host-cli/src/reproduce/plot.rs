@@ -1,6 +1,9 @@
 //! Charts of the reproduction: plotters draws the SVG, resvg rasterises
 //! it to a PNG (with the system's fonts; without any font the PNG is
-//! skipped and the SVG remains).
+//! skipped and the SVG remains). Every named series has a legend entry in
+//! a panel right of the plot, so the legend never covers data; tick labels
+//! carry only the decimals the tick spacing needs; a positive quantity's
+//! error bars stop at zero.
 
 use plotters::prelude::*;
 use std::path::Path;
@@ -30,6 +33,8 @@ pub struct Series {
     pub colour: (u8, u8, u8, f64),
     /// Drawing style.
     pub style: Style,
+    /// A quantity that cannot be negative: error bars stop at zero.
+    pub positive: bool,
 }
 
 impl Series {
@@ -41,6 +46,7 @@ impl Series {
             errors: Vec::new(),
             colour: (colour.0, colour.1, colour.2, 1.0),
             style,
+            positive: false,
         }
     }
 
@@ -48,6 +54,26 @@ impl Series {
     pub fn with_errors(mut self, errors: Vec<f64>) -> Self {
         self.errors = errors;
         self
+    }
+
+    /// Of a quantity that cannot be negative (error bars stop at zero).
+    pub fn positive(mut self) -> Self {
+        self.positive = true;
+        self
+    }
+
+    /// Lower and upper end of point `i`'s error bar (the point itself
+    /// without one).
+    fn bar(&self, i: usize) -> (f64, f64) {
+        let y = self.points[i].1;
+        let e = self
+            .errors
+            .get(i)
+            .copied()
+            .filter(|e| e.is_finite() && *e > 0.0)
+            .unwrap_or(0.0);
+        let lo = if self.positive { (y - e).max(0.0) } else { y - e };
+        (lo, y + e)
     }
 
     /// With opacity `alpha`.
@@ -85,6 +111,8 @@ pub struct Chart {
     pub series: Vec<Series>,
     /// Same scale on both axes (trajectories).
     pub equal_aspect: bool,
+    /// Fixed y range (curves leaving it are cut at the frame).
+    pub y_limits: Option<(f64, f64)>,
 }
 
 impl Chart {
@@ -96,7 +124,14 @@ impl Chart {
             y_label: y_label.to_owned(),
             series: Vec::new(),
             equal_aspect: false,
+            y_limits: None,
         }
+    }
+
+    /// With a fixed y range.
+    pub fn y_limits(mut self, lo: f64, hi: f64) -> Self {
+        self.y_limits = Some((lo, hi));
+        self
     }
 
     /// Adds a series.
@@ -112,11 +147,11 @@ impl Chart {
                 if !(x.is_finite() && y.is_finite()) {
                     continue;
                 }
-                let e = s.errors.get(i).copied().unwrap_or(0.0).abs();
+                let (lo, hi) = s.bar(i);
                 x0 = x0.min(x);
                 x1 = x1.max(x);
-                y0 = y0.min(y - e);
-                y1 = y1.max(y + e);
+                y0 = y0.min(lo.min(y));
+                y1 = y1.max(hi.max(y));
             }
         }
         if x0 > x1 {
@@ -126,7 +161,7 @@ impl Chart {
             let w = (b - a).abs().max(1e-12 * a.abs().max(1.0));
             (a - 0.05 * w, b + 0.05 * w)
         };
-        let (mut xr, mut yr) = (pad(x0, x1), pad(y0, y1));
+        let (mut xr, mut yr) = (pad(x0, x1), self.y_limits.unwrap_or(pad(y0, y1)));
         if self.equal_aspect {
             let (pw, ph) = (f64::from(size.0 - 100), f64::from(size.1 - 100));
             let per = ((xr.1 - xr.0) / pw).max((yr.1 - yr.0) / ph);
@@ -154,8 +189,16 @@ impl Chart {
         size: (u32, u32),
     ) -> Result<(), Box<dyn std::error::Error + '_>> {
         root.fill(&WHITE)?;
-        let ((x0, x1), (y0, y1)) = self.ranges(size);
-        let mut chart = ChartBuilder::on(root)
+        let named = self.series.iter().filter(|s| s.name.is_some()).count();
+        let (plot, panel) = if named > 0 {
+            root.split_horizontally(size.0 - LEGEND_WIDTH)
+        } else {
+            root.split_horizontally(size.0)
+        };
+        let plot_size = (size.0 - if named > 0 { LEGEND_WIDTH } else { 0 }, size.1);
+        let ((x0, x1), (y0, y1)) = self.ranges(plot_size);
+        let (xf, yf) = (tick_format(x0, x1), tick_format(y0, y1));
+        let mut chart = ChartBuilder::on(&plot)
             .caption(&self.title, ("sans-serif", 18))
             .margin(12)
             .x_label_area_size(40)
@@ -165,9 +208,11 @@ impl Chart {
             .configure_mesh()
             .x_desc(&self.x_label)
             .y_desc(&self.y_label)
+            .x_label_formatter(&|v| xf(*v))
+            .y_label_formatter(&|v| yf(*v))
             .light_line_style(WHITE)
             .draw()?;
-        let mut legend = false;
+        let mut entry = 0;
         for s in &self.series {
             let (r, g, b, a) = s.colour;
             let colour = RGBAColor(r, g, b, a);
@@ -177,18 +222,19 @@ impl Chart {
                 .copied()
                 .filter(|(x, y)| x.is_finite() && y.is_finite())
                 .collect();
-            let anno = match s.style {
+            match s.style {
                 Style::Line(w) => {
-                    chart.draw_series(LineSeries::new(pts, colour.stroke_width(w)))?
+                    chart.draw_series(LineSeries::new(pts, colour.stroke_width(w)))?;
                 }
                 Style::Dashed => {
-                    chart.draw_series(DashedLineSeries::new(pts, 6, 4, colour.stroke_width(2)))?
+                    chart.draw_series(DashedLineSeries::new(pts, 6, 4, colour.stroke_width(2)))?;
                 }
                 Style::Markers(radius) => {
                     for (i, &(x, y)) in s.points.iter().enumerate() {
-                        if let Some(&e) = s.errors.get(i).filter(|e| e.is_finite() && **e > 0.0) {
+                        let (lo, hi) = s.bar(i);
+                        if hi > lo && x.is_finite() && y.is_finite() {
                             chart.draw_series(std::iter::once(PathElement::new(
-                                [(x, y - e), (x, y + e)],
+                                [(x, lo), (x, hi)],
                                 colour.stroke_width(1),
                             )))?;
                         }
@@ -196,25 +242,13 @@ impl Chart {
                     chart.draw_series(
                         pts.into_iter()
                             .map(|p| Circle::new(p, radius, colour.filled())),
-                    )?
+                    )?;
                 }
-            };
-            if let Some(name) = &s.name {
-                legend = true;
-                let style = s.style;
-                anno.label(name).legend(move |(x, y)| match style {
-                    Style::Markers(r) => Circle::new((x + 10, y), r, colour.filled()).into_dyn(),
-                    _ => PathElement::new([(x, y), (x + 20, y)], colour.stroke_width(2)).into_dyn(),
-                });
             }
-        }
-        if legend {
-            chart
-                .configure_series_labels()
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK)
-                .position(SeriesLabelPosition::UpperRight)
-                .draw()?;
+            if let Some(name) = &s.name {
+                legend_entry(&panel, entry, name, s.style, colour)?;
+                entry += 1;
+            }
         }
         Ok(())
     }
@@ -222,7 +256,8 @@ impl Chart {
     /// Writes `DIR/STEM.svg` and `DIR/STEM.png` (the PNG only if the
     /// system has a font; returns whether it was written).
     pub fn save(&self, dir: &Path, stem: &str) -> Result<bool, String> {
-        let size = (640, 440);
+        let named = self.series.iter().any(|s| s.name.is_some());
+        let size = (if named { 640 + LEGEND_WIDTH } else { 640 }, 440);
         let svg = self.svg(size)?;
         let fail = |e: std::io::Error| format!("{}/{stem}: {e}", dir.display());
         std::fs::write(dir.join(format!("{stem}.svg")), &svg).map_err(fail)?;
@@ -233,6 +268,53 @@ impl Chart {
             }
             None => Ok(false),
         }
+    }
+}
+
+/// Width of the legend panel right of the plot (pixels).
+const LEGEND_WIDTH: u32 = 250;
+/// Height of one legend entry (pixels).
+const LEGEND_ROW: i32 = 18;
+
+/// Legend entry `k` in the panel: a sample of the style and the name.
+fn legend_entry(
+    panel: &DrawingArea<SVGBackend<'_>, plotters::coord::Shift>,
+    k: usize,
+    name: &str,
+    style: Style,
+    colour: RGBAColor,
+) -> Result<(), Box<dyn std::error::Error>> {
+    let y = 40 + LEGEND_ROW * k as i32;
+    match style {
+        Style::Markers(r) => panel.draw(&Circle::new((14, y), r, colour.filled()))?,
+        Style::Line(w) => panel.draw(&PathElement::new([(4, y), (26, y)], colour.stroke_width(w)))?,
+        Style::Dashed => {
+            panel.draw(&PathElement::new([(4, y), (11, y)], colour.stroke_width(2)))?;
+            panel.draw(&PathElement::new([(16, y), (26, y)], colour.stroke_width(2)))?;
+        }
+    }
+    panel.draw(&Text::new(
+        name.to_owned(),
+        (32, y - 7),
+        ("sans-serif", 13).into_font(),
+    ))?;
+    Ok(())
+}
+
+/// Tick labels for an axis spanning `lo..hi`: as many decimals as a tenth
+/// of the span needs, no more (`20`, not `20.0`; `0.25`, not
+/// `0.2500`), trailing zeros removed.
+pub fn tick_format(lo: f64, hi: f64) -> impl Fn(f64) -> String {
+    let step = ((hi - lo).abs() / 10.0).max(1e-300);
+    let decimals = (-step.log10().floor()).clamp(0.0, 12.0) as usize;
+    move |v: f64| {
+        let t = format!("{v:.decimals$}");
+        let t = if t.contains('.') {
+            t.trim_end_matches('0').trim_end_matches('.').to_owned()
+        } else {
+            t
+        };
+        if t == "-0" { "0".to_owned() } else { t }
     }
 }
 

@@ -62,15 +62,34 @@ pub fn sig(v: f64, n: i32) -> String {
     format!("{v:.digits$}")
 }
 
-/// A markdown table from a header and rows of cells.
+/// `"1 run"`, `"3 runs"`: a count with its noun.
+pub fn count(n: usize, noun: &str) -> String {
+    if n == 1 {
+        format!("1 {noun}")
+    } else {
+        format!("{n} {noun}s")
+    }
+}
+
+/// A markdown table cell: `|` escaped so that it cannot end the cell.
+pub fn cell(text: &str) -> String {
+    text.replace('|', "\\|")
+}
+
+/// A markdown table from a header and rows of cells (every `|` inside a
+/// cell escaped).
 pub fn table(header: &[&str], rows: &[Vec<String>]) -> String {
-    let mut t = format!("| {} |\n|", header.join(" | "));
+    let row = |cells: &mut dyn Iterator<Item = &str>| {
+        format!("| {} |", cells.map(cell).collect::<Vec<_>>().join(" | "))
+    };
+    let mut t = row(&mut header.iter().copied());
+    t += "\n|";
     for _ in header {
         t += "---|";
     }
     t.push('\n');
     for r in rows {
-        let _ = writeln!(t, "| {} |", r.join(" | "));
+        let _ = writeln!(t, "{}", row(&mut r.iter().map(String::as_str)));
     }
     t
 }
