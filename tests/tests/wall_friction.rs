@@ -148,7 +148,11 @@ fn check_steady_lag(amplitude: f64, start: f64) {
     // and 1.5e-5° from lag 0 (still settling); 1e-4° is 4 times the worst.
     assert!(spread < 1e-4, "lag not steady: spread {spread} deg");
     // On the wall means pressed into it at every step: r > R - a.
-    assert!(r_min > L, "bead left the wall: r_min - (R - a) = {} cm", r_min - L);
+    assert!(
+        r_min > L,
+        "bead left the wall: r_min - (R - a) = {} cm",
+        r_min - L
+    );
 }
 
 /// §2(b) at `A = 2.5 cm` (formula 75.270°), starting at the predicted lag.

@@ -72,7 +72,11 @@ impl Series {
             .copied()
             .filter(|e| e.is_finite() && *e > 0.0)
             .unwrap_or(0.0);
-        let lo = if self.positive { (y - e).max(0.0) } else { y - e };
+        let lo = if self.positive {
+            (y - e).max(0.0)
+        } else {
+            y - e
+        };
         (lo, y + e)
     }
 
@@ -287,10 +291,15 @@ fn legend_entry(
     let y = 40 + LEGEND_ROW * k as i32;
     match style {
         Style::Markers(r) => panel.draw(&Circle::new((14, y), r, colour.filled()))?,
-        Style::Line(w) => panel.draw(&PathElement::new([(4, y), (26, y)], colour.stroke_width(w)))?,
+        Style::Line(w) => {
+            panel.draw(&PathElement::new([(4, y), (26, y)], colour.stroke_width(w)))?
+        }
         Style::Dashed => {
             panel.draw(&PathElement::new([(4, y), (11, y)], colour.stroke_width(2)))?;
-            panel.draw(&PathElement::new([(16, y), (26, y)], colour.stroke_width(2)))?;
+            panel.draw(&PathElement::new(
+                [(16, y), (26, y)],
+                colour.stroke_width(2),
+            ))?;
         }
     }
     panel.draw(&Text::new(

@@ -33,6 +33,11 @@ pub struct ValidateArgs {
     /// Random configurations of the force check.
     #[arg(long, value_name = "C", default_value_t = 1000)]
     pub configurations: usize,
+    /// Size the ensembles (from a pilot of --seeds) so that the statistics
+    /// check detects a relative difference REL in w_s, theta and E_CM (at
+    /// 99 %, with 80 % power); adds a `resolution` check per observable.
+    #[arg(long, value_name = "REL")]
+    pub resolve: Option<f64>,
     /// Write the whole report as JSON to FILE.
     #[arg(long, value_name = "FILE")]
     pub json: Option<PathBuf>,
@@ -80,6 +85,13 @@ fn write_whole(path: &Path, text: &str) -> Result<(), CliError> {
 /// Runs the checks, prints them, writes the JSON and the plot if asked.
 pub fn command(args: ValidateArgs) -> Result<(), CliError> {
     let scenario = scenario(&args)?;
+    if let Some(rel) = args.resolve
+        && !(rel > 0.0 && rel < 1.0)
+    {
+        return Err(CliError::bad_input(format!(
+            "--resolve: a relative difference in (0, 1), got {rel}"
+        )));
+    }
     let scalar = match args.scalar.as_str() {
         "f32" => ScalarKind::F32,
         "fixed" => ScalarKind::Fixed,
@@ -89,6 +101,7 @@ pub fn command(args: ValidateArgs) -> Result<(), CliError> {
         seeds: args.seeds,
         configurations: args.configurations,
         progress: !args.quiet,
+        resolve: args.resolve,
         ..if args.quick {
             Options::quick()
         } else {

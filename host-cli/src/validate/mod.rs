@@ -13,6 +13,11 @@ pub mod ensemble;
 pub mod forces;
 pub mod horizon;
 pub mod plot;
+pub mod power;
+pub mod report;
+pub mod verdicts;
+
+pub use report::{Check, Report};
 
 use crate::scenario::{ScalarKind, Scenario, ScenarioError};
 use bridge::{Tamper, no_tamper};
@@ -69,7 +74,14 @@ pub struct Options {
     pub horizon: (f64, f64),
     /// Show a progress bar on stderr.
     pub progress: bool,
+    /// Grow the ensembles until the statistics check detects a relative
+    /// difference of this size in `w_s`, `theta` and `E_CM` (at 99 %, 80 %
+    /// power), up to [`MAX_RESOLVE_SEEDS`] seeds.
+    pub resolve: Option<f64>,
 }
+
+/// Largest ensemble `resolve` grows to.
+pub const MAX_RESOLVE_SEEDS: usize = 256;
 
 impl Options {
     /// Full mode: ensembles of 10 periods, means over the last 5; horizon
@@ -85,6 +97,7 @@ impl Options {
             },
             horizon: (0.5, 1.0),
             progress: true,
+            resolve: None,
         }
     }
 
@@ -101,97 +114,6 @@ impl Options {
             ..Self::full()
         }
     }
-}
-
-/// One check's verdict.
-#[derive(Clone, Debug, serde::Serialize)]
-pub struct Check {
-    /// Short name.
-    pub name: String,
-    /// `true` when within tolerance.
-    pub pass: bool,
-    /// What was measured, with its value.
-    pub measured: String,
-    /// The tolerance it was held to.
-    pub tolerance: String,
-}
-
-/// Everything `swirl validate` measured.
-#[derive(Clone, Debug, serde::Serialize)]
-pub struct Report {
-    /// Scenario label.
-    pub scenario: String,
-    /// Kernel scalar.
-    pub scalar: &'static str,
-    /// Quick mode?
-    pub quick: bool,
-    /// The verdicts, in order.
-    pub checks: Vec<Check>,
-    /// Force check measurements.
-    pub forces: forces::ForceStats,
-    /// Short-horizon measurements.
-    pub horizon: horizon::Divergence,
-    /// Statistics measurements.
-    pub ensembles: ensemble::Ensembles,
-    /// Wall time per phase (s): forces, horizon, ensembles.
-    pub wall_time_s: [f64; 3],
-}
-
-impl Report {
-    /// `true` when every check passed.
-    pub fn passed(&self) -> bool {
-        self.checks.iter().all(|c| c.pass)
-    }
-
-    /// The human-readable report, one line per check and per observable.
-    pub fn text(&self) -> String {
-        let mut s = format!(
-            "swirl validate: {} ({}, {} mode)\n",
-            self.scenario,
-            self.scalar,
-            if self.quick { "quick" } else { "full" }
-        );
-        for c in &self.checks {
-            s += &format!(
-                "  [{}] {:<28} {}  (tolerance: {})\n",
-                if c.pass { "PASS" } else { "FAIL" },
-                c.name,
-                c.measured,
-                c.tolerance
-            );
-        }
-        let e = &self.ensembles;
-        s += &format!(
-            "  ensembles: {} seeds each, {} periods, means over periods {}..{}; 99 % intervals\n",
-            e.seeds, e.window.periods, e.window.from, e.window.periods
-        );
-        for c in &e.compared {
-            s += &format!(
-                "    {:<10} kernel {:>12.5e} ± {:<10.3e} reference {:>12.5e} ± {:<10.3e} diff {:>11.3e} ± {:.3e}\n",
-                c.name,
-                c.kernel.mean,
-                c.kernel.half_width,
-                c.reference.mean,
-                c.reference.half_width,
-                c.difference.diff,
-                c.difference.half_width
-            );
-        }
-        s += &format!(
-            "  wall time: forces {:.1} s, horizon {:.1} s, ensembles {:.1} s\n",
-            self.wall_time_s[0], self.wall_time_s[1], self.wall_time_s[2]
-        );
-        s += if self.passed() {
-            "  all checks passed\n"
-        } else {
-            "  SOME CHECKS FAILED\n"
-        };
-        s
-    }
-}
-
-fn fmt_opt(v: Option<u64>) -> String {
-    v.map_or("never".to_owned(), |s| format!("step {s}"))
 }
 
 /// The three checks for scalar `S` and capacity `N`, each kernel world
@@ -231,100 +153,26 @@ pub fn run<S: Scalar, const N: usize>(
 
     bar.set_message("ensembles");
     let t0 = Instant::now();
-    let e = ensemble::check::<S, N>(scenario, opts.seeds, window, tamper, &tick)?;
+    let mut e = ensemble::check::<S, N>(scenario, opts.seeds, window, tamper, &tick)?;
+    if let Some(rel) = opts.resolve {
+        // The pilot's spread sets the size; one rerun at that size.
+        let need = e
+            .compared
+            .iter()
+            .filter(|c| verdicts::RESOLVED.contains(&c.name))
+            .filter_map(|c| power::seeds_needed(&c.difference, c.reference.mean, e.seeds, rel))
+            .max()
+            .unwrap_or(e.seeds)
+            .min(MAX_RESOLVE_SEEDS);
+        if need > e.seeds {
+            bar.inc_length(ensemble::total_steps(scenario, dt, need, window));
+            e = ensemble::check::<S, N>(scenario, need, window, tamper, &tick)?;
+        }
+    }
     let t_ens = t0.elapsed().as_secs_f64();
     bar.finish_and_clear();
 
-    // f64-class precision (f64, I16F48 fixed point) is held to the f64
-    // horizon, anything coarser (f32) to the f32 one.
-    let f64_kernel = unit_roundoff::<S>() < 1e-12;
-    let force_tol = force_tolerance::<S>(f.typical_force, &params.validate()?);
-    let mut checks = vec![
-        Check {
-            name: "forces: contact force".into(),
-            pass: f.configurations >= opts.configurations.min(1000) * 9 / 10
-                && f.max_force_error <= force_tol,
-            measured: format!(
-                "max error {:.2e} over {} contacts ({} wall, {} intruder) in {} configurations",
-                f.max_force_error,
-                f.contacts,
-                f.wall_contacts,
-                f.intruder_contacts,
-                f.configurations
-            ),
-            tolerance: format!(
-                "{force_tol:.0e} of max(|F|, F_typ = {:.4e})",
-                f.typical_force
-            ),
-        },
-        Check {
-            name: "forces: per contact kind".into(),
-            pass: f
-                .max_bead_error
-                .max(f.max_wall_error)
-                .max(f.max_intruder_error)
-                <= force_tol,
-            measured: format!(
-                "max error bead-bead {:.2e}, bead-wall {:.2e}, with intruder {:.2e}; {} contacts at >= F_typ: {:.2e}",
-                f.max_bead_error,
-                f.max_wall_error,
-                f.max_intruder_error,
-                f.strong_contacts,
-                f.max_strong_error
-            ),
-            tolerance: format!("{force_tol:.0e}"),
-        },
-        Check {
-            name: "forces: acceleration".into(),
-            pass: f.max_accel_error <= force_tol,
-            measured: format!("max error {:.2e}", f.max_accel_error),
-            tolerance: format!("{force_tol:.0e} of max(|a|, F_typ / m_i)"),
-        },
-        Check {
-            name: "forces: contact set".into(),
-            pass: f.missed == 0 && f.phantom == 0,
-            measured: format!(
-                "{} missed, {} phantom, {} within rounding of touching",
-                f.missed, f.phantom, f.touching
-            ),
-            tolerance: format!(
-                "0 beyond |xi| <= {:.2e} d",
-                f.touching_band / params.bead_radius
-            ),
-        },
-    ];
-    let (limit, limit_name) = if f64_kernel {
-        (h.first_above_close, "1e-9 d")
-    } else {
-        (h.first_above_parted, "1e-3 d")
-    };
-    let lyap = h.lyapunov.map_or("n/a".to_owned(), |l| {
-        format!("{l:.1} 1/time ({:.2} per period)", l * scenario.period())
-    });
-    checks.push(Check {
-        name: "horizon: divergence".into(),
-        pass: limit.map_or(h.steps >= horizon::CLOSE_STEPS, |s| {
-            s >= horizon::CLOSE_STEPS
-        }),
-        measured: format!(
-            "RMS > 1e-9 d at {}, > 1e-3 d at {} (of {}); growth rate {lyap}",
-            fmt_opt(h.first_above_close),
-            fmt_opt(h.first_above_parted),
-            h.steps
-        ),
-        tolerance: format!("within {limit_name} for >= {} steps", horizon::CLOSE_STEPS),
-    });
-    for c in &e.compared {
-        checks.push(Check {
-            name: format!("statistics: {}", c.name),
-            pass: e.kernel_failures == 0 && c.difference.consistent(),
-            measured: format!(
-                "kernel - reference = {:.3e} ± {:.3e} (df {:.1})",
-                c.difference.diff, c.difference.half_width, c.difference.df
-            ),
-            tolerance: "0 inside the 99 % Welch interval".into(),
-        });
-    }
+    let checks = verdicts::checks::<S>(scenario, opts, &f, &h, &e)?;
     Ok(Report {
         scenario: scenario.name.clone().unwrap_or_else(|| "scenario".into()),
         scalar: S::NAME,

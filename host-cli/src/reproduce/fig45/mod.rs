@@ -230,4 +230,3 @@ fn setup(results: &[JobResult]) -> Result<(f64, f64, f64, f64), String> {
         s.frequency.omega(),
     ))
 }
-
