@@ -3,13 +3,13 @@
 //! Written apart from the kernel on purpose: it reads the same [`Params`]
 //! values and the same initial beads, and nothing else of the kernel (no
 //! contact law, no scalar trait, no cell list, no damping helper). Every
-//! formula is taken from `PHYSICS.md`:
+//! formula is taken from `docs/physics.md`:
 //!
 //! - §1, unclamped linear spring-dashpot: `F = k xi + gamma xi_dot`, overlap
 //!   `xi > 0`, `gamma = -2 ln(eps) sqrt(m_eff k) / sqrt(pi² + ln² eps)`,
 //!   contact time `t_c = sqrt(m_eff / k) sqrt(pi² + ln² eps)`.
 //! - Wall friction `f = min(mu_k m |v_t|, mu_C |F_n|)` against `v_t`.
-//! - Plate frame (DESIGN.md §1): static wall, body force
+//! - Plate frame (docs/architecture.md): static wall, body force
 //!   `m A w² (cos w t, sin w t)` with the exact `cos`/`sin` of `w t`.
 //! - §4 observables.
 //!
@@ -35,7 +35,7 @@ pub struct Body {
 }
 
 /// The constants of the model, resolved from [`Params`] by the formulas of
-/// PHYSICS.md §1 (not by the kernel's `Params::validate`).
+/// docs/physics.md §1 (not by the kernel's `Params::validate`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Constants {
     /// Normal stiffness `k`.
@@ -122,7 +122,7 @@ fn scale(a: [f64; 2], s: f64) -> [f64; 2] {
     [a[0] * s, a[1] * s]
 }
 
-/// The collective quantities of PHYSICS.md §4 (plate frame, physical units;
+/// The collective quantities of docs/physics.md §4 (plate frame, physical units;
 /// background beads only).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Snapshot {
@@ -341,7 +341,7 @@ mod tests {
         }
     }
 
-    /// PHYSICS.md §1, unclamped convention: head-on rebound of two beads,
+    /// docs/physics.md §1, unclamped convention: head-on rebound of two beads,
     /// `v_out / v_in = eps`, contact lasting `t_c = pi / w_d`.
     #[test]
     fn bead_bead_restitution_matches_physics_md_1() {
@@ -378,7 +378,7 @@ mod tests {
         }
     }
 
-    /// PHYSICS.md §1 against the wall (`m_eff = m`).
+    /// docs/physics.md §1 against the wall (`m_eff = m`).
     #[test]
     fn bead_wall_restitution_matches_physics_md_1() {
         for eps in [0.3, 0.6, 0.9, 0.96, 1.0] {
@@ -394,7 +394,7 @@ mod tests {
         }
     }
 
-    /// PHYSICS.md §2(b): the steady lag of a single bead sliding on the
+    /// docs/physics.md §2(b): the steady lag of a single bead sliding on the
     /// wall with Coulomb friction,
     /// `theta = atan(mu_C) + asin(mu_C l / (A sqrt(1 + mu_C²)))`, at
     /// A = 2.5 cm and 4.0 cm (R = 4.5 cm, a = 0.3 cm, w = 7.54 1/s).

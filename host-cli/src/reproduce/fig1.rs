@@ -1,7 +1,7 @@
 //! Fig. 1: the 375-bead set-up with the steel intruder (p ≈ 0.12): the
 //! intruder's path in the plate frame and relative to the CM (the cyclic
 //! spiral), one background bead's path, and the intruder's distance to
-//! the CM against time (PHYSICS.md §4: `|r_intruder - r_cm|`).
+//! the CM against time (docs/physics.md §4: `|r_intruder - r_cm|`).
 
 use super::Sizes;
 use super::ensemble::{Job, JobResult};

@@ -1,5 +1,5 @@
 //! Fig. 2: a background bead's plate-frame path decomposed as
-//! `(R - rho_eff) e^{i w1 t} + r' e^{i w2 t}` (PHYSICS.md §3, §5) by a
+//! `(R - rho_eff) e^{i w1 t} + r' e^{i w2 t}` (docs/physics.md §3, §5) by a
 //! least-squares fit of both angular velocities; the curve is named from
 //! their signs (same sign: epitrochoid, opposite: hypotrochoid).
 
@@ -188,7 +188,7 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
     );
     let _ = writeln!(
         md,
-        "| curve from the signs | {} (w1 w2 {} 0) | epitrochoid if same sign, hypotrochoid if opposite (PHYSICS.md §3; the caption's naming is not used) |",
+        "| curve from the signs | {} (w1 w2 {} 0) | epitrochoid if same sign, hypotrochoid if opposite (docs/physics.md §3; the caption's naming is not used) |",
         f.kind.name(),
         if f.w1 * f.w2 > 0.0 { ">" } else { "<" }
     );

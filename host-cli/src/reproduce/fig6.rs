@@ -1,5 +1,5 @@
 //! Fig. 6: migration direction against `p = (1 + D/d) / (1 + M/m)`
-//! (PHYSICS.md §3) at A = 1.8 cm, R = 6.9 cm, about 70 % coverage: per p
+//! (docs/physics.md §3) at A = 1.8 cm, R = 6.9 cm, about 70 % coverage: per p
 //! an ensemble of runs, each run's radial drift velocity the slope of a
 //! straight line through `|r_intruder - r_cm|(t)` after the first period;
 //! the ensemble mean with its 95 % t interval; its sign against

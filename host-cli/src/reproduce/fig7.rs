@@ -3,7 +3,7 @@
 //! `fig7`): an intruder with p > 1 started near the centre and one with
 //! p < 1 started near the border. Radial trajectories `|r_i - r_cm| / d`,
 //! their mean, a straight line for the outward mean and
-//! `r0 / sqrt(1 - beta t)` for the inward mean (PHYSICS.md §3: `beta < 0`).
+//! `r0 / sqrt(1 - beta t)` for the inward mean (docs/physics.md §3: `beta < 0`).
 //!
 //! Confidence intervals come from the ensemble: the outward speed's from
 //! the runs' own slopes (t interval), the inward beta's from a jackknife

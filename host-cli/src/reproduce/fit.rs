@@ -275,7 +275,7 @@ pub fn inverse_sqrt(ts: &[f64], rs: &[f64], sigma: Option<&[f64]>) -> Option<Inv
 }
 
 /// Which roulette a two-circle path is, from the signs of its angular
-/// velocities (PHYSICS.md §3, §5).
+/// velocities (docs/physics.md §3, §5).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Roulette {
     /// `w1 w2 > 0`.
