@@ -105,7 +105,7 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
     let periods = results.first().map_or(0.0, |r| r.job.periods);
     let _ = writeln!(
         md,
-        "Set-up: preset `fig7` (N = 185, R = 17 d, A = 1 cm, T = 1 s, eps = 0.96), {} per case ({periods} periods each; the paper: 60 runs), seeds base + index. Outward: D = 2 d, M = m (p = 1.5) from r0 = d. Inward: D = 2 d, M = 6 m (p = 0.43) from r0 = R - D - 0.1 d. Distances are |r_i - r_cm| in units of d; fits use t ≥ 1 period (the cluster first settles from the lattice). {}.\n",
+        "Set-up: preset `fig7` (N = 185, R = 17 d, A = 1 cm, T = 1 s, eps = 0.96), {} per case ({periods} periods each; the paper: 60 runs), seeds base + index. Outward: D = 2 d, M = m (p = 1.5) from r0 = d. Inward: D = 2 d, M = 6 m (p = 0.43) from r0 = R - D - 0.1 d. Assumed, not in the paper: the bead size and mass (d = 0.3 cm, m = 0.39 g, those of Fig. 1) and both intruders' D and M (the paper gives only p > 1 and p < 1). Distances are |r_i - r_cm| in units of d; fits use t ≥ 1 period (the cluster first settles from the lattice). {}.\n",
         count(runs, "run"),
         sizes.describe()
     );

@@ -33,7 +33,7 @@ pub const PRESETS: &[PresetInfo] = &[
     },
     PresetInfo {
         name: "fig7",
-        summary: "paper Fig. 7: N = 185, R = 17 d, A = 1 cm, T = 1 s, eps = 0.96, intruder D = 2 d, M = m (p = 1.5 > 1: migrates outward) near the centre",
+        summary: "paper Fig. 7: N = 185, R = 17 d, A = 1 cm, T = 1 s, eps = 0.96 (from its caption); assumed, not in the paper: d = 0.3 cm, m = 0.39 g (the Fig. 1 beads) and the intruder D = 2 d, M = m (p = 1.5 > 1: migrates outward) near the centre",
     },
 ];
 
