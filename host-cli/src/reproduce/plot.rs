@@ -374,3 +374,22 @@ pub fn circle(r: f64) -> Vec<(f64, f64)> {
         })
         .collect()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::tick_format;
+
+    #[test]
+    fn tick_labels_carry_only_the_decimals_the_spacing_needs() {
+        let f = tick_format(0.0, 160.0);
+        assert_eq!(
+            (f(20.0), f(140.0), f(-0.0)),
+            ("20".into(), "140".into(), "0".into())
+        );
+        let g = tick_format(0.0, 1.2);
+        assert_eq!(
+            (g(0.2), g(1.0), g(0.30000000000000004)),
+            ("0.2".into(), "1".into(), "0.3".into())
+        );
+    }
+}

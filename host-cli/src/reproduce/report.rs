@@ -126,3 +126,20 @@ pub fn window_circular(ts: &[f64], angles_deg: &[f64], from: f64) -> (f64, f64) 
     }
     (s.atan2(c).to_degrees(), (c * c + s * s).sqrt() / n)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn table_cells_escape_the_pipe() {
+        let t = table(&["|a1| (cm)"], &[vec!["|x|".into()]]);
+        assert_eq!(t, "| \\|a1\\| (cm) |\n|---|\n| \\|x\\| |\n");
+    }
+
+    #[test]
+    fn counts_agree_with_their_noun() {
+        assert_eq!(count(1, "run"), "1 run");
+        assert_eq!(count(3, "run"), "3 runs");
+    }
+}

@@ -86,7 +86,7 @@ fn write_whole(path: &Path, text: &str) -> Result<(), CliError> {
 pub fn command(args: ValidateArgs) -> Result<(), CliError> {
     let scenario = scenario(&args)?;
     if let Some(rel) = args.resolve
-        && !(rel > 0.0 && rel < 1.0)
+        && (rel.is_nan() || rel <= 0.0 || rel >= 1.0)
     {
         return Err(CliError::bad_input(format!(
             "--resolve: a relative difference in (0, 1), got {rel}"

@@ -25,7 +25,7 @@ pub fn detectable(d: &Difference) -> f64 {
 /// pilot of `seeds` (at least `seeds`; `None` for a zero mean).
 pub fn seeds_needed(d: &Difference, mean: f64, seeds: usize, rel: f64) -> Option<usize> {
     let target = rel * mean.abs();
-    if !(target > 0.0) {
+    if target.is_nan() || target <= 0.0 {
         return None;
     }
     let ratio = detectable(d) / target;

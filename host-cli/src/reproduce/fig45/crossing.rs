@@ -177,26 +177,29 @@ mod tests {
         }
     }
 
-    /// A noisy linear w_s(N) with one point near zero flipping sign: the
-    /// line through the bracketing runs still finds the true zero.
+    /// A noisy linear w_s(N) with one point far above the zero dipping
+    /// below it: the first sign change of the means is at that point, the
+    /// downward crossing is still found at the true zero.
     #[test]
     fn measured_crossing_survives_a_noisy_point() {
-        let truth = |n: f64| 0.02 * (110.0 - n);
-        let noise = [0.05, -0.04, 0.03];
+        let truth = |n: f64| 0.02 * (115.0 - n);
+        let noise = [0.05, -0.04, 0.03, -0.02];
         let pts: Vec<(usize, Vec<f64>)> = (6..=16)
             .map(|k| {
                 let n = 10 * k;
                 let mut v: Vec<f64> = noise.iter().map(|e| truth(n as f64) + e).collect();
-                if n == 100 {
-                    v.iter_mut().for_each(|x| *x -= 0.25);
+                if n == 70 {
+                    v.iter_mut().for_each(|x| *x -= 1.2);
                 }
                 (n, v)
             })
             .collect();
         let m = measured_down(&pts).unwrap();
-        assert!(m.raw.len() >= 2, "{m:?}");
+        assert_eq!(m.raw.len(), 3, "{m:?}");
+        assert!((m.raw[0].0 - 65.0).abs() < 5.0, "{m:?}");
+        assert_eq!(m.window, vec![100, 110, 120, 130]);
         assert!(
-            (m.n - 110.0).abs() < m.half_width && m.half_width < 15.0,
+            (m.n - 115.0).abs() < m.half_width && m.half_width < 5.0,
             "{m:?}"
         );
     }

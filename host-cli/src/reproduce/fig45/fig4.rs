@@ -101,9 +101,9 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
         .collect();
     let mut e = Chart::new("Fig. 4: E_CM against N", "N", "E_CM (erg)");
     let mut v = Chart::new(
-        "Fig. 4: radial speed relative to the CM",
+        "Fig. 4: radial velocities relative to the CM and of the CM",
         "N",
-        "<|v_r'|> (cm/s)",
+        "velocity (cm/s)",
     );
     let mut c = Chart::new(
         "Fig. 4: radial velocities about the plate centre",
@@ -126,7 +126,7 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
         );
         v.add(
             Series::new(
-                &format!("A = {a} cm"),
+                &format!("<|v_r'|>, A = {a} cm"),
                 at(&|p| p.v_rel.0),
                 PALETTE[k],
                 Style::Markers(4),
@@ -135,8 +135,14 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
             .positive(),
         );
         v.add(Series::new(
-            &format!("{STILL} A w, A = {a} cm"),
-            vec![(0.0, STILL * a * w), (nmax, STILL * a * w)],
+            &format!("CM radial RMS, A = {a} cm"),
+            at(&|p| p.v_cm_r.0),
+            PALETTE[k],
+            Style::Line(2),
+        ));
+        v.add(Series::new(
+            &format!("{} A w, A = {a} cm", STILL[0]),
+            vec![(0.0, STILL[0] * a * w), (nmax, STILL[0] * a * w)],
             PALETTE[k],
             Style::Dashed,
         ));
@@ -150,12 +156,6 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
             .with_errors(ci(&|p| p.v_r_abs.1))
             .positive(),
         );
-        c.add(Series::new(
-            &format!("CM radial RMS, A = {a} cm"),
-            at(&|p| p.v_cm_r.0),
-            PALETTE[k],
-            Style::Line(2),
-        ));
         c.add(
             Series::new(
                 &format!("<v_r> (signed), A = {a} cm"),
@@ -191,7 +191,7 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
     );
     let _ = writeln!(
         md,
-        "![E_CM against N, three amplitudes, with the compact-disk curve](fig4/repro-fig4-ecm.png) ![radial speed relative to the CM against N](fig4/repro-fig4-vrel.png) ![radial velocities about the plate centre against N](fig4/repro-fig4-vr.png)\n"
+        "![E_CM against N, three amplitudes, with the compact-disk curve](fig4/repro-fig4-ecm.png) ![radial speed of the beads relative to the CM and the CM radial velocity against N](fig4/repro-fig4-vrel.png) ![radial velocities about the plate centre against N](fig4/repro-fig4-vr.png)\n"
     );
     let mut cells = Vec::new();
     for p in &pts {
@@ -231,19 +231,39 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
         &cells,
     );
     let locked: Vec<Option<usize>> = AMPLITUDES.iter().map(|a| critical(&pts, *a)).collect();
-    let still: Vec<Option<usize>> = AMPLITUDES
+    let cm_still = |fraction: f64| -> Vec<Option<usize>> {
+        AMPLITUDES
+            .iter()
+            .map(|a| critical_still(&pts, *a, w, fraction, |p| p.v_cm_r.0))
+            .collect()
+    };
+    let bead_still: Vec<Option<usize>> = AMPLITUDES
         .iter()
-        .map(|a| critical_still(&pts, *a, w))
+        .map(|a| critical_still(&pts, *a, w, STILL[0], |p| p.v_rel.0))
         .collect();
+    // The smallest `<|v_r'|> / (A w)` anywhere in the sweep.
+    let rel_min = pts
+        .iter()
+        .map(|p| p.v_rel.0 / (p.a * w))
+        .fold(f64::MAX, f64::min);
     let _ = writeln!(
         md,
         "\nN_c, two criteria (the smallest swept N from which on the criterion holds at every larger swept N):\n"
     );
+    for fraction in STILL {
+        let nc = cm_still(fraction);
+        let _ = writeln!(
+            md,
+            "- The paper's, the CM's radial velocity to zero (\"its CM gains no radial velocity\"): its RMS below {fraction} A w (a threshold we choose: it falls steadily with N and is nowhere exactly zero). {}. {}.",
+            per_amplitude(&nc),
+            trend(&nc)
+        );
+    }
     let _ = writeln!(
         md,
-        "- The paper's, radial velocity to zero: `<|v_r'|>` < {STILL} A w (a threshold we choose: the speed falls steadily with N and is nowhere exactly zero). {}. {}.",
-        per_amplitude(&still),
-        trend(&still)
+        "- The beads' radial speed relative to the CM, `<|v_r'|>`, never goes to zero: it is at least {rel_min:.2} A w everywhere in the sweep, so it never falls below {} A w ({}): the cluster is never rigid.",
+        STILL[0],
+        per_amplitude(&bead_still)
     );
     let _ = writeln!(
         md,
@@ -257,6 +277,11 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
         .fold((f64::MAX, f64::MIN), |(l, h), &x| (l.min(x), h.max(x)));
     let (rlo, rhi) = pts
         .iter()
+        .map(|p| p.e_cm.0 / e_ring(p))
+        .fold((f64::MAX, f64::MIN), |(l, h), x| (l.min(x), h.max(x)));
+    let (llo, lhi) = pts
+        .iter()
+        .filter(|p| critical(&pts, p.a).is_some_and(|nc| p.n >= nc))
         .map(|p| p.e_cm.0 / e_ring(p))
         .fold((f64::MAX, f64::MIN), |(l, h), x| (l.min(x), h.max(x)));
     let inside = pts
@@ -273,7 +298,7 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
         .count();
     let _ = writeln!(
         md,
-        "\nE_CM against the paper's ½ N m (R - rho)² w²: **disagrees**. The ratio is {lo:.2} to {hi:.2} over the whole sweep ({below} of {} points below the formula beyond their interval, {above} above), at every N, collective or not. The formula assumes a compact disk of radius rho pressed to the rim, its CM at R - rho; the simulated cluster is not one: r_cm is below R - rho at {inside} of {} points. With the measured r_cm in place of R - rho, ½ N m r_cm² w² gives {rlo:.2} to {rhi:.2} of E_CM (column `E_CM / ½Nm r_cm² w²`).",
+        "\nE_CM against the paper's ½ N m (R - rho)² w²: **disagrees**. The ratio is {lo:.2} to {hi:.2} over the whole sweep ({below} of {} points below the formula beyond their interval, {above} above), at every N, collective or not. The formula assumes a compact disk of radius rho pressed to the rim, its CM at R - rho; the simulated cluster is not one: r_cm is below R - rho at {inside} of {} points. With the measured r_cm in place of R - rho, E_CM is {rlo:.2} to {rhi:.2} times ½ N m r_cm² w² over the sweep and {llo:.2} to {lhi:.2} times it at the phase-locked points (column `E_CM / ½Nm r_cm² w²`): above N_c the CM circles at the drive's w on a circle of radius r_cm < R - rho.",
         pts.len(),
         pts.len()
     );

@@ -18,6 +18,10 @@ use std::path::Path;
 /// about `mu_eff`.
 pub const AT_THRESHOLD_DEG: f64 = 150.0;
 
+/// The sensitivity fit uses only `N >= FAR_N`, where Eq. (4) is below
+/// 131° at every amplitude of the sweep.
+pub const FAR_N: usize = 100;
+
 /// Least squares of `c1`, `c2` over `fit`, `theta` from Eq. (4) or measured.
 fn fit_c(fit: &[&Point], d: f64, r: f64, w: f64, measured: bool) -> Option<Nonlinear> {
     if fit.len() < 3 {
@@ -66,6 +70,10 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
         fit_c(&fit_pts, d, r, w, false),
         fit_c(&fit_pts, d, r, w, true),
     );
+    // The same fit without the points nearest Eq. (4)'s threshold: how much
+    // the constants depend on them.
+    let far: Vec<&Point> = fit_pts.iter().copied().filter(|p| p.n >= FAR_N).collect();
+    let own_far = fit_c(&far, d, r, w, false);
     let rows: Vec<Vec<f64>> = pts
         .iter()
         .map(|p| {
@@ -196,7 +204,7 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
         &cells,
     );
     md += &theta_verdict(&pts, d, r, &collective);
-    md += &fit_section(&fit_pts, at_threshold, &own, &own_measured);
+    md += &fit_section(&fit_pts, at_threshold, &own, &own_measured, &own_far);
     md += &crossing_section(&pts, d, r, w);
     Ok(md)
 }
@@ -206,6 +214,7 @@ fn theta_verdict(pts: &[Point], d: f64, r: f64, collective: &dyn Fn(&Point) -> b
     let mut md = String::from("\n### theta against Eq. (4)\n\n");
     let mut off = 0;
     let mut both = 0;
+    let (mut flat, mut steep, mut worst) = (0.0f64, f64::MAX, 0.0f64);
     for a in AMPLITUDES {
         let mine: Vec<(&Point, f64)> = pts
             .iter()
@@ -222,6 +231,14 @@ fn theta_verdict(pts: &[Point], d: f64, r: f64, collective: &dyn Fn(&Point) -> b
             .iter()
             .filter(|(p, t)| (p.theta.0 - t).abs() > p.theta.1)
             .count();
+        worst = mine
+            .iter()
+            .map(|(p, t)| (p.theta.0 - t).abs())
+            .fold(worst, f64::max);
+        flat = flat.max(mhi - mlo);
+        if !mine.is_empty() {
+            steep = steep.min(ehi - elo);
+        }
         both += mine.len();
         if locked.is_empty() {
             let _ = writeln!(md, "- A = {a} cm: no phase-locked point.");
@@ -244,13 +261,12 @@ fn theta_verdict(pts: &[Point], d: f64, r: f64, collective: &dyn Fn(&Point) -> b
     }
     let _ = writeln!(
         md,
-        "\nVerdict: **{}**. The measured lag {} while Eq. (4) sweeps from near 180° at its threshold down to its large-N values; {off} of {both} points where both exist differ by more than the measured interval.",
+        "\nVerdict: **{}**. The measured lag changes by at most {flat:.0}° over the whole phase-locked range of an amplitude, while Eq. (4) falls by {steep:.0}° or more over the part of it where it has a solution, from near 180° at its threshold; the two cross once, at large N. {off} of {both} points where both exist differ by more than the measured interval, by up to {worst:.0}°.",
         if both > 0 && 2 * off > both {
             "disagrees"
         } else {
             "agrees at most points"
-        },
-        "stays within the span above at every amplitude"
+        }
     );
     md
 }
@@ -261,6 +277,7 @@ fn fit_section(
     at_threshold: usize,
     own: &Option<Nonlinear>,
     own_measured: &Option<Nonlinear>,
+    own_far: &Option<Nonlinear>,
 ) -> String {
     let mut md = String::from("\n### c1, c2 of Eq. (5)\n\n");
     let _ = writeln!(
@@ -273,9 +290,11 @@ fn fit_section(
         md,
         "| fit | c1 | c2 | RMS residual (1/s) |\n|---|---|---|---|\n| paper | 0.228 | 0.024 | - |"
     );
+    let far_name = format!("ours, theta from Eq. (4), N >= {FAR_N} only");
     for (name, f) in [
         ("ours, theta from Eq. (4)", own),
         ("ours, measured theta", own_measured),
+        (far_name.as_str(), own_far),
     ] {
         match f {
             Some(f) => {

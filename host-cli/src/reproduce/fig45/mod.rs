@@ -33,9 +33,10 @@ pub const PAPER_C: (f64, f64) = (0.228, 0.024);
 /// Resultant length of `e^{i theta}` above which the cluster is
 /// phase-locked to the drive (the collective state).
 pub const LOCKED: f64 = 0.9;
-/// `<|v_r'|>` (radial speed relative to the CM) below this fraction of the
-/// drive speed `A w` counts as "goes to zero" for the paper's criterion.
-pub const STILL: f64 = 0.05;
+/// The CM's radial velocity (RMS) below these fractions of the drive
+/// speed `A w` counts as "goes to zero" for the paper's criterion (two
+/// thresholds, to show how much N_c depends on the choice).
+pub const STILL: [f64; 2] = [0.05, 0.1];
 
 fn n_values(sizes: &Sizes) -> Vec<usize> {
     if sizes.quick {
@@ -204,14 +205,20 @@ pub fn critical(points: &[Point], a: f64) -> Option<usize> {
     nc
 }
 
-/// N_c per amplitude by the paper's criterion, `<v_r>` going to zero: the
-/// smallest swept N from which on the radial speed relative to the CM
-/// stays below `STILL A w`.
-pub fn critical_still(points: &[Point], a: f64, w: f64) -> Option<usize> {
+/// N_c per amplitude by the paper's criterion, the radial velocity going
+/// to zero: the smallest swept N from which on `speed(point)` stays below
+/// `fraction A w`.
+pub fn critical_still(
+    points: &[Point],
+    a: f64,
+    w: f64,
+    fraction: f64,
+    speed: impl Fn(&Point) -> f64,
+) -> Option<usize> {
     let mine: Vec<&Point> = points.iter().filter(|p| p.a == a).collect();
     let mut nc = None;
     for p in mine.iter().rev() {
-        if p.v_rel.0 < STILL * a * w {
+        if speed(p) < fraction * a * w {
             nc = Some(p.n)
         } else {
             break;
