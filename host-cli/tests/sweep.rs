@@ -355,3 +355,17 @@ fn bad_input_is_one_line_and_exit_2() {
         assert!(!Path::new(o).exists(), "{args:?} wrote output");
     }
 }
+
+#[test]
+fn help_states_each_default_once() {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_swirl"))
+        .args(["sweep", "--help"])
+        .output()
+        .unwrap();
+    let help = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        help.contains("--grid") && help.contains("[default: all cores]"),
+        "{help}"
+    );
+    assert!(!help.contains("[default: 0]"), "{help}");
+}

@@ -49,7 +49,7 @@ pub struct SweepArgs {
     #[arg(long, value_name = "K/N")]
     pub shard: Option<String>,
     /// Worker threads [default: all cores].
-    #[arg(long, value_name = "J", default_value_t = 0)]
+    #[arg(long, value_name = "J", default_value_t = 0, hide_default_value = true)]
     pub jobs: usize,
     /// Replace a previous sweep's output directory.
     #[arg(long)]
