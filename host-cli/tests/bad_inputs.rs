@@ -1,7 +1,7 @@
 //! The bad-input catalogue: every way a `swirl run` can be handed bad
 //! input, each refused before any work with one line naming what is wrong,
-//! exit code 2, and nothing left behind (no output directory, no
-//! checkpoint, no temporary file). Plus the runaway guard: a time step too
+//! exit code 2, and nothing left behind (no run directory, no checkpoint,
+//! no temporary file). Plus the runaway guard: a time step too
 //! large for the forces stops the run (exit 1) with a hint to make it
 //! smaller.
 
@@ -259,21 +259,45 @@ const CASES: &[Case] = &[
     },
     Case {
         name: "checkpoint every 0 steps",
-        input: Input::Append(STEEL),
-        args: &["--checkpoint-every", "0"],
-        message: "--checkpoint-every 0: must be at least 1 step",
+        input: Input::Args,
+        args: &["--preset", "fig45", "--checkpoint-every", "0steps"],
+        message: "invalid value '0steps' for '--checkpoint-every <P>'",
     },
     Case {
-        name: "checkpoint and dump",
-        input: Input::Append(STEEL),
-        args: &["--checkpoint-every", "10", "--dump-every", "0.1"],
-        message: "--dump-every cannot be combined with --checkpoint-every or --resume",
+        name: "checkpoint every negative periods",
+        input: Input::Args,
+        args: &["--preset", "fig45", "--checkpoint-every=-0.5"],
+        message: "give positive drive periods (0.5) or steps (5000steps)",
+    },
+    Case {
+        name: "resume with a new dump",
+        input: Input::Args,
+        args: &["--resume", "{ckpt}", "--dump-every", "0.1"],
+        message: "the argument '--resume <DIR>' cannot be used with '--dump-every <P>'",
     },
     Case {
         name: "resume with a scenario",
         input: Input::Args,
         args: &["--resume", "{ckpt}", "--preset", "fig45"],
-        message: "the argument '--resume <FILE>' cannot be used with '--preset <NAME>'",
+        message: "the argument '--resume <DIR>' cannot be used with '--preset <NAME>'",
+    },
+    Case {
+        name: "resume to before its state",
+        input: Input::Args,
+        args: &["--resume", "{ckpt}", "--periods", "0.001"],
+        message: "the run is already at",
+    },
+    Case {
+        name: "absurd length",
+        input: Input::Args,
+        args: &["--preset", "fig1", "--periods", "1e12"],
+        message: "years at ~20 ns per bead-step",
+    },
+    Case {
+        name: "no scenario",
+        input: Input::Args,
+        args: &[],
+        message: "give a scenario FILE or --preset NAME (list them: swirl presets)",
     },
 ];
 
@@ -303,7 +327,7 @@ fn checkpoints(dir: &Path) {
         "--periods",
         "0.05",
         "--checkpoint-every",
-        "300",
+        "300steps",
         "--out",
         "made",
         "-q",
@@ -312,9 +336,9 @@ fn checkpoints(dir: &Path) {
     .to_vec();
     let (code, err) = swirl(dir, &args);
     assert_eq!(code, 0, "{err}");
-    let good = std::fs::read(dir.join("made.checkpoint")).unwrap();
+    let good = std::fs::read(dir.join("made/checkpoint.bin")).unwrap();
     std::fs::remove_dir_all(dir.join("made")).unwrap();
-    std::fs::rename(dir.join("made.checkpoint"), dir.join("good.checkpoint")).unwrap();
+    std::fs::write(dir.join("good.checkpoint"), &good).unwrap();
     std::fs::write(dir.join("trunc.checkpoint"), &good[..good.len() / 2]).unwrap();
     let mut bad = good.clone();
     bad[good.len() / 3] ^= 0x20;
@@ -373,7 +397,7 @@ fn every_bad_input_is_refused_with_its_message_and_nothing_written() {
                 other => other.to_owned(),
             });
         }
-        if !args.iter().any(|a| a == "--out") {
+        if !args.iter().any(|a| a == "--out" || a == "--resume") {
             args.extend(["--out".into(), "out".into()]);
         }
         args.push("-q".into());
@@ -432,7 +456,7 @@ fn a_runaway_stops_the_run_and_asks_for_a_smaller_time_step() {
         "--periods",
         "2",
         "--checkpoint-every",
-        "5",
+        "5steps",
         "--out",
         "out",
         "-q",
@@ -447,9 +471,8 @@ fn a_runaway_stops_the_run_and_asks_for_a_smaller_time_step() {
     );
     assert!(err.contains("try a smaller time step"), "{err}");
     assert!(err.contains("steps_per_contact"), "{err}");
-    assert!(!dir.join("out").exists());
-    // The checkpoints taken before the blow-up stay (resumable, finite).
-    let c = Checkpoint::load(&dir.join("out.checkpoint")).unwrap();
-    assert!(!c.samples.is_empty());
+    // The run directory it created is gone, checkpoints and all (resuming
+    // would blow up the same way).
+    assert!(listing(&dir).is_empty(), "{:?}", listing(&dir));
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -396,7 +396,7 @@ fn every_key_is_documented() {
 }
 
 #[test]
-fn the_closing_report_lists_the_dump_and_keeps_it_when_run_longer() {
+fn the_closing_report_lists_every_file_and_how_to_run_longer() {
     let dir = scratch("dump-report");
     let args = [
         "run",
@@ -411,17 +411,39 @@ fn the_closing_report_lists_the_dump_and_keeps_it_when_run_longer() {
     assert!(o.status.success(), "{}", stderr(&o));
     let report = stdout(&o);
     let outputs = report.lines().find(|l| l.starts_with("outputs:")).unwrap();
-    assert!(outputs.contains("trajectory.xyz"), "{report}");
+    for f in [
+        "timeseries.csv",
+        "summary.json",
+        "scenario.toml",
+        "checkpoint.bin",
+        "trajectory.xyz",
+    ] {
+        assert!(outputs.contains(f), "{report}");
+        assert!(dir.join("out/fig7").join(f).is_file(), "{f}");
+    }
     let longer = report
         .lines()
         .find(|l| l.starts_with("run longer:"))
         .unwrap();
-    assert!(longer.contains("--dump-every 0.05"), "{report}");
-    assert!(dir.join("out/fig7/trajectory.xyz").is_file());
+    assert_eq!(
+        longer,
+        "run longer: swirl run --resume out/fig7 --periods 1"
+    );
     let o = swirl(&dir, &[&args[..], &["--out", "plain"]].concat());
     let report = stdout(&o);
     assert!(!report.contains("trajectory.xyz"), "{report}");
-    assert!(!report.contains("--dump-every"), "{report}");
+    // --json: one object with the summary's fields and the files.
+    let o = swirl(&dir, &[&args[..], &["--out", "json", "--json"]].concat());
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let summary: serde_json::Value =
+        serde_json::from_str(&fs::read_to_string(dir.join("json/summary.json")).unwrap()).unwrap();
+    for (k, x) in summary.as_object().unwrap() {
+        assert_eq!(&v[k], x, "{k}");
+    }
+    assert_eq!(v["directory"], "json");
+    assert_eq!(v["run_longer"], "swirl run --resume json --periods 1");
+    assert_eq!(v["files"].as_array().unwrap().len(), 4);
 }
 
 #[test]

@@ -4,18 +4,23 @@
 //! Exit codes: 0 success, 1 runtime failure (a step error, an output that
 //! could not be written), 2 bad input (arguments, scenario, output path).
 //!
-//! - `run`: `swirl run`, from its arguments to the outputs.
+//! - `args`: `swirl run`'s flags and the scenario table they make.
+//! - `run`: `swirl run`, from its arguments to the run directory.
+//! - `signals`: SIGINT/SIGTERM stop a run with its checkpoint.
 //! - `report`: `summary.json`'s contents and the closing report.
 //! - `presets`: `swirl presets`.
 //! - [`progress`]: the stderr progress bar.
 
+mod args;
 mod presets;
 pub mod progress;
 mod report;
 mod run;
+mod signals;
 
+pub use args::{Interval, RunArgs};
 pub use presets::{PresetsArgs, presets};
-pub use run::{RunArgs, run};
+pub use run::run;
 
 use crate::scenario::ScenarioError;
 use clap::error::ErrorKind;

@@ -1,29 +1,32 @@
 //! The end of a run: the contents of `summary.json`, and the closing
-//! report on stdout with the command that runs it longer.
+//! report on stdout (text or `--json`) with the command that runs it
+//! longer.
 
 use super::CliError;
-use super::run::{Origin, RunArgs};
+use super::args::Origin;
+use crate::run::Simulation;
+use crate::run::checkpoint;
 use crate::run::dump::TRAJECTORY;
-use crate::run::output::{self, Summary};
-use crate::run::{Sample, Simulation};
+use crate::run::output::{self, MeanSums, Summary};
 use crate::scenario::Scenario;
+use serde::Serialize;
 use std::fmt::Write as _;
 use std::path::Path;
 
 /// `summary.json` of a run of `scenario` that ended in `sim` after
-/// `samples`, `wall` seconds of stepping.
+/// the samples summed in `sums`, `wall` seconds of stepping.
 pub(super) fn summary(
     scenario: &Scenario,
     origin: &Origin,
     sim: &dyn Simulation,
-    samples: &[Sample],
+    sums: &MeanSums,
     wall: f64,
 ) -> Result<Summary, CliError> {
     let from = scenario.average_from();
-    let means = output::means(samples, from)
+    let means = sums
+        .means()
         .ok_or_else(|| CliError::failure(format!("no sample after average_from = {from}")))?;
     let resolved = sim.resolved();
-    let (first, last) = (samples.first(), samples.last());
     let (d, m) = (scenario.bead_radius, scenario.bead_mass);
     let (preset, file) = origin.preset_and_file();
     Ok(Summary {
@@ -44,7 +47,7 @@ pub(super) fn summary(
         sim_time_s: sim.time(),
         wall_time_s: wall,
         ns_per_bead_step: wall * 1e9 / (sim.steps() as f64 * sim.len() as f64),
-        samples: samples.len(),
+        samples: sums.samples,
         average_from_s: from,
         r_cm: means.r_cm,
         theta_deg: means.theta_deg,
@@ -54,35 +57,56 @@ pub(super) fn summary(
         v_r_mean: means.v_r_mean,
         kinetic_energy: means.kinetic_energy,
         p_intruder: scenario.intruders.iter().map(|b| b.p(d, m)).collect(),
-        r_intruder_initial: first.map(|s| s.intruders.clone()).unwrap_or_default(),
-        r_intruder_final: last.map(|s| s.intruders.clone()).unwrap_or_default(),
+        r_intruder_initial: sums.first_intruders.clone(),
+        r_intruder_final: sums.last_intruders.clone(),
         state_digest: format!("{:016x}", sim.state_digest()),
     })
 }
 
-/// The command that runs the same scenario for `periods` periods.
-pub(super) fn longer_command(args: &RunArgs, origin: &Origin, periods: f64, out: &Path) -> String {
-    let mut cmd = format!("swirl run {}", origin.argument());
-    for s in &args.set {
-        let _ = write!(cmd, " --set '{s}'");
+/// The command that extends the run in `dir` to `periods` periods.
+pub(super) fn longer_command(dir: &Path, periods: f64) -> String {
+    format!("swirl run --resume {} --periods {periods}", dir.display())
+}
+
+/// The files of a run directory.
+fn files(dumped: bool) -> Vec<&'static str> {
+    let mut files = vec![
+        output::TIMESERIES,
+        output::SUMMARY,
+        output::SCENARIO,
+        checkpoint::FILE,
+    ];
+    if dumped {
+        files.push(TRAJECTORY);
     }
-    if let Some(s) = &args.scalar {
-        let _ = write!(cmd, " --scalar {s}");
+    files
+}
+
+/// The closing report as one JSON object: `summary.json`'s fields, then
+/// `directory`, `files` and `run_longer`.
+pub(super) fn json_report(
+    s: &Summary,
+    dir: &Path,
+    dumped: bool,
+    longer: &str,
+) -> Result<String, CliError> {
+    #[derive(Serialize)]
+    struct Report<'a> {
+        #[serde(flatten)]
+        summary: &'a Summary,
+        directory: String,
+        files: Vec<&'static str>,
+        run_longer: &'a str,
     }
-    if let Some(s) = args.seed {
-        let _ = write!(cmd, " --seed {s}");
-    }
-    if let Some(s) = args.sample_every {
-        let _ = write!(cmd, " --sample-every {s}");
-    }
-    if let Some(p) = args.dump_every {
-        let _ = write!(cmd, " --dump-every {p}");
-    }
-    if let Some(k) = args.checkpoint_every {
-        let _ = write!(cmd, " --checkpoint-every {k}");
-    }
-    let _ = write!(cmd, " --periods {periods} --out {}", out.display());
-    cmd
+    let report = Report {
+        summary: s,
+        directory: dir.display().to_string(),
+        files: files(dumped),
+        run_longer: longer,
+    };
+    serde_json::to_string(&report)
+        .map(|j| format!("{j}\n"))
+        .map_err(|e| CliError::failure(format!("cannot encode the report: {e}")))
 }
 
 /// The closing report of a run; `dumped`: `trajectory.xyz` was written.
@@ -123,11 +147,12 @@ pub(super) fn closing_report(
             b.p(scenario.bead_radius, scenario.bead_mass)
         );
     }
-    let mut files = vec![output::TIMESERIES, output::SUMMARY, output::SCENARIO];
-    if dumped {
-        files.push(TRAJECTORY);
-    }
-    let _ = writeln!(t, "outputs: {} ({})", dir.display(), files.join(", "));
+    let _ = writeln!(
+        t,
+        "outputs: {} ({})",
+        dir.display(),
+        files(dumped).join(", ")
+    );
     let _ = writeln!(t, "run longer: {longer}");
     t
 }

@@ -1,389 +1,303 @@
 //! `swirl run`: from the arguments to a checked [`Job`], a world, the
-//! stepping (plain, checkpointed or dumping) and the outputs.
+//! stepping with the run directory written as it goes, and the closing
+//! report.
+//!
+//! A fresh run creates its directory at once and writes `scenario.toml`,
+//! then `timeseries.csv` and `trajectory.xyz` as it goes, its checkpoint
+//! at every interval, at the end and on SIGINT/SIGTERM, and
+//! `summary.json` when it finishes (its absence marks a run that has not).
+//! A run that fails removes the directory it created; an interrupted one
+//! keeps it, complete up to its checkpoint, for `--resume`.
 
+use super::args::{Origin, RunArgs, resumed_origin, resumed_scenario, scenario_table};
 use super::progress::Progress;
-use super::report::{closing_report, longer_command, summary};
-use super::{CliError, presets::unknown_preset, print};
+use super::report::{closing_report, json_report, longer_command, summary};
+use super::signals::Signals;
+use super::{CliError, print};
 use crate::run::checkpoint::{self, Checkpoint};
-use crate::run::driver::Collect;
-use crate::run::output::{self, Summary};
-use crate::run::staging::{Staging, check_target};
-use crate::run::{Hooks, Plan, Sample, Simulation, build, drive, dump, world};
-use crate::scenario::{Scenario, ScenarioError, apply_override, parse_table};
-use clap::Args;
-use std::io;
-use std::path::{Path, PathBuf};
+use crate::run::dump::dump_steps;
+use crate::run::output::{self, read_timeseries};
+use crate::run::record::Recorder;
+use crate::run::staging::check_target;
+use crate::run::{Ended, Plan, Schedule, Simulation, build, drive, world};
+use crate::scenario::Scenario;
+use std::fs;
+use std::path::PathBuf;
 use std::time::Instant;
-use toml::{Table, Value};
 
-/// `swirl run (FILE | --preset NAME) [options]`.
-#[derive(Args, Debug, Clone)]
-pub struct RunArgs {
-    /// Scenario TOML file (see docs/scenario.md).
-    #[arg(required_unless_present_any = ["preset", "resume"], conflicts_with = "preset")]
-    pub file: Option<PathBuf>,
-    /// Run a built-in scenario (list them: swirl presets).
-    #[arg(long, value_name = "NAME")]
-    pub preset: Option<String>,
-    /// Override a scenario key, TOML value syntax: --set eps=0.9 --set N=200
-    /// --set 'intruder[0].M=2.0'. Repeatable; applied in order.
-    #[arg(long = "set", value_name = "KEY=VALUE")]
-    pub set: Vec<String>,
-    /// Kernel scalar type (the `scalar` key).
-    #[arg(long, value_parser = ["f32", "f64", "fixed"])]
-    pub scalar: Option<String>,
-    /// Run length in drive periods (the `periods` key).
-    #[arg(long, value_name = "P", allow_negative_numbers = true)]
-    pub periods: Option<f64>,
-    /// Placement seed (the `seed` key).
-    #[arg(long, value_name = "S")]
-    pub seed: Option<u64>,
-    /// Sampling interval in drive periods (the `sample_every` key).
-    #[arg(long, value_name = "PERIODS", allow_negative_numbers = true)]
-    pub sample_every: Option<f64>,
-    /// Start of the time means, in the scenario's time unit (the
-    /// `average_from` key; default: half the run).
-    #[arg(long, value_name = "T", allow_negative_numbers = true)]
-    pub average_from: Option<f64>,
-    /// Output directory [default: out/<preset or file stem>].
-    #[arg(long, value_name = "DIR")]
-    pub out: Option<PathBuf>,
-    /// Replace a non-empty output directory.
-    #[arg(long)]
-    pub force: bool,
-    /// No progress bar and no closing report (errors still print).
-    #[arg(long, short)]
-    pub quiet: bool,
-    /// Also write trajectory.xyz (extended XYZ: positions, radius,
-    /// velocity; OVITO, ParaView) with a frame every P drive periods.
-    #[arg(long, value_name = "P")]
-    pub dump_every: Option<f64>,
-    /// Every K steps, save a checkpoint to <out>.checkpoint (atomically;
-    /// continue it with --resume).
-    #[arg(long, value_name = "K")]
-    pub checkpoint_every: Option<u64>,
-    /// Continue a checkpointed run, bit for bit; the scenario comes from
-    /// the checkpoint.
-    #[arg(long, value_name = "FILE", conflicts_with_all = ["file", "preset", "set", "scalar", "periods", "seed", "sample_every", "average_from"])]
-    pub resume: Option<PathBuf>,
-}
-
-/// Where the scenario came from.
-#[derive(Clone, Debug)]
-pub(super) enum Origin {
-    Preset(String),
-    File(PathBuf),
-}
-
-impl Origin {
-    /// Preset name or file stem: the default output directory's name.
-    pub(super) fn label(&self) -> String {
-        match self {
-            Origin::Preset(n) => n.clone(),
-            Origin::File(p) => p.file_stem().map_or_else(
-                || "scenario".to_owned(),
-                |s| s.to_string_lossy().into_owned(),
-            ),
-        }
-    }
-
-    /// The preset's name, or the file as given: `summary.json`'s `preset`
-    /// and `file`.
-    pub(super) fn preset_and_file(&self) -> (Option<String>, Option<String>) {
-        match self {
-            Origin::Preset(n) => (Some(n.clone()), None),
-            Origin::File(p) => (None, Some(p.display().to_string())),
-        }
-    }
-
-    pub(super) fn argument(&self) -> String {
-        match self {
-            Origin::Preset(n) => format!("--preset {n}"),
-            Origin::File(p) => p.display().to_string(),
-        }
-    }
-}
-
-/// The scenario table of the arguments, overrides applied: `--set` in
-/// order, then the dedicated flags.
-fn scenario_table(args: &RunArgs) -> Result<(Table, Origin), CliError> {
-    let (mut table, origin) = match (&args.preset, &args.file) {
-        (Some(name), _) => {
-            let s = Scenario::preset(name).ok_or_else(|| unknown_preset(name))?;
-            (parse_table(&s.to_toml())?, Origin::Preset(name.clone()))
-        }
-        (None, Some(path)) => {
-            let text = std::fs::read_to_string(path).map_err(|e| {
-                CliError::bad_input(format!("cannot read scenario {}: {e}", path.display()))
-            })?;
-            let table = parse_table(&text)
-                .map_err(|e| CliError::bad_input(format!("{}: {e}", path.display())))?;
-            (table, Origin::File(path.clone()))
-        }
-        (None, None) => return Err(CliError::bad_input("give a scenario FILE or --preset NAME")),
-    };
-    for s in &args.set {
-        apply_override(&mut table, s)?;
-    }
-    let mut put = |key: &str, v: Value| {
-        table.insert(key.to_owned(), v);
-    };
-    if let Some(p) = args.periods {
-        put("periods", Value::Float(p));
-    }
-    if let Some(p) = args.sample_every {
-        put("sample_every", Value::Float(p));
-    }
-    if let Some(t) = args.average_from {
-        put("average_from", Value::Float(t));
-    }
-    if let Some(s) = &args.scalar {
-        put("scalar", Value::String(s.clone()));
-    }
-    if let Some(seed) = args.seed {
-        let seed = i64::try_from(seed)
-            .map_err(|_| ScenarioError::at("seed", format!("{seed} exceeds {}", i64::MAX)))?;
-        put("seed", Value::Integer(seed));
-    }
-    Ok((table, origin))
-}
-
-/// Where a checkpointed run came from.
-fn resumed_origin(c: &Checkpoint) -> Origin {
-    match (&c.preset, &c.file) {
-        (Some(name), _) => Origin::Preset(name.clone()),
-        (None, Some(file)) => Origin::File(PathBuf::from(file)),
-        (None, None) => Origin::Preset(c.label.clone()),
-    }
-}
+/// Refused: a run estimated to take longer than this (seconds, a year).
+const REFUSE_WALL: f64 = 365.0 * 86_400.0;
+/// Warned about: a run estimated to take longer (a day) or to write more
+/// bytes (10 GB) than this.
+const WARN_WALL: f64 = 86_400.0;
+const WARN_BYTES: f64 = 1e10;
+/// The rough cost of a bead-step used for the estimates (seconds); the
+/// bench measures 10-40 ns on a desktop core.
+const BEAD_STEP: f64 = 20e-9;
 
 /// A run as the arguments ask for it, checked before the first step.
 struct Job {
     scenario: Scenario,
     origin: Origin,
-    /// The checkpoint resumed, if any.
+    /// The checkpoint resumed, and its file, if any.
     resumed: Option<Checkpoint>,
-    /// The output directory.
-    target: PathBuf,
+    resumed_from: PathBuf,
+    /// The run directory.
+    dir: PathBuf,
+    /// `--dump-every` of a fresh run (periods).
+    dump_every: Option<f64>,
 }
 
 impl Job {
     /// Loads the scenario (or the checkpoint) and checks the flags and the
-    /// output directory.
+    /// run directory.
     fn new(args: &RunArgs) -> Result<Self, CliError> {
-        let resumed = args
-            .resume
-            .as_deref()
-            .map(Checkpoint::load)
-            .transpose()
-            .map_err(CliError::bad_input)?;
-        let (scenario, origin) = match &resumed {
-            Some(c) => (
-                c.scenario().map_err(CliError::bad_input)?,
-                resumed_origin(c),
-            ),
-            None => {
-                let (table, origin) = scenario_table(args)?;
-                (Scenario::from_table(table)?, origin)
-            }
-        };
-        if args.checkpoint_every == Some(0) {
-            return Err(CliError::bad_input(
-                "--checkpoint-every 0: must be at least 1 step",
-            ));
+        if let Some(path) = &args.resume {
+            let file = checkpoint::path_for(path);
+            let c = Checkpoint::load(&file).map_err(CliError::bad_input)?;
+            let dir = match file.parent() {
+                Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+                _ => PathBuf::from("."),
+            };
+            return Ok(Self {
+                scenario: resumed_scenario(&c, args.periods)?,
+                origin: resumed_origin(&c),
+                resumed: Some(c),
+                resumed_from: file,
+                dir,
+                dump_every: None,
+            });
         }
-        if args.dump_every.is_some() && (args.checkpoint_every.is_some() || resumed.is_some()) {
-            return Err(CliError::bad_input(
-                "--dump-every cannot be combined with --checkpoint-every or --resume",
-            ));
+        let (table, origin) = scenario_table(args)?;
+        let scenario = Scenario::from_table(table)?;
+        if let Some(p) = args.dump_every.filter(|p| !(p.is_finite() && *p > 0.0)) {
+            return Err(CliError::bad_input(format!(
+                "--dump-every {p}: must be positive"
+            )));
         }
-        let target = args
+        let dir = args
             .out
             .clone()
             .unwrap_or_else(|| PathBuf::from("out").join(origin.label()));
-        check_target(&target, args.force).map_err(CliError::bad_input)?;
+        check_target(&dir, args.force).map_err(CliError::bad_input)?;
         Ok(Self {
             scenario,
             origin,
-            resumed,
-            target,
+            resumed: None,
+            resumed_from: PathBuf::new(),
+            dir,
+            dump_every: args.dump_every,
         })
     }
 
     /// The world: the checkpoint's state, or a new one from the seed.
-    fn world(&self, args: &RunArgs) -> Result<Box<dyn Simulation>, CliError> {
+    fn world(&self) -> Result<Box<dyn Simulation>, CliError> {
         let s = &self.scenario;
         match &self.resumed {
             Some(c) => world::restore(s, &c.state).map_err(|e| {
-                CliError::bad_input(format!(
-                    "checkpoint {}: {e}",
-                    args.resume.as_deref().unwrap_or(Path::new("")).display()
-                ))
+                CliError::bad_input(format!("checkpoint {}: {e}", self.resumed_from.display()))
             }),
             None => Ok(build(s, s.run.seed, s.run.scalar)?),
         }
     }
 
-    /// The trajectory dump asked for: interval in periods and the hidden
-    /// file it is written to before it moves into the output directory.
-    fn dump(&self, args: &RunArgs) -> Result<Option<(f64, PathBuf)>, CliError> {
-        match args.dump_every {
-            Some(p) if !(p.is_finite() && p > 0.0) => Err(CliError::bad_input(format!(
-                "--dump-every {p}: must be positive"
-            ))),
-            Some(p) => Ok(Some((p, dump_path(&self.target)))),
-            None => Ok(None),
+    /// Refuses a run that ends before the resumed state or would take more
+    /// than a year; warns of one that takes more than a day or writes more
+    /// than 10 GB.
+    fn check_length(&self, plan: &Plan, sim: &dyn Simulation, quiet: bool) -> Result<(), CliError> {
+        let s = &self.scenario;
+        let dt = sim.resolved().dt;
+        let at = sim.steps();
+        if plan.total_steps < at {
+            return Err(CliError::bad_input(format!(
+                "--periods {}: the run is already at {} periods (step {at}); give at least that",
+                s.run.periods,
+                at as f64 * dt / s.period()
+            )));
         }
-    }
-
-    /// Steps `sim` through `plan`: with a dump, with checkpoints (or from
-    /// one), or plainly; every sample of the run.
-    fn step(
-        &self,
-        args: &RunArgs,
-        sim: &mut dyn Simulation,
-        plan: &Plan,
-        dump: Option<&(f64, PathBuf)>,
-        progress: &mut Progress,
-    ) -> Result<Vec<Sample>, String> {
-        let update = |done| progress.update(done);
-        if let Some((every, path)) = dump {
-            let period = self.scenario.period();
-            return dump::run_with_dump(sim, plan, *every, period, path, update).inspect_err(
-                |_| {
-                    let _ = std::fs::remove_file(path);
-                },
-            );
+        let steps = s.run.periods * s.period() / dt - at as f64;
+        let beads = sim.len() as f64;
+        let wall = steps * beads * BEAD_STEP;
+        let columns = 9.0 + s.intruders.len() as f64;
+        let rows = s.run.periods / s.run.sample_every;
+        let frames = self.dump_steps(sim).map_or(0.0, |k| steps / k as f64);
+        let bytes = rows * columns * 22.0 + frames * (beads * 90.0 + 150.0);
+        let estimate = format!(
+            "{steps:.3e} steps of {beads} beads, roughly {} at ~{:.0} ns per bead-step, and {bytes:.2e} bytes of output",
+            duration(wall),
+            BEAD_STEP * 1e9
+        );
+        if wall > REFUSE_WALL || steps > 2f64.powi(53) {
+            return Err(CliError::bad_input(format!(
+                "--periods {}: {estimate}; give fewer --periods",
+                s.run.periods
+            )));
         }
-        let (samples, next_sample) = match &self.resumed {
-            Some(c) => (c.samples.clone(), c.next_sample),
-            None => (Vec::new(), 0),
-        };
-        let mut hooks = Checkpointing {
-            collect: Collect::new(samples, update),
-            path: checkpoint::path_for(&self.target),
-            job: self,
-        };
-        drive(sim, plan, next_sample, args.checkpoint_every, &mut hooks)?;
-        Ok(hooks.collect.samples)
-    }
-
-    /// Writes the outputs into a staging directory, then renames it onto
-    /// the target.
-    fn write(
-        &self,
-        args: &RunArgs,
-        summary: &Summary,
-        samples: &[Sample],
-        dump: Option<&(f64, PathBuf)>,
-    ) -> Result<PathBuf, CliError> {
-        let write_failed = |e: io::Error| {
-            CliError::failure(format!(
-                "cannot write outputs for {}: {e}",
-                self.target.display()
-            ))
-        };
-        let staging = Staging::create(&self.target).map_err(write_failed)?;
-        if let Some((_, path)) = dump {
-            let moved = std::fs::rename(path, staging.path(dump::TRAJECTORY));
-            moved.map_err(|e| {
-                let _ = std::fs::remove_file(path);
-                write_failed(e)
-            })?;
+        if !quiet && (wall > WARN_WALL || bytes > WARN_BYTES) {
+            eprintln!("swirl: warning: a long run: {estimate} (Ctrl-C stops it with a checkpoint)");
         }
-        let intruders = self.scenario.intruders.len();
-        let mut csv = Vec::new();
-        output::write_timeseries(&mut csv, samples, intruders).map_err(write_failed)?;
-        staging
-            .write(output::TIMESERIES, &csv)
-            .map_err(write_failed)?;
-        let json = serde_json::to_string_pretty(summary)
-            .map_err(|e| CliError::failure(format!("cannot encode the summary: {e}")))?;
-        staging
-            .write(output::SUMMARY, format!("{json}\n").as_bytes())
-            .map_err(write_failed)?;
-        staging
-            .write(output::SCENARIO, self.scenario.to_toml().as_bytes())
-            .map_err(write_failed)?;
-        staging.commit(args.force).map_err(write_failed)
-    }
-}
-
-/// The run's hooks: keep the samples, and at each checkpoint step save
-/// the run to `<out>.checkpoint`.
-struct Checkpointing<'a, F: FnMut(u64)> {
-    collect: Collect<F>,
-    path: PathBuf,
-    job: &'a Job,
-}
-
-impl<F: FnMut(u64)> Hooks for Checkpointing<'_, F> {
-    fn sample(&mut self, sample: Sample) -> Result<(), String> {
-        self.collect.sample(sample)
+        Ok(())
     }
 
-    fn checkpoint(&mut self, sim: &dyn Simulation, next_sample: u64) -> Result<(), String> {
-        let (preset, file) = self.job.origin.preset_and_file();
+    /// Steps between trajectory frames: the checkpoint's, or `--dump-every`.
+    fn dump_steps(&self, sim: &dyn Simulation) -> Option<u64> {
+        match &self.resumed {
+            Some(c) => (c.dump_every > 0).then_some(c.dump_every),
+            None => None,
+        }
+        .or_else(|| {
+            self.dump_every
+                .map(|p| dump_steps(p, self.scenario.period(), sim.resolved().dt))
+        })
+    }
+
+    /// Creates the run directory (replacing a previous run's with
+    /// `--force`), or marks a resumed one unfinished; writes
+    /// `scenario.toml`. Returns the outermost directory created, which a
+    /// failed fresh run removes.
+    fn prepare(&self, force: bool) -> Result<Option<PathBuf>, CliError> {
+        let failed = |e: std::io::Error| {
+            CliError::failure(format!("cannot write to {}: {e}", self.dir.display()))
+        };
+        let created = if self.resumed.is_some() {
+            match fs::remove_file(self.dir.join(output::SUMMARY)) {
+                Err(e) if e.kind() != std::io::ErrorKind::NotFound => return Err(failed(e)),
+                _ => None,
+            }
+        } else {
+            if force && self.dir.is_dir() {
+                fs::remove_dir_all(&self.dir).map_err(failed)?;
+            }
+            let outermost = self
+                .dir
+                .ancestors()
+                .take_while(|a| !a.as_os_str().is_empty() && !a.exists())
+                .last()
+                .map(PathBuf::from);
+            fs::create_dir_all(&self.dir).map_err(failed)?;
+            outermost
+        };
+        fs::write(
+            self.dir.join(output::SCENARIO),
+            self.scenario.to_toml().as_bytes(),
+        )
+        .map_err(failed)?;
+        Ok(created)
+    }
+
+    /// The fixed fields of the run's checkpoints.
+    fn template(&self, dump_every: Option<u64>, checkpoint_every: Option<u64>) -> Checkpoint {
+        let (preset, file) = self.origin.preset_and_file();
+        let (timeseries_len, trajectory_len) = self
+            .resumed
+            .as_ref()
+            .map_or((0, 0), |c| (c.timeseries_len, c.trajectory_len));
         Checkpoint {
-            label: self.job.origin.label(),
+            label: self.origin.label(),
             preset,
             file,
-            scenario: self.job.scenario.to_toml(),
-            next_sample,
-            samples: self.collect.samples.clone(),
-            state: sim.write_state()?,
+            scenario: self.scenario.to_toml(),
+            next_sample: 0,
+            timeseries_len,
+            trajectory_len,
+            dump_every: dump_every.unwrap_or(0),
+            checkpoint_every: checkpoint_every.unwrap_or(0),
+            state: Vec::new(),
         }
-        .save(&self.path)
-        .map_err(|e| format!("cannot write checkpoint {}: {e}", self.path.display()))
-    }
-
-    fn progress(&mut self, done: u64) {
-        self.collect.progress(done);
     }
 }
 
-/// Where a run's trajectory dump is written before it moves into the
-/// output directory: a hidden file beside the target.
-fn dump_path(target: &Path) -> PathBuf {
-    let name = target
-        .file_name()
-        .map_or_else(|| "out".into(), |n| n.to_string_lossy().into_owned());
-    target.with_file_name(format!(".{name}.trajectory-{}.xyz", std::process::id()))
+/// `3.2 s`, `4.1 h`, `2.5e3 years`.
+fn duration(seconds: f64) -> String {
+    match seconds {
+        s if s < 120.0 => format!("{s:.1} s"),
+        s if s < 7200.0 => format!("{:.1} min", s / 60.0),
+        s if s < 172_800.0 => format!("{:.1} h", s / 3600.0),
+        s if s < 3.2e7 => format!("{:.1} days", s / 86_400.0),
+        s => format!("{:.2e} years", s / 3.156e7),
+    }
 }
 
-/// `swirl run`: loads the scenario, runs it, writes the outputs.
+/// `swirl run`: loads the scenario, runs it, writes the run directory.
 pub fn run(args: RunArgs) -> Result<(), CliError> {
+    let signals = Signals::install()?;
     let job = Job::new(&args)?;
-    let mut sim = job.world(&args)?;
-    let plan = Plan::new(&job.scenario, sim.resolved().dt);
-    let mut progress = Progress::new(plan.total_steps, !args.quiet);
+    let mut sim = job.world()?;
+    let dt = sim.resolved().dt;
+    let plan = Plan::new(&job.scenario, dt);
+    job.check_length(&plan, sim.as_ref(), args.quiet)?;
+    let period = job.scenario.period();
+    let checkpoint_every = match (&args.checkpoint_every, &job.resumed) {
+        (Some(i), _) => Some(i.steps(period, dt)),
+        (None, Some(c)) => (c.checkpoint_every > 0).then_some(c.checkpoint_every),
+        (None, None) => None,
+    };
+    let schedule = Schedule {
+        next_sample: job.resumed.as_ref().map_or(0, |c| c.next_sample),
+        checkpoint_every,
+        dump_every: job.dump_steps(sim.as_ref()),
+    };
+    let created = job.prepare(args.force)?;
+    let fresh = job.resumed.is_none();
+    let failed = |message: String| {
+        if let Some(dir) = &created {
+            let _ = fs::remove_dir_all(dir);
+        }
+        CliError::failure(message)
+    };
+    let mut progress = Progress::new(plan.total_steps, !args.quiet && !args.json);
     let start = Instant::now();
-    let dump = job.dump(&args)?;
-    let result = job.step(&args, sim.as_mut(), &plan, dump.as_ref(), &mut progress);
+    let template = job.template(schedule.dump_every, schedule.checkpoint_every);
+    let plate = job.scenario.plate_radius;
+    let intruders = job.scenario.intruders.len();
+    let mut recorder = Recorder::open(&job.dir, template, !fresh, intruders, plate, |d| {
+        progress.update(d)
+    })
+    .map_err(|e| failed(format!("cannot write to {}: {e}", job.dir.display())))?;
+    let ended = drive(sim.as_mut(), &plan, schedule, signals.flag(), &mut recorder)
+        .and_then(|ended| recorder.finish(sim.as_ref(), ended).map(|()| ended));
+    drop(recorder);
     let wall = start.elapsed().as_secs_f64();
     progress.finish();
-    let samples = result.map_err(CliError::failure)?;
-    let summary = summary(&job.scenario, &job.origin, sim.as_ref(), &samples, wall)?;
-    let dir = job.write(&args, &summary, &samples, dump.as_ref())?;
-    if args.quiet {
-        return Ok(());
+    match ended.map_err(failed)? {
+        Ended::Interrupted { .. } => Err(interrupted(&job, sim.as_ref(), &signals)),
+        Ended::Finished { .. } => finish(&args, &job, sim.as_ref(), wall),
     }
-    let long_dir = dir.with_file_name(format!(
-        "{}-long",
-        dir.file_name()
-            .map_or_else(|| job.origin.label(), |n| n.to_string_lossy().into_owned())
-    ));
-    let longer = longer_command(
-        &args,
-        &job.origin,
-        10.0 * job.scenario.run.periods,
-        &long_dir,
-    );
-    print(&closing_report(
-        &summary,
-        &job.scenario,
-        &dir,
-        dump.is_some(),
-        &longer,
-    ))
+}
+
+/// The error of a run stopped by a signal: where it stopped and how to go
+/// on (exit code 128 + the signal's number).
+fn interrupted(job: &Job, sim: &dyn Simulation, signals: &Signals) -> CliError {
+    let periods = sim.time() / job.scenario.period();
+    CliError {
+        code: signals.exit_code(),
+        message: format!(
+            "stopped by {} at step {} ({periods:.4} periods); {} holds its checkpoint: continue with swirl run --resume {}",
+            signals.name(),
+            sim.steps(),
+            job.dir.display(),
+            job.dir.display()
+        ),
+    }
+}
+
+/// Writes `summary.json` of a finished run and prints the closing report.
+fn finish(args: &RunArgs, job: &Job, sim: &dyn Simulation, wall: f64) -> Result<(), CliError> {
+    let s = &job.scenario;
+    let sums = read_timeseries(&job.dir.join(output::TIMESERIES), s.average_from())
+        .map_err(CliError::failure)?;
+    let summary = summary(s, &job.origin, sim, &sums, wall)?;
+    let json = serde_json::to_string_pretty(&summary)
+        .map_err(|e| CliError::failure(format!("cannot encode the summary: {e}")))?;
+    fs::write(job.dir.join(output::SUMMARY), format!("{json}\n"))
+        .map_err(|e| CliError::failure(format!("cannot write to {}: {e}", job.dir.display())))?;
+    let longer = longer_command(&job.dir, 10.0 * s.run.periods);
+    let dumped = job.dir.join(crate::run::dump::TRAJECTORY).is_file();
+    if args.json {
+        print(&json_report(&summary, &job.dir, dumped, &longer)?)
+    } else if args.quiet {
+        Ok(())
+    } else {
+        print(&closing_report(&summary, s, &job.dir, dumped, &longer))
+    }
 }

@@ -1,40 +1,44 @@
-//! Checkpoints of a run (`swirl run --checkpoint-every K`) and resuming one
-//! (`swirl run --resume FILE`).
+//! Checkpoints of a run and resuming one (`swirl run --resume DIR`).
 //!
-//! A checkpoint holds everything the rest of the run depends on: the
-//! scenario (as TOML, overrides applied), where it came from, the samples
-//! taken so far and the index of the next one, and the kernel's own state
-//! ([`swirl_kernel::snapshot`]: positions, velocities, last forces, drive
-//! direction and step count, bit for bit). A resumed run therefore ends in
-//! the same state (same `state_digest`) and writes the same time series as
-//! one that was never interrupted. [`super::world::restore`] rebuilds the
-//! world from the state, [`super::driver::drive`] goes on from there.
+//! A run directory keeps its latest checkpoint as [`FILE`]: written every
+//! `--checkpoint-every` interval, when the run is interrupted (SIGINT,
+//! SIGTERM) and when it ends, so that any run can be continued or extended
+//! (`--resume DIR --periods P`). A checkpoint holds what the rest of the
+//! run depends on: the scenario (as TOML, overrides applied), where it came
+//! from, the index of the next sample, how many bytes of `timeseries.csv`
+//! and `trajectory.xyz` belong to the run so far (a resumed run cuts the
+//! files there and appends), the dump and checkpoint intervals, and the
+//! kernel's own state ([`swirl_kernel::snapshot`]: positions, velocities,
+//! last forces, drive direction and step count, bit for bit). A resumed
+//! run therefore ends in the same state (same `state_digest`) and writes
+//! the same files as one that was never interrupted.
+//! [`super::world::restore`] rebuilds the world from the state,
+//! [`super::driver::drive`] goes on from there.
 //!
 //! File layout, version [`VERSION`], integers little-endian:
 //! magic [`MAGIC`] (8 bytes), version `u32`, body length `u64`, the body,
 //! then the FNV-1a 64 of everything before it. The body: label, preset,
-//! file and scenario TOML as length-prefixed (`u32`) UTF-8 strings, the
-//! next sample index `u64`, the sample count `u32` and each sample's eleven
-//! observables and intruder distances as `f64` bits, the kernel state
+//! file and scenario TOML as length-prefixed (`u32`) UTF-8 strings; the
+//! next sample index, the two file lengths, the dump and checkpoint
+//! intervals in steps (0: none) as `u64`; the kernel state
 //! (length-prefixed bytes).
 //!
 //! Writes are atomic: a temporary file beside the target, synced, then
 //! renamed over it, so a crash leaves the previous checkpoint or the new
-//! one, never half of one. The file sits beside the output directory,
-//! `<out>.checkpoint`, and stays there after the run (delete it when done).
+//! one, never half of one.
 
-use super::driver::Sample;
 use crate::scenario::Scenario;
 use std::fs;
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};
-use swirl_kernel::Observables;
 use swirl_kernel::snapshot::fnv1a;
 
 /// First eight bytes of every checkpoint file.
 pub const MAGIC: [u8; 8] = *b"SWIRLCKP";
-/// Layout version written.
-pub const VERSION: u32 = 1;
+/// Layout version written (version 1 held every sample; it is not read).
+pub const VERSION: u32 = 2;
+/// The checkpoint's file name in a run directory.
+pub const FILE: &str = "checkpoint.bin";
 
 /// A run's resumable state.
 #[derive(Clone, Debug, PartialEq)]
@@ -49,45 +53,31 @@ pub struct Checkpoint {
     pub scenario: String,
     /// Index of the next sample ([`super::Plan::sample_step`]).
     pub next_sample: u64,
-    /// Samples taken so far.
-    pub samples: Vec<Sample>,
+    /// Bytes of `timeseries.csv` written before that sample.
+    pub timeseries_len: u64,
+    /// Bytes of `trajectory.xyz` written up to this step (0: no dump).
+    pub trajectory_len: u64,
+    /// Steps between trajectory frames (0: no dump).
+    pub dump_every: u64,
+    /// Steps between checkpoints (0: only at the end and on a signal).
+    pub checkpoint_every: u64,
     /// The kernel state ([`swirl_kernel::World::write_state`]).
     pub state: Vec<u8>,
 }
 
-/// `<out>.checkpoint`: where the checkpoints of a run writing to `target`
-/// go.
-pub fn path_for(target: &Path) -> PathBuf {
-    let name = target
-        .file_name()
-        .map_or_else(|| "out".into(), |n| n.to_string_lossy().into_owned());
-    target.with_file_name(format!("{name}.checkpoint"))
+/// The checkpoint file of a run directory, or `path` itself if it is not
+/// a directory: what `--resume PATH` reads.
+pub fn path_for(path: &Path) -> PathBuf {
+    if path.is_dir() {
+        path.join(FILE)
+    } else {
+        path.to_path_buf()
+    }
 }
 
 fn put_str(out: &mut Vec<u8>, s: &str) {
     out.extend_from_slice(&(s.len() as u32).to_le_bytes());
     out.extend_from_slice(s.as_bytes());
-}
-
-fn put_f64(out: &mut Vec<u8>, x: f64) {
-    out.extend_from_slice(&x.to_bits().to_le_bytes());
-}
-
-/// The observables of a sample, in a fixed order.
-fn observables(o: &Observables) -> [f64; 11] {
-    [
-        o.time,
-        o.cm[0],
-        o.cm[1],
-        o.cm_velocity[0],
-        o.cm_velocity[1],
-        o.r_cm,
-        o.theta_deg,
-        o.spin,
-        o.e_cm,
-        o.v_r_mean,
-        o.kinetic_energy,
-    ]
 }
 
 /// Reads a checkpoint body; every read past its end is "truncated".
@@ -113,9 +103,6 @@ impl Reader<'_> {
         a.copy_from_slice(self.take(8)?);
         Ok(u64::from_le_bytes(a))
     }
-    fn f64(&mut self) -> Result<f64, String> {
-        Ok(f64::from_bits(self.u64()?))
-    }
     fn bytes(&mut self) -> Result<Vec<u8>, String> {
         let n = self.u32()? as usize;
         Ok(self.take(n)?.to_vec())
@@ -127,28 +114,6 @@ impl Reader<'_> {
         let s = self.string()?;
         Ok((!s.is_empty()).then_some(s))
     }
-    /// A sample: the observables in [`observables`]' order, then the
-    /// intruder distances.
-    fn sample(&mut self) -> Result<Sample, String> {
-        let mut x = [0.0; 11];
-        for v in x.iter_mut() {
-            *v = self.f64()?;
-        }
-        let obs = Observables {
-            time: x[0],
-            cm: [x[1], x[2]],
-            cm_velocity: [x[3], x[4]],
-            r_cm: x[5],
-            theta_deg: x[6],
-            spin: x[7],
-            e_cm: x[8],
-            v_r_mean: x[9],
-            kinetic_energy: x[10],
-        };
-        let k = self.u32()? as usize;
-        let intruders = (0..k).map(|_| self.f64()).collect::<Result<Vec<_>, _>>()?;
-        Ok(Sample { obs, intruders })
-    }
 }
 
 impl Checkpoint {
@@ -159,16 +124,14 @@ impl Checkpoint {
         put_str(&mut body, self.preset.as_deref().unwrap_or(""));
         put_str(&mut body, self.file.as_deref().unwrap_or(""));
         put_str(&mut body, &self.scenario);
-        body.extend_from_slice(&self.next_sample.to_le_bytes());
-        body.extend_from_slice(&(self.samples.len() as u32).to_le_bytes());
-        for s in &self.samples {
-            for x in observables(&s.obs) {
-                put_f64(&mut body, x);
-            }
-            body.extend_from_slice(&(s.intruders.len() as u32).to_le_bytes());
-            for &r in &s.intruders {
-                put_f64(&mut body, r);
-            }
+        for x in [
+            self.next_sample,
+            self.timeseries_len,
+            self.trajectory_len,
+            self.dump_every,
+            self.checkpoint_every,
+        ] {
+            body.extend_from_slice(&x.to_le_bytes());
         }
         body.extend_from_slice(&(self.state.len() as u32).to_le_bytes());
         body.extend_from_slice(&self.state);
@@ -222,11 +185,10 @@ impl Checkpoint {
         let file = r.optional()?;
         let scenario = r.string()?;
         let next_sample = r.u64()?;
-        let count = r.u32()? as usize;
-        let mut samples = Vec::with_capacity(count.min(1 << 20));
-        for _ in 0..count {
-            samples.push(r.sample()?);
-        }
+        let timeseries_len = r.u64()?;
+        let trajectory_len = r.u64()?;
+        let dump_every = r.u64()?;
+        let checkpoint_every = r.u64()?;
         let state = r.bytes()?;
         if !r.bytes.is_empty() {
             return Err("malformed body (extra bytes)".into());
@@ -237,7 +199,10 @@ impl Checkpoint {
             file,
             scenario,
             next_sample,
-            samples,
+            timeseries_len,
+            trajectory_len,
+            dump_every,
+            checkpoint_every,
             state,
         })
     }
@@ -286,14 +251,10 @@ mod tests {
             file: None,
             scenario: "N = 3\n".into(),
             next_sample: 4,
-            samples: vec![Sample {
-                obs: Observables {
-                    time: 0.25,
-                    r_cm: 1.5,
-                    ..Observables::default()
-                },
-                intruders: vec![2.0, 3.0],
-            }],
+            timeseries_len: 1234,
+            trajectory_len: 0,
+            dump_every: 0,
+            checkpoint_every: 500,
             state: vec![1, 2, 3, 4, 5],
         }
     }
@@ -321,14 +282,6 @@ mod tests {
         assert_eq!(
             Checkpoint::decode(&b),
             Err("checksum mismatch (corrupted)".into())
-        );
-    }
-
-    #[test]
-    fn path_is_beside_the_output_directory() {
-        assert_eq!(
-            path_for(Path::new("out/fig1")),
-            PathBuf::from("out/fig1.checkpoint")
         );
     }
 }

@@ -5,6 +5,7 @@
 
 use super::plan::Plan;
 use super::world::Simulation;
+use std::sync::atomic::{AtomicBool, Ordering};
 use swirl_kernel::{Observables, StepError};
 
 /// Steps between progress callbacks, at most.
@@ -54,6 +55,11 @@ impl std::error::Error for RunFailure {}
 pub trait Hooks {
     /// A sample, in step order.
     fn sample(&mut self, sample: Sample) -> Result<(), String>;
+    /// A trajectory frame is due (every [`Schedule::dump_every`] steps,
+    /// from step 0), before that step's sample.
+    fn frame(&mut self, _sim: &dyn Simulation) -> Result<(), String> {
+        Ok(())
+    }
     /// At every multiple of the checkpoint interval before the last step,
     /// after that step's sample; `next_sample` is the index of the next
     /// sample ([`Plan::sample_step`]).
@@ -64,32 +70,70 @@ pub trait Hooks {
     fn progress(&mut self, _done: u64) {}
 }
 
-/// Runs `sim` to `plan.total_steps` from its current step. `next_sample`
-/// is the index of the next sample to take: 0 for a fresh run (the sample
-/// at step 0 is taken first), a checkpoint's index when resuming. With
-/// `checkpoint_every = Some(k)`, [`Hooks::checkpoint`] is called at every
-/// multiple of `k` steps before the end (never at the last step, so a
-/// checkpoint always holds a state the run can go on from).
+/// When [`drive`] samples, dumps and checkpoints.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Schedule {
+    /// Index of the next sample to take: 0 for a fresh run (the sample at
+    /// step 0 is taken first), a checkpoint's index when resuming.
+    pub next_sample: u64,
+    /// Steps between checkpoints, if any.
+    pub checkpoint_every: Option<u64>,
+    /// Steps between trajectory frames, if any (at least 1).
+    pub dump_every: Option<u64>,
+}
+
+/// How a run ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Ended {
+    /// At the plan's last step; `last_sample` is the index of the sample
+    /// taken there.
+    Finished {
+        /// Index of the last sample.
+        last_sample: u64,
+    },
+    /// `stop` was raised; the run is at `sim.steps()` with `next_sample`
+    /// to take next.
+    Interrupted {
+        /// Index of the next sample.
+        next_sample: u64,
+    },
+}
+
+/// Runs `sim` to `plan.total_steps` from its current step, on `schedule`
+/// ([`Hooks::checkpoint`] never at the last step, so a checkpoint always
+/// holds a state the run can go on from). Checks `stop` at least every
+/// 8192 steps and returns [`Ended::Interrupted`] once it is raised.
 pub fn drive(
     sim: &mut dyn Simulation,
     plan: &Plan,
-    next_sample: u64,
-    checkpoint_every: Option<u64>,
+    schedule: Schedule,
+    stop: &AtomicBool,
     hooks: &mut impl Hooks,
-) -> Result<(), String> {
-    let mut index = next_sample;
+) -> Result<Ended, String> {
+    let Schedule {
+        next_sample: mut index,
+        checkpoint_every,
+        dump_every,
+    } = schedule;
+    let every =
+        |k: Option<u64>, done: u64| k.map_or(u64::MAX, |k| (done / k + 1).saturating_mul(k));
     if index == 0 {
+        if dump_every.is_some() {
+            hooks.frame(sim)?;
+        }
         hooks.sample(Sample::take(sim))?;
         index = 1;
     }
     let mut done = sim.steps();
     let mut next = plan.sample_step(index);
-    let next_checkpoint =
-        |done: u64| checkpoint_every.map_or(u64::MAX, |k| (done / k + 1).saturating_mul(k));
     while done < plan.total_steps {
+        if stop.load(Ordering::Relaxed) {
+            return Ok(Ended::Interrupted { next_sample: index });
+        }
         let stop = next
             .min(done + CHUNK)
-            .min(next_checkpoint(done))
+            .min(every(checkpoint_every, done))
+            .min(every(dump_every, done))
             .min(plan.total_steps);
         sim.run_steps(stop - done).map_err(|error| {
             RunFailure {
@@ -99,6 +143,9 @@ pub fn drive(
             .to_string()
         })?;
         done = stop;
+        if dump_every.is_some_and(|k| done.is_multiple_of(k)) {
+            hooks.frame(sim)?;
+        }
         if done == next {
             hooks.sample(Sample::take(sim))?;
             index += 1;
@@ -109,7 +156,14 @@ pub fn drive(
         }
         hooks.progress(done);
     }
-    Ok(())
+    // A resumed run that was already at its end takes its last sample.
+    if done == next && plan.sample_step(index.saturating_sub(1)) < done {
+        hooks.sample(Sample::take(sim))?;
+        index += 1;
+    }
+    Ok(Ended::Finished {
+        last_sample: index - 1,
+    })
 }
 
 /// Hooks that keep every sample and pass progress to a closure.
@@ -144,7 +198,13 @@ pub fn run(
     progress: impl FnMut(u64),
 ) -> Result<Vec<Sample>, String> {
     let mut hooks = Collect::new(Vec::new(), progress);
-    drive(sim, plan, 0, None, &mut hooks)?;
+    drive(
+        sim,
+        plan,
+        Schedule::default(),
+        &AtomicBool::new(false),
+        &mut hooks,
+    )?;
     Ok(hooks.samples)
 }
 

@@ -9,8 +9,6 @@
 //! scenario's units; `Lattice` is a box of side `2R` (+1 in z) that holds
 //! the plate, with `Origin` at its corner.
 
-use super::driver::{Sample, run};
-use super::plan::Plan;
 use super::world::Simulation;
 use std::io::{self, Write};
 use swirl_kernel::{BeadState, Observables, Resolved, StepError};
@@ -206,28 +204,3 @@ pub fn dump_steps(periods: f64, period: f64, dt: f64) -> u64 {
 
 /// The trajectory file name in a run's output directory.
 pub const TRAJECTORY: &str = "trajectory.xyz";
-
-/// [`run`] with a frame written to `path` at step 0 and every
-/// `every_periods` drive periods (`period` long). Errors: the run's
-/// failure or the write error, as one line.
-pub fn run_with_dump(
-    sim: &mut dyn Simulation,
-    plan: &Plan,
-    every_periods: f64,
-    period: f64,
-    path: &std::path::Path,
-    progress: impl FnMut(u64),
-) -> Result<Vec<Sample>, String> {
-    if let Some(dir) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir)
-            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-    }
-    let file =
-        std::fs::File::create(path).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
-    let every = dump_steps(every_periods, period, sim.resolved().dt);
-    let mut d = Dumping::new(sim, io::BufWriter::new(file), every);
-    let samples = run(&mut d, plan, progress)?;
-    d.finish()
-        .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
-    Ok(samples)
-}

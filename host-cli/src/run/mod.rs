@@ -3,17 +3,18 @@
 //!
 //! Dependencies point one way: `plan` and `world` know only the scenario,
 //! `driver` steps a `world` through a `plan`, `checkpoint`, `dump` and
-//! `output` build on `driver`'s samples, `staging` on nothing but the file
-//! names.
+//! `output` build on `driver`'s samples, `record` writes a run directory
+//! from `driver`'s hooks, `staging` needs nothing but the file names.
 
 pub mod checkpoint;
 pub mod driver;
 pub mod dump;
 pub mod output;
 pub mod plan;
+pub mod record;
 pub mod staging;
 pub mod world;
 
-pub use driver::{Hooks, RunFailure, Sample, drive, run};
+pub use driver::{Ended, Hooks, RunFailure, Sample, Schedule, drive, run};
 pub use plan::Plan;
 pub use world::{Simulation, build};

@@ -3,9 +3,10 @@
 //! renamed into place at the end), and the time means of the summary.
 
 use super::driver::Sample;
-use crate::stats::mean::{circular_time_mean_deg, time_mean};
+use crate::stats::mean::{CircularSum, Weights};
 use serde::Serialize;
 use std::io::{self, Write};
+use std::path::Path;
 use swirl_kernel::Observables;
 
 /// The time-series file name.
@@ -74,21 +75,64 @@ pub fn observable_row(o: &Observables) -> [f64; 8] {
     ]
 }
 
-/// Writes the samples as CSV (header line, then one row per sample; full
-/// `f64` precision, shortest round-trip form, see [`number`]).
+/// A sample's `timeseries.csv` row, in [`csv_columns`]' order (full `f64`
+/// precision, shortest round-trip form, see [`number`]).
+pub fn sample_row(s: &Sample) -> Vec<String> {
+    let mut row = observable_row(&s.obs).map(number).to_vec();
+    row.push(number(s.obs.kinetic_energy));
+    row.extend(s.intruders.iter().copied().map(number));
+    row
+}
+
+/// One CSV record (the csv crate's quoting and line end).
+fn record<I: AsRef<[u8]>>(fields: impl IntoIterator<Item = I>) -> io::Result<Vec<u8>> {
+    let mut w = csv::WriterBuilder::new()
+        .has_headers(false)
+        .from_writer(Vec::new());
+    w.write_record(fields)?;
+    w.into_inner().map_err(|e| e.into_error())
+}
+
+/// `timeseries.csv` written as the run goes, a record at a time straight
+/// to the underlying writer (so a counting writer knows each row's end).
+pub struct Timeseries<W: Write> {
+    out: W,
+}
+
+impl<W: Write> Timeseries<W> {
+    /// Rows into `out`, after the header line if `header`.
+    pub fn new(mut out: W, intruders: usize, header: bool) -> io::Result<Self> {
+        if header {
+            out.write_all(&record(csv_columns(intruders))?)?;
+        }
+        Ok(Self { out })
+    }
+
+    /// Writes the row of `s`.
+    pub fn row(&mut self, s: &Sample) -> io::Result<()> {
+        self.out.write_all(&record(sample_row(s))?)
+    }
+
+    /// Flushes the underlying writer.
+    pub fn flush(&mut self) -> io::Result<()> {
+        self.out.flush()
+    }
+
+    /// The underlying writer.
+    pub fn get_ref(&self) -> &W {
+        &self.out
+    }
+}
+
+/// Writes the samples as CSV: header line, then one row per sample.
 pub fn write_timeseries(
     out: &mut impl Write,
     samples: &[Sample],
     intruders: usize,
 ) -> io::Result<()> {
-    writeln!(out, "{}", csv_columns(intruders).join(","))?;
-    for s in samples {
-        let mut row = observable_row(&s.obs).map(number).to_vec();
-        row.push(number(s.obs.kinetic_energy));
-        row.extend(s.intruders.iter().copied().map(number));
-        writeln!(out, "{}", row.join(","))?;
-    }
-    Ok(())
+    let mut t = Timeseries::new(out, intruders, true)?;
+    samples.iter().try_for_each(|s| t.row(s))?;
+    t.flush()
 }
 
 /// Time means over `(from, end]` of a run's samples.
@@ -110,26 +154,103 @@ pub struct Means {
     pub kinetic_energy: f64,
 }
 
+/// A run's time means accumulated one sample at a time (the sums of
+/// [`crate::stats::mean`], in the same order, so the same bits as the
+/// means of the whole series), with the first and last intruder
+/// distances and the sample count.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MeanSums {
+    weights: Weights,
+    total: f64,
+    /// `r_cm`, `w_s`, `E_CM`, `<v_r>`, kinetic energy.
+    sums: [f64; 5],
+    theta: CircularSum,
+    /// Samples added.
+    pub samples: usize,
+    /// The first sample's intruder distances.
+    pub first_intruders: Vec<f64>,
+    /// The last sample's intruder distances.
+    pub last_intruders: Vec<f64>,
+}
+
+impl MeanSums {
+    /// Means over `(from, end]`.
+    pub fn new(from: f64) -> Self {
+        Self {
+            weights: Weights::new(from),
+            total: 0.0,
+            sums: [0.0; 5],
+            theta: CircularSum::default(),
+            samples: 0,
+            first_intruders: Vec::new(),
+            last_intruders: Vec::new(),
+        }
+    }
+
+    /// Adds a row in [`csv_columns`]' order.
+    pub fn add_row(&mut self, row: &[f64]) {
+        let at = |k: usize| row.get(k).copied().unwrap_or(f64::NAN);
+        let w = self.weights.next(at(0));
+        for (sum, k) in self.sums.iter_mut().zip([3, 5, 6, 7, 8]) {
+            *sum += w * at(k);
+        }
+        self.total += w;
+        self.theta.add(w, at(4));
+        let intruders = row.get(9..).unwrap_or_default();
+        if self.samples == 0 {
+            self.first_intruders = intruders.to_vec();
+        }
+        self.last_intruders.clear();
+        self.last_intruders.extend_from_slice(intruders);
+        self.samples += 1;
+    }
+
+    /// Adds a sample.
+    pub fn add(&mut self, s: &Sample) {
+        let mut row = observable_row(&s.obs).to_vec();
+        row.push(s.obs.kinetic_energy);
+        row.extend_from_slice(&s.intruders);
+        self.add_row(&row);
+    }
+
+    /// The means; `None` if no sample lies after `from`.
+    pub fn means(&self) -> Option<Means> {
+        if self.total <= 0.0 {
+            return None;
+        }
+        let [r_cm, w_s, e_cm, v_r_mean, kinetic_energy] = self.sums.map(|s| s / self.total);
+        let (theta_deg, theta_resultant) = self.theta.mean().unwrap_or((0.0, 0.0));
+        Some(Means {
+            r_cm,
+            theta_deg,
+            theta_resultant,
+            w_s,
+            e_cm,
+            v_r_mean,
+            kinetic_energy,
+        })
+    }
+}
+
 /// The means of the samples after `from`; `None` if no sample lies after
 /// it.
 pub fn means(samples: &[Sample], from: f64) -> Option<Means> {
-    let times: Vec<f64> = samples.iter().map(|s| s.obs.time).collect();
-    let series = |f: fn(&Sample) -> f64| {
-        let v: Vec<f64> = samples.iter().map(f).collect();
-        time_mean(&times, &v, from)
-    };
-    let theta: Vec<f64> = samples.iter().map(|s| s.obs.theta_deg).collect();
-    let (theta_deg, theta_resultant) =
-        circular_time_mean_deg(&times, &theta, from).unwrap_or((0.0, 0.0));
-    Some(Means {
-        r_cm: series(|s| s.obs.r_cm)?,
-        theta_deg,
-        theta_resultant,
-        w_s: series(|s| s.obs.spin)?,
-        e_cm: series(|s| s.obs.e_cm)?,
-        v_r_mean: series(|s| s.obs.v_r_mean)?,
-        kinetic_energy: series(|s| s.obs.kinetic_energy)?,
-    })
+    let mut sums = MeanSums::new(from);
+    samples.iter().for_each(|s| sums.add(s));
+    sums.means()
+}
+
+/// The sums of a `timeseries.csv` read back row by row (memory does not
+/// grow with its length; the rows' shortest round-trip numbers parse to
+/// the very bits that were written).
+pub fn read_timeseries(path: &Path, from: f64) -> Result<MeanSums, String> {
+    let shown = path.display();
+    let mut csv = csv::Reader::from_path(path).map_err(|e| format!("cannot read {shown}: {e}"))?;
+    let mut sums = MeanSums::new(from);
+    for row in csv.deserialize::<Vec<f64>>() {
+        sums.add_row(&row.map_err(|e| format!("{shown}: {e}"))?);
+    }
+    Ok(sums)
 }
 
 /// Contents of `summary.json`. Quantities are in the scenario's units

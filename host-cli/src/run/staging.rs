@@ -3,6 +3,7 @@
 //! run leaves no half-written output directory; and the checks that a
 //! target may be written before a run starts.
 
+use super::checkpoint::FILE as CHECKPOINT;
 use super::output::SUMMARY;
 use std::fs;
 use std::io;
@@ -55,7 +56,7 @@ pub struct Staging {
 
 /// `Ok` if `target` may be written: absent, an empty directory, or — with
 /// `force` — a previous run's output directory (one holding
-/// `summary.json`). `--force` never deletes any other directory, and the
+/// `summary.json` or a checkpoint). `--force` never deletes any other directory, and the
 /// target must have a name of its own (not `.`, `..` or `/`). The message
 /// says why not.
 pub fn check_target(target: &Path, force: bool) -> Result<(), String> {
@@ -67,11 +68,16 @@ pub fn check_target(target: &Path, force: bool) -> Result<(), String> {
     }
     match fs::read_dir(target) {
         Ok(mut entries) => {
-            if entries.next().is_none() || (force && target.join(SUMMARY).is_file()) {
+            let run = target.join(SUMMARY).is_file() || target.join(CHECKPOINT).is_file();
+            if entries.next().is_none() || (force && run) {
                 Ok(())
             } else if force {
                 Err(format!(
                     "output directory {shown} is not a swirl output (no {SUMMARY}); --force replaces only those"
+                ))
+            } else if target.join(CHECKPOINT).is_file() {
+                Err(format!(
+                    "output directory {shown} holds a run (continue it with --resume {shown}, replace it with --force, or --out elsewhere)"
                 ))
             } else {
                 Err(format!(

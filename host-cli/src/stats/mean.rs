@@ -5,13 +5,32 @@
 //! a window of whole periods this is exact for any periodic signal that the
 //! sampling resolves.
 
-/// Weights of the samples at increasing `times` for a mean over
-/// `(from, last time]`: the part of `(t_{i-1}, t_i]` after `from`.
+/// The weights of samples at increasing times, one at a time, for a mean
+/// over `(from, last time]`: the part of `(t_{i-1}, t_i]` after `from`
+/// (the first sample closes no interval: weight 0).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Weights {
+    from: f64,
+    prev: Option<f64>,
+}
+
+impl Weights {
+    /// Weights of a mean over `(from, ...]`.
+    pub fn new(from: f64) -> Self {
+        Self { from, prev: None }
+    }
+
+    /// The weight of the sample at `t`.
+    pub fn next(&mut self, t: f64) -> f64 {
+        let prev = self.prev.unwrap_or(t);
+        self.prev = Some(t);
+        (t - prev.max(self.from)).max(0.0)
+    }
+}
+
 fn weights(times: &[f64], from: f64) -> impl Iterator<Item = f64> + '_ {
-    times.iter().enumerate().map(move |(i, &t)| {
-        let prev = if i == 0 { t } else { times[i - 1] };
-        (t - prev.max(from)).max(0.0)
-    })
+    let mut w = Weights::new(from);
+    times.iter().map(move |&t| w.next(t))
 }
 
 /// Time-weighted mean of `values` sampled at increasing `times`, over
@@ -57,21 +76,43 @@ pub fn circular_mean_deg(angles_deg: &[f64]) -> Option<f64> {
 /// Direction (degrees, (-180, 180]) and length of the weighted mean of
 /// `e^{i theta}` over `(weight, theta_deg)` pairs.
 fn circular(pairs: impl Iterator<Item = (f64, f64)>) -> Option<(f64, f64)> {
-    let (mut c, mut s, mut total) = (0.0, 0.0, 0.0);
+    let mut sum = CircularSum::default();
     for (w, a) in pairs {
-        let r = a.to_radians();
-        c += w * r.cos();
-        s += w * r.sin();
-        total += w;
+        sum.add(w, a);
     }
-    if total <= 0.0 || (c == 0.0 && s == 0.0) {
-        return None;
+    sum.mean()
+}
+
+/// The weighted sum of `e^{i theta}`, one angle at a time.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct CircularSum {
+    c: f64,
+    s: f64,
+    total: f64,
+}
+
+impl CircularSum {
+    /// Adds angle `deg` (degrees) with weight `w`.
+    pub fn add(&mut self, w: f64, deg: f64) {
+        let r = deg.to_radians();
+        self.c += w * r.cos();
+        self.s += w * r.sin();
+        self.total += w;
     }
-    let mut mean = s.atan2(c).to_degrees();
-    if mean <= -180.0 {
-        mean += 360.0;
+
+    /// Direction (degrees, (-180, 180]) and length of the weighted mean;
+    /// `None` without weight or for a vanishing mean vector.
+    pub fn mean(&self) -> Option<(f64, f64)> {
+        let (c, s, total) = (self.c, self.s, self.total);
+        if total <= 0.0 || (c == 0.0 && s == 0.0) {
+            return None;
+        }
+        let mut mean = s.atan2(c).to_degrees();
+        if mean <= -180.0 {
+            mean += 360.0;
+        }
+        Some((mean, (c * c + s * s).sqrt() / total))
     }
-    Some((mean, (c * c + s * s).sqrt() / total))
 }
 
 #[cfg(test)]
