@@ -2,7 +2,7 @@
 //! line. Each subcommand's arguments and body live in `swirl_host::cli`;
 //! add a subcommand by adding a variant here and a line to the `match`.
 
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, Parser, Subcommand};
 use std::process::ExitCode;
 use swirl_host::cli;
 
@@ -34,6 +34,11 @@ enum Command {
     /// Combine the shard files of `swirl reproduce` or `swirl sweep`
     /// runs with --shard K/N.
     Merge(swirl_host::reproduce::cli::MergeArgs),
+    /// Print a shell completion script: swirl completions bash >
+    /// ~/.local/share/bash-completion/completions/swirl
+    Completions(cli::CompletionsArgs),
+    /// Print the man page (roff): swirl man | man -l -, swirl man run
+    Man(cli::ManArgs),
 }
 
 fn main() -> ExitCode {
@@ -51,5 +56,7 @@ fn main() -> ExitCode {
             swirl_host::sweep::cli::merge(&a.dirs, a.out, a.force)
         }
         Command::Merge(a) => swirl_host::reproduce::cli::merge(a),
+        Command::Completions(a) => cli::completions(a, Cli::command()),
+        Command::Man(a) => cli::man(a, Cli::command()),
     })
 }

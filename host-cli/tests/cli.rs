@@ -454,3 +454,52 @@ fn help_states_each_default_once() {
     assert!(!help.contains("[default: 0]"), "{help}");
     assert!(help.contains("[default: all cores]"), "{jobs}\n{help}");
 }
+
+#[test]
+fn typos_get_the_nearest_name() {
+    let dir = scratch("typos");
+    let o = swirl(&dir, &["run", "--preset", "fig1", "--perods", "3"]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = stderr(&o);
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(
+        err.contains("a similar argument exists: '--periods'"),
+        "{err}"
+    );
+    let o = swirl(&dir, &["run", "--preset", "fig1", "--set", "mu_C=0.4"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("did you mean `mu_c`?"),
+        "{}",
+        stderr(&o)
+    );
+    let o = swirl(&dir, &["run", "--preset", "fig11"]);
+    assert!(
+        stderr(&o).contains("did you mean `fig1`?"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(entries(&dir).is_empty());
+}
+
+#[test]
+fn completions_and_man_pages_come_from_the_command_definitions() {
+    let dir = scratch("meta");
+    for shell in ["bash", "zsh", "fish"] {
+        let o = swirl(&dir, &["completions", shell]);
+        assert!(o.status.success(), "{shell}: {}", stderr(&o));
+        let script = stdout(&o);
+        assert!(script.contains("checkpoint-every"), "{shell}");
+        assert!(script.contains("reproduce"), "{shell}");
+    }
+    let o = swirl(&dir, &["man"]);
+    assert!(o.status.success());
+    let page = stdout(&o);
+    assert!(page.contains(".TH swirl 1"), "{page}");
+    assert!(page.contains("completions"), "{page}");
+    let page = stdout(&swirl(&dir, &["man", "run"]));
+    assert!(page.contains(".TH swirl-run 1"), "{page}");
+    assert!(page.contains("\\-\\-resume"), "{page}");
+    let o = swirl(&dir, &["man", "nope"]);
+    assert_eq!(o.status.code(), Some(2));
+}

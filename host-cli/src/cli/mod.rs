@@ -9,9 +9,11 @@
 //! - `signals`: SIGINT/SIGTERM stop a run with its checkpoint.
 //! - `report`: `summary.json`'s contents and the closing report.
 //! - `presets`: `swirl presets`.
+//! - `meta`: `swirl completions SHELL` and `swirl man`.
 //! - [`progress`]: the stderr progress bar.
 
 mod args;
+mod meta;
 mod presets;
 pub mod progress;
 mod report;
@@ -19,6 +21,7 @@ mod run;
 mod signals;
 
 pub use args::{Interval, RunArgs};
+pub use meta::{CompletionsArgs, ManArgs, completions, man};
 pub use presets::{PresetsArgs, presets};
 pub use run::run;
 
@@ -65,8 +68,8 @@ impl From<ScenarioError> for CliError {
     }
 }
 
-/// Parses the command line; clap's errors become one line on stderr and
-/// exit code 2 (`--help` and `--version` print as usual and exit 0).
+/// Parses the command line; clap's errors become one line on stderr (with
+/// clap's suggestion of a similar flag, if any) and exit code 2 (`--help` and `--version` print as usual and exit 0).
 pub fn parse_args<C: clap::Parser>() -> Result<C, ExitCode> {
     C::try_parse().map_err(|e| match e.kind() {
         ErrorKind::DisplayHelp
@@ -77,12 +80,11 @@ pub fn parse_args<C: clap::Parser>() -> Result<C, ExitCode> {
         }
         _ => {
             let text = e.render().to_string();
-            let first: Vec<&str> = text
-                .lines()
-                .map(str::trim)
-                .take_while(|l| !l.is_empty())
-                .collect();
-            let line = first.join(" ");
+            let lines = text.lines().map(str::trim);
+            let mut first: Vec<&str> = lines.clone().take_while(|l| !l.is_empty()).collect();
+            // clap's own "tip: a similar argument exists: '--periods'".
+            first.extend(lines.filter(|l| l.starts_with("tip:")));
+            let line = first.join("; ");
             let line = line.strip_prefix("error: ").unwrap_or(&line);
             eprintln!("swirl: {line} (see swirl --help)");
             ExitCode::from(EXIT_BAD_INPUT)

@@ -17,8 +17,12 @@ pub struct PresetsArgs {
 
 pub(super) fn unknown_preset(name: &str) -> CliError {
     let names: Vec<&str> = PRESETS.iter().map(|p| p.name).collect();
+    let hint = match crate::scenario::closest(name, &names) {
+        Some(near) => format!("did you mean `{near}`? "),
+        None => String::new(),
+    };
     CliError::bad_input(format!(
-        "unknown preset `{name}` (presets: {})",
+        "unknown preset `{name}` ({hint}presets: {})",
         names.join(", ")
     ))
 }

@@ -24,6 +24,7 @@ mod write;
 
 pub use error::ScenarioError;
 pub use keys::{INTRUDER_KEYS, KEYS, KeyDoc};
+pub(crate) use parse::closest;
 pub use parse::parse_table;
 pub use set::apply_override;
 

@@ -89,13 +89,30 @@ fn toml_error_key(e: &toml::de::Error) -> Option<String> {
         .next_back()
 }
 
+/// The name in `names` nearest to `word` (optimal string alignment
+/// distance of the lowercase forms, strsim), if it is near: at most 2
+/// edits and fewer than `word` has letters.
+pub(crate) fn closest<'a>(word: &str, names: &[&'a str]) -> Option<&'a str> {
+    let w = word.to_lowercase();
+    names
+        .iter()
+        .map(|n| (strsim::osa_distance(&w, &n.to_lowercase()), *n))
+        .filter(|&(d, _)| d <= 2 && d < w.chars().count())
+        .min_by_key(|&(d, _)| d)
+        .map(|(_, n)| n)
+}
+
 fn check_keys(table: &Table, known: &[KeyDoc], prefix: &str) -> Result<(), ScenarioError> {
     for k in table.keys() {
         if !known.iter().any(|d| d.key == k) {
             let names: Vec<&str> = known.iter().map(|d| d.key).collect();
+            let hint = match closest(k, &names) {
+                Some(near) => format!("did you mean `{prefix}{near}`?"),
+                None => format!("known keys: {}", names.join(", ")),
+            };
             return Err(ScenarioError::at(
                 format!("{prefix}{k}"),
-                format!("unknown key (known keys: {})", names.join(", ")),
+                format!("unknown key ({hint})"),
             ));
         }
     }
@@ -376,6 +393,18 @@ mod tests {
             assert_eq!(e.key.as_deref(), Some(key), "{text}: {e}");
             assert!(!e.to_string().contains('\n'), "{e}");
         }
+    }
+
+    #[test]
+    fn unknown_keys_suggest_the_nearest() {
+        let e = err(&format!("{BASE}mu_C = 0.5\n"));
+        assert!(e.message.contains("did you mean `mu_c`?"), "{e}");
+        let e = err(&format!("{BASE}espilon = 0.5\n"));
+        assert!(e.message.contains("known keys: name,"), "{e}");
+        let e = err(&format!("{BASE}[[intruder]]\nD = 0.6\nM = 1\nro = 0\n"));
+        assert!(e.message.contains("did you mean `intruder[0].r0`?"), "{e}");
+        assert_eq!(closest("sead", &["seed", "scalar"]), Some("seed"));
+        assert_eq!(closest("x", &["N", "d"]), None);
     }
 
     #[test]

@@ -1,0 +1,52 @@
+//! `swirl completions SHELL` (clap_complete) and `swirl man`
+//! (clap_mangen): generated from the command definitions themselves.
+
+use super::{CliError, print};
+use clap::Args;
+use clap_complete::Shell;
+
+/// `swirl completions SHELL`.
+#[derive(Args, Debug, Clone)]
+pub struct CompletionsArgs {
+    /// bash, zsh, fish, elvish or powershell.
+    pub shell: Shell,
+}
+
+/// Prints the completion script of `cmd` for the shell asked for.
+pub fn completions(args: CompletionsArgs, mut cmd: clap::Command) -> Result<(), CliError> {
+    let mut out = Vec::new();
+    clap_complete::generate(args.shell, &mut cmd, "swirl", &mut out);
+    print(&String::from_utf8_lossy(&out))
+}
+
+/// `swirl man [COMMAND]`.
+#[derive(Args, Debug, Clone)]
+pub struct ManArgs {
+    /// The page of this subcommand (run, validate, ...) instead of swirl's.
+    pub command: Option<String>,
+}
+
+/// Prints the man page (roff) of `cmd` or of one of its subcommands.
+pub fn man(args: ManArgs, cmd: clap::Command) -> Result<(), CliError> {
+    let page = match &args.command {
+        None => cmd,
+        Some(name) => {
+            let names: Vec<String> = cmd
+                .get_subcommands()
+                .map(|s| s.get_name().to_owned())
+                .collect();
+            let sub = cmd.find_subcommand(name).ok_or_else(|| {
+                CliError::bad_input(format!(
+                    "no command `{name}` (commands: {})",
+                    names.join(", ")
+                ))
+            })?;
+            sub.clone().name(format!("swirl-{name}"))
+        }
+    };
+    let mut out = Vec::new();
+    clap_mangen::Man::new(page)
+        .render(&mut out)
+        .map_err(|e| CliError::failure(format!("cannot render the man page: {e}")))?;
+    print(&String::from_utf8_lossy(&out))
+}
