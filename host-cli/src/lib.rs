@@ -17,8 +17,9 @@
 //! - [`run::world`]: the kernel world of a scenario behind
 //!   [`run::Simulation`]; the one scalar × capacity dispatch.
 //! - [`run::plan`]: a run's step count and sampling steps.
-//! - [`run::driver`]: the one run loop; samples, checkpoints and progress
-//!   are its hooks.
+//! - [`run::driver`]: the one run loop; samples, frames, checkpoints,
+//!   progress are its hooks, a stop flag (SIGINT/SIGTERM) ends it.
+//! - [`run::record`]: a run directory written as the run goes.
 //! - [`run::checkpoint`]: the checkpoint file (encode, decode, atomic save).
 //! - [`run::dump`]: extended XYZ trajectory frames (OVITO, ParaView).
 //! - [`run::output`]: `timeseries.csv`, `summary.json`, the time means.
@@ -28,7 +29,9 @@
 //! - [`reproduce`]: `swirl reproduce` and `swirl merge`, the paper's figures.
 //! - [`sweep`]: `swirl sweep`, a scenario over a grid of values and seeds,
 //!   its tables and plots; its shards for `swirl merge`.
-//! - [`cli`]: exit codes, one-line errors, `swirl run` and `swirl presets`.
+//! - [`cli`]: exit codes, one-line errors, `swirl run` (its flags, the
+//!   run, the closing report, signals), `swirl presets`, `swirl
+//!   completions`, `swirl man`.
 //! - [`cli::progress`]: the stderr progress bar of a run.
 
 pub mod cli;
