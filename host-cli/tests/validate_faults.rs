@@ -1,13 +1,16 @@
 //! `swirl validate` must go red when the kernel is wrong: each check is
 //! shown to fail under a deliberate fault (kernel feature
 //! `fault-injection`, enabled for this crate's tests only), and to pass
-//! without one.
+//! without one, for the f64, f32 and fixed-point kernels: a 2 % stiffness
+//! error, a missed neighbour cell, wall friction off and a wrong damping
+//! each fail the contact-force or contact-set check, an intruder drifting
+//! twice per step fails the horizon.
 
-use swirl_host::scenario::Scenario;
+use swirl_host::scenario::{Intruder, Scenario};
 use swirl_host::validate::ensemble::Window;
 use swirl_host::validate::{Options, Report, forces, run};
-use swirl_kernel::World;
 use swirl_kernel::fault::Fault;
+use swirl_kernel::{Fixed, Scalar, World};
 
 /// A small, fast scenario: the Fig. 4/5 plate (R = 4.5 cm, w = 7.54 1/s,
 /// A = 1.5 cm) with 60 beads.
@@ -84,4 +87,86 @@ fn dropped_neighbour_cell_fails_the_contact_set() {
     assert!(!passed(&r, "forces: contact set"));
     assert!(r.forces.missed > 0);
     assert!(!passed(&r, "horizon"));
+}
+
+/// The small plate with one intruder (D = 2 d, M = 4 m) at half the
+/// radius, so that the intruder's dynamics is part of every check.
+fn with_intruder() -> Scenario {
+    let mut s = small();
+    s.intruders.push(Intruder {
+        radius: 2.0 * s.bead_radius,
+        mass: 4.0 * s.bead_mass,
+        r0: 0.5 * s.plate_radius,
+        angle_deg: 180.0,
+    });
+    s.name = Some("fig45 with N = 60 and an intruder".into());
+    s
+}
+
+/// Short ensembles and horizon: enough for the force checks and the
+/// horizon, which see every fault below at once; the statistics of two
+/// short ensembles only need to pass on a clean kernel.
+fn fast() -> Options {
+    Options {
+        seeds: 2,
+        configurations: 200,
+        window: Window {
+            periods: 0.3,
+            from: 0.1,
+        },
+        horizon: (0.1, 0.2),
+        progress: false,
+        ..Options::quick()
+    }
+}
+
+fn fast_validate<S: Scalar>(fault: Option<Fault>) -> Report {
+    let tamper = move |w: &mut World<S, 256>| {
+        if let Some(f) = fault {
+            w.inject_fault(f);
+        }
+    };
+    let r = run::<S, 256>(&with_intruder(), &fast(), &tamper).expect("valid scenario");
+    eprintln!("{} fault {fault:?}:\n{}", S::NAME, r.text());
+    r
+}
+
+/// Each fault and the one check that alone must catch it; every other
+/// check's verdict is printed, not asserted (several see more than one
+/// fault).
+const MUST_CATCH: [(Fault, &str); 5] = [
+    (Fault::StiffnessScale(1.02), "forces: contact force"),
+    (Fault::DropNeighbourCell, "forces: contact set"),
+    (Fault::NoWallFriction, "forces: contact force"),
+    (Fault::DampingScale(1.1), "forces: contact force"),
+    (Fault::IntruderExtraDrift, "horizon"),
+];
+
+fn every_fault_is_caught<S: Scalar>() {
+    let clean = fast_validate::<S>(None);
+    assert!(clean.passed(), "{}", clean.text());
+    for (fault, check) in MUST_CATCH {
+        let r = fast_validate::<S>(Some(fault));
+        assert!(
+            !passed(&r, check),
+            "{} {fault:?}: `{check}` passed\n{}",
+            S::NAME,
+            r.text()
+        );
+    }
+}
+
+#[test]
+fn f64_kernel_every_fault_caught_by_its_check() {
+    every_fault_is_caught::<f64>();
+}
+
+#[test]
+fn f32_kernel_every_fault_caught_by_its_check() {
+    every_fault_is_caught::<f32>();
+}
+
+#[test]
+fn fixed_point_kernel_every_fault_caught_by_its_check() {
+    every_fault_is_caught::<Fixed>();
 }

@@ -10,7 +10,15 @@ pub enum Fault {
     /// Multiply every dashpot coefficient `gamma` (bead-bead and bead-wall)
     /// by this factor, as if the damping were derived wrongly from `eps`.
     DampingScale(f64),
+    /// Multiply every spring constant `k` (bead-bead and bead-wall) by this
+    /// factor, as if the stiffness were derived wrongly.
+    StiffnessScale(f64),
     /// The cell search skips the upper-right diagonal neighbour cell, so
     /// some contacts are never seen.
     DropNeighbourCell,
+    /// No wall friction: `mu_k = mu_C = 0` for every bead kind.
+    NoWallFriction,
+    /// Every intruder drifts twice per step (`p += v dt` once more), as if
+    /// a loop visited it twice.
+    IntruderExtraDrift,
 }

@@ -3,6 +3,7 @@
 use super::World;
 use crate::Scalar;
 use crate::fault::Fault;
+use crate::grid::BACKGROUND;
 
 impl<S: Scalar, const N: usize> World<S, N> {
     /// Applies a deliberate defect from now on (test-only). Faults add up:
@@ -19,8 +20,39 @@ impl<S: Scalar, const N: usize> World<S, N> {
                     kind.wall.normal.gamma = kind.wall.normal.gamma * f;
                 }
             }
+            Fault::StiffnessScale(factor) => {
+                let f = S::from_f64(factor);
+                for law in self.pair.iter_mut().flat_map(|row| row.iter_mut()) {
+                    law.k = law.k * f;
+                }
+                for kind in self.kinds.iter_mut() {
+                    kind.wall.normal.k = kind.wall.normal.k * f;
+                }
+            }
             Fault::DropNeighbourCell => self.grid.drop_neighbour_cell = true,
+            Fault::NoWallFriction => {
+                for kind in self.kinds.iter_mut() {
+                    kind.wall.viscous = S::ZERO;
+                    kind.wall.coulomb = S::ZERO;
+                }
+            }
+            Fault::IntruderExtraDrift => self.extra_drift = true,
         }
         self.forces_current = false;
+    }
+
+    /// The drift of fault `IntruderExtraDrift`: every intruder drifts a
+    /// second time, `p += v`, and the cell list is rebuilt.
+    pub(crate) fn fault_drift(&mut self) {
+        if !self.extra_drift {
+            return;
+        }
+        let beads = self.pos.iter_mut().zip(&self.vel).zip(&self.species);
+        for ((p, &v), &s) in beads.take(self.len) {
+            if s != BACKGROUND {
+                *p += v;
+            }
+        }
+        self.grid_valid = false;
     }
 }

@@ -108,6 +108,9 @@ pub struct World<S, const N: usize> {
     damping: f64,
     pub(crate) steps: u64,
     pub(crate) forces_current: bool,
+    /// Fault `IntruderExtraDrift` is on (feature `fault-injection`).
+    #[cfg(feature = "fault-injection")]
+    pub(crate) extra_drift: bool,
 }
 
 impl<S: Scalar, const N: usize> World<S, N> {
@@ -159,6 +162,8 @@ impl<S: Scalar, const N: usize> World<S, N> {
             damping: 0.0,
             steps: 0,
             forces_current: false,
+            #[cfg(feature = "fault-injection")]
+            extra_drift: false,
         }
     }
 

@@ -57,6 +57,8 @@ impl<S: Scalar, const N: usize> World<S, N> {
             &self.inv_mass,
             self.drive.acceleration(),
         );
+        #[cfg(feature = "fault-injection")]
+        self.fault_drift();
         // NaN is dropped by `max` there; the step reports it below anyway.
         self.drift += fastest + self.drift_rounding;
         self.drive.advance();
