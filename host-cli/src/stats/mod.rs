@@ -1,106 +1,31 @@
 //! Small statistics for validation and the reports: means with Student-t
 //! intervals, Welch's two-sample interval of a difference, circular means,
 //! a least-squares line; [`mean`] holds the time means of sampled series.
+//! The t distribution is statrs'; the rest is a few lines each that no
+//! crate does more simply (Welch's degrees of freedom, circular means).
 
 pub mod mean;
 
+use statrs::distribution::{ContinuousCDF, StudentsT};
 use std::f64::consts::PI;
 
-/// `ln Gamma(x)` for `x > 0` (Lanczos, g = 7, 9 terms; ~1e-15 relative).
-fn ln_gamma(x: f64) -> f64 {
-    const G: [f64; 9] = [
-        0.999_999_999_999_809_9,
-        676.520_368_121_885_1,
-        -1_259.139_216_722_402_8,
-        771.323_428_777_653_1,
-        -176.615_029_162_140_6,
-        12.507_343_278_686_905,
-        -0.138_571_095_265_720_12,
-        9.984_369_578_019_572e-6,
-        1.505_632_735_149_311_6e-7,
-    ];
-    if x < 0.5 {
-        return (PI / (PI * x).sin()).ln() - ln_gamma(1.0 - x);
-    }
-    let x = x - 1.0;
-    let t = x + 7.5;
-    let s = G
-        .iter()
-        .enumerate()
-        .skip(1)
-        .fold(G[0], |s, (i, g)| s + g / (x + i as f64));
-    0.5 * (2.0 * PI).ln() + (x + 0.5) * t.ln() - t + s.ln()
-}
-
-/// Continued fraction of the incomplete beta function (modified Lentz).
-fn beta_fraction(a: f64, b: f64, x: f64) -> f64 {
-    const TINY: f64 = 1e-300;
-    let (qab, qap, qam) = (a + b, a + 1.0, a - 1.0);
-    let mut c = 1.0;
-    let mut d = 1.0 - qab * x / qap;
-    d = if d.abs() < TINY { TINY } else { d };
-    d = 1.0 / d;
-    let mut h = d;
-    for m in 1..300 {
-        let m = f64::from(m);
-        let m2 = 2.0 * m;
-        for aa in [
-            m * (b - m) * x / ((qam + m2) * (a + m2)),
-            -(a + m) * (qab + m) * x / ((a + m2) * (qap + m2)),
-        ] {
-            d = 1.0 + aa * d;
-            d = if d.abs() < TINY { TINY } else { d };
-            c = 1.0 + aa / c;
-            c = if c.abs() < TINY { TINY } else { c };
-            d = 1.0 / d;
-            h *= d * c;
-        }
-        if (d * c - 1.0).abs() < 1e-15 {
-            break;
-        }
-    }
-    h
-}
-
-/// Regularised incomplete beta `I_x(a, b)`.
-fn incomplete_beta(a: f64, b: f64, x: f64) -> f64 {
-    if x <= 0.0 {
-        return 0.0;
-    }
-    if x >= 1.0 {
-        return 1.0;
-    }
-    let front =
-        (ln_gamma(a + b) - ln_gamma(a) - ln_gamma(b) + a * x.ln() + b * (1.0 - x).ln()).exp();
-    if x < (a + 1.0) / (a + b + 2.0) {
-        front * beta_fraction(a, b, x) / a
-    } else {
-        1.0 - front * beta_fraction(b, a, 1.0 - x) / b
-    }
-}
-
-/// Student-t CDF with `df` degrees of freedom.
+/// Student-t CDF with `df` degrees of freedom (statrs).
 pub fn t_cdf(t: f64, df: f64) -> f64 {
-    let tail = 0.5 * incomplete_beta(0.5 * df, 0.5, df / (df + t * t));
-    if t >= 0.0 { 1.0 - tail } else { tail }
+    student(df).cdf(t)
 }
 
-/// Student-t quantile: `t` with `t_cdf(t, df) = p`, `0.5 <= p < 1`
-/// (bisection to 1e-12).
+/// Student-t quantile: `t` with `t_cdf(t, df) = p`, `0 < p < 1` (statrs).
 pub fn t_quantile(p: f64, df: f64) -> f64 {
-    let (mut lo, mut hi) = (0.0, 1.0);
-    while t_cdf(hi, df) < p {
-        hi *= 2.0;
-    }
-    while hi - lo > 1e-12 * hi {
-        let mid = 0.5 * (lo + hi);
-        if t_cdf(mid, df) < p {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
-    0.5 * (lo + hi)
+    student(df).inverse_cdf(p)
+}
+
+/// The standard Student-t distribution with `df > 0` degrees of freedom
+/// (a non-positive or NaN `df` is taken as 1, the widest).
+fn student(df: f64) -> StudentsT {
+    let df = if df > 0.0 { df } else { 1.0 };
+    StudentsT::new(0.0, 1.0, df)
+        .or_else(|_| StudentsT::new(0.0, 1.0, 1.0))
+        .expect("the t distribution with 1 degree of freedom exists")
 }
 
 /// Sample mean and its standard error (`s / sqrt(n)`).
