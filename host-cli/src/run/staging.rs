@@ -50,8 +50,8 @@ fn creatable(target: &Path) -> Result<(), String> {
 #[derive(Debug)]
 pub struct Staging {
     target: PathBuf,
-    dir: PathBuf,
-    committed: bool,
+    /// Removed when dropped (tempfile), unless committed.
+    dir: tempfile::TempDir,
 }
 
 /// `Ok` if `target` may be written: absent, an empty directory, or — with
@@ -94,8 +94,8 @@ pub fn check_target(target: &Path, force: bool) -> Result<(), String> {
 }
 
 impl Staging {
-    /// Creates the staging directory `.<name>.partial-<pid>` beside
-    /// `target` (and `target`'s parent if needed).
+    /// Creates the staging directory `.<name>.partial-XXXXXX` beside
+    /// `target` (and `target`'s parent if needed), a tempfile directory.
     pub fn create(target: &Path) -> io::Result<Self> {
         let name = target
             .file_name()
@@ -105,21 +105,18 @@ impl Staging {
             _ => PathBuf::from("."),
         };
         fs::create_dir_all(&parent)?;
-        let dir = parent.join(format!(".{name}.partial-{}", std::process::id()));
-        if dir.exists() {
-            fs::remove_dir_all(&dir)?;
-        }
-        fs::create_dir(&dir)?;
+        let dir = tempfile::Builder::new()
+            .prefix(&format!(".{name}.partial-"))
+            .tempdir_in(&parent)?;
         Ok(Self {
             target: target.to_path_buf(),
             dir,
-            committed: false,
         })
     }
 
     /// Path of `file` inside the staging directory.
     pub fn path(&self, file: &str) -> PathBuf {
-        self.dir.join(file)
+        self.dir.path().join(file)
     }
 
     /// Writes `contents` to `file` in the staging directory.
@@ -129,7 +126,7 @@ impl Staging {
 
     /// Replaces `target` (absent, empty, or — with `force` — anything)
     /// by the staging directory.
-    pub fn commit(mut self, force: bool) -> io::Result<PathBuf> {
+    pub fn commit(self, force: bool) -> io::Result<PathBuf> {
         if self.target.is_dir() {
             if force {
                 fs::remove_dir_all(&self.target)?;
@@ -137,17 +134,10 @@ impl Staging {
                 fs::remove_dir(&self.target)?;
             }
         }
-        fs::rename(&self.dir, &self.target)?;
-        self.committed = true;
-        Ok(self.target.clone())
-    }
-}
-
-impl Drop for Staging {
-    fn drop(&mut self) {
-        if !self.committed {
-            let _ = fs::remove_dir_all(&self.dir);
-        }
+        fs::rename(self.dir.path(), &self.target)?;
+        // Renamed away: nothing is left for the TempDir to remove.
+        let _ = self.dir.keep();
+        Ok(self.target)
     }
 }
 
