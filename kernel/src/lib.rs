@@ -118,7 +118,8 @@ const _: () = {
 #[doc = include_str!("../../README.md")]
 struct ReadmeDoctests;
 
-/// The crate README's code examples, compiled and run as doctests.
-#[cfg(doctest)]
+/// The crate README's code examples, compiled and run as doctests (they
+/// use `Fixed`, so with the `fixed` feature, as `cargo test --workspace` has it).
+#[cfg(all(doctest, feature = "fixed"))]
 #[doc = include_str!("../README.md")]
 struct CrateReadmeDoctests;
