@@ -125,12 +125,13 @@ impl<S: Scalar, const N: usize> World<S, N> {
     /// no bead.
     ///
     /// ```
-    /// use std::sync::Mutex;
     /// use swirl_kernel::{Bead, Error, Params, World};
     ///
-    /// static WORLD: Mutex<World<f32, 400>> = Mutex::new(World::empty());
+    /// // `empty` is `const`, so it can initialise a `static` (on a board:
+    /// // behind `cortex_m::singleton!`, a `StaticCell` or a mutex).
+    /// const EMPTY: World<f32, 400> = World::empty();
     ///
-    /// let mut world = WORLD.lock().unwrap();
+    /// let mut world = EMPTY;
     /// assert_eq!(world.add_bead(Bead::background(0.0, 0.0)), Err(Error::Unconfigured));
     /// world.init(&Params::default())?;
     /// world.add_bead(Bead::background(0.0, 0.0))?;
