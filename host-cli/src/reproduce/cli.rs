@@ -6,7 +6,7 @@ use super::ensemble::{JobResult, run_all};
 use super::{
     FIGURES, SHARD_FORMAT, ShardFile, Sizes, all_jobs, analyse, combine, figures_of, shard_name,
 };
-use crate::cli::CliError;
+use crate::cli::{CliError, write_atomic};
 use crate::run::output::SUMMARY;
 use crate::run::staging::{Staging, check_target};
 use clap::Args;
@@ -83,21 +83,6 @@ fn parse_shard(s: &str) -> Result<(usize, usize), CliError> {
         return Err(bad());
     }
     Ok((k, n))
-}
-
-/// Writes `text` to `path` through a temporary file beside it.
-fn write_atomic(path: &Path, text: &str) -> Result<(), CliError> {
-    let fail =
-        |e: std::io::Error| CliError::failure(format!("cannot write {}: {e}", path.display()));
-    if let Some(p) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
-        std::fs::create_dir_all(p).map_err(fail)?;
-    }
-    let tmp = path.with_extension("partial");
-    std::fs::write(&tmp, text).map_err(fail)?;
-    std::fs::rename(&tmp, path).map_err(|e| {
-        let _ = std::fs::remove_file(&tmp);
-        fail(e)
-    })
 }
 
 /// `swirl reproduce`.

@@ -5,7 +5,7 @@
 use super::grid::{Axis, Grid};
 use super::runs::{Definition, RunResult, observables, run_all};
 use super::{plots, shard, tables};
-use crate::cli::CliError;
+use crate::cli::{CliError, write_atomic};
 use crate::run::output::SUMMARY;
 use crate::run::staging::{Staging, check_target};
 use crate::scenario::{Scenario, apply_override, parse_table};
@@ -156,21 +156,6 @@ fn sweep_table(t: &toml::Table) -> Result<(Vec<Axis>, Option<usize>), String> {
         }
     }
     Ok((axes, seeds))
-}
-
-/// Writes `text` to `path` through a temporary file beside it.
-fn write_atomic(path: &Path, text: &str) -> Result<(), CliError> {
-    let fail =
-        |e: std::io::Error| CliError::failure(format!("cannot write {}: {e}", path.display()));
-    if let Some(p) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
-        std::fs::create_dir_all(p).map_err(fail)?;
-    }
-    let tmp = path.with_extension("partial");
-    std::fs::write(&tmp, text).map_err(fail)?;
-    std::fs::rename(&tmp, path).map_err(|e| {
-        let _ = std::fs::remove_file(&tmp);
-        fail(e)
-    })
 }
 
 /// `swirl sweep`.
