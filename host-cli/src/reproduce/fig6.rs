@@ -34,6 +34,36 @@ pub fn ratios(k: usize, p: f64) -> (f64, f64) {
     (size, (1.0 + size) / p - 1.0)
 }
 
+/// The `--set` overrides of the Fig. 1 preset for an intruder of radius
+/// `radius` and mass `mass` (cm, g): N for about 70 % of the plate area
+/// covered, intruder included; the intruder at r0 = R/2 opposite the
+/// initial drive direction.
+pub fn set_up(radius: f64, mass: f64) -> Vec<String> {
+    let n = ((0.7 * R * R - radius * radius) / (D * D)).round() as usize;
+    vec![
+        format!("N={n}"),
+        format!("intruder[0].D={radius}"),
+        format!("intruder[0].M={mass}"),
+        format!("intruder[0].r0={}", 0.5 * R),
+        "intruder[0].angle_deg=180.0".into(),
+    ]
+}
+
+/// A run's radial drift velocity (cm/s): the slope of a straight line
+/// through `|r_intruder - r_cm|(t)` after the first period (`None` if
+/// too few samples).
+pub fn drift(r: &JobResult) -> Result<Option<f64>, String> {
+    let s = r.job.scenario()?;
+    let (t, dist) = (r.col("t"), r.col("dist_0"));
+    let (ft, fd): (Vec<f64>, Vec<f64>) = t
+        .iter()
+        .zip(&dist)
+        .filter(|(t, _)| **t >= s.period())
+        .map(|(a, b)| (*a, *b))
+        .unzip();
+    Ok(line(&ft, &fd, None).map(|f| f.slope))
+}
+
 /// Ensembles per p.
 pub fn jobs(sizes: &Sizes, seed: u64) -> Vec<Job> {
     let runs = sizes.runs(2, 10);
@@ -41,9 +71,6 @@ pub fn jobs(sizes: &Sizes, seed: u64) -> Vec<Job> {
     let mut v = Vec::new();
     for (k, p) in p_values(sizes).into_iter().enumerate() {
         let (dd, mm) = ratios(k, p);
-        let radius = dd * D;
-        // About 70 % of the plate area covered, intruder included.
-        let n = ((0.7 * R * R - radius * radius) / (D * D)).round() as usize;
         for j in 0..runs {
             let index = v.len();
             v.push(Job {
@@ -51,13 +78,7 @@ pub fn jobs(sizes: &Sizes, seed: u64) -> Vec<Job> {
                 index,
                 label: format!("p={p} D/d={dd} M/m={mm:.4} run {j}"),
                 preset: "fig1".into(),
-                sets: vec![
-                    format!("N={n}"),
-                    format!("intruder[0].D={radius}"),
-                    format!("intruder[0].M={}", mm * 0.39),
-                    format!("intruder[0].r0={}", 0.5 * R),
-                    "intruder[0].angle_deg=180.0".into(),
-                ],
+                sets: set_up(dd * D, mm * 0.39),
                 seed: seed + index as u64,
                 periods,
                 sample_every: 0.1,
@@ -81,17 +102,7 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
             .collect();
         let mut slopes = Vec::new();
         for r in &runs {
-            let s = r.job.scenario()?;
-            let (t, dist) = (r.col("t"), r.col("dist_0"));
-            let (ft, fd): (Vec<f64>, Vec<f64>) = t
-                .iter()
-                .zip(&dist)
-                .filter(|(t, _)| **t >= s.period())
-                .map(|(a, b)| (*a, *b))
-                .unzip();
-            if let Some(f) = line(&ft, &fd, None) {
-                slopes.push(f.slope);
-            }
+            slopes.extend(drift(r)?);
         }
         if slopes.is_empty() {
             continue;

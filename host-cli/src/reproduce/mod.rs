@@ -9,6 +9,7 @@
 //! whose index is `K - 1 mod N` and writes them to a shard file that
 //! [`merge`] combines with the others into the same outputs.
 
+pub mod claims;
 pub mod cli;
 pub mod ensemble;
 pub mod fig1;
@@ -24,8 +25,10 @@ use ensemble::{Job, JobResult};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
-/// The figures, in report order.
-pub const FIGURES: [&str; 6] = ["fig1", "fig2", "fig4", "fig5", "fig6", "fig7"];
+/// The figures and the claims, in report order.
+pub const FIGURES: &[&str] = &[
+    "fig1", "fig2", "fig4", "fig5", "fig6", "fig7", "omega", "wall",
+];
 
 /// Format tag of shard files.
 pub const SHARD_FORMAT: &str = "swirl-reproduce-shard/1";
@@ -81,6 +84,8 @@ pub fn group_of(figure: &str) -> Option<&'static str> {
         "fig4" | "fig5" => "fig45",
         "fig6" => "fig6",
         "fig7" => "fig7",
+        "omega" => "omega",
+        "wall" => "wall",
         _ => return None,
     })
 }
@@ -114,6 +119,8 @@ pub fn group_jobs(group: &str, sizes: &Sizes, seed: u64) -> Vec<Job> {
         "fig45" => fig45::jobs(sizes, seed),
         "fig6" => fig6::jobs(sizes, seed),
         "fig7" => fig7::jobs(sizes, seed),
+        "omega" => claims::omega::jobs(sizes, seed),
+        "wall" => claims::wall::jobs(sizes, seed),
         _ => Vec::new(),
     }
 }
@@ -147,6 +154,8 @@ pub fn analyse(
         "fig5" => fig45::analyse_fig5(&mine, sizes, dir),
         "fig6" => fig6::analyse(&mine, sizes, dir),
         "fig7" => fig7::analyse(&mine, sizes, dir),
+        "omega" => claims::omega::analyse(&mine, sizes, dir),
+        "wall" => claims::wall::analyse(&mine, sizes, dir),
         _ => Err(format!("unknown figure `{figure}`")),
     }
 }

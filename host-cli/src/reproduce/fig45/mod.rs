@@ -77,11 +77,13 @@ pub fn jobs(sizes: &Sizes, seed: u64) -> Vec<Job> {
     v
 }
 
-/// One (A, N) point: run means and their spread.
+/// One (A, w, N) point: run means and their spread.
 #[derive(Clone, Debug)]
 pub struct Point {
     /// Amplitude.
     pub a: f64,
+    /// Drive angular frequency.
+    pub w: f64,
     /// Beads.
     pub n: usize,
     /// `(mean, 95 % half-width)` over runs of each run's window mean.
@@ -94,10 +96,14 @@ pub struct Point {
     pub v_cm_r: (f64, f64),
     /// `E_CM`.
     pub e_cm: (f64, f64),
+    /// Each run's `E_CM` window mean.
+    pub e_cm_runs: Vec<f64>,
     /// `theta` (degrees, circular per run).
     pub theta: (f64, f64),
-    /// Mean resultant length of theta.
+    /// Mean resultant length of theta (mean over runs).
     pub resultant: f64,
+    /// 95 % half-width of `resultant` over runs.
+    pub resultant_ci: f64,
     /// `w_s`.
     pub w_s: (f64, f64),
     /// Each run's `w_s` window mean.
@@ -126,83 +132,91 @@ pub fn w_s_model(n: f64, d: f64, r: f64, w: f64, theta_deg: f64, c: (f64, f64)) 
     w * (r * theta_deg.to_radians().sin() / (c.0 * (c.1 * n).exp()) - (r - p)) / p
 }
 
-/// The sweep's points, by amplitude then N.
+/// `(A, w, N)` of a point.
+type Key = (f64, f64, usize);
+
+/// The sweep's points, by amplitude, then drive frequency, then N (one
+/// point per `(A, w, N)` among `results`).
 pub fn points(results: &[JobResult]) -> Vec<Point> {
+    let key = |r: &JobResult| {
+        r.job
+            .scenario()
+            .ok()
+            .map(|s| (s.amplitude, s.frequency.omega(), s.n_beads))
+    };
+    let keyed: Vec<(Option<Key>, &JobResult)> = results.iter().map(|r| (key(r), r)).collect();
+    let mut keys: Vec<Key> = keyed.iter().filter_map(|k| k.0).collect();
+    keys.sort_by(|x, y| {
+        x.0.total_cmp(&y.0)
+            .then(x.1.total_cmp(&y.1))
+            .then(x.2.cmp(&y.2))
+    });
+    keys.dedup();
     let mut out: Vec<Point> = Vec::new();
-    for a in AMPLITUDES {
-        let mut ns: Vec<usize> = results
+    for (a, w, n) in keys {
+        let runs: Vec<&JobResult> = keyed
             .iter()
-            .filter_map(|r| {
-                r.job
-                    .scenario()
-                    .ok()
-                    .filter(|s| s.amplitude == a)
-                    .map(|s| s.n_beads)
-            })
+            .filter(|(k, r)| r.failed.is_none() && *k == Some((a, w, n)))
+            .map(|(_, r)| *r)
             .collect();
-        ns.sort_unstable();
-        ns.dedup();
-        for n in ns {
-            let runs: Vec<&JobResult> = results
-                .iter()
-                .filter(|r| {
-                    r.failed.is_none()
-                        && r.job
-                            .scenario()
-                            .is_ok_and(|s| s.amplitude == a && s.n_beads == n)
-                })
-                .collect();
-            if runs.is_empty() {
-                continue;
-            }
-            let mut m: [Vec<f64>; 8] = Default::default();
-            let mut res = Vec::new();
-            for r in &runs {
-                let t = r.col("t");
-                let from = 0.5 * t.last().copied().unwrap_or(0.0);
-                let cols = ["v_r", "v_r_abs", "e_cm", "w_s", "r_cm", "v_rel_abs"];
-                for (k, c) in cols.iter().enumerate() {
-                    m[k].push(window_mean(&t, &r.col(c), from));
-                }
-                let sq: Vec<f64> = r.col("v_cm_r").iter().map(|v| v * v).collect();
-                m[6].push(window_mean(&t, &sq, from).sqrt());
-                let (th, rl) = window_circular(&t, &r.col("theta_deg"), from);
-                m[7].push(th);
-                res.push(rl);
-            }
-            out.push(Point {
-                a,
-                n,
-                v_r: interval(&m[0]),
-                v_r_abs: interval(&m[1]),
-                e_cm: interval(&m[2]),
-                w_s: interval(&m[3]),
-                w_s_runs: m[3].clone(),
-                r_cm: interval(&m[4]),
-                v_rel: interval(&m[5]),
-                v_cm_r: interval(&m[6]),
-                theta: interval(&m[7]),
-                resultant: res.iter().sum::<f64>() / res.len() as f64,
-                runs: runs.len(),
-            });
+        if runs.is_empty() {
+            continue;
         }
+        let mut m: [Vec<f64>; 8] = Default::default();
+        let mut res = Vec::new();
+        for r in &runs {
+            let t = r.col("t");
+            let from = 0.5 * t.last().copied().unwrap_or(0.0);
+            let cols = ["v_r", "v_r_abs", "e_cm", "w_s", "r_cm", "v_rel_abs"];
+            for (k, c) in cols.iter().enumerate() {
+                m[k].push(window_mean(&t, &r.col(c), from));
+            }
+            let sq: Vec<f64> = r.col("v_cm_r").iter().map(|v| v * v).collect();
+            m[6].push(window_mean(&t, &sq, from).sqrt());
+            let (th, rl) = window_circular(&t, &r.col("theta_deg"), from);
+            m[7].push(th);
+            res.push(rl);
+        }
+        out.push(Point {
+            a,
+            w,
+            n,
+            v_r: interval(&m[0]),
+            v_r_abs: interval(&m[1]),
+            e_cm: interval(&m[2]),
+            e_cm_runs: m[2].clone(),
+            w_s: interval(&m[3]),
+            w_s_runs: m[3].clone(),
+            r_cm: interval(&m[4]),
+            v_rel: interval(&m[5]),
+            v_cm_r: interval(&m[6]),
+            theta: interval(&m[7]),
+            resultant: interval(&res).0,
+            resultant_ci: interval(&res).1,
+            runs: runs.len(),
+        });
     }
     out
 }
 
-/// N_c per amplitude: the smallest swept N from which on (for it and every
-/// larger swept N) the cluster is phase-locked (`resultant >= LOCKED`).
-pub fn critical(points: &[Point], a: f64) -> Option<usize> {
-    let mine: Vec<&Point> = points.iter().filter(|p| p.a == a).collect();
+/// The smallest swept N of amplitude `a` from which on `holds` is true
+/// for it and every larger swept N (`None` if not at the largest).
+pub fn critical_by(points: &[Point], a: f64, holds: impl Fn(&Point) -> bool) -> Option<usize> {
     let mut nc = None;
-    for p in mine.iter().rev() {
-        if p.resultant >= LOCKED {
+    for p in points.iter().filter(|p| p.a == a).rev() {
+        if holds(p) {
             nc = Some(p.n)
         } else {
             break;
         }
     }
     nc
+}
+
+/// N_c per amplitude: the smallest swept N from which on (for it and every
+/// larger swept N) the cluster is phase-locked (`resultant >= LOCKED`).
+pub fn critical(points: &[Point], a: f64) -> Option<usize> {
+    critical_by(points, a, |p| p.resultant >= LOCKED)
 }
 
 /// N_c per amplitude by the paper's criterion, the radial velocity going
@@ -215,16 +229,7 @@ pub fn critical_still(
     fraction: f64,
     speed: impl Fn(&Point) -> f64,
 ) -> Option<usize> {
-    let mine: Vec<&Point> = points.iter().filter(|p| p.a == a).collect();
-    let mut nc = None;
-    for p in mine.iter().rev() {
-        if speed(p) < fraction * a * w {
-            nc = Some(p.n)
-        } else {
-            break;
-        }
-    }
-    nc
+    critical_by(points, a, |p| speed(p) < fraction * a * w)
 }
 
 /// `(d, m, R, w)` of the sweep.

@@ -1,0 +1,179 @@
+//! The paper's claims that no figure shows, each a section of the
+//! reproduction with its own job group: [`omega`] (the drive frequency
+//! changes the energy, not N_c) and [`wall`] (wall friction does not move
+//! the intruder).
+//!
+//! Every verdict compares ensembles through intervals (95 %); where no
+//! difference is found the section says how large a difference the runs
+//! could have found.
+
+pub mod omega;
+pub mod wall;
+
+/// A verdict on one half of a claim, in words for the report.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Verdict {
+    /// The measurement supports the claim beyond its interval.
+    Agrees,
+    /// The measurement contradicts the claim beyond its interval.
+    Disagrees,
+    /// The intervals cannot tell.
+    Undecided,
+}
+
+impl Verdict {
+    /// The word used in the reports.
+    pub fn word(self) -> &'static str {
+        match self {
+            Verdict::Agrees => "agrees",
+            Verdict::Disagrees => "disagrees",
+            Verdict::Undecided => "undecided",
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    //! The analyses on synthetic runs: each writes its files, and its
+    //! verdict turns when the data contradict the claim.
+
+    use super::{omega, wall};
+    use crate::reproduce::Sizes;
+    use crate::reproduce::ensemble::{COLUMNS, Job, JobResult};
+    use std::path::PathBuf;
+
+    const QUICK: Sizes = Sizes {
+        quick: true,
+        runs: Some(3),
+        periods: None,
+    };
+
+    /// A finished job whose table is `row(t)` at 41 samples over 4 s,
+    /// columns [`COLUMNS`] then `dist_0`.
+    fn fake(job: Job, row: impl Fn(f64) -> [f64; 13]) -> JobResult {
+        let mut columns: Vec<String> = COLUMNS.iter().map(|c| (*c).to_owned()).collect();
+        columns.push("dist_0".into());
+        JobResult {
+            job,
+            columns,
+            rows: (0..=40).map(|i| row(0.1 * f64::from(i)).to_vec()).collect(),
+            failed: None,
+            wall_s: 0.0,
+            bead_steps: 0.0,
+        }
+    }
+
+    fn scratch(name: &str) -> PathBuf {
+        let d = std::env::temp_dir().join(format!("swirl-claims-{}-{name}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&d);
+        std::fs::create_dir_all(&d).unwrap();
+        d
+    }
+
+    /// `(w, N, run)` of an omega job, from its label `w=W N=N run J`.
+    fn omega_key(j: &Job) -> (f64, f64, f64) {
+        let v: Vec<f64> = j
+            .label
+            .split(['=', ' '])
+            .filter_map(|x| x.parse().ok())
+            .collect();
+        (v[0], v[1], v[2])
+    }
+
+    /// Omega runs: locked (theta steady) unless `unlocked(w, N)`, `E_CM =
+    /// N w^x` with a per-run scatter of 1 %, the CM at rest radially.
+    fn omega_runs(x: f64, unlocked: impl Fn(f64, f64) -> bool) -> Vec<JobResult> {
+        omega::jobs(&QUICK, 1)
+            .into_iter()
+            .map(|j| {
+                let (w, n, run) = omega_key(&j);
+                let spin = unlocked(w, n);
+                let e = n * w.powf(x) * (1.0 + 0.01 * (run - 1.0));
+                fake(j, move |t| {
+                    let theta = if spin { 137.0 * t * 10.0 } else { 90.0 };
+                    [t, 0., 0., 1., theta, 0., e, 0., 1., 1., 0.01 * run, 1., 0.]
+                })
+            })
+            .collect()
+    }
+
+    #[test]
+    fn omega_writes_its_files_and_its_verdicts_turn() {
+        let dir = scratch("omega");
+        let md = omega::analyse(&omega_runs(2.0, |_, _| false), &QUICK, &dir).unwrap();
+        for f in [
+            "omega.csv",
+            "omega_nc.csv",
+            "omega_energy.csv",
+            "repro-omega-energy.svg",
+            "repro-omega-lock.svg",
+            "repro-omega-cm.svg",
+        ] {
+            assert!(dir.join(f).is_file(), "{f}");
+        }
+        assert!(md.contains("- phase lock: **agrees**"), "{md}");
+        assert!(
+            md.contains("Verdict: **agrees** (x = 2.00 to 2.00)"),
+            "{md}"
+        );
+        // Unlocked at N = 20 for the faster drive only, and the energy
+        // falling with w: both halves fail.
+        let bad = omega_runs(-1.0, |w, n| w > 10.0 && n < 30.0);
+        let md = omega::analyse(&bad, &QUICK, &dir).unwrap();
+        assert!(md.contains("- phase lock: **disagrees**"), "{md}");
+        assert!(md.contains("Verdict: **disagrees**"), "{md}");
+        let _ = std::fs::remove_dir_all(dir);
+    }
+
+    /// Wall runs: the intruder's distance `3 + v t` with `v` from
+    /// `drift(friction off, intruder p)` and a per-run scatter.
+    fn wall_runs(drift: impl Fn(bool, f64) -> f64) -> Vec<JobResult> {
+        let jobs = wall::jobs(&QUICK, 1);
+        let ps: Vec<f64> = wall::intruders(&QUICK).iter().map(|b| b.p()).collect();
+        let per = jobs.len() / ps.len();
+        jobs.into_iter()
+            .enumerate()
+            .map(|(i, j)| {
+                let off = j.label.contains("no wall friction");
+                let v = drift(off, ps[i / per]) + 0.01 * (i % 3) as f64;
+                fake(j, move |t| {
+                    [
+                        t,
+                        0.,
+                        0.,
+                        1.,
+                        90.,
+                        -0.2,
+                        1.,
+                        0.,
+                        1.,
+                        1.,
+                        0.,
+                        1.,
+                        3.0 + v * t,
+                    ]
+                })
+            })
+            .collect()
+    }
+
+    #[test]
+    fn wall_writes_its_files_and_its_verdict_turns() {
+        let dir = scratch("wall");
+        let sign = |p: f64| if p < 1.0 { -0.1 } else { 0.1 };
+        let md = wall::analyse(&wall_runs(|_, p| sign(p)), &QUICK, &dir).unwrap();
+        assert!(dir.join("wall.csv").is_file() && dir.join("repro-wall.svg").is_file());
+        assert!(
+            md.contains("contributes nothing to the migration\": **agrees**"),
+            "{md}"
+        );
+        // Without friction the outward intruder stops: a contribution.
+        let stops = |off: bool, p: f64| if off && p > 1.0 { 0.0 } else { sign(p) };
+        let md = wall::analyse(&wall_runs(stops), &QUICK, &dir).unwrap();
+        assert!(
+            md.contains("contributes nothing to the migration\": **disagrees**"),
+            "{md}"
+        );
+        let _ = std::fs::remove_dir_all(dir);
+    }
+}
