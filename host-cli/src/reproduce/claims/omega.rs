@@ -42,14 +42,14 @@ pub fn w_values(sizes: &Sizes) -> Vec<f64> {
 }
 
 /// The N values: steps of 5 up to 30 (where the phase lock sets in), of
-/// 10 above (where the CM's radial velocity falls below the thresholds).
+/// 20 above (where the CM's radial velocity falls below the thresholds).
 pub fn n_values(sizes: &Sizes) -> Vec<usize> {
     if sizes.quick {
         vec![20, 60]
     } else {
         (1..=6)
             .map(|k| 5 * k)
-            .chain((4..=16).map(|k| 10 * k))
+            .chain((2..=8).map(|k| 20 * k))
             .collect()
     }
 }

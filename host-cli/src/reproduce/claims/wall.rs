@@ -49,7 +49,7 @@ impl Intruder {
     }
 }
 
-/// The intruders: Fig. 1's steel one and three of Fig. 6's (full); one
+/// The intruders: Fig. 1's steel one and two of Fig. 6's (full); one
 /// each side of p = 1 (quick).
 pub fn intruders(sizes: &Sizes) -> Vec<Intruder> {
     let all = [
@@ -58,9 +58,8 @@ pub fn intruders(sizes: &Sizes) -> Vec<Intruder> {
             radius: 0.67,
             mass: 10.04,
         },
-        // M/m = (1 + D/d) / p - 1 for p = 0.2, 1.7 (D = 1.5 d), 1.9 (2.5 d).
+        // M/m = (1 + D/d) / p - 1 for p = 0.2 (D = 1.5 d) and 1.9 (2.5 d).
         Intruder::of("D = 1.5 d, p = 0.2", 1.5, 2.5 / 0.2 - 1.0),
-        Intruder::of("D = 1.5 d, p = 1.7", 1.5, 2.5 / 1.7 - 1.0),
         Intruder::of("D = 2.5 d, p = 1.9", 2.5, 3.5 / 1.9 - 1.0),
     ];
     if sizes.quick {
@@ -78,7 +77,7 @@ pub const FRICTION: [(&str, &[&str]); 2] = [
 
 /// Every intruder x friction x run.
 pub fn jobs(sizes: &Sizes, seed: u64) -> Vec<Job> {
-    let runs = sizes.runs(2, 8);
+    let runs = sizes.runs(2, 6);
     let periods = sizes.periods(1.5, 12.0);
     let mut v = Vec::new();
     for b in intruders(sizes) {
@@ -313,7 +312,7 @@ mod tests {
         };
         let p: Vec<f64> = intruders(&full).iter().map(Intruder::p).collect();
         assert!((p[0] - 0.1209).abs() < 1e-4, "{p:?}");
-        for (got, want) in p[1..].iter().zip([0.2, 1.7, 1.9]) {
+        for (got, want) in p[1..].iter().zip([0.2, 1.9]) {
             assert!((got - want).abs() < 1e-12, "{p:?}");
         }
     }
