@@ -162,15 +162,18 @@ macro_rules! fixed_ops {
                 }
                 // Neither is MIN, so both magnitudes are below 2^63.
                 let (a, b) = (self.0.to_bits(), o.0.to_bits());
-                let small =
-                    exact::small_quotient(a.unsigned_abs(), b.unsigned_abs(), <$F>::FRAC_NBITS);
-                if let Some(q) = small {
-                    // q < 2^53: the truncated quotient fits the type.
-                    let q = q as i64;
-                    return Fx(<$F>::from_bits(if (a < 0) != (b < 0) { -q } else { q }));
-                }
-                match self.0.checked_div(o.0) {
-                    Some(q) => Fx(q),
+                let (a_abs, b_abs) = (a.unsigned_abs(), b.unsigned_abs());
+                const FRAC: u32 = <$F>::FRAC_NBITS;
+                let q = exact::small_quotient(a_abs, b_abs, FRAC)
+                    .or_else(|| exact::quotient(a_abs, b_abs, FRAC));
+                match q {
+                    // q < 2^63: the truncated quotient fits the type.
+                    Some(q) => {
+                        let q = q as i64;
+                        Fx(<$F>::from_bits(if (a < 0) != (b < 0) { -q } else { q }))
+                    }
+                    // Too large, or b = 0: saturated (a negative quotient
+                    // of exactly 2^63 would be MIN, the saturated value too).
                     None => self.saturated_like(o),
                 }
             }
