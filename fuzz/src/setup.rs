@@ -7,16 +7,17 @@ use swirl_kernel::{Bead, Params, Stiffness, TimeStep};
 
 use crate::{real, unit};
 
-/// Ten raw parameter values and how to read them.
+/// Eleven raw parameter values and how to read them.
 #[derive(Arbitrary, Debug, Clone)]
 pub struct RawParams {
     /// Bit `i` set: field `i` takes the raw bits as an `f64`, whatever
     /// they are.
     pub wild: u16,
     /// Raw bits per field.
-    pub raw: [u64; 10],
-    /// Otherwise: the default times `2^(f % 13 - 6)`, nudged.
-    pub factor: [u16; 10],
+    pub raw: [u64; 11],
+    /// Otherwise: the default times `2^(f % 13 - 6)`, nudged (for `mu_b`,
+    /// whose default is 0: zero when `f % 3 == 0`, else 10 1/s so scaled).
+    pub factor: [u16; 11],
     /// `k` given directly instead of by maximum overlap.
     pub direct_k: bool,
     /// `dt` given directly instead of per contact.
@@ -51,6 +52,11 @@ impl RawParams {
             },
             mu_k: self.value(6, p.mu_k),
             mu_c: self.value(7, p.mu_c),
+            mu_b: if self.wild >> 10 & 1 == 0 && self.factor[10] % 3 == 0 {
+                0.0
+            } else {
+                self.value(10, 10.0)
+            },
             stiffness: if self.direct_k {
                 Stiffness::Direct(self.value(8, r))
             } else {

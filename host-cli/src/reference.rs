@@ -9,12 +9,15 @@
 //!   `xi > 0`, `gamma = -2 ln(eps) sqrt(m_eff k) / sqrt(pi² + ln² eps)`,
 //!   contact time `t_c = sqrt(m_eff / k) sqrt(pi² + ln² eps)`.
 //! - Wall friction `f = min(mu_k m |v_t|, mu_C |F_n|)` against `v_t`.
+//! - Bottom friction (§6): the drag `-mu_b m (v_lab - v_plate)` of the
+//!   plate bottom, from the lab-frame velocity and the plate centre's
+//!   velocity `A w (-sin w t, cos w t)`.
 //! - Plate frame (docs/architecture.md): static wall, body force
 //!   `m A w² (cos w t, sin w t)` with the exact `cos`/`sin` of `w t`.
 //! - §4 observables.
 //!
 //! Physical units throughout, brute-force O(N²) pairs, velocity Verlet with
-//! the dashpot and the friction seeing the half-step velocity.
+//! the dashpot and both frictions seeing the half-step velocity.
 
 use std::f64::consts::PI;
 use swirl_kernel::{Params, Stiffness, TimeStep};
@@ -48,6 +51,8 @@ pub struct Constants {
     pub mu_k: f64,
     /// Coulomb wall friction `mu_C`.
     pub mu_c: f64,
+    /// Bottom friction `mu_b` (1/time).
+    pub mu_b: f64,
     /// Plate radius `R`.
     pub plate_radius: f64,
     /// Drive amplitude `A`.
@@ -80,6 +85,7 @@ impl Constants {
             damping: -2.0 * ln / root,
             mu_k: p.mu_k,
             mu_c: p.mu_c,
+            mu_b: p.mu_b,
             plate_radius: p.plate_radius,
             amplitude: p.amplitude,
             omega: p.omega,
@@ -243,9 +249,40 @@ impl Reference {
         [g * phase.cos(), g * phase.sin()]
     }
 
-    /// Accelerations (contact force over mass plus the drive) of every bead.
+    /// Velocity of the plate centre, `d/dt A (cos w t, sin w t)`, at the
+    /// current time.
+    pub fn plate_velocity(&self) -> [f64; 2] {
+        let c = &self.constants;
+        let phase = c.omega * self.time();
+        let speed = c.amplitude * c.omega;
+        [-speed * phase.sin(), speed * phase.cos()]
+    }
+
+    /// The bottom friction on every bead, `-mu_b m (v_lab - v_plate)`:
+    /// the bead's lab-frame velocity is its plate-frame one plus the
+    /// plate's, so the slip on the bottom is what is left after taking the
+    /// plate's off again.
+    pub fn bottom_friction(&self) -> Vec<[f64; 2]> {
+        let mu_b = self.constants.mu_b;
+        let plate = self.plate_velocity();
+        self.beads
+            .iter()
+            .map(|b| {
+                let lab = [b.vel[0] + plate[0], b.vel[1] + plate[1]];
+                let slip = [lab[0] - plate[0], lab[1] - plate[1]];
+                scale(slip, -mu_b * b.mass)
+            })
+            .collect()
+    }
+
+    /// Accelerations (contact forces and bottom friction over mass, plus
+    /// the drive) of every bead.
     pub fn accelerations(&self) -> Vec<[f64; 2]> {
-        let mut force = vec![[0.0, 0.0]; self.beads.len()];
+        let mut force = if self.constants.mu_b > 0.0 {
+            self.bottom_friction()
+        } else {
+            vec![[0.0, 0.0]; self.beads.len()]
+        };
         for c in self.contacts() {
             force[c.i][0] += c.force[0];
             force[c.i][1] += c.force[1];
@@ -429,6 +466,45 @@ mod tests {
             eprintln!("Coulomb lag A {a}: measured {measured:.3} deg, formula {want:.3} deg");
             assert!((measured - want).abs() < 0.5, "A {a}: {measured} vs {want}");
         }
+    }
+
+    /// docs/physics.md §2f: a lone bead with bottom friction only, started
+    /// on its steady orbit (`z0 = C`, `v0 = i w C`, `C = -A w / (w - i
+    /// mu_b)`: no transient, no drift) stays on it, `z = C e^{iwt}`. At
+    /// `mu_b = w` the lab lag is 45°. One period; the difference is the
+    /// integrator's first-order error (kernel's: 2.2e-5 A over three
+    /// periods, `tests/tests/bottom_friction.rs`), 1e-4 A bounds it.
+    #[test]
+    fn lone_bead_with_bottom_friction_keeps_its_steady_orbit_physics_md_2f() {
+        let (a, w) = (1.8, 7.54);
+        let mu = w;
+        let p = Params {
+            amplitude: a,
+            omega: w,
+            mu_b: mu,
+            ..Params::default()
+        };
+        // C = -A w (w + i mu) / (w² + mu²).
+        let n = w * w + mu * mu;
+        let c = [-a * w * w / n, -a * w * mu / n];
+        let mut r = Reference::new(&p, vec![bead(c[0], c[1], -w * c[1], w * c[0])]);
+        let steps = (2.0 * PI / w / r.constants.dt).round() as u64;
+        let mut worst: f64 = 0.0;
+        for _ in 0..steps {
+            r.step();
+            let (cos, sin) = ((w * r.time()).cos(), (w * r.time()).sin());
+            let z = [c[0] * cos - c[1] * sin, c[0] * sin + c[1] * cos];
+            let [x, y] = r.beads[0].pos;
+            worst = worst.max((x - z[0]).hypot(y - z[1]) / a);
+        }
+        eprintln!("bottom friction, steady orbit: max |z - C e^(iwt)| / A = {worst:.2e}");
+        assert!(worst < 1e-4, "{worst}");
+        // The lab-frame lag behind the plate: atan(w / mu_b) = 45°.
+        let [x, y] = r.beads[0].pos;
+        let lab = [x + a * (w * r.time()).cos(), y + a * (w * r.time()).sin()];
+        let lag = (w * r.time() - lab[1].atan2(lab[0])).to_degrees();
+        let lag = (lag + 180.0).rem_euclid(360.0) - 180.0;
+        assert!((lag - 45.0).abs() < 0.01, "lag {lag} deg");
     }
 
     #[test]

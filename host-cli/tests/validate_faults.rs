@@ -4,7 +4,8 @@
 //! without one, for the f64, f32 and fixed-point kernels: a 2 % stiffness
 //! error, a missed neighbour cell, wall friction off and a wrong damping
 //! each fail the contact-force or contact-set check, an intruder drifting
-//! twice per step fails the horizon.
+//! twice per step fails the horizon, and on a plate with bottom friction
+//! (`mu_b > 0`) the drag left out fails the bottom-friction check.
 
 use swirl_host::scenario::{Intruder, Scenario};
 use swirl_host::validate::ensemble::Window;
@@ -169,4 +170,46 @@ fn f32_kernel_every_fault_caught_by_its_check() {
 #[test]
 fn fixed_point_kernel_every_fault_caught_by_its_check() {
     every_fault_is_caught::<Fixed>();
+}
+
+/// The small plate with its intruder and bottom friction `mu_b = 10 1/s`
+/// (`mu_b dt = 1e-4`).
+fn with_bottom_friction() -> Scenario {
+    let mut s = with_intruder();
+    s.mu_b = 10.0;
+    s.name = Some("fig45 with N = 60, an intruder and mu_b = 10 1/s".into());
+    s
+}
+
+/// With `mu_b > 0` every check passes on a clean kernel, the force check
+/// compares the drag on beads without a contact, and the fault that drops
+/// the drag fails that check (and the acceleration check, which sees it
+/// as well).
+fn bottom_friction_is_checked<S: Scalar>() {
+    let run_with = |fault: Option<Fault>| {
+        let tamper = move |w: &mut World<S, 256>| {
+            if let Some(f) = fault {
+                w.inject_fault(f);
+            }
+        };
+        let r = run::<S, 256>(&with_bottom_friction(), &fast(), &tamper).expect("valid scenario");
+        eprintln!("{} mu_b = 10, fault {fault:?}:\n{}", S::NAME, r.text());
+        r
+    };
+    let clean = run_with(None);
+    assert!(clean.passed(), "{}", clean.text());
+    assert!(clean.forces.bottom_beads > 100, "{:?}", clean.forces);
+    let r = run_with(Some(Fault::NoBottomFriction));
+    assert!(!passed(&r, "forces: bottom friction"), "{}", r.text());
+    assert!(!passed(&r, "forces: acceleration"), "{}", r.text());
+}
+
+#[test]
+fn f64_kernel_without_bottom_friction_is_caught() {
+    bottom_friction_is_checked::<f64>();
+}
+
+#[test]
+fn f32_kernel_without_bottom_friction_is_caught() {
+    bottom_friction_is_checked::<f32>();
 }

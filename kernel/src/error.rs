@@ -59,6 +59,13 @@ pub enum Error {
         /// The product `mu_k * dt`.
         mu_k_dt: f64,
     },
+    /// `(mu_k + mu_b) * dt >= 1`: the wall and bottom friction together
+    /// would reverse `v_t` in one step
+    /// ([`FRICTION_DT_LIMIT`](crate::params::FRICTION_DT_LIMIT)).
+    TimeStepTooLargeForBottomFriction {
+        /// The product `(mu_k + mu_b) * dt`.
+        friction_dt: f64,
+    },
     /// More beads than the world's const capacity.
     CapacityExceeded {
         /// Beads requested.
@@ -120,6 +127,10 @@ impl fmt::Display for Error {
             Error::TimeStepTooLargeForFriction { mu_k_dt } => write!(
                 f,
                 "mu_k * dt = {mu_k_dt} must be below 1 (the friction step would reverse v_t)"
+            ),
+            Error::TimeStepTooLargeForBottomFriction { friction_dt } => write!(
+                f,
+                "(mu_k + mu_b) * dt = {friction_dt} must be below 1 (the wall and bottom friction would reverse v_t)"
             ),
             Error::CapacityExceeded {
                 requested,

@@ -18,6 +18,9 @@ pub enum Fault {
     DropNeighbourCell,
     /// No wall friction: `mu_k = mu_C = 0` for every bead kind.
     NoWallFriction,
+    /// No bottom friction: the step leaves out the drag of `mu_b`, as if
+    /// the term were never added to the forces.
+    NoBottomFriction,
     /// Every intruder drifts twice per step (`p += v dt` once more), as if
     /// a loop visited it twice.
     IntruderExtraDrift,

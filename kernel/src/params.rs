@@ -77,6 +77,12 @@ pub struct Params {
     pub mu_k: f64,
     /// Coulomb wall friction coefficient `mu_C`: `f <= mu_C |F_n|`.
     pub mu_c: f64,
+    /// Bottom friction coefficient `mu_b` (1/time): every bead feels the
+    /// viscous drag `-mu_b m_i (v_i - v_plate)` of the plate bottom, its
+    /// velocity relative to the plate (in the kernel's plate frame, its own
+    /// velocity). Zero (the default, and the paper's choice) leaves the
+    /// term out of the step altogether.
+    pub mu_b: f64,
     /// Normal stiffness choice.
     pub stiffness: Stiffness,
     /// Time-step choice.
@@ -94,6 +100,7 @@ impl Default for Params {
             eps: 0.96,
             mu_k: 1.0e4,
             mu_c: 0.5,
+            mu_b: 0.0,
             stiffness: Stiffness::MaxOverlap(0.01),
             time_step: TimeStep::PerContact(50.0),
         }
@@ -143,6 +150,7 @@ impl Resolved {
             eps: 0.0,
             mu_k: 0.0,
             mu_c: 0.0,
+            mu_b: 0.0,
             stiffness: Stiffness::Direct(0.0),
             time_step: TimeStep::Direct(0.0),
         },
@@ -157,6 +165,19 @@ impl Resolved {
 /// friction impulse exceed `|v_t|`; with this margin it cannot (fuzz target
 /// `bead_wall`, `docs/robustness.md`).
 pub const MU_K_DT_LIMIT: f64 = 1.0 - 1.0 / 1_048_576.0;
+
+/// Largest `(mu_k + mu_b) dt` accepted, exclusive: the same bound as
+/// [`MU_K_DT_LIMIT`], for the two viscous frictions together. The bottom
+/// friction is evaluated with the half-step velocity, like every
+/// velocity-dependent force, so over one step it acts on the half-step
+/// velocity as an explicit Euler step, `v <- (1 - mu_b dt) v`: it decays
+/// monotonically for `mu_b dt < 1`, reverses `v` above (and grows without
+/// bound above 2). A bead at the wall feels both frictions on `v_t`,
+/// `v_t <- (1 - (mu_k + mu_b) dt) v_t` at most, hence the sum. Accuracy is
+/// a separate matter: the decay rate per step is `mu_b dt` against the
+/// exact `-ln(1 - mu_b dt)`, a relative error of about `mu_b dt / 2`
+/// (Fig. 1's `dt` with `mu_b = 10 1/s`: `mu_b dt = 1e-4`, error 5e-5).
+pub const FRICTION_DT_LIMIT: f64 = MU_K_DT_LIMIT;
 
 /// The largest kinetic-energy gain of one completed two-body collision that
 /// the time discretisation causes, in units of `E_n / n²`: `E_n` the normal
@@ -267,7 +288,18 @@ impl Params {
     /// [`Error::Negative`] (friction coefficients),
     /// [`Error::RestitutionOutOfRange`], [`Error::TimeStepTooLargeForContact`]
     /// (`dt > t_c / 10` for two background beads; lighter intruders are
-    /// checked when they are added), [`Error::TimeStepTooLargeForFriction`].
+    /// checked when they are added), [`Error::TimeStepTooLargeForFriction`]
+    /// (`mu_k dt`), [`Error::TimeStepTooLargeForBottomFriction`]
+    /// (`(mu_k + mu_b) dt`, [`FRICTION_DT_LIMIT`]).
+    ///
+    /// ```
+    /// use swirl_kernel::{Error, Params};
+    /// let p = Params { mu_b: 5.0, ..Params::default() };
+    /// assert_eq!(p.validate()?.params.mu_b, 5.0);
+    /// let p = Params { mu_b: 1e6, ..Params::default() };
+    /// assert!(matches!(p.validate(), Err(Error::TimeStepTooLargeForBottomFriction { .. })));
+    /// # Ok::<(), Error>(())
+    /// ```
     pub fn validate(&self) -> Result<Resolved, Error> {
         let d = positive("d", self.bead_radius)?;
         let m = positive("m", self.bead_mass)?;
@@ -280,6 +312,7 @@ impl Params {
         }
         let mu_k = non_negative("mu_k", self.mu_k)?;
         non_negative("mu_c", self.mu_c)?;
+        let mu_b = non_negative("mu_b", self.mu_b)?;
         if plate <= d {
             return Err(Error::BeadsDoNotFit {
                 requested: 1,
@@ -303,6 +336,10 @@ impl Params {
         let mu_k_dt = mu_k * dt;
         if mu_k_dt >= MU_K_DT_LIMIT {
             return Err(Error::TimeStepTooLargeForFriction { mu_k_dt });
+        }
+        let friction_dt = (mu_k + mu_b) * dt;
+        if friction_dt >= FRICTION_DT_LIMIT {
+            return Err(Error::TimeStepTooLargeForBottomFriction { friction_dt });
         }
         Ok(Resolved {
             params: *self,
@@ -357,7 +394,7 @@ mod tests {
     #[test]
     fn each_bad_value_names_its_key() {
         type Case = (fn(&mut Params), &'static str);
-        let cases: [Case; 12] = [
+        let cases: [Case; 14] = [
             (|p| p.bead_radius = -1.0, "d"),
             (|p| p.bead_mass = 0.0, "m"),
             (|p| p.plate_radius = f64::NAN, "R"),
@@ -365,6 +402,8 @@ mod tests {
             (|p| p.omega = -2.0, "w"),
             (|p| p.mu_k = -1.0, "mu_k"),
             (|p| p.mu_c = f64::NAN, "mu_c"),
+            (|p| p.mu_b = -1e-3, "mu_b"),
+            (|p| p.mu_b = f64::INFINITY, "mu_b"),
             (|p| p.stiffness = Stiffness::Direct(0.0), "k"),
             (|p| p.stiffness = Stiffness::MaxOverlap(-0.01), "overlap"),
             (|p| p.time_step = TimeStep::Direct(0.0), "dt"),
@@ -420,6 +459,36 @@ mod tests {
             p.validate(),
             Err(Error::TimeStepTooLargeForFriction { .. })
         ));
+    }
+
+    #[test]
+    fn bottom_friction_limit_counts_both_frictions() {
+        let dt = base().validate().unwrap().dt;
+        // Alone, just below and at the limit.
+        let below = Params {
+            mu_k: 0.0,
+            mu_b: 0.999 / dt,
+            ..base()
+        };
+        assert!(below.validate().is_ok());
+        let at = Params {
+            mu_k: 0.0,
+            mu_b: 1.0 / dt,
+            ..base()
+        };
+        assert!(matches!(
+            at.validate(),
+            Err(Error::TimeStepTooLargeForBottomFriction { .. })
+        ));
+        // Each fine alone, too much together (mu_k dt = 0.098 by default).
+        let both = Params {
+            mu_b: 0.95 / dt,
+            ..base()
+        };
+        let Err(Error::TimeStepTooLargeForBottomFriction { friction_dt }) = both.validate() else {
+            panic!("{:?}", both.validate());
+        };
+        assert!((friction_dt - (1.0e4 * dt + 0.95)).abs() < 1e-12);
     }
 
     #[test]

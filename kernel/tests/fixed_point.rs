@@ -50,6 +50,7 @@ fn contact_params(eps: f64, dt: f64) -> Params {
         eps,
         mu_k: 0.0,
         mu_c: 0.0,
+        mu_b: 0.0,
         stiffness: Stiffness::Direct(K),
         time_step: TimeStep::Direct(dt),
     }

@@ -157,19 +157,20 @@ proptest! {
 
     #[test]
     fn any_parameter_set_is_an_error_or_a_world(
-        raw in prop::array::uniform10(any::<f64>()),
-        scale in prop::array::uniform10(-3i32..3),
+        raw in prop::array::uniform11(any::<f64>()),
+        scale in prop::array::uniform11(-3i32..3),
         wild in any::<u16>(),
     ) {
         let d = Params::default();
+        // mu_b around 10 1/s (its default, 0, scales to nothing).
         let defaults = [d.bead_radius, d.bead_mass, d.plate_radius, d.amplitude, d.omega,
-            d.eps, d.mu_k, d.mu_c, 0.01, 50.0];
-        let x: Vec<f64> = (0..10)
+            d.eps, d.mu_k, d.mu_c, 0.01, 50.0, 10.0];
+        let x: Vec<f64> = (0..11)
             .map(|i| if wild >> i & 1 == 1 { raw[i] } else { defaults[i] * 2f64.powi(scale[i]) })
             .collect();
         let p = Params {
             bead_radius: x[0], bead_mass: x[1], plate_radius: x[2], amplitude: x[3],
-            omega: x[4], eps: x[5].min(1.0), mu_k: x[6], mu_c: x[7],
+            omega: x[4], eps: x[5].min(1.0), mu_k: x[6], mu_c: x[7], mu_b: x[10],
             stiffness: Stiffness::MaxOverlap(x[8]),
             time_step: TimeStep::PerContact(x[9]),
         };

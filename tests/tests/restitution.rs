@@ -57,6 +57,7 @@ fn params(eps: f64, dt: f64) -> Params {
         eps,
         mu_k: 0.0,
         mu_c: 0.0,
+        mu_b: 0.0,
         stiffness: Stiffness::Direct(K),
         time_step: TimeStep::Direct(dt),
     }

@@ -71,6 +71,7 @@ impl Scenario {
             Error::RestitutionOutOfRange { .. } => "eps".to_owned(),
             Error::TimeStepTooLargeForContact { .. } => step_key.to_owned(),
             Error::TimeStepTooLargeForFriction { .. } => "mu_k".to_owned(),
+            Error::TimeStepTooLargeForBottomFriction { .. } => "mu_b".to_owned(),
             Error::CapacityExceeded { .. } | Error::BeadsDoNotFit { .. } => "N".to_owned(),
             Error::TooManySpecies { .. } => "intruder".to_owned(),
             Error::PlateTooLargeForScalar { .. } => "R".to_owned(),

@@ -60,6 +60,11 @@ pub const KEYS: &[KeyDoc] = &[
         "Coulomb wall friction coefficient: f <= mu_c |F_n|",
     ),
     key(
+        "mu_b",
+        "0",
+        "bottom friction coefficient (1/time): drag -mu_b m (v - v_plate) on every bead",
+    ),
+    key(
         "k",
         "-",
         "normal contact stiffness (force/length); excludes max_overlap",

@@ -148,6 +148,8 @@ pub struct Scenario {
     pub mu_k: f64,
     /// Coulomb wall friction `mu_c`.
     pub mu_c: f64,
+    /// Bottom friction `mu_b` (1/time): viscous drag relative to the plate.
+    pub mu_b: f64,
     /// `k` or `max_overlap`.
     pub stiffness: Stiffness,
     /// `dt` or `steps_per_contact`.
@@ -170,6 +172,7 @@ impl Scenario {
             eps: self.eps,
             mu_k: self.mu_k,
             mu_c: self.mu_c,
+            mu_b: self.mu_b,
             stiffness: self.stiffness,
             time_step: self.time_step,
         }

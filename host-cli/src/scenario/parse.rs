@@ -27,6 +27,7 @@ struct Raw {
     eps: Option<f64>,
     mu_k: Option<f64>,
     mu_c: Option<f64>,
+    mu_b: Option<f64>,
     k: Option<f64>,
     max_overlap: Option<f64>,
     dt: Option<f64>,
@@ -264,6 +265,7 @@ impl Scenario {
             eps: finite("eps", raw.eps.unwrap_or(0.96))?,
             mu_k: non_negative("mu_k", raw.mu_k.unwrap_or(1.0e4))?,
             mu_c: non_negative("mu_c", raw.mu_c.unwrap_or(0.5))?,
+            mu_b: non_negative("mu_b", raw.mu_b.unwrap_or(0.0))?,
             stiffness: one_of(
                 ("k", raw.k),
                 ("max_overlap", raw.max_overlap),
@@ -385,6 +387,8 @@ mod tests {
                 "steps_per_contact",
             ),
             (format!("{BASE}mu_k = 1e8\n"), "mu_k"),
+            (format!("{BASE}mu_b = -1\n"), "mu_b"),
+            (format!("{BASE}mu_b = 1e6\n"), "mu_b"),
             (format!("{BASE}scalar = \"f16\"\n"), "scalar"),
             (format!("{BASE}average_from = 1e6\n"), "average_from"),
         ];

@@ -1,8 +1,8 @@
 //! Built-in scenarios from the paper, in CGS (cm, g, s).
 //!
-//! Every preset leaves `eps`, `mu_k`, `mu_c`, the stiffness and the time
-//! step at their defaults (0.96, 1e4 1/s, 0.5, 1 % overlap, 50 steps per
-//! contact). Run lengths are chosen so that each preset finishes in a
+//! Every preset leaves `eps`, `mu_k`, `mu_c`, `mu_b`, the stiffness and the
+//! time step at their defaults (0.96, 1e4 1/s, 0.5, 0, 1 % overlap, 50
+//! steps per contact). Run lengths are chosen so that each preset finishes in a
 //! few to a few tens of seconds in release builds; `--periods` runs longer.
 
 use super::{Frequency, Intruder, RunSettings, ScalarKind, Scenario};
@@ -55,6 +55,7 @@ fn base(name: &str, description: &str) -> Scenario {
         eps: 0.96,
         mu_k: 1.0e4,
         mu_c: 0.5,
+        mu_b: 0.0,
         stiffness: Stiffness::MaxOverlap(0.01),
         time_step: TimeStep::PerContact(50.0),
         intruders: Vec::new(),

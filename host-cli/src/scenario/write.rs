@@ -37,6 +37,7 @@ impl Scenario {
         line("eps", float(self.eps));
         line("mu_k", float(self.mu_k));
         line("mu_c", float(self.mu_c));
+        line("mu_b", float(self.mu_b));
         match self.stiffness {
             Stiffness::Direct(k) => line("k", float(k)),
             Stiffness::MaxOverlap(x) => line("max_overlap", float(x)),

@@ -26,6 +26,13 @@
 //! Contact sets: a contact present on one side only is a miss (or a phantom)
 //! unless its reference overlap is within the rounding band
 //! `|xi| <= 8 u (R + 2 r_max)` of the exact touching distance.
+//!
+//! Bottom friction (scenarios with `mu_b > 0`): on every bead without a
+//! contact on either side the kernel's total force is the drag alone, and
+//! is compared with the reference's `-mu_b m (v_lab - v_plate)`, relative
+//! to `max(|F_ref|, F_b)` with `F_b = mu_b m_i A w`, the drag at the plate
+//! speed (the drag is far weaker than the contact forces, so `F_typ` would
+//! hide its errors).
 
 use super::bridge::{Tamper, bead_of, bodies};
 use crate::reference::{Body, Partner, Reference};
@@ -77,6 +84,13 @@ pub struct ForceStats {
     pub max_strong_error: f64,
     /// Max bead acceleration error.
     pub max_accel_error: f64,
+    /// Beads without a contact whose bottom friction was compared (0 when
+    /// `mu_b = 0`).
+    pub bottom_beads: usize,
+    /// Max bottom friction error (see the module docs).
+    pub max_bottom_error: f64,
+    /// `F_b = mu_b m A w` of a background bead (0 when `mu_b = 0`).
+    pub typical_bottom_force: f64,
     /// `F_typ`.
     pub typical_force: f64,
     /// The rounding band of the contact sets (length units).
@@ -201,8 +215,10 @@ pub fn check<S: Scalar, const N: usize>(
     let r = Reference::new(params, Vec::new());
     let c = r.constants;
     let typical = (c.k * params.bead_mass).sqrt() * params.amplitude * params.omega;
+    let bottom_typical = params.mu_b * params.bead_mass * params.amplitude * params.omega;
     let mut st = ForceStats {
         typical_force: typical,
+        typical_bottom_force: bottom_typical,
         ..ForceStats::default()
     };
     for index in 0..count as u64 {
@@ -306,6 +322,27 @@ pub fn check<S: Scalar, const N: usize>(
                 mark(*k);
             } else {
                 st.phantom += 1;
+            }
+        }
+        if params.mu_b > 0.0 {
+            let mut touched = vec![false; state.len()];
+            for (i, partner) in theirs.keys().chain(ours.keys()) {
+                touched[*i] = true;
+                if let Partner::Bead(j) = partner {
+                    touched[*j] = true;
+                }
+            }
+            let drag = reference.bottom_friction();
+            for (i, f_ref) in drag.iter().enumerate() {
+                if touched[i] {
+                    continue;
+                }
+                if let Some(f) = world.force(i) {
+                    let scale = bottom_typical * state[i].mass / params.bead_mass;
+                    let e = diff(f, *f_ref) / norm(*f_ref).max(scale);
+                    st.bottom_beads += 1;
+                    st.max_bottom_error = st.max_bottom_error.max(e);
+                }
             }
         }
         let acc = reference.accelerations();

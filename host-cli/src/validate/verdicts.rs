@@ -78,6 +78,21 @@ pub fn checks<S: Scalar>(
             ),
         },
     ];
+    if params.mu_b > 0.0 {
+        let tol = force_tolerance::<S>(f.typical_bottom_force, &params.validate()?);
+        checks.push(Check {
+            name: "forces: bottom friction".into(),
+            pass: f.bottom_beads > 0 && f.max_bottom_error <= tol,
+            measured: format!(
+                "max error {:.2e} over {} beads without a contact",
+                f.max_bottom_error, f.bottom_beads
+            ),
+            tolerance: format!(
+                "{tol:.0e} of max(|F|, F_b = mu_b m A w = {:.4e})",
+                f.typical_bottom_force
+            ),
+        });
+    }
     let (limit, limit_name) = if f64_kernel {
         (h.first_above_close, "1e-9 d")
     } else {

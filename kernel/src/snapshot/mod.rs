@@ -24,7 +24,7 @@
 //! | 2 | version `u16` |
 //! | 16 | [`Scalar::NAME`](crate::Scalar::NAME), zero-padded |
 //! | 4 | capacity `N`, `u32` |
-//! | 64 | `d, m, R, A, w, eps, mu_k, mu_c` as `f64` bits |
+//! | 72 | `d, m, R, A, w, eps, mu_k, mu_c, mu_b` as `f64` bits |
 //! | 9 + 9 | stiffness and time step: tag `u8` (0 = direct, 1 = per overlap / per contact) and `f64` |
 //! | 8 | steps taken, `u64` |
 //! | 16 + 4 | drive direction `(x, y)`, steps since renormalisation `u32` |
@@ -33,6 +33,9 @@
 //! | 1 + 16 k | `k` species, each radius and mass (`f64`, physical units) |
 //! | 4 + 51 n | `n` beads, each `x, y, v_x, v_y, f_x, f_y` (scaled), species `u8` and cell-list bucket `u16` |
 //! | 8 | FNV-1a 64 of all bytes before it |
+//!
+//! Version 2, the layout before bottom friction, is the same without
+//! `mu_b`; it is still read, as `mu_b = 0`.
 
 use crate::Error;
 use core::fmt;
@@ -46,10 +49,13 @@ mod write;
 /// First four bytes of every state.
 pub const MAGIC: [u8; 4] = *b"SWKS";
 /// Layout version written by [`World::write_state`](crate::World::write_state).
-pub const VERSION: u16 = 2;
+pub const VERSION: u16 = 3;
+/// The older layout [`World::read_state`](crate::World::read_state) still
+/// reads: version 2, without `mu_b` (read as zero).
+pub const VERSION_WITHOUT_MU_B: u16 = 2;
 
 const NAME_LEN: usize = 16;
-const FIXED_LEN: usize = 4 + 2 + NAME_LEN + 4 + 64 + 18 + 8 + 20 + 1 + 9 + 1 + 4 + 8;
+const FIXED_LEN: usize = 4 + 2 + NAME_LEN + 4 + 72 + 18 + 8 + 20 + 1 + 9 + 1 + 4 + 8;
 const KIND_LEN: usize = 16;
 const BEAD_LEN: usize = 6 * 8 + 1 + 2;
 
@@ -57,7 +63,7 @@ const BEAD_LEN: usize = 6 * 8 + 1 + 2;
 ///
 /// ```
 /// use swirl_kernel::snapshot::state_size;
-/// assert_eq!(state_size(0, 1), 175);
+/// assert_eq!(state_size(0, 1), 183);
 /// assert_eq!(state_size(2, 1) - state_size(1, 1), 51);
 /// ```
 pub const fn state_size(beads: usize, species: usize) -> usize {
@@ -125,7 +131,7 @@ impl fmt::Display for SnapshotError {
             SnapshotError::NotAState => write!(f, "not a swirl kernel state (bad magic)"),
             SnapshotError::UnsupportedVersion { found } => write!(
                 f,
-                "state layout version {found} is not supported (this kernel reads {VERSION})"
+                "state layout version {found} is not supported (this kernel reads {VERSION_WITHOUT_MU_B} and {VERSION})"
             ),
             SnapshotError::Truncated => write!(f, "the state is truncated"),
             SnapshotError::Checksum => {

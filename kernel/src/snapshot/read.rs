@@ -1,7 +1,7 @@
 //! Reading a world's state back, every field checked.
 
 use super::bytes::{Reader, copy, scalar_name};
-use super::{MAGIC, NAME_LEN, SnapshotError, VERSION, fnv1a, state_size};
+use super::{MAGIC, NAME_LEN, SnapshotError, VERSION, VERSION_WITHOUT_MU_B, fnv1a, state_size};
 use crate::grid::swap_in;
 use crate::params::positive;
 use crate::{Params, Scalar, Stiffness, TimeStep, Vec2, World};
@@ -31,7 +31,9 @@ impl<S: Scalar, const N: usize> World<S, N> {
     /// Restores, in place, a state written by [`World::write_state`] of a
     /// world of the same scalar type and capacity: afterwards this world
     /// continues bit for bit as the one that wrote it. Nothing the size of
-    /// the world is built on the stack.
+    /// the world is built on the stack. States of the older layout
+    /// [`VERSION_WITHOUT_MU_B`](super::VERSION_WITHOUT_MU_B) are read too,
+    /// with `mu_b = 0`.
     ///
     /// Errors, in the order checked: [`SnapshotError::Truncated`] (shorter
     /// than any state), [`SnapshotError::NotAState`],
@@ -63,16 +65,17 @@ impl<S: Scalar, const N: usize> World<S, N> {
     /// assert_eq!(back.steps(), 20);
     /// ```
     pub fn read_state_into(&mut self, bytes: &[u8]) -> Result<(), SnapshotError> {
-        if bytes.len() < state_size(0, 1) {
+        // The shortest state: version 2, which has no `mu_b`.
+        if bytes.len() < state_size(0, 1) - 8 {
             return Err(SnapshotError::Truncated);
         }
         let mut r = Reader { bytes, at: 0 };
         if r.take::<4>()? != MAGIC {
             return Err(SnapshotError::NotAState);
         }
-        let found = r.u16()?;
-        if found != VERSION {
-            return Err(SnapshotError::UnsupportedVersion { found });
+        let version = r.u16()?;
+        if version != VERSION && version != VERSION_WITHOUT_MU_B {
+            return Err(SnapshotError::UnsupportedVersion { found: version });
         }
         let (body, sum) = bytes.split_at(bytes.len() - 8);
         let mut stored = [0u8; 8];
@@ -91,7 +94,7 @@ impl<S: Scalar, const N: usize> World<S, N> {
         if found as usize != N {
             return Err(SnapshotError::CapacityMismatch { found, expected: N });
         }
-        let params = read_params(r)?;
+        let params = read_params(r, version)?;
         self.init(&params).map_err(SnapshotError::Params)?;
         let read = self.read_body(r);
         if read.is_err() {
@@ -188,10 +191,16 @@ impl<S: Scalar, const N: usize> World<S, N> {
     }
 }
 
-/// The stored [`Params`].
-fn read_params(r: &mut Reader<'_>) -> Result<Params, SnapshotError> {
-    let mut v = [0.0; 8];
-    for x in v.iter_mut() {
+/// The stored [`Params`] of a state of layout `version` (`mu_b = 0` in
+/// version 2, which did not store it).
+fn read_params(r: &mut Reader<'_>, version: u16) -> Result<Params, SnapshotError> {
+    let mut v = [0.0; 9];
+    let stored = if version == VERSION_WITHOUT_MU_B {
+        8
+    } else {
+        9
+    };
+    for x in v.iter_mut().take(stored) {
         *x = r.f64()?;
     }
     let [
@@ -203,6 +212,7 @@ fn read_params(r: &mut Reader<'_>) -> Result<Params, SnapshotError> {
         eps,
         mu_k,
         mu_c,
+        mu_b,
     ] = v;
     let stiffness = match (r.u8()?, r.f64()?) {
         (0, k) => Stiffness::Direct(k),
@@ -223,6 +233,7 @@ fn read_params(r: &mut Reader<'_>) -> Result<Params, SnapshotError> {
         eps,
         mu_k,
         mu_c,
+        mu_b,
         stiffness,
         time_step,
     })

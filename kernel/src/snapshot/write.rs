@@ -67,6 +67,7 @@ impl<S: Scalar, const N: usize> World<S, N> {
             p.eps,
             p.mu_k,
             p.mu_c,
+            p.mu_b,
         ] {
             w.f64(v);
         }

@@ -149,9 +149,9 @@ impl<S: Scalar, const N: usize> World<S, N> {
         })
     }
 
-    /// Bead `i`'s acceleration (contact forces over mass plus the drive) at
-    /// the current state, physical units. Evaluates the forces if the state
-    /// changed since the last step.
+    /// Bead `i`'s acceleration (contact forces and bottom friction over
+    /// mass, plus the drive) at the current state, physical units.
+    /// Evaluates the forces if the state changed since the last step.
     ///
     /// ```
     /// use swirl_kernel::{Bead, Params, World};
@@ -176,6 +176,32 @@ impl<S: Scalar, const N: usize> World<S, N> {
         let Units { length, time, .. } = self.units();
         let k = length / (time * time);
         Some([a.x.to_f64() * k, a.y.to_f64() * k])
+    }
+
+    /// The total force on bead `i` as the step applies it (contact forces
+    /// and bottom friction, not the drive's body force), physical units.
+    /// Evaluates the forces if the state changed since the last step.
+    ///
+    /// ```
+    /// use swirl_kernel::{Bead, Params, World};
+    /// let p = Params { mu_b: 2.0, ..Params::default() };
+    /// let mut w = World::<f64, 4>::new(&p).unwrap();
+    /// w.add_bead(Bead::background(0.0, 0.0).moving(10.0, 0.0)).unwrap();
+    /// // No contact: only the bottom friction, -mu_b m v.
+    /// let f = w.force(0).unwrap();
+    /// assert!((f[0] + 2.0 * 0.39 * 10.0).abs() < 1e-12 && f[1] == 0.0);
+    /// ```
+    pub fn force(&mut self, i: usize) -> Option<[f64; 2]> {
+        if !self.forces_current {
+            self.compute_forces();
+        }
+        if i >= self.len {
+            return None;
+        }
+        let f = *self.force.get(self.grid.slot(i))?;
+        let Units { length, time, mass } = self.units();
+        let k = mass * length / (time * time);
+        Some([f.x.to_f64() * k, f.y.to_f64() * k])
     }
 
     /// FNV-1a hash over the bit patterns of every position and velocity

@@ -36,6 +36,7 @@ impl<S: Scalar, const N: usize> World<S, N> {
                     kind.wall.coulomb = S::ZERO;
                 }
             }
+            Fault::NoBottomFriction => self.bottom.on = false,
             Fault::IntruderExtraDrift => self.extra_drift = true,
         }
         self.forces_current = false;

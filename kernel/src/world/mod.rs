@@ -21,6 +21,7 @@ use crate::{Error, MAX_SPECIES, Params, Scalar, Vec2};
 
 mod access;
 mod bead;
+mod bottom;
 mod contacts;
 #[cfg(feature = "fault-injection")]
 mod fault_hook;
@@ -89,6 +90,8 @@ pub struct World<S, const N: usize> {
     reach_cells: [u8; MAX_SPECIES],
     /// Inverse mass per species, for the kicks (copied out of `kinds`).
     inv_mass: kick::InverseMasses<S>,
+    /// Bottom friction per species, and whether it is on (`mu_b > 0`).
+    bottom: bottom::BottomFriction<S>,
     pub(crate) grid: Grid<S, N>,
     /// `false` until the cell list holds every bead (after a bead is added).
     pub(crate) grid_valid: bool,
@@ -151,6 +154,7 @@ impl<S: Scalar, const N: usize> World<S, N> {
             pair: [[NormalLaw::ZERO; MAX_SPECIES]; MAX_SPECIES],
             reach_cells: [0; MAX_SPECIES],
             inv_mass: kick::InverseMasses([S::ZERO; MAX_SPECIES]),
+            bottom: bottom::BottomFriction::OFF,
             grid: Grid::empty(),
             grid_valid: false,
             drift: S::ZERO,
@@ -223,6 +227,8 @@ impl<S: Scalar, const N: usize> World<S, N> {
         }
         self.reach_cells.fill(1);
         self.inv_mass.0.fill(S::ZERO);
+        self.bottom = bottom::BottomFriction::OFF;
+        self.bottom.on = params.mu_b > 0.0;
         self.grid_valid = false;
         self.drift = S::ZERO;
         self.max_drift = S::from_f64(max_drift);

@@ -44,6 +44,9 @@ impl<S: Scalar, const N: usize> World<S, N> {
         if let Some(inv) = self.inv_mass.0.get_mut(new) {
             *inv = species.inv_mass;
         }
+        if let Some(c) = self.bottom.per_species.get_mut(new) {
+            *c = S::from_f64(p.mu_b * dt * ms);
+        }
         self.kinds
             .push(species)
             .map_err(|_| Error::TooManySpecies { limit: MAX_SPECIES })?;

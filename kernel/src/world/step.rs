@@ -5,8 +5,9 @@ use super::{World, kick};
 use crate::{Scalar, StepError, Vec2};
 
 impl<S: Scalar, const N: usize> World<S, N> {
-    /// Evaluates every contact force at the current positions and
-    /// velocities into `force`; returns a bead of a contact that overlaps
+    /// Evaluates every force at the current positions and velocities into
+    /// `force`: the contact forces, then the bottom friction (`bottom.rs`;
+    /// skipped when `mu_b = 0`). Returns a bead of a contact that overlaps
     /// by more than the smaller radius, if any.
     pub(super) fn compute_forces(&mut self) -> Option<usize> {
         let (contacts, force) = self.contacts();
@@ -21,12 +22,19 @@ impl<S: Scalar, const N: usize> World<S, N> {
                 *fj -= f;
             }
         });
+        let n = self.len;
+        self.bottom.add_to(
+            self.force.get_mut(..n).unwrap_or(&mut []),
+            self.vel.get(..n).unwrap_or(&[]),
+            self.species.get(..n).unwrap_or(&[]),
+        );
         self.forces_current = true;
         through
     }
 
     /// Advances the world by one time step (velocity Verlet: half kick,
-    /// drift, new forces, half kick; each kick adds `(F / m + g) / 2`).
+    /// drift, new forces, half kick; each kick adds `(F / m + g) / 2`, `F`
+    /// the contact forces and the bottom friction).
     ///
     /// Errors, after the step is complete: [`StepError::NonFinite`] if any
     /// position or velocity is no longer finite, [`StepError::Runaway`] if a

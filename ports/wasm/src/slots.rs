@@ -144,6 +144,7 @@ pub fn decode(input: &[f64; INPUT_LEN], intruders: usize) -> (Params, [IntruderA
         eps,
         mu_k,
         mu_c,
+        mu_b: 0.0,
         stiffness: Stiffness::MaxOverlap(overlap),
         time_step: TimeStep::PerContact(per_contact),
     };
