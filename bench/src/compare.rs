@@ -315,9 +315,14 @@ fn ratios(plan: &Plan<'_>) -> Vec<Ratio> {
     let has = |p| plan.scalars.contains(&p);
     let mut out = Vec::new();
     if plan.lmp.is_some() {
-        for p in [Precision::F32, Precision::F64]
-            .into_iter()
-            .filter(|&p| has(p))
+        for p in [
+            Precision::F32,
+            Precision::F64,
+            Precision::F32Pairs,
+            Precision::F64Pairs,
+        ]
+        .into_iter()
+        .filter(|&p| has(p))
         {
             out.push(Ratio {
                 header: format!("{} / LAMMPS", p.label()),
@@ -335,13 +340,18 @@ fn ratios(plan: &Plan<'_>) -> Vec<Ratio> {
             digits: 2,
         });
     }
-    if has(Precision::F32) && has(Precision::Fixed) {
-        out.push(Ratio {
-            header: "fixed cost / f32 cost".into(),
-            faster: Side::Swirl(Precision::F32),
-            slower: Side::Swirl(Precision::Fixed),
-            digits: 2,
-        });
+    for (f32, fixed) in [
+        (Precision::F32, Precision::Fixed),
+        (Precision::F32Pairs, Precision::FixedPairs),
+    ] {
+        if has(f32) && has(fixed) {
+            out.push(Ratio {
+                header: format!("{} cost / {} cost", fixed.label(), f32.label()),
+                faster: Side::Swirl(f32),
+                slower: Side::Swirl(fixed),
+                digits: 2,
+            });
+        }
     }
     out
 }
@@ -461,6 +471,12 @@ fn legend(plan: &Plan<'_>) -> String {
              bits, saturating arithmetic).",
             Precision::Fixed.name()
         ));
+    }
+    if plan.scalars.iter().any(|p| p.pair_list()) {
+        out.push_str(
+            " `-pairs`: the same scalar in a `PairListWorld` (a neighbour list with a skin, \
+             room for 4 pairs per bead), which steps to the same bits as the plain world.",
+        );
     }
     if !ratios(plan).is_empty() {
         out.push_str(

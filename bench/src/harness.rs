@@ -73,6 +73,6 @@ impl Bench {
     /// tells the runs of one case apart.
     pub fn dump_path(&self, case: &Case, precision: Precision, tag: &str) -> PathBuf {
         self.dir
-            .join(format!("{}.{tag}.{}.dump", case.name, precision.name()))
+            .join(format!("{}.{tag}.{}.dump", case.name, precision.label()))
     }
 }

@@ -20,7 +20,7 @@ use std::path::PathBuf;
 use std::sync::Barrier;
 use std::thread;
 use std::time::Instant;
-use swirl_kernel::{Bead, Fixed, Scalar, World};
+use swirl_kernel::{Bead, Fixed, PairListWorld, Scalar, StepError, World};
 
 /// The kernel's scalar types the harness measures, in the order the
 /// comparison runs them.
@@ -32,6 +32,12 @@ pub enum Precision {
     F64,
     /// The kernel's default fixed-point scalar `Fixed` (`Fx<I16F48>`).
     Fixed,
+    /// `f32` in a `PairListWorld` (room for 4 pairs per bead).
+    F32Pairs,
+    /// `f64` in a `PairListWorld`.
+    F64Pairs,
+    /// `Fixed` in a `PairListWorld`.
+    FixedPairs,
 }
 
 impl Precision {
@@ -42,19 +48,39 @@ impl Precision {
     /// `"I16F48"`.
     pub fn name(self) -> &'static str {
         match self {
-            Precision::F32 => <f32 as Scalar>::NAME,
-            Precision::F64 => <f64 as Scalar>::NAME,
-            Precision::Fixed => <Fixed as Scalar>::NAME,
+            Precision::F32 | Precision::F32Pairs => <f32 as Scalar>::NAME,
+            Precision::F64 | Precision::F64Pairs => <f64 as Scalar>::NAME,
+            Precision::Fixed | Precision::FixedPairs => <Fixed as Scalar>::NAME,
+        }
+    }
+
+    /// Whether the world keeps a pair list.
+    pub fn pair_list(self) -> bool {
+        matches!(
+            self,
+            Precision::F32Pairs | Precision::F64Pairs | Precision::FixedPairs
+        )
+    }
+
+    /// The same scalar without the pair list.
+    pub fn plain(self) -> Precision {
+        match self {
+            Precision::F32 | Precision::F32Pairs => Precision::F32,
+            Precision::F64 | Precision::F64Pairs => Precision::F64,
+            Precision::Fixed | Precision::FixedPairs => Precision::Fixed,
         }
     }
 
     /// The command-line value (`--scalar`, `--scalars`) and table label:
-    /// `"f32"`, `"f64"`, `"fixed"`.
+    /// `"f32"`, `"f64"`, `"fixed"`, `"f32-pairs"`, ...
     pub fn label(self) -> &'static str {
         match self {
             Precision::F32 => "f32",
             Precision::F64 => "f64",
             Precision::Fixed => "fixed",
+            Precision::F32Pairs => "f32-pairs",
+            Precision::F64Pairs => "f64-pairs",
+            Precision::FixedPairs => "fixed-pairs",
         }
     }
 }
@@ -110,10 +136,11 @@ pub fn main(args: &WorkerArgs) -> Result<(), String> {
     if args.in_turn > 1 && (args.threads > 1 || args.initial.is_some()) {
         return Err("in-turn: only with one thread and without --initial".into());
     }
-    let sample = match args.scalar {
-        Precision::F32 => by_capacity::<f32>(&case, args)?,
-        Precision::F64 => by_capacity::<f64>(&case, args)?,
-        Precision::Fixed => by_capacity::<Fixed>(&case, args)?,
+    let listed = args.scalar.pair_list();
+    let sample = match args.scalar.plain() {
+        Precision::F64 => by_capacity::<f64>(&case, args, listed)?,
+        Precision::Fixed => by_capacity::<Fixed>(&case, args, listed)?,
+        _ => by_capacity::<f32>(&case, args, listed)?,
     };
     println!("{}", sample.to_line());
     Ok(())
@@ -134,8 +161,25 @@ macro_rules! with_capacity {
     };
 }
 
-fn by_capacity<S: Scalar + Send>(case: &Case, args: &WorkerArgs) -> Result<Sample, String> {
-    with_capacity!(case.beads, ensemble::<S>(case, args))
+/// Pairs a pair list holds per bead of capacity.
+const PAIRS_PER_BEAD: usize = 4;
+
+fn by_capacity<S: Scalar + Send>(
+    case: &Case,
+    args: &WorkerArgs,
+    listed: bool,
+) -> Result<Sample, String> {
+    const K: usize = PAIRS_PER_BEAD;
+    match case.beads {
+        0..=185 => ensemble::<S, 185, { 185 * K }>(case, args, listed),
+        186..=375 => ensemble::<S, 375, { 375 * K }>(case, args, listed),
+        376..=1000 => ensemble::<S, 1000, { 1000 * K }>(case, args, listed),
+        1001..=2000 => ensemble::<S, 2000, { 2000 * K }>(case, args, listed),
+        2001..=5000 => ensemble::<S, 5000, { 5000 * K }>(case, args, listed),
+        n => Err(format!(
+            "case: {n} beads is above the largest capacity, 5000"
+        )),
+    }
 }
 
 /// The case's initial bead positions (cm, plate frame) as `World::place`
@@ -169,12 +213,13 @@ struct Outcome {
     state: Vec<[f64; 4]>,
 }
 
-fn ensemble<S: Scalar + Send, const N: usize>(
+fn ensemble<S: Scalar + Send, const N: usize, const P: usize>(
     case: &Case,
     args: &WorkerArgs,
+    listed: bool,
 ) -> Result<Sample, String> {
     if args.in_turn > 1 {
-        return in_turn::<S, N>(case, args);
+        return in_turn::<S, N, P>(case, args, listed);
     }
     let initial = match &args.initial {
         Some(path) if args.threads == 1 => Some(crate::check::read_state(path)?),
@@ -190,7 +235,8 @@ fn ensemble<S: Scalar + Send, const N: usize>(
             let barrier = &barrier;
             let handle = thread::Builder::new()
                 .spawn_scoped(scope, move || {
-                    one_world::<S, N>(case, args, start::<S, N>(case, seed, initial), barrier)
+                    let start = start::<S, N, P>(case, seed, initial, listed);
+                    one_world::<S, N, P>(case, args, start, barrier)
                 })
                 .map_err(|e| format!("threads: cannot spawn: {e}"))?;
             handles.push(handle);
@@ -223,14 +269,62 @@ fn ensemble<S: Scalar + Send, const N: usize>(
     })
 }
 
+/// A world on the heap (a `World<f64, 5000>` is about 0.3 MB), with or
+/// without a pair list of room for `P` pairs.
+#[derive(Clone)]
+enum Stepper<S, const N: usize, const P: usize> {
+    Plain(Box<World<S, N>>),
+    Listed(Box<PairListWorld<S, N, P>>),
+}
+
+impl<S: Scalar, const N: usize, const P: usize> Stepper<S, N, P> {
+    fn empty(listed: bool) -> Self {
+        if listed {
+            Stepper::Listed(Box::new(PairListWorld::empty()))
+        } else {
+            Stepper::Plain(Box::new(World::empty()))
+        }
+    }
+
+    fn world(&self) -> &World<S, N> {
+        match self {
+            Stepper::Plain(w) => w,
+            Stepper::Listed(w) => w.world(),
+        }
+    }
+
+    fn world_mut(&mut self) -> &mut World<S, N> {
+        match self {
+            Stepper::Plain(w) => w,
+            Stepper::Listed(w) => w.world_mut(),
+        }
+    }
+
+    fn step(&mut self) -> Result<(), StepError> {
+        match self {
+            Stepper::Plain(w) => w.step(),
+            Stepper::Listed(w) => w.step(),
+        }
+    }
+
+    fn run(&mut self, steps: u64) -> Result<(), StepError> {
+        match self {
+            Stepper::Plain(w) => w.run(steps),
+            Stepper::Listed(w) => w.run(steps),
+        }
+    }
+}
+
 /// The starting world: `initial` if given, else placed with `seed`. Set up
-/// in place on the heap: a `World<f64, 5000>` is about 0.3 MB.
-fn start<S: Scalar, const N: usize>(
+/// in place on the heap.
+fn start<S: Scalar, const N: usize, const P: usize>(
     case: &Case,
     seed: u64,
     initial: Option<&[[f64; 4]]>,
-) -> Result<Box<World<S, N>>, String> {
-    let mut w = Box::new(World::<S, N>::empty());
+    listed: bool,
+) -> Result<Stepper<S, N, P>, String> {
+    let mut stepper = Stepper::empty(listed);
+    let w = stepper.world_mut();
     let Some(rows) = initial else {
         w.place_into(
             &case.params,
@@ -239,23 +333,23 @@ fn start<S: Scalar, const N: usize>(
             &mut Pcg64Mcg::seed_from_u64(seed),
         )
         .map_err(|e| format!("placement: {e}"))?;
-        return Ok(w);
+        return Ok(stepper);
     };
     w.init(&case.params).map_err(|e| format!("initial: {e}"))?;
     for r in rows {
         w.add_bead(Bead::background(r[0], r[1]).moving(r[2], r[3]))
             .map_err(|e| format!("initial: {e}"))?;
     }
-    Ok(w)
+    Ok(stepper)
 }
 
 /// Warms `start` up, meets the others at `barrier`, then runs the timed
 /// steps. Always reaches the barrier, so one failing world cannot hang the
 /// rest.
-fn one_world<S: Scalar, const N: usize>(
+fn one_world<S: Scalar, const N: usize, const P: usize>(
     case: &Case,
     args: &WorkerArgs,
-    start: Result<Box<World<S, N>>, String>,
+    start: Result<Stepper<S, N, P>, String>,
     barrier: &Barrier,
 ) -> Result<Outcome, String> {
     let ready = start.and_then(|mut w| {
@@ -269,7 +363,7 @@ fn one_world<S: Scalar, const N: usize>(
         .run(args.steps)
         .map_err(|e| format!("timed run: {e}"))?;
     let cpu_seconds = thread_cpu_seconds() - cpu_start;
-    Ok(outcome(case, &world, cpu_seconds))
+    Ok(outcome(case, world.world(), cpu_seconds))
 }
 
 /// What is reported of `world` after its timed steps.
@@ -294,9 +388,13 @@ fn outcome<S: Scalar, const N: usize>(
 
 /// `args.in_turn` worlds on the calling thread, each warmed up, then
 /// stepped in turn, one step each, `args.steps` times.
-fn in_turn<S: Scalar, const N: usize>(case: &Case, args: &WorkerArgs) -> Result<Sample, String> {
+fn in_turn<S: Scalar, const N: usize, const P: usize>(
+    case: &Case,
+    args: &WorkerArgs,
+    listed: bool,
+) -> Result<Sample, String> {
     let warm = |seed: u64| {
-        let mut w = start::<S, N>(case, seed, None)?;
+        let mut w = start::<S, N, P>(case, seed, None, listed)?;
         w.run(args.warmup).map_err(|e| format!("warm-up: {e}"))?;
         Ok::<_, String>(w)
     };
@@ -318,7 +416,7 @@ fn in_turn<S: Scalar, const N: usize>(case: &Case, args: &WorkerArgs) -> Result<
     let cpu_seconds = thread_cpu_seconds() - cpu_start;
     let seconds = wall_start.elapsed().as_secs_f64();
     let first = worlds.first().ok_or("in-turn: no world ran")?;
-    let first = outcome(case, first, cpu_seconds);
+    let first = outcome(case, first.world(), cpu_seconds);
     if let Some(path) = &args.dump {
         crate::check::write_state(path, &first.state).map_err(|e| format!("dump: {e}"))?;
     }

@@ -200,6 +200,13 @@ pub enum StepError {
         /// A bead of the first such contact found.
         bead: usize,
     },
+    /// More pairs lie within the skin of a
+    /// [`PairListWorld`](crate::PairListWorld) than its list holds (the
+    /// step itself is complete and exact).
+    PairListFull {
+        /// Pairs the list holds.
+        capacity: usize,
+    },
 }
 
 impl fmt::Display for StepError {
@@ -216,6 +223,10 @@ impl fmt::Display for StepError {
             StepError::Overlap { bead } => write!(
                 f,
                 "bead {bead} overlaps a neighbour or the wall by more than a radius; try a stiffer spring or a smaller time step"
+            ),
+            StepError::PairListFull { capacity } => write!(
+                f,
+                "more bead pairs lie within the skin than the pair list's {capacity}; give it more room"
             ),
         }
     }

@@ -49,6 +49,8 @@
 //!   [`World::for_each_contact`], ...).
 //! - Saved and restored bit for bit: [`World::write_state`],
 //!   [`World::MAX_STATE_LEN`], [`snapshot`].
+//! - With a neighbour list of `P` pairs, stepped to the same bits, faster
+//!   in dense scenes: [`PairListWorld<S, N, P>`].
 //!
 //! Errors, all `Copy`, with a one-line `Display`: [`Error`] (set-up),
 //! [`StepError`] (a step), [`snapshot::SnapshotError`] (a state).
@@ -98,7 +100,7 @@ pub use params::{MAX_SPECIES, Params, Resolved, Stiffness, TimeStep};
 pub use place::IntruderAt;
 pub use scalar::Scalar;
 pub use vec2::Vec2;
-pub use world::{Bead, BeadState, Kind, RUNAWAY_DISPLACEMENT, Units, World};
+pub use world::{Bead, BeadState, Kind, PairListWorld, RUNAWAY_DISPLACEMENT, Units, World};
 
 /// With feature `defmt`, the types a firmware logs implement
 /// `defmt::Format` (checked at compile time).

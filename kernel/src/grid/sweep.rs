@@ -57,6 +57,22 @@ impl<S: Scalar, const N: usize> Grid<S, N> {
         pos: &[Vec2<S>],
         species: &[u8],
         reach_cells: &[u8],
+        visit: impl FnMut(usize, Range<usize>, bool),
+    ) {
+        self.for_each_run_with(pos, species, reach_cells, 0, visit);
+    }
+
+    /// [`for_each_run`](Self::for_each_run) with every bead of another
+    /// species than the background searching `extra_cells` more cells on
+    /// each side (for a pair list with a skin). The runs of each bead still
+    /// come in ascending slot order.
+    #[inline]
+    pub(crate) fn for_each_run_with(
+        &self,
+        pos: &[Vec2<S>],
+        species: &[u8],
+        reach_cells: &[u8],
+        extra_cells: usize,
         mut visit: impl FnMut(usize, Range<usize>, bool),
     ) {
         let dims = self.dims;
@@ -152,7 +168,7 @@ impl<S: Scalar, const N: usize> Grid<S, N> {
                 continue;
             };
             let (cx, cy) = self.coords(p);
-            let reach = reach_cells.get(s as usize).copied().unwrap_or(1) as usize;
+            let reach = reach_cells.get(s as usize).copied().unwrap_or(1) as usize + extra_cells;
             for ny in cy.saturating_sub(reach)..=(cy + reach).min(dims - 1) {
                 for nx in cx.saturating_sub(reach)..=(cx + reach).min(dims - 1) {
                     visit(i, self.cell(nx, ny), false);

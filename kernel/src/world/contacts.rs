@@ -16,6 +16,10 @@ pub(super) struct Contacts<'a, S, const N: usize> {
     reach_cells: &'a [u8],
     grid: &'a Grid<S, N>,
     plate_radius: S,
+    /// The world's drift bound since the cell list was built, and its
+    /// limit (scaled units).
+    drift: S,
+    max_drift: S,
 }
 
 impl<S: Scalar, const N: usize> World<S, N> {
@@ -23,6 +27,13 @@ impl<S: Scalar, const N: usize> World<S, N> {
     /// listed cell (or one is missing from it), and splits the world into
     /// the contact view and the force accumulators of its beads.
     pub(super) fn contacts(&mut self) -> (Contacts<'_, S, N>, &mut [Vec2<S>]) {
+        let (view, force, _) = self.contacts_rebuilt();
+        (view, force)
+    }
+
+    /// [`contacts`](Self::contacts), also saying whether the cell list was
+    /// rebuilt (the slots permuted) just now.
+    pub(super) fn contacts_rebuilt(&mut self) -> (Contacts<'_, S, N>, &mut [Vec2<S>], bool) {
         let n = self.len;
         let Self {
             pos,
@@ -49,7 +60,8 @@ impl<S: Scalar, const N: usize> World<S, N> {
             (*drift).partial_cmp(max_drift),
             Some(core::cmp::Ordering::Less | core::cmp::Ordering::Equal)
         );
-        if !*grid_valid || !within {
+        let rebuilt = !*grid_valid || !within;
+        if rebuilt {
             grid.rebuild(pos, species, |a, b| {
                 swap_in(vel, a, b);
                 swap_in(force, a, b);
@@ -66,8 +78,10 @@ impl<S: Scalar, const N: usize> World<S, N> {
             reach_cells,
             grid,
             plate_radius: *plate_radius,
+            drift: *drift,
+            max_drift: *max_drift,
         };
-        (view, force)
+        (view, force, rebuilt)
     }
 }
 
@@ -141,11 +155,14 @@ impl<S: Scalar, const N: usize> Contacts<'_, S, N> {
         mut visit: impl FnMut(usize, Option<usize>, Vec2<S>),
     ) -> Option<usize> {
         let mut through = None;
-        let (pos, vel, species) = (self.pos, self.vel, self.species);
+        let pos = self.pos;
         let background = self.pair_of(BACKGROUND, BACKGROUND);
         let bb_reach = background.1.sum;
-        self.grid
-            .for_each_run(pos, species, self.reach_cells, |i, run, both_background| {
+        self.grid.for_each_run(
+            pos,
+            self.species,
+            self.reach_cells,
+            |i, run, both_background| {
                 let (Some(&pi), first) = (pos.get(i), run.start) else {
                     return;
                 };
@@ -160,7 +177,108 @@ impl<S: Scalar, const N: usize> Contacts<'_, S, N> {
                     let pair = both_background.then_some(&background);
                     self.touch((i, first + k), pair, &mut through, &mut visit);
                 }
-            });
+            },
+        );
+        let wall_through = self.for_each_wall(&mut visit);
+        through.map(|slot| self.grid.bead(slot)).or(wall_through)
+    }
+
+    /// [`for_each`](Self::for_each) with the bead-bead candidates taken
+    /// from `pairs` ([`build_pairs`](Self::build_pairs) of this cell
+    /// layout, with a skin the beads have not outrun): the same contacts,
+    /// found in the same order, so the same forces to the bit.
+    #[inline]
+    pub(super) fn for_each_listed(
+        &self,
+        pairs: &PairSlots,
+        mut visit: impl FnMut(usize, Option<usize>, Vec2<S>),
+    ) -> Option<usize> {
+        let mut through = None;
+        let pos = self.pos;
+        let background = self.pair_of(BACKGROUND, BACKGROUND);
+        let bb_reach = background.1.sum;
+        for &[i, j] in pairs.background {
+            let (i, j) = (i as usize, j as usize);
+            let (Some(&pi), Some(&pj)) = (pos.get(i), pos.get(j)) else {
+                continue;
+            };
+            if S::may_touch(pi, pj, bb_reach) {
+                self.touch((i, j), Some(&background), &mut through, &mut visit);
+            }
+        }
+        for &[i, j] in pairs.other {
+            self.touch((i as usize, j as usize), None, &mut through, &mut visit);
+        }
+        let wall_through = self.for_each_wall(&mut visit);
+        through.map(|slot| self.grid.bead(slot)).or(wall_through)
+    }
+
+    /// Writes into `out`, in the order [`for_each`](Self::for_each) tests
+    /// them, every candidate pair of slots closer than its contact distance
+    /// plus `skin` (scaled units): first the background pairs, then those
+    /// with a bead of another species. Returns how many of each, or `None`
+    /// if `out` is too short. Background beads may then move `skin / (2
+    /// sqrt 2)` along each axis, and the others as far within one cell of
+    /// their listed search, before a contact could be missing.
+    pub(super) fn build_pairs(&self, skin: S, out: &mut [[u16; 2]]) -> Option<(usize, usize)> {
+        let pos = self.pos;
+        let background = self.pair_of(BACKGROUND, BACKGROUND);
+        let bb_cut = background.1.sum + skin;
+        let mut len = 0usize;
+        let mut background_len = None;
+        let mut full = false;
+        let of = |k: usize| self.species.get(k).copied().unwrap_or(BACKGROUND);
+        // One more cell around every larger bead: it may move up to
+        // the skin before the list is rebuilt, and a cell side is at
+        // least the background reach, more than the skin.
+        self.grid.for_each_run_with(
+            pos,
+            self.species,
+            self.reach_cells,
+            1,
+            |i, run, both_background| {
+                if !both_background && background_len.is_none() {
+                    background_len = Some(len);
+                }
+                let (Some(&pi), first) = (pos.get(i), run.start) else {
+                    return;
+                };
+                let Some(candidates) = pos.get(run) else {
+                    return;
+                };
+                for (k, &pj) in candidates.iter().enumerate() {
+                    let j = first + k;
+                    let cut = if both_background {
+                        bb_cut
+                    } else {
+                        self.pair_of(of(i), of(j)).1.sum + skin
+                    };
+                    if !S::may_touch(pi, pj, cut) {
+                        continue;
+                    }
+                    match out.get_mut(len) {
+                        Some(slot) => *slot = [i as u16, j as u16],
+                        None => full = true,
+                    }
+                    len += 1;
+                }
+            },
+        );
+        if full {
+            return None;
+        }
+        let background_len = background_len.unwrap_or(len);
+        Some((background_len, len - background_len))
+    }
+
+    /// Calls `visit(i, None, force_on_i)` for every wall contact; returns
+    /// the lowest index of a bead whose wall overlap exceeds its radius.
+    #[inline]
+    fn for_each_wall(
+        &self,
+        visit: &mut impl FnMut(usize, Option<usize>, Vec2<S>),
+    ) -> Option<usize> {
+        let (pos, vel, species) = (self.pos, self.vel, self.species);
         // The lowest such bead at the wall, as a search in bead order finds.
         let mut wall_through: Option<usize> = None;
         self.grid.for_each_rim_bead(|i| {
@@ -182,6 +300,18 @@ impl<S: Scalar, const N: usize> Contacts<'_, S, N> {
                 visit(i, None, w.total());
             }
         });
-        through.map(|slot| self.grid.bead(slot)).or(wall_through)
+        wall_through
     }
+
+    /// The drift bound since the cell list was built, and the bound at
+    /// which the next step rebuilds it (scaled units).
+    pub(super) fn drift(&self) -> (S, S) {
+        (self.drift, self.max_drift)
+    }
+}
+
+/// The listed candidate pairs of slots: background pairs, then the rest.
+pub(super) struct PairSlots<'a> {
+    pub(super) background: &'a [[u16; 2]],
+    pub(super) other: &'a [[u16; 2]],
 }

@@ -31,10 +31,12 @@ mod inspect;
 mod kick;
 #[cfg(test)]
 mod lazy_grid;
+mod pair_list;
 mod species;
 mod step;
 
 pub use bead::{Bead, BeadState, Kind, Units};
+pub use pair_list::PairListWorld;
 
 /// A bead that moves more than this many `d` in one step is a runaway (the
 /// time step is too large for the forces).

@@ -11,25 +11,23 @@ impl<S: Scalar, const N: usize> World<S, N> {
     /// by more than the smaller radius, if any.
     pub(super) fn compute_forces(&mut self) -> Option<usize> {
         let (contacts, force) = self.contacts();
-        for f in force.iter_mut() {
-            *f = Vec2::ZERO;
-        }
-        let through = contacts.for_each(|i, partner, f| {
-            if let Some(fi) = force.get_mut(i) {
-                *fi += f;
-            }
-            if let Some(fj) = partner.and_then(|j| force.get_mut(j)) {
-                *fj -= f;
-            }
-        });
+        clear(force);
+        let through = contacts.for_each(|i, partner, f| add_contact(force, i, partner, f));
+        self.add_bottom_friction();
+        self.forces_current = true;
+        through
+    }
+
+    /// Adds the bottom friction to the contact forces (nothing when it is
+    /// off): the last part of every force evaluation.
+    #[inline]
+    pub(super) fn add_bottom_friction(&mut self) {
         let n = self.len;
         self.bottom.add_to(
             self.force.get_mut(..n).unwrap_or(&mut []),
             self.vel.get(..n).unwrap_or(&[]),
             self.species.get(..n).unwrap_or(&[]),
         );
-        self.forces_current = true;
-        through
     }
 
     /// Advances the world by one time step (velocity Verlet: half kick,
@@ -53,8 +51,19 @@ impl<S: Scalar, const N: usize> World<S, N> {
     /// assert_eq!(w.step(), Err(StepError::Runaway { bead: 0 }));
     /// ```
     pub fn step(&mut self) -> Result<(), StepError> {
+        self.step_with(Self::compute_forces)
+    }
+
+    /// [`step`](Self::step) with the forces evaluated by `forces`, which
+    /// must leave in `force` what [`compute_forces`](Self::compute_forces)
+    /// would, to the bit, and return the same bead.
+    #[inline]
+    pub(super) fn step_with(
+        &mut self,
+        mut forces: impl FnMut(&mut Self) -> Option<usize>,
+    ) -> Result<(), StepError> {
         if !self.forces_current {
-            let _ = self.compute_forces();
+            let _ = forces(self);
         }
         let n = self.len;
         let fastest = kick::kick_and_drift(
@@ -71,7 +80,7 @@ impl<S: Scalar, const N: usize> World<S, N> {
         self.drift += fastest + self.drift_rounding;
         self.drive.advance();
         self.steps += 1;
-        let through = self.compute_forces();
+        let through = forces(self);
         let limit = self.runaway;
         // NaN fails every comparison: this catches non-finite values too.
         let all_bounded = kick::kick_within(
@@ -116,5 +125,30 @@ impl<S: Scalar, const N: usize> World<S, N> {
             self.step()?;
         }
         Ok(())
+    }
+}
+
+/// Sets every force to zero.
+#[inline]
+pub(super) fn clear<S: Scalar>(force: &mut [Vec2<S>]) {
+    for f in force.iter_mut() {
+        *f = Vec2::ZERO;
+    }
+}
+
+/// Adds contact force `f` to slot `i` and, for a bead-bead contact, its
+/// negation to slot `partner`.
+#[inline(always)]
+pub(super) fn add_contact<S: Scalar>(
+    force: &mut [Vec2<S>],
+    i: usize,
+    partner: Option<usize>,
+    f: Vec2<S>,
+) {
+    if let Some(fi) = force.get_mut(i) {
+        *fi += f;
+    }
+    if let Some(fj) = partner.and_then(|j| force.get_mut(j)) {
+        *fj -= f;
     }
 }

@@ -3,7 +3,7 @@
 //! [`World::place`]) and in place ([`World::empty`], [`World::init`],
 //! [`World::place_into`]), the step, the observables and snapshots
 //! ([`World::write_state`], [`World::read_state`],
-//! [`World::read_state_into`]).
+//! [`World::read_state_into`]), and the step of a [`PairListWorld`].
 //!
 //! The panic handler calls `swirl_kernel_panic_path_survived`, a symbol no
 //! library defines. After optimisation (release: LTO, one codegen unit,
@@ -33,13 +33,13 @@
 use core::hint::black_box;
 use core::panic::PanicInfo;
 use swirl_kernel::golden::SplitMix64;
-use swirl_kernel::{Bead, IntruderAt, Params, Q16_48, Q32_32, Scalar, World};
+use swirl_kernel::{Bead, IntruderAt, PairListWorld, Params, Q16_48, Q32_32, Scalar, World};
 
 /// Everything a firmware does with the kernel, on opaque inputs, in scalar
 /// `S` at capacity `N`; `B` is `World::<S, N>::MAX_STATE_LEN` (a generic
 /// array length cannot be computed from `N` on stable Rust).
 #[inline(never)]
-fn exercise<S: Scalar, const N: usize, const B: usize>() -> u64 {
+fn exercise<S: Scalar, const N: usize, const B: usize, const P: usize>() -> u64 {
     let mut p = black_box(Params::default());
     p.plate_radius = black_box(p.plate_radius);
     let mut acc = 0u64;
@@ -59,6 +59,7 @@ fn exercise<S: Scalar, const N: usize, const B: usize>() -> u64 {
     let mut rng = SplitMix64::new(black_box(7));
     let background = black_box(40);
     if let Ok(mut w) = World::<S, N>::place(&p, background, &[steel], &mut rng) {
+        acc ^= listed::<S, N, P>(w.clone());
         for _ in 0..black_box(1000) {
             if w.step().is_err() {
                 break;
@@ -103,10 +104,24 @@ fn exercise<S: Scalar, const N: usize, const B: usize>() -> u64 {
     acc
 }
 
-/// [`exercise`] in scalar `$s` at capacity `$n`.
+/// `world` stepped with a pair list of room for `P` pairs (its own frame:
+/// the list is not on [`exercise`]'s stack).
+#[inline(never)]
+fn listed<S: Scalar, const N: usize, const P: usize>(world: World<S, N>) -> u64 {
+    let mut w = PairListWorld::<S, N, P>::new(world);
+    for _ in 0..black_box(1000) {
+        if w.step().is_err() {
+            break;
+        }
+    }
+    w.state_digest() ^ w.pairs() as u64
+}
+
+/// [`exercise`] in scalar `$s` at capacity `$n`, with a pair list of
+/// room for `4 $n` pairs.
 macro_rules! exercise {
     ($s:ty, $n:literal) => {
-        exercise::<$s, $n, { World::<$s, $n>::MAX_STATE_LEN }>()
+        exercise::<$s, $n, { World::<$s, $n>::MAX_STATE_LEN }, { 4 * $n }>()
     };
 }
 

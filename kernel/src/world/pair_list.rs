@@ -1,0 +1,287 @@
+//! An opt-in neighbour (Verlet) list: a world that keeps, besides its cell
+//! list, the candidate pairs closer than their contact distance plus a
+//! skin, and tests only those each step until a bead may have moved half
+//! the skin.
+//!
+//! The list is filtered out of the cell list's own sweep, in the sweep's
+//! order, and rebuilt whenever the cell list is: each step finds the same
+//! contacts in the same order as [`World::step`], so the trajectory, the
+//! state digest and every checkpoint are the same to the bit.
+
+use super::World;
+use super::contacts::PairSlots;
+use super::step::{add_contact, clear};
+use crate::{Scalar, StepError};
+use core::ops::Deref;
+
+/// How far (scaled units, along each axis) any bead may move after the
+/// pair list is built before it is rebuilt: at most this, and at most the
+/// cell list's own bound.
+const LIST_DRIFT: f64 = 0.2;
+
+/// Allowance (scaled units) in the listed distance for the rounding of the
+/// squared distances: far above `f32`'s (about `1e-6 d` at these
+/// distances).
+const SKIN_ROUNDING: f64 = 1e-3;
+
+/// A [`World`] with a pair list of room for `P` pairs of beads.
+///
+/// It steps exactly as the world inside it (same forces, same bits) and
+/// is faster where beads have few neighbours within the skin compared
+/// with the cell list's candidates. Each pair of the list takes 4 bytes:
+/// `P = 4 N` adds 16 bytes per bead (the dense swirl-plate scenes list
+/// about 2.6 pairs per bead). Read the world through [`Deref`] or
+/// [`world`](Self::world); change it only through
+/// [`world_mut`](Self::world_mut), which drops the list.
+///
+/// ```
+/// use swirl_kernel::{Bead, Params, PairListWorld, World};
+/// let mut w = World::<f64, 8>::new(&Params::default()).unwrap();
+/// w.add_bead(Bead::background(0.0, 0.0)).unwrap();
+/// w.add_bead(Bead::background(0.65, 0.0).moving(-10.0, 0.0)).unwrap(); // 2.17 d apart
+/// let mut plain = w.clone();
+/// let mut listed = PairListWorld::<f64, 8, 32>::new(w);
+/// for _ in 0..400 {
+///     plain.step().unwrap();
+///     listed.step().unwrap();
+/// }
+/// assert_eq!(listed.state_digest(), plain.state_digest());
+/// assert_eq!(listed.pairs(), 1);
+/// ```
+#[derive(Clone, Debug)]
+pub struct PairListWorld<S, const N: usize, const P: usize> {
+    world: World<S, N>,
+    /// Slots of the listed pairs: `background` background pairs, then
+    /// `other` pairs with a bead of another species.
+    pairs: [[u16; 2]; P],
+    background: usize,
+    other: usize,
+    /// The world's drift bound when the list was built; `None` when the
+    /// list is stale (never built, the world changed, or it overflowed).
+    built_at: Option<S>,
+}
+
+impl<S: Scalar, const N: usize, const P: usize> PairListWorld<S, N, P> {
+    /// An unconfigured world with an empty list, every bit zero (see
+    /// [`World::empty`]); set it up through [`world_mut`](Self::world_mut).
+    pub const fn empty() -> Self {
+        Self {
+            world: World::empty(),
+            pairs: [[0; 2]; P],
+            background: 0,
+            other: 0,
+            built_at: None,
+        }
+    }
+
+    /// `world` with a pair list (built at the first step).
+    pub fn new(world: World<S, N>) -> Self {
+        Self {
+            world,
+            pairs: [[0; 2]; P],
+            background: 0,
+            other: 0,
+            built_at: None,
+        }
+    }
+
+    /// The world.
+    pub fn world(&self) -> &World<S, N> {
+        &self.world
+    }
+
+    /// The world, to change: drops the pair list (the next step rebuilds
+    /// it).
+    pub fn world_mut(&mut self) -> &mut World<S, N> {
+        self.built_at = None;
+        &mut self.world
+    }
+
+    /// The world without its list.
+    pub fn into_world(self) -> World<S, N> {
+        self.world
+    }
+
+    /// Pairs in the list (0 until the first step).
+    pub fn pairs(&self) -> usize {
+        self.background + self.other
+    }
+
+    /// Room in the list, `P`.
+    pub const fn pair_capacity(&self) -> usize {
+        P
+    }
+
+    /// Advances the world by one step, as [`World::step`] does, with the
+    /// same errors, and one more: [`StepError::PairListFull`] when more
+    /// than `P` pairs lie within the skin. The step is then still complete
+    /// and exact (its forces come from the cell list alone), and the next
+    /// step tries the list again.
+    pub fn step(&mut self) -> Result<(), StepError> {
+        let Self {
+            world,
+            pairs,
+            background,
+            other,
+            built_at,
+        } = self;
+        let mut full = false;
+        let stepped = world.step_with(|w| {
+            let (contacts, force, rebuilt) = w.contacts_rebuilt();
+            clear(force);
+            let (drift, max_drift) = contacts.drift();
+            let limit = S::from_f64(0.95 * LIST_DRIFT).min(max_drift);
+            let fresh = !rebuilt && built_at.is_some_and(|at| drift <= at + limit);
+            if !fresh {
+                // Beads move at most `limit` along each axis until the
+                // rebuild, so a pair's distance shrinks by at most
+                // `2 sqrt(2) limit`.
+                let reach = core::f64::consts::SQRT_2 * 2.0 * limit.to_f64() / 0.95;
+                let skin = S::from_f64(reach + SKIN_ROUNDING);
+                match contacts.build_pairs(skin, pairs) {
+                    Some((b, o)) => {
+                        (*background, *other) = (b, o);
+                        *built_at = Some(drift);
+                    }
+                    None => {
+                        (*background, *other) = (0, 0);
+                        *built_at = None;
+                    }
+                }
+            }
+            let through = if built_at.is_some() {
+                let slots = PairSlots {
+                    background: pairs.get(..*background).unwrap_or(&[]),
+                    other: pairs.get(*background..*background + *other).unwrap_or(&[]),
+                };
+                contacts.for_each_listed(&slots, |i, partner, f| {
+                    add_contact(force, i, partner, f);
+                })
+            } else {
+                full = true;
+                contacts.for_each(|i, partner, f| add_contact(force, i, partner, f))
+            };
+            w.add_bottom_friction();
+            w.forces_current = true;
+            through
+        });
+        match stepped {
+            Ok(()) if full => Err(StepError::PairListFull { capacity: P }),
+            other => other,
+        }
+    }
+
+    /// Runs `steps` steps, stopping at the first error.
+    pub fn run(&mut self, steps: u64) -> Result<(), StepError> {
+        for _ in 0..steps {
+            self.step()?;
+        }
+        Ok(())
+    }
+}
+
+impl<S, const N: usize, const P: usize> Deref for PairListWorld<S, N, P> {
+    type Target = World<S, N>;
+
+    fn deref(&self) -> &World<S, N> {
+        &self.world
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::golden::{self, CAPACITY, STEPS};
+    use crate::{Bead, Params};
+
+    /// The golden scene (a steel intruder among 64 beads, 57 % covered)
+    /// stepped with the list gives the committed digest of every scalar.
+    fn golden_digest<S: Scalar>() {
+        let mut w = PairListWorld::<S, CAPACITY, { 4 * CAPACITY }>::new(golden::scene().unwrap());
+        w.run(STEPS).unwrap();
+        assert_eq!(
+            Some(w.state_digest()),
+            golden::expected(S::NAME),
+            "{}",
+            S::NAME
+        );
+        assert!(w.pairs() > CAPACITY, "{} pairs", w.pairs());
+    }
+
+    #[test]
+    fn golden_digests_hold() {
+        golden_digest::<f32>();
+        golden_digest::<f64>();
+        #[cfg(feature = "fixed")]
+        golden_digest::<crate::Q16_48>();
+    }
+
+    /// The default scene, 375 beads at 71 % cover, step by step against
+    /// the plain world, with an intruder that crosses cells and bottom
+    /// friction on.
+    #[test]
+    fn dense_plate_is_bit_exact_every_step() {
+        let p = Params {
+            mu_b: 2.0,
+            ..Params::default()
+        };
+        let mut rng = golden::SplitMix64::new(7);
+        let big = crate::IntruderAt {
+            radius: 0.95,
+            mass: 3.0,
+            distance: 1.5,
+            angle: 0.0,
+        };
+        let placed = World::<f32, 376>::place(&p, 375, &[big], &mut rng).unwrap();
+        let mut plain = placed
+            .launched(|| {
+                use rand_core::Rng;
+                let mut u = || (rng.next_u32() as f64 / u32::MAX as f64 - 0.5) * 20.0;
+                [u(), u()]
+            })
+            .unwrap();
+        let mut listed = PairListWorld::<f32, 376, 1600>::new(plain.clone());
+        for step in 0..3000 {
+            plain.step().unwrap();
+            listed.step().unwrap();
+            if step % 100 == 0 {
+                assert_eq!(listed.state_digest(), plain.state_digest(), "step {step}");
+            }
+        }
+        assert_eq!(listed.state_digest(), plain.state_digest());
+    }
+
+    #[test]
+    fn a_full_list_is_an_error_and_the_step_stays_exact() {
+        let mut w = World::<f64, 8>::new(&Params::default()).unwrap();
+        for k in 0..4 {
+            w.add_bead(Bead::background(2.05 * k as f64 * 0.3, 0.0).moving(1.0, 0.0))
+                .unwrap();
+        }
+        let mut plain = w.clone();
+        let mut listed = PairListWorld::<f64, 8, 2>::new(w);
+        assert_eq!(listed.step(), Err(StepError::PairListFull { capacity: 2 }));
+        plain.step().unwrap();
+        assert_eq!(listed.state_digest(), plain.state_digest());
+        assert_eq!(listed.pairs(), 0);
+        // Room for the three neighbour pairs: no error.
+        let mut roomy = PairListWorld::<f64, 8, 3>::new(listed.into_world());
+        assert_eq!(roomy.step(), Ok(()));
+        plain.step().unwrap();
+        assert_eq!(
+            (roomy.pairs(), roomy.state_digest()),
+            (3, plain.state_digest())
+        );
+    }
+
+    #[test]
+    fn changing_the_world_drops_the_list() {
+        let mut w = PairListWorld::<f64, 8, 8>::new(World::new(&Params::default()).unwrap());
+        w.world_mut().add_bead(Bead::background(0.0, 0.0)).unwrap();
+        w.step().unwrap();
+        assert_eq!(w.pairs(), 0);
+        w.world_mut().add_bead(Bead::background(0.62, 0.0)).unwrap();
+        w.step().unwrap();
+        assert_eq!(w.pairs(), 1);
+    }
+}
