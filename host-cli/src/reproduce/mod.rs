@@ -86,6 +86,7 @@ pub fn group_of(figure: &str) -> Option<&'static str> {
         "fig7" => "fig7",
         "omega" => "omega",
         "wall" => "wall",
+        "bottom" => "bottom",
         _ => return None,
     })
 }
@@ -121,6 +122,7 @@ pub fn group_jobs(group: &str, sizes: &Sizes, seed: u64) -> Vec<Job> {
         "fig7" => fig7::jobs(sizes, seed),
         "omega" => claims::omega::jobs(sizes, seed),
         "wall" => claims::wall::jobs(sizes, seed),
+        "bottom" => claims::bottom::jobs(sizes, seed),
         _ => Vec::new(),
     }
 }
@@ -156,6 +158,7 @@ pub fn analyse(
         "fig7" => fig7::analyse(&mine, sizes, dir),
         "omega" => claims::omega::analyse(&mine, sizes, dir),
         "wall" => claims::wall::analyse(&mine, sizes, dir),
+        "bottom" => claims::bottom::analyse(&mine, sizes, dir),
         _ => Err(format!("unknown figure `{figure}`")),
     }
 }

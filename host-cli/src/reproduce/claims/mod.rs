@@ -1,12 +1,14 @@
 //! The paper's claims that no figure shows, each a section of the
 //! reproduction with its own job group: [`omega`] (the drive frequency
-//! changes the energy, not N_c) and [`wall`] (wall friction does not move
-//! the intruder).
+//! changes the energy, not N_c), [`wall`] (wall friction does not move
+//! the intruder) and [`bottom`] (bottom friction up to a certain value
+//! changes nothing).
 //!
 //! Every verdict compares ensembles through intervals (95 %); where no
 //! difference is found the section says how large a difference the runs
 //! could have found.
 
+pub mod bottom;
 pub mod omega;
 pub mod wall;
 
@@ -37,7 +39,7 @@ mod tests {
     //! The analyses on synthetic runs: each writes its files, and its
     //! verdict turns when the data contradict the claim.
 
-    use super::{omega, wall};
+    use super::{bottom, omega, wall};
     use crate::reproduce::Sizes;
     use crate::reproduce::ensemble::{COLUMNS, Job, JobResult};
     use std::path::PathBuf;
@@ -174,6 +176,55 @@ mod tests {
             md.contains("contributes nothing to the migration\": **disagrees**"),
             "{md}"
         );
+        let _ = std::fs::remove_dir_all(dir);
+    }
+
+    /// Bottom runs: swirl with `w_s = 0.5`, theta 85° (steady), the
+    /// intruder drifting at -0.1 cm/s, each with a per-run scatter; from
+    /// `mu_b >= from` on the drift is 0.
+    fn bottom_runs(from: f64) -> Vec<JobResult> {
+        bottom::jobs(&QUICK, 1)
+            .into_iter()
+            .enumerate()
+            .map(|(i, j)| {
+                let mu: f64 = j.label.split(['=', ' ']).nth(2).unwrap().parse().unwrap();
+                let e = 0.01 * (i % 3) as f64;
+                let v = if mu >= from { 0.0 } else { -0.1 } + e;
+                fake(j, move |t| {
+                    [
+                        t,
+                        0.,
+                        0.,
+                        1.,
+                        85. + e,
+                        0.5 + e,
+                        1.,
+                        0.,
+                        1.,
+                        1.,
+                        0.,
+                        1.,
+                        3.0 + v * t,
+                    ]
+                })
+            })
+            .collect()
+    }
+
+    #[test]
+    fn bottom_writes_its_files_and_brackets_the_change() {
+        let dir = scratch("bottom");
+        let md = bottom::analyse(&bottom_runs(f64::MAX), &QUICK, &dir).unwrap();
+        for f in [
+            "bottom.csv",
+            "repro-bottom-drift.svg",
+            "repro-bottom-ws.svg",
+        ] {
+            assert!(dir.join(f).is_file(), "{f}");
+        }
+        assert!(md.contains("**above 3 1/s**"), "{md}");
+        let md = bottom::analyse(&bottom_runs(3.0), &QUICK, &dir).unwrap();
+        assert!(md.contains("**between 0 and 3 1/s**"), "{md}");
         let _ = std::fs::remove_dir_all(dir);
     }
 }

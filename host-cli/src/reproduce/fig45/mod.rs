@@ -100,6 +100,8 @@ pub struct Point {
     pub e_cm_runs: Vec<f64>,
     /// `theta` (degrees, circular per run).
     pub theta: (f64, f64),
+    /// Each run's circular mean `theta` (degrees).
+    pub theta_runs: Vec<f64>,
     /// Mean resultant length of theta (mean over runs).
     pub resultant: f64,
     /// 95 % half-width of `resultant` over runs.
@@ -191,6 +193,7 @@ pub fn points(results: &[JobResult]) -> Vec<Point> {
             v_rel: interval(&m[5]),
             v_cm_r: interval(&m[6]),
             theta: interval(&m[7]),
+            theta_runs: m[7].clone(),
             resultant: interval(&res).0,
             resultant_ci: interval(&res).1,
             runs: runs.len(),
