@@ -15,7 +15,7 @@ use crate::reproduce::ensemble::{Job, JobResult};
 use crate::reproduce::fig6;
 use crate::reproduce::fig45::{self, LOCKED};
 use crate::reproduce::plot::{BLUE_, Chart, RED_, Series, Style};
-use crate::reproduce::report::{LEVEL, interval, pm, table, write_csv};
+use crate::reproduce::report::{LEVEL, count, interval, pm, table, write_csv};
 use crate::stats::welch;
 use std::fmt::Write as _;
 use std::path::Path;
@@ -234,13 +234,14 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
     }
 
     let (ok, first) = certain_value(&mus, &measured);
-    let runs = base.drift.len().max(base.w_s.len());
+    let runs = base.drift.len().min(base.w_s.len());
     let mut md = String::from("## Bottom friction\n\n");
     let _ = writeln!(
         md,
-        "The paper: \"the friction with the plate bottom is not essential in the sense that for any value of this friction from 0 to a certain value, the general behavior of the beads are qualitatively the same as what we observed in experiments\" (it then neglects it). The model term: a drag -mu_b m v on every bead, v relative to the plate (scenario key `mu_b`, 1/s; the drive is w = 7.54 1/s). Two measurements per mu_b: the swirl of preset `fig45` with N = {SWIRL_N}, A = 1.5 cm (w_s and theta, means over the second half of {} periods), and the drift of Fig. 1's steel intruder (p = 0.12) in the Fig. 6 set-up ({} periods, slope of |r_i - r_cm| after the first period); {runs} runs each. Δ = value − value at mu_b = 0, Welch's 95 % interval; \"changed\" uses the Bonferroni level {:.4} over the three quantities. {}.\n",
+        "The paper: \"the friction with the plate bottom is not essential in the sense that for any value of this friction from 0 to a certain value, the general behavior of the beads are qualitatively the same as what we observed in experiments\" (it then neglects it). The model term: a drag -mu_b m v on every bead, v relative to the plate (scenario key `mu_b`, 1/s; the drive is w = 7.54 1/s). Two measurements per mu_b: the swirl of preset `fig45` with N = {SWIRL_N}, A = 1.5 cm (w_s and theta, means over the second half of {} periods), and the drift of Fig. 1's steel intruder (p = 0.12) in the Fig. 6 set-up ({} periods, slope of |r_i - r_cm| after the first period); {} each. Δ = value − value at mu_b = 0, Welch's 95 % interval; \"changed\" uses the Bonferroni level {:.4} over the three quantities. {}.\n",
         sizes.periods(2.0, 12.0),
         sizes.periods(1.5, 12.0),
+        count(runs, "run"),
         level(),
         sizes.describe()
     );
@@ -272,6 +273,7 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
         md,
         "\nWhere \"a certain value\" is: {}. Phase lock (resultant ≥ {LOCKED}): {}. The paper gives no number for it.",
         match first {
+            _ if runs < 2 => "undecided (fewer than 2 runs per value: no intervals)".to_owned(),
             Some(hi) => format!(
                 "**between {ok} and {hi} 1/s**: no quantity changes beyond its interval for mu_b ≤ {ok} 1/s, and at {hi} 1/s at least one does"
             ),
