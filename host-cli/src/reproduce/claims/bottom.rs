@@ -274,6 +274,9 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
         "\nWhere \"a certain value\" is: {}. Phase lock (resultant ≥ {LOCKED}): {}. The paper gives no number for it.",
         match first {
             _ if runs < 2 => "undecided (fewer than 2 runs per value: no intervals)".to_owned(),
+            Some(hi) if ok == 0.0 => format!(
+                "**between 0 and {hi} 1/s**: at {hi} 1/s, the smallest swept mu_b above 0, at least one quantity changes beyond its interval"
+            ),
             Some(hi) => format!(
                 "**between {ok} and {hi} 1/s**: no quantity changes beyond its interval for mu_b ≤ {ok} 1/s, and at {hi} 1/s at least one does"
             ),
