@@ -19,6 +19,7 @@
 //! - [`run::plan`]: a run's step count and sampling steps.
 //! - [`run::driver`]: the one run loop; samples, frames, checkpoints,
 //!   progress are its hooks, a stop flag (SIGINT/SIGTERM) ends it.
+//! - [`run::pool`]: many runs on a rayon pool under one progress bar.
 //! - [`run::record`]: a run directory written as the run goes.
 //! - [`run::checkpoint`]: the checkpoint file (encode, decode, atomic save).
 //! - [`run::dump`]: extended XYZ trajectory frames (OVITO, ParaView).
@@ -28,11 +29,13 @@
 //! - [`validate`]: `swirl validate`, the kernel against the reference.
 //! - [`reproduce`]: `swirl reproduce` and `swirl merge`, the paper's figures.
 //! - [`sweep`]: `swirl sweep`, a scenario over a grid of values and seeds,
-//!   its tables and plots; its shards for `swirl merge`.
+//!   its tables and plots.
 //! - [`cli`]: exit codes, one-line errors, `swirl run` (its flags, the
 //!   run, the closing report, signals), `swirl presets`, `swirl
 //!   completions`, `swirl man`.
 //! - [`cli::progress`]: the stderr progress bar of a run.
+//! - [`cli::shard`]: `--shard K/N` and `swirl merge` for reproduce and
+//!   sweep.
 
 pub mod cli;
 pub mod reference;

@@ -34,7 +34,7 @@ enum Command {
     Sweep(swirl_host::sweep::cli::SweepArgs),
     /// Combine the shard files of `swirl reproduce` or `swirl sweep`
     /// runs with --shard K/N.
-    Merge(swirl_host::reproduce::cli::MergeArgs),
+    Merge(cli::shard::MergeArgs),
     /// Print a shell completion script: swirl completions bash >
     /// ~/.local/share/bash-completion/completions/swirl
     Completions(cli::CompletionsArgs),
@@ -53,8 +53,8 @@ fn main() -> ExitCode {
         Command::Validate(a) => swirl_host::validate::cli::command(a),
         Command::Reproduce(a) => swirl_host::reproduce::cli::command(a),
         Command::Sweep(a) => swirl_host::sweep::cli::command(a),
-        Command::Merge(a) if swirl_host::sweep::shard::holds_sweep(&a.dirs) => {
-            swirl_host::sweep::cli::merge(&a.dirs, a.out, a.force)
+        Command::Merge(a) if cli::shard::holds::<swirl_host::sweep::runs::Definition>(&a.dirs) => {
+            swirl_host::sweep::cli::merge(a)
         }
         Command::Merge(a) => swirl_host::reproduce::cli::merge(a),
         Command::Completions(a) => cli::completions(a, Cli::command()),

@@ -4,9 +4,10 @@
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
+use std::sync::atomic::AtomicBool;
 use swirl_host::reproduce::fit::{Roulette, inverse_sqrt, line, trochoid};
-use swirl_host::run::dump::{Dumping, parse};
-use swirl_host::run::{Simulation, build};
+use swirl_host::run::dump::{parse, write_state};
+use swirl_host::run::{Hooks, Plan, Sample, Schedule, Simulation, build, drive};
 use swirl_host::scenario::{ScalarKind, Scenario};
 
 /// Deterministic noise in [-1, 1] (SplitMix64).
@@ -112,6 +113,18 @@ fn trochoid_fit_recovers_both_angular_velocities_and_names_the_curve() {
     assert!(f.relative_rms < 1e-3);
 }
 
+/// The driver's frames into a buffer.
+struct Frames(Vec<u8>);
+
+impl Hooks for Frames {
+    fn sample(&mut self, _: &dyn Simulation, _: Sample) -> Result<(), String> {
+        Ok(())
+    }
+    fn frame(&mut self, sim: &dyn Simulation) -> Result<(), String> {
+        write_state(&mut self.0, sim).map_err(|e| e.to_string())
+    }
+}
+
 #[test]
 fn xyz_dump_reads_back_every_frame() {
     let s = Scenario::from_toml_str(
@@ -119,12 +132,24 @@ fn xyz_dump_reads_back_every_frame() {
     )
     .unwrap();
     let mut sim = build(&s, 3, ScalarKind::F64).unwrap();
-    let mut buf = Vec::new();
-    {
-        let mut d = Dumping::new(sim.as_mut(), &mut buf, 500);
-        d.run_steps(1250).unwrap();
-        d.finish().unwrap();
-    }
+    let plan = Plan {
+        total_steps: 1250,
+        sample_interval: 1e9,
+    };
+    let schedule = Schedule {
+        dump_every: Some(500),
+        ..Schedule::default()
+    };
+    let mut frames = Frames(Vec::new());
+    drive(
+        sim.as_mut(),
+        &plan,
+        schedule,
+        &AtomicBool::new(false),
+        &mut frames,
+    )
+    .unwrap();
+    let buf = frames.0;
     let frames = parse(std::str::from_utf8(&buf).unwrap()).unwrap();
     assert_eq!(frames.len(), 3, "steps 0, 500, 1000");
     let last = frames.last().unwrap();
@@ -239,21 +264,59 @@ fn quick_fig7_end_to_end_and_shards_merge_to_the_same_outputs() {
         std::fs::read_to_string(whole.join("fig7/section.md")).unwrap(),
         std::fs::read_to_string(merged.join("fig7/section.md")).unwrap()
     );
-    // A missing shard is bad input, naming the gap; nothing is written.
-    std::fs::remove_file(shards.join("shard-2-of-2.json")).unwrap();
+    // Bad sets of shards are bad input, one line naming the file at fault
+    // (and for a missing one the flag that reruns it); nothing is written.
     let partial = tmp("partial");
-    let o = swirl(&[
-        "merge",
-        shards.to_str().unwrap(),
-        "--out",
-        partial.to_str().unwrap(),
-    ]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&o.stderr).contains("missing"));
-    assert!(!partial.exists());
+    let merge_err = |dirs: &[&Path]| {
+        let mut args = vec!["merge"];
+        args.extend(dirs.iter().map(|d| d.to_str().unwrap()));
+        args.extend(["--out", partial.to_str().unwrap()]);
+        let o = swirl(&args);
+        assert_eq!(o.status.code(), Some(2));
+        assert!(!partial.exists());
+        let err = String::from_utf8_lossy(&o.stderr).into_owned();
+        assert_eq!(err.lines().count(), 1, "{err}");
+        err
+    };
+    // A shard of another reproduction (another base seed).
+    let foreign = tmp("foreign");
+    let o = swirl(
+        &[
+            &["reproduce", "fig7", "--seed", "5", "--shard", "2/2"][..],
+            &["--out", foreign.to_str().unwrap()],
+            &tiny[..],
+        ]
+        .concat(),
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let err = merge_err(&[&shards, &foreign]);
+    let want = format!(
+        "swirl: {} is from a different reproduction than {} (figures, sizes or seed differ)",
+        foreign.join("shard-2-of-2.json").display(),
+        shards.join("shard-1-of-2.json").display()
+    );
+    assert_eq!(err.trim_end(), want);
+    // A sweep's shard among them.
+    std::fs::write(
+        foreign.join("shard-1-of-9.json"),
+        r#"{"format":"swirl-sweep-shard/1"}"#,
+    )
+    .unwrap();
+    let err = merge_err(&[&shards, &foreign]);
+    assert!(
+        err.contains("shard-1-of-9.json is a `swirl-sweep-shard/1` file, not a reproduction shard"),
+        "{err}"
+    );
+    // A missing shard.
+    std::fs::remove_file(shards.join("shard-2-of-2.json")).unwrap();
+    let err = merge_err(&[&shards]);
+    assert_eq!(
+        err.trim_end(),
+        "swirl: 2 of 4 jobs missing: shard-2-of-2.json not found (rerun with --shard 2/2)"
+    );
     let o = swirl(&["reproduce", "fig9"]);
     assert_eq!(o.status.code(), Some(2));
-    for d in [whole, shards, merged] {
+    for d in [whole, shards, merged, foreign] {
         let _ = std::fs::remove_dir_all(d);
     }
 }

@@ -1,7 +1,8 @@
 //! `swirl sweep`: tables, aggregates and plots of a small grid; a run of
 //! the sweep equals `swirl run` of the same point and seed; sharded and
 //! merged equals unsharded byte for byte; a missing shard is named and
-//! rerunning it completes the sweep; bad input is one line and exit 2.
+//! rerunning it completes the sweep; bad input is one line and exit 2;
+//! `swirl run` of a file with a `[sweep]` table names `swirl sweep`.
 
 mod common;
 
@@ -368,4 +369,22 @@ fn help_states_each_default_once() {
         "{help}"
     );
     assert!(!help.contains("[default: 0]"), "{help}");
+}
+
+#[test]
+fn run_of_a_sweep_file_points_to_swirl_sweep() {
+    let dir = scratch("sweep", "run-of-sweep");
+    let file = scenario(&dir, "\n[sweep]\ngrid = [\"A=0.8,1.2\"]\n");
+    let f = file.to_str().unwrap();
+    let out = dir.join("out");
+    let (code, err) = swirl_in(None, &["run", f, "--out", out.to_str().unwrap()]);
+    assert_eq!(code, 2, "{err}");
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(
+        err.contains(&format!(
+            "has a [sweep] table: run the sweep with `swirl sweep {f}`"
+        )),
+        "{err}"
+    );
+    assert!(!out.exists(), "no run directory");
 }

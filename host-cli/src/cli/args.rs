@@ -148,6 +148,12 @@ pub(super) fn scenario_table(args: &RunArgs) -> Result<(Table, Origin), CliError
             })?;
             let table = parse_table(&text)
                 .map_err(|e| CliError::bad_input(format!("{}: {e}", path.display())))?;
+            if table.contains_key("sweep") {
+                return Err(CliError::bad_input(format!(
+                    "{p} has a [sweep] table: run the sweep with `swirl sweep {p}` (swirl run runs one scenario: remove [sweep] to run the base scenario alone)",
+                    p = path.display()
+                )));
+            }
             (table, Origin::File(path.clone()))
         }
         (None, None) => {

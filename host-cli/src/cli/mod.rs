@@ -11,6 +11,7 @@
 //! - `presets`: `swirl presets`.
 //! - `meta`: `swirl completions SHELL` and `swirl man`.
 //! - [`progress`]: the stderr progress bar.
+//! - [`shard`]: `--shard K/N` and `swirl merge`, for reproduce and sweep.
 
 mod args;
 mod meta;
@@ -18,6 +19,7 @@ mod presets;
 pub mod progress;
 mod report;
 mod run;
+pub mod shard;
 mod signals;
 
 pub use args::{Interval, RunArgs};
@@ -114,17 +116,12 @@ fn print(text: &str) -> Result<(), CliError> {
     }
 }
 
-/// Writes `text` to `path` through a temporary file beside it.
-pub(crate) fn write_atomic(path: &std::path::Path, text: &str) -> Result<(), CliError> {
-    let fail =
-        |e: std::io::Error| CliError::failure(format!("cannot write {}: {e}", path.display()));
-    if let Some(p) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
-        std::fs::create_dir_all(p).map_err(fail)?;
+/// Refuses a flag's value that is not a positive finite number.
+pub(crate) fn positive(flag: &str, value: Option<f64>) -> Result<(), CliError> {
+    match value {
+        Some(p) if !(p.is_finite() && p > 0.0) => {
+            Err(CliError::bad_input(format!("{flag} {p}: must be positive")))
+        }
+        _ => Ok(()),
     }
-    let tmp = path.with_extension("partial");
-    std::fs::write(&tmp, text).map_err(fail)?;
-    std::fs::rename(&tmp, path).map_err(|e| {
-        let _ = std::fs::remove_file(&tmp);
-        fail(e)
-    })
 }

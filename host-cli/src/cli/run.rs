@@ -70,11 +70,7 @@ impl Job {
         }
         let (table, origin) = scenario_table(args)?;
         let scenario = Scenario::from_table(table)?;
-        if let Some(p) = args.dump_every.filter(|p| !(p.is_finite() && *p > 0.0)) {
-            return Err(CliError::bad_input(format!(
-                "--dump-every {p}: must be positive"
-            )));
-        }
+        super::positive("--dump-every", args.dump_every)?;
         let dir = args
             .out
             .clone()
@@ -248,9 +244,8 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
     let mut progress = Progress::new(plan.total_steps, !args.quiet && !args.json);
     let start = Instant::now();
     let template = job.template(schedule.dump_every, schedule.checkpoint_every);
-    let plate = job.scenario.plate_radius;
     let intruders = job.scenario.intruders.len();
-    let mut recorder = Recorder::open(&job.dir, template, !fresh, intruders, plate, |d| {
+    let mut recorder = Recorder::open(&job.dir, template, !fresh, intruders, |d| {
         progress.update(d)
     })
     .map_err(|e| failed(format!("cannot write to {}: {e}", job.dir.display())))?;

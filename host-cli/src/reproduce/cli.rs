@@ -3,11 +3,10 @@
 //! and `swirl merge DIR... [--out DIR]`.
 
 use super::ensemble::{JobResult, run_all};
-use super::{
-    FIGURES, SHARD_FORMAT, ShardFile, Sizes, all_jobs, analyse, combine, figures_of, shard_name,
-};
-use crate::cli::{CliError, write_atomic};
-use crate::run::output::SUMMARY;
+use super::{FIGURES, Reproduction, Sizes, all_jobs, analyse, figures_of};
+use crate::cli::shard::{self, MergeArgs, Sharded};
+use crate::cli::{CliError, positive};
+use crate::run::output::{SUMMARY, csv_table};
 use crate::run::staging::{Staging, check_target};
 use clap::Args;
 use std::fmt::Write as _;
@@ -60,33 +59,6 @@ pub struct ReproduceArgs {
     pub quiet: bool,
 }
 
-/// `swirl merge` arguments.
-#[derive(Args, Debug, Clone)]
-pub struct MergeArgs {
-    /// Directories holding shard-K-of-N.json files.
-    #[arg(required = true)]
-    pub dirs: Vec<PathBuf>,
-    /// Output directory [default: out/reproduce-merged].
-    #[arg(long, value_name = "DIR")]
-    pub out: Option<PathBuf>,
-    /// Replace a previous reproduction's output directory.
-    #[arg(long)]
-    pub force: bool,
-}
-
-fn parse_shard(s: &str) -> Result<(usize, usize), CliError> {
-    let bad = || CliError::bad_input(format!("--shard `{s}`: expected K/N with 1 <= K <= N"));
-    let (k, n) = s.split_once('/').ok_or_else(bad)?;
-    let (k, n): (usize, usize) = (
-        k.trim().parse().map_err(|_| bad())?,
-        n.trim().parse().map_err(|_| bad())?,
-    );
-    if k == 0 || k > n {
-        return Err(bad());
-    }
-    Ok((k, n))
-}
-
 /// `swirl reproduce`.
 pub fn command(args: ReproduceArgs) -> Result<(), CliError> {
     let figures = figures_of(&args.figure).ok_or_else(|| {
@@ -99,26 +71,22 @@ pub fn command(args: ReproduceArgs) -> Result<(), CliError> {
     if args.runs == Some(0) {
         return Err(CliError::bad_input("--runs must be at least 1"));
     }
-    if let Some(p) = args.periods.filter(|p| !(p.is_finite() && *p > 0.0)) {
-        return Err(CliError::bad_input(format!(
-            "--periods {p}: must be positive"
-        )));
-    }
-    if let Some(p) = args.dump_every.filter(|p| !(p.is_finite() && *p > 0.0)) {
-        return Err(CliError::bad_input(format!(
-            "--dump-every {p}: must be positive"
-        )));
-    }
-    let sizes = Sizes {
-        quick: args.quick,
-        runs: args.runs,
-        periods: args.periods,
+    positive("--periods", args.periods)?;
+    positive("--dump-every", args.dump_every)?;
+    let def = Reproduction {
+        figures,
+        sizes: Sizes {
+            quick: args.quick,
+            runs: args.runs,
+            periods: args.periods,
+        },
+        seed: args.seed,
     };
-    let jobs = all_jobs(&figures, &sizes, args.seed);
+    let jobs = def.jobs();
     for j in &jobs {
         j.scenario().map_err(CliError::bad_input)?;
     }
-    let shard = args.shard.as_deref().map(parse_shard).transpose()?;
+    let shard = args.shard.as_deref().map(shard::parse).transpose()?;
     let selected: Vec<usize> = match (args.only_job, shard) {
         (Some(_), Some(_)) => {
             return Err(CliError::bad_input(
@@ -133,8 +101,7 @@ pub fn command(args: ReproduceArgs) -> Result<(), CliError> {
             )));
         }
         (Some(i), None) => vec![i],
-        (None, Some((k, n))) => (0..jobs.len()).filter(|i| i % n == k - 1).collect(),
-        (None, None) => (0..jobs.len()).collect(),
+        (None, shard) => shard::indices(shard, jobs.len()),
     };
     let out = args
         .out
@@ -159,40 +126,15 @@ pub fn command(args: ReproduceArgs) -> Result<(), CliError> {
     )
     .map_err(CliError::failure)?;
     let wall = start.elapsed().as_secs_f64();
-    if let Some((k, n)) = shard {
-        let file = ShardFile {
-            format: SHARD_FORMAT.to_owned(),
-            figures,
-            sizes,
-            seed: args.seed,
-            total_jobs: jobs.len(),
-            shard: (k, n),
-            results: selected.into_iter().zip(results).collect(),
-        };
-        let text = serde_json::to_string(&file)
-            .map_err(|e| CliError::failure(format!("cannot encode the shard: {e}")))?;
-        let path = out.join(shard_name(k, n));
-        write_atomic(&path, &text)?;
-        println!(
-            "shard {k}/{n}: {} jobs in {wall:.1} s -> {} (combine all shards with: swirl merge {})",
-            file.results.len(),
-            path.display(),
-            out.display()
-        );
-        return Ok(());
+    if let Some(k_n) = shard {
+        let done = format!("{} jobs in {wall:.1} s", results.len());
+        let results = selected.into_iter().zip(results).collect();
+        return shard::write(&out, def, k_n, results, &done);
     }
     if let (Some(i), Some(r)) = (args.only_job, results.first()) {
         return write_one(&out, i, r, args.force);
     }
-    finish(
-        &figures,
-        &sizes,
-        args.seed,
-        &results,
-        &out,
-        args.force,
-        Some(wall),
-    )
+    finish(&def, &results, &out, args.force, Some(wall))
 }
 
 /// The outputs of one job run alone: `job.csv`, `summary.json`.
@@ -226,14 +168,18 @@ fn write_one(out: &Path, index: usize, r: &JobResult, force: bool) -> Result<(),
 /// Analyses complete results into `out` (staged): one directory per
 /// figure, `report.md`, `jobs.csv`, `summary.json`.
 pub fn finish(
-    figures: &[String],
-    sizes: &Sizes,
-    seed: u64,
+    def: &Reproduction,
     results: &[JobResult],
     out: &Path,
     force: bool,
     wall: Option<f64>,
 ) -> Result<(), CliError> {
+    let Reproduction {
+        figures,
+        sizes,
+        seed,
+    } = def;
+    let seed = *seed;
     let fail = |e: String| CliError::failure(format!("cannot write {}: {e}", out.display()));
     let staging = Staging::create(out).map_err(|e| fail(e.to_string()))?;
     let root = staging.path("");
@@ -279,19 +225,22 @@ pub fn finish(
         report += &section;
         report.push('\n');
     }
-    let mut jobs_csv = String::from("index,group,label,seed,wall_s,failed,command\n");
-    for (i, r) in results.iter().enumerate() {
-        let _ = writeln!(
-            jobs_csv,
-            "{i},{},{},{},{:.3},{},\"{}\"",
-            r.job.group,
-            r.job.label,
-            r.job.seed,
-            r.wall_s,
-            r.failed.is_some(),
-            r.job.command()
-        );
-    }
+    let header = [
+        "index", "group", "label", "seed", "wall_s", "failed", "command",
+    ];
+    let rows = results.iter().enumerate().map(|(i, r)| {
+        vec![
+            i.to_string(),
+            r.job.group.clone(),
+            r.job.label.clone(),
+            r.job.seed.to_string(),
+            format!("{:.3}", r.wall_s),
+            r.failed.is_some().to_string(),
+            r.job.command(),
+        ]
+    });
+    let head: Vec<String> = header.iter().map(|h| (*h).to_owned()).collect();
+    let jobs_csv = csv_table(std::iter::once(head).chain(rows)).map_err(fail)?;
     staging
         .write("jobs.csv", jobs_csv.as_bytes())
         .map_err(|e| fail(e.to_string()))?;
@@ -315,35 +264,28 @@ pub fn finish(
     Ok(())
 }
 
-/// `swirl merge`.
+/// `swirl merge DIR... [--out DIR]` for reproduce shards.
 pub fn merge(args: MergeArgs) -> Result<(), CliError> {
-    let mut shards = Vec::new();
-    for d in &args.dirs {
-        let entries = std::fs::read_dir(d)
-            .map_err(|e| CliError::bad_input(format!("cannot read {}: {e}", d.display())))?;
-        let mut names: Vec<PathBuf> = entries
-            .filter_map(|e| e.ok().map(|e| e.path()))
-            .filter(|p| {
-                p.file_name()
-                    .and_then(|n| n.to_str())
-                    .is_some_and(|n| n.starts_with("shard-") && n.ends_with(".json"))
-            })
-            .collect();
-        names.sort();
-        for p in names {
-            let text = std::fs::read_to_string(&p)
-                .map_err(|e| CliError::bad_input(format!("cannot read {}: {e}", p.display())))?;
-            let s: ShardFile = serde_json::from_str(&text).map_err(|e| {
-                CliError::bad_input(format!("{}: not a shard file: {e}", p.display()))
-            })?;
-            shards.push(s);
-        }
-    }
-    let (figures, sizes, seed, results) = combine(&shards).map_err(CliError::bad_input)?;
+    let (def, results, _) =
+        shard::read_all::<Reproduction>(&args.dirs).map_err(CliError::bad_input)?;
+    let results: Vec<JobResult> = results.into_iter().map(|(_, r)| r).collect();
     let out = args
         .out
-        .clone()
         .unwrap_or_else(|| PathBuf::from("out/reproduce-merged"));
     check_target(&out, args.force).map_err(CliError::bad_input)?;
-    finish(&figures, &sizes, seed, &results, &out, args.force, None)
+    finish(&def, &results, &out, args.force, None)
+}
+
+impl Sharded for Reproduction {
+    type Result = (usize, JobResult);
+    const FORMAT: &'static str = "swirl-reproduce-shard/2";
+    const WHOLE: &'static str = "reproduction";
+    const ITEM: &'static str = "job";
+    const PARTS: &'static str = "figures, sizes or seed";
+    fn total(&self) -> usize {
+        self.jobs().len()
+    }
+    fn index(result: &(usize, JobResult)) -> usize {
+        result.0
+    }
 }

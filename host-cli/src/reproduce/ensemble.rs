@@ -1,25 +1,21 @@
 //! Jobs of a reproduction: one seeded run of a preset with overrides each,
-//! sampled into a table; run in parallel (rayon) under one progress bar.
+//! sampled into a table through the run driver's hooks; run in parallel
+//! ([`crate::run::pool`]).
 //!
 //! A job's seed is `base_seed + index` (its index in the figure's job
 //! list), so any job re-runs alone: `swirl reproduce FIG --only-job I`, or
 //! the `swirl run` command listed for it in `jobs.csv` (same scenario, same
 //! seed, same trajectory; `swirl run` records fewer columns).
 
-use crate::run::Plan;
-use crate::run::dump::{Dumping, dump_steps};
-use crate::run::{Simulation, build};
+use crate::run::dump::{dump_steps, write_state};
+use crate::run::{Hooks, Plan, Sample, Schedule, Simulation, build, drive, pool};
 use crate::scenario::{Scenario, apply_override, parse_table};
-use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::fs::File;
-use std::io::BufWriter;
+use std::io::{BufWriter, Write};
 use std::path::Path;
+use std::sync::atomic::AtomicBool;
 use std::time::Instant;
-
-/// Steps between progress ticks, at most.
-const CHUNK: u64 = 8192;
 
 /// The fixed columns of every job's table (then `dist_k` per intruder and
 /// `x_i, y_i` per tracked bead). Radial velocities, over background
@@ -134,8 +130,9 @@ impl JobResult {
     }
 }
 
-fn row(sim: &dyn Simulation, tracked: &[usize]) -> Vec<f64> {
-    let o = sim.observe();
+/// A job's row of `sim` at sample `s`.
+fn row(sim: &dyn Simulation, s: &Sample, tracked: &[usize]) -> Vec<f64> {
+    let o = &s.obs;
     let (c, vc) = (o.cm, o.cm_velocity);
     let (mut n, mut abs, mut sq, mut rel) = (0.0, 0.0, 0.0, 0.0);
     for b in (0..sim.len()).filter_map(|i| sim.bead(i)) {
@@ -162,9 +159,9 @@ fn row(sim: &dyn Simulation, tracked: &[usize]) -> Vec<f64> {
     } else {
         0.0
     };
-    let mut v = crate::run::output::observable_row(&o).to_vec();
+    let mut v = crate::run::output::observable_row(o).to_vec();
     v.extend([abs / n, (sq / n).sqrt(), v_cm_r, rel / n]);
-    v.extend(sim.intruder_distances(&o));
+    v.extend_from_slice(&s.intruders);
     for &i in tracked {
         let p = sim.bead(i).map_or([0.0, 0.0], |b| b.position);
         v.extend(p);
@@ -172,32 +169,37 @@ fn row(sim: &dyn Simulation, tracked: &[usize]) -> Vec<f64> {
     v
 }
 
-/// Steps `sim` through `plan`, one row per planned sample: rows, the step
-/// error if any, bead-steps run.
-fn sample(
-    sim: &mut dyn Simulation,
-    plan: &Plan,
-    tracked: &[usize],
-    tick: &(dyn Fn(u64) + Sync),
-) -> (Vec<Vec<f64>>, Option<String>, f64) {
-    let mut rows = vec![row(sim, tracked)];
-    let mut failed = None;
-    let mut index = 1;
-    while sim.steps() < plan.total_steps && failed.is_none() {
-        let target = plan.sample_step(index);
-        while sim.steps() < target && failed.is_none() {
-            let n = (target - sim.steps()).min(CHUNK);
-            if let Err(e) = sim.run_steps(n) {
-                failed = Some(format!("step error at t = {:.6}: {e}", sim.time()));
-            }
-            tick(n);
-        }
-        if failed.is_none() {
-            rows.push(row(sim, tracked));
-        }
-        index += 1;
+/// The driver's hooks of a job: a row per sample, a frame per dump
+/// interval, progress as step increments.
+struct Table<'a> {
+    tracked: &'a [usize],
+    rows: Vec<Vec<f64>>,
+    xyz: Option<(BufWriter<File>, &'a Path)>,
+    /// The dump's write error: the command's failure, not the job's.
+    dump_error: Option<String>,
+    tick: &'a (dyn Fn(u64) + Sync),
+    done: u64,
+}
+
+impl Hooks for Table<'_> {
+    fn sample(&mut self, sim: &dyn Simulation, sample: Sample) -> Result<(), String> {
+        self.rows.push(row(sim, &sample, self.tracked));
+        Ok(())
     }
-    (rows, failed, sim.steps() as f64 * sim.len() as f64)
+    fn frame(&mut self, sim: &dyn Simulation) -> Result<(), String> {
+        let Some((out, path)) = &mut self.xyz else {
+            return Ok(());
+        };
+        write_state(out, sim).map_err(|e| {
+            let message = format!("cannot write {}: {e}", path.display());
+            self.dump_error = Some(message.clone());
+            message
+        })
+    }
+    fn progress(&mut self, done: u64) {
+        (self.tick)(done - self.done);
+        self.done = done;
+    }
 }
 
 /// Runs one job; `dump` is `(every periods, file)` for an XYZ dump.
@@ -216,25 +218,51 @@ pub fn run_job(
         columns.push(format!("x_{i}"));
         columns.push(format!("y_{i}"));
     }
-    let start = Instant::now();
-    let (rows, failed, bead_steps) = match dump {
-        Some((every, path)) => {
-            let f = File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
-            let steps = dump_steps(every, scenario.period(), dt);
-            let mut d = Dumping::new(world.as_mut(), BufWriter::new(f), steps);
-            let out = sample(&mut d, &plan, &job.tracked, tick);
-            d.finish().map_err(|e| format!("{}: {e}", path.display()))?;
-            out
-        }
-        None => sample(world.as_mut(), &plan, &job.tracked, tick),
+    let xyz = dump
+        .map(|(_, path)| {
+            File::create(path)
+                .map(|f| (BufWriter::new(f), path))
+                .map_err(|e| format!("{}: {e}", path.display()))
+        })
+        .transpose()?;
+    let schedule = Schedule {
+        dump_every: dump.map(|(every, _)| dump_steps(every, scenario.period(), dt)),
+        ..Schedule::default()
     };
+    let mut table = Table {
+        tracked: &job.tracked,
+        rows: Vec::new(),
+        xyz,
+        dump_error: None,
+        tick,
+        done: 0,
+    };
+    let start = Instant::now();
+    let outcome = drive(
+        world.as_mut(),
+        &plan,
+        schedule,
+        &AtomicBool::new(false),
+        &mut table,
+    );
+    if let Some(e) = table.dump_error {
+        return Err(e);
+    }
+    if let Some((out, path)) = &mut table.xyz {
+        out.flush()
+            .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    }
+    let failed = outcome.err();
+    if failed.is_some() {
+        tick(plan.total_steps.saturating_sub(table.done));
+    }
     Ok(JobResult {
         job: job.clone(),
         columns,
-        rows,
+        rows: table.rows,
         failed,
         wall_s: start.elapsed().as_secs_f64(),
-        bead_steps,
+        bead_steps: world.steps() as f64 * world.len() as f64,
     })
 }
 
@@ -247,52 +275,19 @@ pub fn run_all(
     progress: bool,
     dump: Option<(f64, &Path)>,
 ) -> Result<Vec<JobResult>, String> {
-    let mut total = 0;
-    let mut cost = Vec::with_capacity(jobs.len());
+    let mut sizes = Vec::with_capacity(jobs.len());
     for j in jobs {
-        let s = j.steps()?;
+        let steps = j.steps()?;
         let beads = j.scenario()?.total_beads() as u64;
-        total += s;
-        cost.push(s * beads);
+        sizes.push(pool::Size {
+            steps,
+            cost: steps.saturating_mul(beads),
+        });
     }
-    let bar = if progress {
-        ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::stderr())
-    } else {
-        ProgressBar::hidden()
-    };
-    if let Ok(style) = ProgressStyle::with_template(
-        "{elapsed_precise} [{wide_bar}] {percent:>3}% of {human_len} steps ({msg}), ETA {eta}",
-    ) {
-        bar.set_style(style.progress_chars("=> "));
-    }
-    bar.set_message(format!("{} runs", jobs.len()));
-    // Longest first, so the last runs to finish are short ones.
-    let mut order: Vec<usize> = (0..jobs.len()).collect();
-    order.sort_by_key(|&i| std::cmp::Reverse(cost[i]));
-    let tick = |n: u64| bar.inc(n);
-    let work = || -> Vec<(usize, Result<JobResult, String>)> {
-        order
-            .par_iter()
-            .map(|&i| {
-                let j = &jobs[i];
-                let path = dump.map(|(every, dir)| {
-                    (every, dir.join(format!("{}-{:04}.xyz", j.group, j.index)))
-                });
-                let r = run_job(j, path.as_ref().map(|(e, p)| (*e, p.as_path())), &tick);
-                (i, r)
-            })
-            .collect()
-    };
-    let mut done = if threads > 0 {
-        rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .map_err(|e| format!("cannot start {threads} threads: {e}"))?
-            .install(work)
-    } else {
-        work()
-    };
-    bar.finish_and_clear();
-    done.sort_by_key(|(i, _)| *i);
-    done.into_iter().map(|(_, r)| r).collect()
+    pool::run_all(&sizes, threads, progress, |i, tick| {
+        let j = &jobs[i];
+        let path =
+            dump.map(|(every, dir)| (every, dir.join(format!("{}-{:04}.xyz", j.group, j.index))));
+        run_job(j, path.as_ref().map(|(e, p)| (*e, p.as_path())), tick)
+    })
 }

@@ -7,7 +7,8 @@
 //! sweep, Figs. 7 and 8 one pair of ensembles). The jobs of the requested
 //! figures form one list, indexed globally; `--shard K/N` runs the jobs
 //! whose index is `K - 1 mod N` and writes them to a shard file that
-//! [`merge`] combines with the others into the same outputs.
+//! `swirl merge` combines with the others into the same outputs
+//! (`crate::cli::shard`, with [`Reproduction`] as the definition).
 
 pub mod claims;
 pub mod cli;
@@ -29,9 +30,6 @@ use std::path::Path;
 pub const FIGURES: &[&str] = &[
     "fig1", "fig2", "fig4", "fig5", "fig6", "fig7", "omega", "wall",
 ];
-
-/// Format tag of shard files.
-pub const SHARD_FORMAT: &str = "swirl-reproduce-shard/1";
 
 /// Run sizes: quick or full, and the overrides.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -163,78 +161,21 @@ pub fn analyse(
     }
 }
 
-/// A shard's partial results.
+/// What a reproduction is: its figures, sizes and base seed. Two shards
+/// belong together when these are equal.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct ShardFile {
-    /// [`SHARD_FORMAT`].
-    pub format: String,
+pub struct Reproduction {
     /// Figures requested.
     pub figures: Vec<String>,
     /// Sizes used.
     pub sizes: Sizes,
     /// Base seed.
     pub seed: u64,
-    /// Jobs in the whole list.
-    pub total_jobs: usize,
-    /// `(K, N)`: this is shard `K` of `N` (1-based).
-    pub shard: (usize, usize),
-    /// `(global index, result)` of this shard's jobs.
-    pub results: Vec<(usize, JobResult)>,
 }
 
-/// The file name of shard `k` of `n`.
-pub fn shard_name(k: usize, n: usize) -> String {
-    format!("shard-{k}-of-{n}.json")
-}
-
-/// Combines shard files into the complete, ordered result list; checks
-/// that they belong together and that every job is there exactly once.
-pub fn combine(shards: &[ShardFile]) -> Result<(Vec<String>, Sizes, u64, Vec<JobResult>), String> {
-    let first = shards.first().ok_or("no shard files found")?;
-    let mut slots: Vec<Option<JobResult>> = vec![None; first.total_jobs];
-    for s in shards {
-        if s.format != SHARD_FORMAT {
-            return Err(format!("unknown shard format `{}`", s.format));
-        }
-        if s.figures != first.figures
-            || s.sizes != first.sizes
-            || s.seed != first.seed
-            || s.total_jobs != first.total_jobs
-        {
-            return Err(format!(
-                "shard {}/{} is from a different reproduction (figures, sizes or seed differ)",
-                s.shard.0, s.shard.1
-            ));
-        }
-        for (i, r) in &s.results {
-            let slot = slots
-                .get_mut(*i)
-                .ok_or_else(|| format!("job index {i} out of range"))?;
-            if slot.is_some() {
-                return Err(format!("job {i} appears in two shards"));
-            }
-            *slot = Some(r.clone());
-        }
+impl Reproduction {
+    /// All its jobs, in global index order.
+    pub fn jobs(&self) -> Vec<Job> {
+        all_jobs(&self.figures, &self.sizes, self.seed)
     }
-    let missing: Vec<usize> = slots
-        .iter()
-        .enumerate()
-        .filter(|(_, s)| s.is_none())
-        .map(|(i, _)| i)
-        .collect();
-    if !missing.is_empty() {
-        let shown: Vec<String> = missing.iter().take(8).map(|i| i.to_string()).collect();
-        return Err(format!(
-            "{} of {} jobs missing (e.g. {}); run the missing shards",
-            missing.len(),
-            first.total_jobs,
-            shown.join(", ")
-        ));
-    }
-    Ok((
-        first.figures.clone(),
-        first.sizes,
-        first.seed,
-        slots.into_iter().flatten().collect(),
-    ))
 }

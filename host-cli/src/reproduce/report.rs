@@ -1,7 +1,7 @@
 //! Output helpers of the reproduction: CSV tables, number formatting, the
 //! 95 % interval of an ensemble, and the combined `report.md`.
 
-use crate::run::output::number;
+use crate::run::output::{csv_table, number};
 use crate::stats::{mean_sem, t_quantile};
 use std::fmt::Write as _;
 use std::path::Path;
@@ -12,13 +12,11 @@ pub const LEVEL: f64 = 0.95;
 /// Writes `DIR/NAME` as CSV: `header`, then `rows` (shortest round-trip
 /// numbers).
 pub fn write_csv(dir: &Path, name: &str, header: &[&str], rows: &[Vec<f64>]) -> Result<(), String> {
-    let mut t = header.join(",");
-    t.push('\n');
-    for r in rows {
-        let cells: Vec<String> = r.iter().map(|&v| number(v)).collect();
-        t += &cells.join(",");
-        t.push('\n');
-    }
+    let head: Vec<String> = header.iter().map(|h| (*h).to_owned()).collect();
+    let body = rows
+        .iter()
+        .map(|r| r.iter().map(|&v| number(v)).collect::<Vec<_>>());
+    let t = csv_table(std::iter::once(head).chain(body))?;
     std::fs::write(dir.join(name), t).map_err(|e| format!("{}/{name}: {e}", dir.display()))
 }
 

@@ -53,8 +53,8 @@ impl std::error::Error for RunFailure {}
 /// What [`drive`] calls as the run goes. Errors stop the run and are
 /// returned by [`drive`] as they are.
 pub trait Hooks {
-    /// A sample, in step order.
-    fn sample(&mut self, sample: Sample) -> Result<(), String>;
+    /// A sample of `sim`, in step order.
+    fn sample(&mut self, sim: &dyn Simulation, sample: Sample) -> Result<(), String>;
     /// A trajectory frame is due (every [`Schedule::dump_every`] steps,
     /// from step 0), before that step's sample.
     fn frame(&mut self, _sim: &dyn Simulation) -> Result<(), String> {
@@ -121,7 +121,7 @@ pub fn drive(
         if dump_every.is_some() {
             hooks.frame(sim)?;
         }
-        hooks.sample(Sample::take(sim))?;
+        hooks.sample(sim, Sample::take(sim))?;
         index = 1;
     }
     let mut done = sim.steps();
@@ -147,7 +147,7 @@ pub fn drive(
             hooks.frame(sim)?;
         }
         if done == next {
-            hooks.sample(Sample::take(sim))?;
+            hooks.sample(sim, Sample::take(sim))?;
             index += 1;
             next = plan.sample_step(index);
         }
@@ -158,7 +158,7 @@ pub fn drive(
     }
     // A resumed run that was already at its end takes its last sample.
     if done == next && plan.sample_step(index.saturating_sub(1)) < done {
-        hooks.sample(Sample::take(sim))?;
+        hooks.sample(sim, Sample::take(sim))?;
         index += 1;
     }
     Ok(Ended::Finished {
@@ -166,53 +166,21 @@ pub fn drive(
     })
 }
 
-/// Hooks that keep every sample and pass progress to a closure.
-pub struct Collect<F: FnMut(u64)> {
-    /// The samples so far.
-    pub samples: Vec<Sample>,
-    progress: F,
-}
-
-impl<F: FnMut(u64)> Collect<F> {
-    /// After `samples` (a resumed run's), reporting progress to `progress`.
-    pub fn new(samples: Vec<Sample>, progress: F) -> Self {
-        Self { samples, progress }
-    }
-}
-
-impl<F: FnMut(u64)> Hooks for Collect<F> {
-    fn sample(&mut self, sample: Sample) -> Result<(), String> {
-        self.samples.push(sample);
-        Ok(())
-    }
-    fn progress(&mut self, done: u64) {
-        (self.progress)(done);
-    }
-}
-
-/// A fresh run of `plan` on `sim` without checkpoints: every sample, in
-/// order; `progress(steps_done)` at least every 8192 steps.
-pub fn run(
-    sim: &mut dyn Simulation,
-    plan: &Plan,
-    progress: impl FnMut(u64),
-) -> Result<Vec<Sample>, String> {
-    let mut hooks = Collect::new(Vec::new(), progress);
-    drive(
-        sim,
-        plan,
-        Schedule::default(),
-        &AtomicBool::new(false),
-        &mut hooks,
-    )?;
-    Ok(hooks.samples)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::run::world::build;
     use crate::scenario::{ScalarKind, Scenario};
+
+    /// Keeps every sample.
+    struct Collect(Vec<Sample>);
+
+    impl Hooks for Collect {
+        fn sample(&mut self, _sim: &dyn Simulation, sample: Sample) -> Result<(), String> {
+            self.0.push(sample);
+            Ok(())
+        }
+    }
 
     #[test]
     fn samples_at_the_planned_steps() {
@@ -222,8 +190,22 @@ mod tests {
         .unwrap();
         let mut sim = build(&s, 1, ScalarKind::F32).unwrap();
         let plan = Plan::new(&s, sim.resolved().dt);
-        let samples = run(sim.as_mut(), &plan, |_| {}).unwrap();
-        assert_eq!(samples.len() as u64, plan.samples());
+        let mut hooks = Collect(Vec::new());
+        let ended = drive(
+            sim.as_mut(),
+            &plan,
+            Schedule::default(),
+            &AtomicBool::new(false),
+            &mut hooks,
+        )
+        .unwrap();
+        let samples = hooks.0;
+        assert_eq!(
+            ended,
+            Ended::Finished {
+                last_sample: samples.len() as u64 - 1
+            }
+        );
         assert_eq!(sim.steps(), plan.total_steps);
         let dt = sim.resolved().dt;
         let steps: Vec<u64> = samples

@@ -11,7 +11,7 @@
 
 use super::world::Simulation;
 use std::io::{self, Write};
-use swirl_kernel::{BeadState, Observables, Resolved, StepError};
+use swirl_kernel::BeadState;
 
 /// The `Properties` value of every frame.
 pub const PROPERTIES: &str = "species:S:1:pos:R:3:radius:R:1:velo:R:3";
@@ -103,98 +103,10 @@ pub fn parse(text: &str) -> Result<Vec<Frame>, String> {
     Ok(frames)
 }
 
-/// A [`Simulation`] that writes a frame at step 0 and every `every` steps
-/// while it is stepped (wrap a world in it and run it as usual). The first
-/// write error stops further frames and is kept for [`Dumping::finish`].
-pub struct Dumping<'a, W: Write> {
-    sim: &'a mut dyn Simulation,
-    out: W,
-    every: u64,
-    plate_radius: f64,
-    error: Option<io::Error>,
-}
-
-impl<'a, W: Write> Dumping<'a, W> {
-    /// Wraps `sim`, writing its current state as the first frame; `every`
-    /// is at least 1 step.
-    pub fn new(sim: &'a mut dyn Simulation, out: W, every: u64) -> Self {
-        let plate_radius = sim.resolved().params.plate_radius;
-        let mut d = Self {
-            sim,
-            out,
-            every: every.max(1),
-            plate_radius,
-            error: None,
-        };
-        d.frame();
-        d
-    }
-
-    fn frame(&mut self) {
-        if self.error.is_some() {
-            return;
-        }
-        let beads: Vec<BeadState> = (0..self.sim.len())
-            .filter_map(|i| self.sim.bead(i))
-            .collect();
-        if let Err(e) = write_frame(&mut self.out, self.sim.time(), self.plate_radius, &beads) {
-            self.error = Some(e);
-        }
-    }
-
-    /// Flushes the output; the first write error, if any.
-    pub fn finish(mut self) -> io::Result<()> {
-        match self.error.take() {
-            Some(e) => Err(e),
-            None => self.out.flush(),
-        }
-    }
-}
-
-impl<W: Write> Simulation for Dumping<'_, W> {
-    fn run_steps(&mut self, steps: u64) -> Result<(), StepError> {
-        let mut left = steps;
-        while left > 0 {
-            let to_frame = self.every - self.sim.steps() % self.every;
-            let n = left.min(to_frame);
-            self.sim.run_steps(n)?;
-            left -= n;
-            if self.sim.steps().is_multiple_of(self.every) {
-                self.frame();
-            }
-        }
-        Ok(())
-    }
-    fn observe(&self) -> Observables {
-        self.sim.observe()
-    }
-    fn intruder_distances(&self, obs: &Observables) -> Vec<f64> {
-        self.sim.intruder_distances(obs)
-    }
-    fn resolved(&self) -> Resolved {
-        self.sim.resolved()
-    }
-    fn steps(&self) -> u64 {
-        self.sim.steps()
-    }
-    fn time(&self) -> f64 {
-        self.sim.time()
-    }
-    fn len(&self) -> usize {
-        self.sim.len()
-    }
-    fn capacity(&self) -> usize {
-        self.sim.capacity()
-    }
-    fn scalar_name(&self) -> &'static str {
-        self.sim.scalar_name()
-    }
-    fn state_digest(&self) -> u64 {
-        self.sim.state_digest()
-    }
-    fn bead(&self, i: usize) -> Option<BeadState> {
-        self.sim.bead(i)
-    }
+/// Writes `sim`'s current state as one frame.
+pub fn write_state(out: &mut impl Write, sim: &dyn Simulation) -> io::Result<()> {
+    let beads: Vec<BeadState> = (0..sim.len()).filter_map(|i| sim.bead(i)).collect();
+    write_frame(out, sim.time(), sim.resolved().params.plate_radius, &beads)
 }
 
 /// Steps of a dump interval of `periods` drive periods (at least 1).

@@ -93,6 +93,32 @@ fn record<I: AsRef<[u8]>>(fields: impl IntoIterator<Item = I>) -> io::Result<Vec
     w.into_inner().map_err(|e| e.into_error())
 }
 
+/// A CSV table as text, one record per row (the header first), with the
+/// csv crate's quoting: a field is quoted only if it holds a comma, a
+/// quote or a line break; `\n` line ends. The tables' columns depend on
+/// the grid, the observables and the intruders, so rows are lists of
+/// fields rather than serde structs.
+///
+/// ```
+/// let t = swirl_host::run::output::csv_table([vec!["a", "b"], vec!["1", "x,y"]]).unwrap();
+/// assert_eq!(t, "a,b\n1,\"x,y\"\n");
+/// ```
+pub fn csv_table<R, I>(rows: R) -> Result<String, String>
+where
+    R: IntoIterator<Item = I>,
+    I: IntoIterator,
+    I::Item: AsRef<[u8]>,
+{
+    let mut w = csv::WriterBuilder::new()
+        .has_headers(false)
+        .from_writer(Vec::new());
+    for r in rows {
+        w.write_record(r).map_err(|e| e.to_string())?;
+    }
+    let bytes = w.into_inner().map_err(|e| e.into_error().to_string())?;
+    String::from_utf8(bytes).map_err(|e| e.to_string())
+}
+
 /// `timeseries.csv` written as the run goes, a record at a time straight
 /// to the underlying writer (so a counting writer knows each row's end).
 pub struct Timeseries<W: Write> {
@@ -232,14 +258,6 @@ impl MeanSums {
     }
 }
 
-/// The means of the samples after `from`; `None` if no sample lies after
-/// it.
-pub fn means(samples: &[Sample], from: f64) -> Option<Means> {
-    let mut sums = MeanSums::new(from);
-    samples.iter().for_each(|s| sums.add(s));
-    sums.means()
-}
-
 /// The sums of a `timeseries.csv` read back row by row (memory does not
 /// grow with its length; the rows' shortest round-trip numbers parse to
 /// the very bits that were written).
@@ -354,9 +372,14 @@ mod tests {
         let s: Vec<Sample> = (0..=4)
             .map(|i| sample(i as f64, if i % 2 == 0 { 179.0 } else { -179.0 }))
             .collect();
-        let m = means(&s, 2.0).unwrap();
+        let means = |from| {
+            let mut sums = MeanSums::new(from);
+            s.iter().for_each(|x| sums.add(x));
+            sums.means()
+        };
+        let m = means(2.0).unwrap();
         assert_eq!(m.r_cm, 3.5);
         assert!((m.theta_deg.abs() - 180.0).abs() < 1e-9, "{}", m.theta_deg);
-        assert!(means(&s, 4.0).is_none());
+        assert!(means(4.0).is_none());
     }
 }

@@ -28,14 +28,4 @@ impl Plan {
     pub fn sample_step(&self, i: u64) -> u64 {
         ((i as f64 * self.sample_interval).round() as u64).min(self.total_steps)
     }
-
-    /// Samples the run takes: at step 0, at every [`Plan::sample_step`]
-    /// before the end, and at the last step.
-    pub fn samples(&self) -> u64 {
-        let mut i = 1;
-        while self.sample_step(i) < self.total_steps {
-            i += 1;
-        }
-        i + 1
-    }
 }

@@ -6,13 +6,12 @@
 
 use super::checkpoint::{self, Checkpoint};
 use super::driver::{Ended, Hooks, Sample};
-use super::dump::{TRAJECTORY, write_frame};
+use super::dump::{TRAJECTORY, write_state};
 use super::output::{TIMESERIES, Timeseries};
 use super::world::Simulation;
 use std::fs::{File, OpenOptions};
 use std::io::{self, BufWriter, Seek, SeekFrom, Write};
 use std::path::{Path, PathBuf};
-use swirl_kernel::BeadState;
 
 /// A buffered file that counts the bytes it is given.
 struct Counting {
@@ -60,7 +59,6 @@ pub struct Recorder<F: FnMut(u64)> {
     /// Bytes of `timeseries.csv` before the last sample's row.
     before_last: u64,
     xyz: Option<Counting>,
-    plate_radius: f64,
     /// Label, origin, scenario and intervals of every checkpoint written.
     template: Checkpoint,
     progress: F,
@@ -76,7 +74,6 @@ impl<F: FnMut(u64)> Recorder<F> {
         template: Checkpoint,
         resumed: bool,
         intruders: usize,
-        plate_radius: f64,
         progress: F,
     ) -> io::Result<Self> {
         let (csv_len, xyz_len) = if resumed {
@@ -93,7 +90,6 @@ impl<F: FnMut(u64)> Recorder<F> {
             before_last: csv.get_ref().bytes,
             csv,
             xyz,
-            plate_radius,
             template,
             progress,
         })
@@ -140,7 +136,7 @@ impl<F: FnMut(u64)> Recorder<F> {
 }
 
 impl<F: FnMut(u64)> Hooks for Recorder<F> {
-    fn sample(&mut self, sample: Sample) -> Result<(), String> {
+    fn sample(&mut self, _sim: &dyn Simulation, sample: Sample) -> Result<(), String> {
         self.before_last = self.csv.get_ref().bytes;
         self.csv
             .row(&sample)
@@ -151,8 +147,7 @@ impl<F: FnMut(u64)> Hooks for Recorder<F> {
         let Some(out) = &mut self.xyz else {
             return Ok(());
         };
-        let beads: Vec<BeadState> = (0..sim.len()).filter_map(|i| sim.bead(i)).collect();
-        write_frame(out, sim.time(), self.plate_radius, &beads)
+        write_state(out, sim)
             .map_err(|e| format!("cannot write {}: {e}", self.dir.join(TRAJECTORY).display()))
     }
 

@@ -44,12 +44,41 @@ fn weights(times: &[f64], from: f64) -> impl Iterator<Item = f64> + '_ {
 /// assert_eq!(time_mean(&t, &v, 4.0), None);
 /// ```
 pub fn time_mean(times: &[f64], values: &[f64], from: f64) -> Option<f64> {
-    let (mut sum, mut total) = (0.0, 0.0);
-    for (w, v) in weights(times, from).zip(values) {
-        sum += w * v;
-        total += w;
+    let mut m = TimeMean::new(from);
+    times.iter().zip(values).for_each(|(&t, &v)| m.add(t, v));
+    m.mean()
+}
+
+/// [`time_mean`] accumulated one sample at a time (the same sums in the
+/// same order, so the same bits).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TimeMean {
+    weights: Weights,
+    sum: f64,
+    total: f64,
+}
+
+impl TimeMean {
+    /// A mean over `(from, ...]`.
+    pub fn new(from: f64) -> Self {
+        Self {
+            weights: Weights::new(from),
+            sum: 0.0,
+            total: 0.0,
+        }
     }
-    (total > 0.0).then(|| sum / total)
+
+    /// Adds the sample `v` at time `t` (times increasing).
+    pub fn add(&mut self, t: f64, v: f64) {
+        let w = self.weights.next(t);
+        self.sum += w * v;
+        self.total += w;
+    }
+
+    /// The mean; `None` if the window holds no time yet.
+    pub fn mean(&self) -> Option<f64> {
+        (self.total > 0.0).then(|| self.sum / self.total)
+    }
 }
 
 /// Time-weighted circular mean of angles in degrees over `(from, last

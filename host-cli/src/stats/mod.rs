@@ -123,9 +123,81 @@ pub fn line_fit(xs: &[f64], ys: &[f64]) -> (f64, f64) {
     (my - b * mx, b)
 }
 
+/// [`line_fit`]'s slope accumulated one point at a time, so that a run's
+/// drift needs no stored series: plain sums of the points shifted by the
+/// first one (which keeps the cancellation in `Sxx - Sx^2 / n` to a
+/// couple of bits for points spread from the first on); equal to the
+/// two-pass sums to rounding, not bit for bit.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct LineSums {
+    origin: Option<(f64, f64)>,
+    n: f64,
+    sx: f64,
+    sy: f64,
+    sxx: f64,
+    sxy: f64,
+}
+
+impl LineSums {
+    /// Adds the point `(x, y)`.
+    pub fn add(&mut self, x: f64, y: f64) {
+        let (x0, y0) = *self.origin.get_or_insert((x, y));
+        let (dx, dy) = (x - x0, y - y0);
+        self.n += 1.0;
+        self.sx += dx;
+        self.sy += dy;
+        self.sxx += dx * dx;
+        self.sxy += dx * dy;
+    }
+
+    /// Points added.
+    pub fn len(&self) -> usize {
+        self.n as usize
+    }
+
+    /// Whether no point was added.
+    pub fn is_empty(&self) -> bool {
+        self.n == 0.0
+    }
+
+    /// The least-squares slope (0 if all `x` are equal, as [`line_fit`]).
+    pub fn slope(&self) -> f64 {
+        let sxx = self.sxx - self.sx * self.sx / self.n;
+        let sxy = self.sxy - self.sx * self.sy / self.n;
+        if sxx > 0.0 { sxy / sxx } else { 0.0 }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn streamed_slope_is_the_two_pass_one() {
+        // A drift of -0.04 on an offset of 3 with periodic wiggles, at
+        // times far from 0 (where unshifted one-pass sums lose digits).
+        let xs: Vec<f64> = (0..5000).map(|i| 1e4 + 0.01 * f64::from(i)).collect();
+        let ys: Vec<f64> = xs
+            .iter()
+            .map(|x| 3.0 - 0.04 * (x - 1e4) + 0.3 * (7.0 * x).sin())
+            .collect();
+        let mut l = LineSums::default();
+        xs.iter().zip(&ys).for_each(|(x, y)| l.add(*x, *y));
+        let b = line_fit(&xs, &ys).1;
+        // Measured against the exact slope (rational arithmetic): 4e-14
+        // relative for these sums, 2e-15 for the two-pass ones. 2e-13 is a
+        // few times that, and fails a mean-updating (Welford) form, off by
+        // 2e-11 here.
+        assert!(
+            (l.slope() - b).abs() <= 2e-13 * b.abs(),
+            "{} vs {b}",
+            l.slope()
+        );
+        assert_eq!(l.len(), 5000);
+        let mut flat = LineSums::default();
+        flat.add(1.0, 2.0);
+        assert_eq!(flat.slope(), 0.0);
+    }
 
     #[test]
     fn t_quantiles_match_tables() {

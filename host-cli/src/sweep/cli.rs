@@ -4,8 +4,9 @@
 
 use super::grid::{Axis, Grid};
 use super::runs::{Definition, RunResult, observables, run_all};
-use super::{plots, shard, tables};
-use crate::cli::{CliError, write_atomic};
+use super::{plots, tables};
+use crate::cli::shard::{self, Sharded};
+use crate::cli::{CliError, positive};
 use crate::run::output::SUMMARY;
 use crate::run::staging::{Staging, check_target};
 use crate::scenario::{Scenario, apply_override, parse_table};
@@ -160,19 +161,10 @@ fn sweep_table(t: &toml::Table) -> Result<(Vec<Axis>, Option<usize>), String> {
 
 /// `swirl sweep`.
 pub fn command(args: SweepArgs) -> Result<(), CliError> {
-    if let Some(p) = args.periods.filter(|p| !(p.is_finite() && *p > 0.0)) {
-        return Err(CliError::bad_input(format!(
-            "--periods {p}: must be positive"
-        )));
-    }
+    positive("--periods", args.periods)?;
     let (def, stem) = definition(&args)?;
     def.check().map_err(CliError::bad_input)?;
-    let shard = args
-        .shard
-        .as_deref()
-        .map(shard::parse)
-        .transpose()
-        .map_err(CliError::bad_input)?;
+    let shard = args.shard.as_deref().map(shard::parse).transpose()?;
     let out = args
         .out
         .clone()
@@ -180,32 +172,14 @@ pub fn command(args: SweepArgs) -> Result<(), CliError> {
     if shard.is_none() {
         check_target(&out, args.force).map_err(CliError::bad_input)?;
     }
-    let indices = match shard {
-        Some((k, n)) => shard::indices(k, n, def.runs()),
-        None => (0..def.runs()).collect(),
-    };
+    let indices = shard::indices(shard, def.runs());
     let start = Instant::now();
     let results = run_all(&def, &indices, args.jobs, !args.quiet).map_err(CliError::failure)?;
     let wall = start.elapsed().as_secs_f64();
     let rate = rate(&results, wall);
-    if let Some((k, n)) = shard {
-        let file = shard::ShardFile {
-            format: shard::FORMAT.to_owned(),
-            definition: def,
-            shard: (k, n),
-            results,
-        };
-        let text = serde_json::to_string(&file)
-            .map_err(|e| CliError::failure(format!("cannot encode the shard: {e}")))?;
-        let path = out.join(shard::name(k, n));
-        write_atomic(&path, &text)?;
-        println!(
-            "shard {k}/{n}: {} runs in {wall:.1} s ({rate}) -> {} (combine the shards with: swirl merge {})",
-            file.results.len(),
-            path.display(),
-            out.display()
-        );
-        return Ok(());
+    if let Some(k_n) = shard {
+        let done = format!("{} runs in {wall:.1} s ({rate})", results.len());
+        return shard::write(&out, def, k_n, results, &done);
     }
     let dir = finish(&def, &results, &out, args.force)?;
     println!(
@@ -249,8 +223,14 @@ fn finish(
             .write(file, text.as_bytes())
             .map_err(|e| fail(e.to_string()))
     };
-    write("runs.csv", &tables::runs_csv(def, results, &names))?;
-    write("points.csv", &tables::points_csv(def, &points, &names))?;
+    write(
+        "runs.csv",
+        &tables::runs_csv(def, results, &names).map_err(fail)?,
+    )?;
+    write(
+        "points.csv",
+        &tables::points_csv(def, &points, &names).map_err(fail)?,
+    )?;
     write(
         "points.json",
         &tables::points_json(def, &points, &names, results),
@@ -302,21 +282,32 @@ fn sweep_toml(def: &Definition) -> String {
 }
 
 /// `swirl merge DIR... [--out DIR]` for sweep shards.
-pub fn merge(dirs: &[PathBuf], out: Option<PathBuf>, force: bool) -> Result<(), CliError> {
-    let mut shards = Vec::new();
-    for p in shard::files(dirs).map_err(CliError::bad_input)? {
-        let s = shard::read(&p).map_err(CliError::bad_input)?;
-        shards.push((p, s));
-    }
-    let (def, results) = shard::combine(&shards).map_err(CliError::bad_input)?;
-    let out = out.unwrap_or_else(|| PathBuf::from("out/sweep-merged"));
-    check_target(&out, force).map_err(CliError::bad_input)?;
-    let dir = finish(&def, &results, &out, force)?;
+pub fn merge(args: shard::MergeArgs) -> Result<(), CliError> {
+    let (def, results, files) =
+        shard::read_all::<Definition>(&args.dirs).map_err(CliError::bad_input)?;
+    let out = args
+        .out
+        .unwrap_or_else(|| PathBuf::from("out/sweep-merged"));
+    check_target(&out, args.force).map_err(CliError::bad_input)?;
+    let dir = finish(&def, &results, &out, args.force)?;
     println!(
-        "sweep: {} runs from {} shards merged -> {}",
+        "sweep: {} runs from {files} shards merged -> {}",
         results.len(),
-        shards.len(),
         dir.display()
     );
     Ok(())
+}
+
+impl Sharded for Definition {
+    type Result = RunResult;
+    const FORMAT: &'static str = "swirl-sweep-shard/1";
+    const WHOLE: &'static str = "sweep";
+    const ITEM: &'static str = "run";
+    const PARTS: &'static str = "scenario, axes or seeds";
+    fn total(&self) -> usize {
+        self.runs()
+    }
+    fn index(result: &RunResult) -> usize {
+        result.index
+    }
 }

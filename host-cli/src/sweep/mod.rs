@@ -2,11 +2,10 @@
 //! seeds ([`grid`]), every run reduced to time means and drifts
 //! ([`runs`]), tidy and aggregated tables ([`tables`]), default plots
 //! ([`plots`]), and shards for clusters that `swirl merge` combines into
-//! the same bytes ([`shard`]). See `docs/sweep.md`.
+//! the same bytes (`crate::cli::shard`). See `docs/sweep.md`.
 
 pub mod cli;
 pub mod grid;
 pub mod plots;
 pub mod runs;
-pub mod shard;
 pub mod tables;

@@ -1,6 +1,6 @@
-//! The runs of a sweep: one per grid point and seed, each reduced to the
-//! time means of the observables and the intruders' drift; run in parallel
-//! (rayon) under one progress bar.
+//! The runs of a sweep: one per grid point and seed, each reduced as it
+//! goes (no stored samples) to the time means of the observables and the
+//! intruders' drift; run in parallel ([`crate::run::pool`]).
 //!
 //! Run `i` is grid point `i / seeds` with seed `base + i % seeds`, `base`
 //! the scenario's `seed` at that point; so every seed is reused at every
@@ -8,13 +8,13 @@
 //! which thread, shard or machine ran it.
 
 use super::grid::Grid;
-use crate::run::output::means;
-use crate::run::{Plan, Sample, build, run};
+use crate::run::output::MeanSums;
+use crate::run::{Hooks, Plan, Sample, Schedule, Simulation, build, drive, pool};
 use crate::scenario::{Scenario, apply_override};
-use crate::stats::line_fit;
-use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use rayon::prelude::*;
+use crate::stats::LineSums;
+use crate::stats::mean::TimeMean;
 use serde::{Deserialize, Serialize};
+use std::sync::atomic::AtomicBool;
 use toml::Table;
 
 /// The observables every run reports, before the per-intruder ones:
@@ -115,6 +115,37 @@ impl Definition {
     }
 }
 
+/// The driver's hooks of a sweep run: its time means and, per intruder,
+/// the time mean and least-squares slope of its distance from the CM,
+/// accumulated sample by sample (memory does not grow with the run).
+struct Reduction<'a> {
+    means: MeanSums,
+    /// Per intruder: time mean over `(from, end]`, slope over `[from, end]`.
+    intruders: Vec<(TimeMean, LineSums)>,
+    from: f64,
+    tick: &'a (dyn Fn(u64) + Sync),
+    done: u64,
+}
+
+impl Hooks for Reduction<'_> {
+    fn sample(&mut self, _sim: &dyn Simulation, s: Sample) -> Result<(), String> {
+        self.means.add(&s);
+        let t = s.obs.time;
+        for (k, (mean, line)) in self.intruders.iter_mut().enumerate() {
+            let d = s.intruders.get(k).copied().unwrap_or(f64::NAN);
+            mean.add(t, d);
+            if t >= self.from {
+                line.add(t, d);
+            }
+        }
+        Ok(())
+    }
+    fn progress(&mut self, done: u64) {
+        (self.tick)(done - self.done);
+        self.done = done;
+    }
+}
+
 /// Runs run `i` of `def`; `tick(n)` after each `n` steps.
 pub fn run_one(
     def: &Definition,
@@ -124,27 +155,36 @@ pub fn run_one(
     let s = def.scenario(i)?;
     let mut sim = build(&s, s.run.seed, s.run.scalar).map_err(|e| e.to_string())?;
     let plan = Plan::new(&s, sim.resolved().dt);
-    let mut done = 0;
-    let outcome = run(sim.as_mut(), &plan, |d| {
-        tick(d - done);
-        done = d;
-    });
-    let bead_steps = sim.steps() as f64 * sim.len() as f64;
-    let samples = match outcome {
-        Ok(samples) => samples,
-        Err(e) => {
-            tick(plan.total_steps.saturating_sub(done));
-            return Ok(RunResult {
-                index: i,
-                seed: s.run.seed,
-                values: Vec::new(),
-                failed: Some(e.to_string()),
-                bead_steps,
-            });
-        }
-    };
     let from = s.average_from();
-    let m = means(&samples, from).ok_or("the averaging window holds no sample")?;
+    let mut r = Reduction {
+        means: MeanSums::new(from),
+        intruders: vec![(TimeMean::new(from), LineSums::default()); s.intruders.len()],
+        from,
+        tick,
+        done: 0,
+    };
+    let outcome = drive(
+        sim.as_mut(),
+        &plan,
+        Schedule::default(),
+        &AtomicBool::new(false),
+        &mut r,
+    );
+    let bead_steps = sim.steps() as f64 * sim.len() as f64;
+    if let Err(e) = outcome {
+        tick(plan.total_steps.saturating_sub(r.done));
+        return Ok(RunResult {
+            index: i,
+            seed: s.run.seed,
+            values: Vec::new(),
+            failed: Some(e),
+            bead_steps,
+        });
+    }
+    let m = r
+        .means
+        .means()
+        .ok_or("the averaging window holds no sample")?;
     let mut values = vec![
         m.r_cm,
         m.theta_deg,
@@ -154,8 +194,13 @@ pub fn run_one(
         m.v_r_mean,
         m.kinetic_energy,
     ];
-    for k in 0..s.intruders.len() {
-        values.extend(intruder(&samples, k, from));
+    for (mean, line) in &r.intruders {
+        let slope = if line.len() >= 2 {
+            line.slope()
+        } else {
+            f64::NAN
+        };
+        values.extend([mean.mean().unwrap_or(f64::NAN), slope]);
     }
     Ok(RunResult {
         index: i,
@@ -166,29 +211,6 @@ pub fn run_one(
     })
 }
 
-/// Intruder `k`'s time-mean distance from the CM and the slope of that
-/// distance over the samples after `from`.
-fn intruder(samples: &[Sample], k: usize, from: f64) -> [f64; 2] {
-    let times: Vec<f64> = samples.iter().map(|s| s.obs.time).collect();
-    let dist: Vec<f64> = samples
-        .iter()
-        .map(|s| s.intruders.get(k).copied().unwrap_or(f64::NAN))
-        .collect();
-    let mean = crate::stats::mean::time_mean(&times, &dist, from).unwrap_or(f64::NAN);
-    let (ts, ds): (Vec<f64>, Vec<f64>) = times
-        .iter()
-        .zip(&dist)
-        .filter(|(t, _)| **t >= from)
-        .map(|(t, d)| (*t, *d))
-        .unzip();
-    let slope = if ts.len() >= 2 {
-        line_fit(&ts, &ds).1
-    } else {
-        f64::NAN
-    };
-    [mean, slope]
-}
-
 /// Runs `indices` of `def` on `threads` threads (0: all cores) under one
 /// progress bar over their steps; results in the order of `indices`.
 pub fn run_all(
@@ -197,45 +219,16 @@ pub fn run_all(
     threads: usize,
     progress: bool,
 ) -> Result<Vec<RunResult>, String> {
-    let mut cost = Vec::with_capacity(indices.len());
-    let mut total = 0;
+    let mut sizes = Vec::with_capacity(indices.len());
     for &i in indices {
         let s = def.scenario(i)?;
         let steps = Plan::new(&s, s.resolved().map_err(|e| e.to_string())?.dt).total_steps;
-        total += steps;
-        cost.push(steps.saturating_mul(s.total_beads() as u64));
+        sizes.push(pool::Size {
+            steps,
+            cost: steps.saturating_mul(s.total_beads() as u64),
+        });
     }
-    let bar = if progress {
-        ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::stderr())
-    } else {
-        ProgressBar::hidden()
-    };
-    if let Ok(style) = ProgressStyle::with_template(
-        "{elapsed_precise} [{wide_bar}] {percent:>3}% of {human_len} steps ({msg}), ETA {eta}",
-    ) {
-        bar.set_style(style.progress_chars("=> "));
-    }
-    bar.set_message(format!("{} runs", indices.len()));
-    // Longest first, so that the last runs to finish are short ones.
-    let mut order: Vec<usize> = (0..indices.len()).collect();
-    order.sort_by_key(|&j| std::cmp::Reverse(cost[j]));
-    let tick = |n: u64| bar.inc(n);
-    let work = || -> Vec<(usize, Result<RunResult, String>)> {
-        order
-            .par_iter()
-            .map(|&j| (j, run_one(def, indices[j], &tick)))
-            .collect()
-    };
-    let mut done = if threads > 0 {
-        rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .map_err(|e| format!("cannot start {threads} threads: {e}"))?
-            .install(work)
-    } else {
-        work()
-    };
-    bar.finish_and_clear();
-    done.sort_by_key(|(j, _)| *j);
-    done.into_iter().map(|(_, r)| r).collect()
+    pool::run_all(&sizes, threads, progress, |j, tick| {
+        run_one(def, indices[j], tick)
+    })
 }

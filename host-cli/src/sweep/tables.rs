@@ -2,13 +2,14 @@
 //! seed, each observable), and `points.csv` / `points.json`, one entry per
 //! grid point with each observable's mean over the point's runs and its
 //! 95 % Student-t interval. Numbers are written in their shortest
-//! round-trip form, so the same results give the same bytes.
+//! round-trip form, so the same results give the same bytes. The CSV rows
+//! are lists of fields for [`csv_table`] (the csv crate's quoting), not
+//! serde structs: their columns are the sweep's keys and observables.
 
 use super::runs::{Definition, RunResult};
-use crate::run::output::number;
+use crate::run::output::{csv_table, number};
 use crate::stats::estimate;
 use serde_json::{Map, Value, json};
-use std::fmt::Write as _;
 
 /// Two-sided level of the intervals.
 pub const LEVEL: f64 = 0.95;
@@ -65,24 +66,19 @@ fn cell(v: f64) -> String {
     if v.is_nan() { String::new() } else { number(v) }
 }
 
-/// A CSV field, quoted if it holds a comma, quote or line break.
-fn field(s: &str) -> String {
-    if s.contains([',', '"', '\n', '\r']) {
-        format!("\"{}\"", s.replace('"', "\"\""))
-    } else {
-        s.to_owned()
-    }
-}
-
 /// `runs.csv`: `run`, the swept keys, `seed`, the observables, `failed`
 /// (the step error, empty if none).
-pub fn runs_csv(def: &Definition, results: &[RunResult], names: &[String]) -> String {
+pub fn runs_csv(
+    def: &Definition,
+    results: &[RunResult],
+    names: &[String],
+) -> Result<String, String> {
     let mut header: Vec<String> = vec!["run".into()];
-    header.extend(def.grid.axes.iter().map(|a| field(&a.key)));
+    header.extend(def.grid.axes.iter().map(|a| a.key.clone()));
     header.push("seed".into());
     header.extend(names.iter().cloned());
     header.push("failed".into());
-    let mut t = header.join(",") + "\n";
+    let mut t = vec![header];
     for r in results {
         let mut row = vec![r.index.to_string()];
         for (a, i) in def
@@ -91,41 +87,41 @@ pub fn runs_csv(def: &Definition, results: &[RunResult], names: &[String]) -> St
             .iter()
             .zip(def.grid.indices(r.index / def.seeds))
         {
-            row.push(field(&a.label(i)));
+            row.push(a.label(i));
         }
         row.push(r.seed.to_string());
         row.extend((0..names.len()).map(|o| cell(r.values.get(o).copied().unwrap_or(f64::NAN))));
-        row.push(field(r.failed.as_deref().unwrap_or("")));
-        let _ = writeln!(t, "{}", row.join(","));
+        row.push(r.failed.clone().unwrap_or_default());
+        t.push(row);
     }
-    t
+    csv_table(t)
 }
 
 /// `points.csv`: the swept keys, `runs`, `failed`, then per observable
 /// `NAME_mean,NAME_lo,NAME_hi` (the 95 % interval; empty with fewer than
 /// 2 runs).
-pub fn points_csv(def: &Definition, points: &[Point], names: &[String]) -> String {
-    let mut header: Vec<String> = def.grid.axes.iter().map(|a| field(&a.key)).collect();
+pub fn points_csv(def: &Definition, points: &[Point], names: &[String]) -> Result<String, String> {
+    let mut header: Vec<String> = def.grid.axes.iter().map(|a| a.key.clone()).collect();
     header.extend(["runs".into(), "failed".into()]);
     for n in names {
         header.extend([format!("{n}_mean"), format!("{n}_lo"), format!("{n}_hi")]);
     }
-    let mut t = header.join(",") + "\n";
+    let mut t = vec![header];
     for p in points {
         let mut row: Vec<String> = def
             .grid
             .axes
             .iter()
             .zip(&p.indices)
-            .map(|(a, &i)| field(&a.label(i)))
+            .map(|(a, &i)| a.label(i))
             .collect();
         row.extend([p.runs.to_string(), p.failed.to_string()]);
         for (m, h) in p.mean.iter().zip(&p.half_width) {
             row.extend([cell(*m), cell(m - h), cell(m + h)]);
         }
-        let _ = writeln!(t, "{}", row.join(","));
+        t.push(row);
     }
-    t
+    csv_table(t)
 }
 
 /// A JSON number, or null for NaN and infinities.
