@@ -109,10 +109,37 @@ impl<S: Scalar, const N: usize> Contacts<'_, S, N> {
 
     /// Evaluates the candidate pair `(i, j)` and calls `visit` if it
     /// touches, noting `i` in `through` if their overlap exceeds the smaller
-    /// radius. Kept out of line: the candidate sweep inlines only the cheap
-    /// preselection, where most candidates stop.
-    #[inline(never)]
+    /// radius. A pair of other species than the background's first takes
+    /// the cheap preselection with its own contact distance (the sweep
+    /// makes it for background pairs), so that only those that may touch
+    /// go out of line.
+    #[inline(always)]
     fn touch(
+        &self,
+        (i, j): (usize, usize),
+        background: Option<&(NormalLaw<S>, Reach<S>, S)>,
+        through: &mut Option<usize>,
+        visit: &mut impl FnMut(usize, Option<usize>, Vec2<S>),
+    ) {
+        if background.is_none() {
+            let of = |k: usize| self.species.get(k).copied().unwrap_or(BACKGROUND);
+            let (Some(&pi), Some(&pj)) = (self.pos.get(i), self.pos.get(j)) else {
+                return;
+            };
+            // `Reach::new(r_i, r_j).sum`, the distance `pair_contact` tests.
+            let reach = self.radius(of(i)) + self.radius(of(j));
+            if !S::may_touch(pi, pj, reach) {
+                return;
+            }
+        }
+        self.touch_pair((i, j), background, through, visit);
+    }
+
+    /// [`touch`](Self::touch) after the preselection. Kept out of line: the
+    /// candidate sweep inlines only the cheap preselection, where most
+    /// candidates stop.
+    #[inline(never)]
+    fn touch_pair(
         &self,
         (i, j): (usize, usize),
         background: Option<&(NormalLaw<S>, Reach<S>, S)>,
