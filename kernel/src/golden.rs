@@ -18,7 +18,7 @@
 //! assert_eq!(golden::expected("f64"), Some(golden::digest::<f64>().unwrap()));
 //! ```
 
-use crate::{Error, IntruderAt, Params, Scalar, StepError, World};
+use crate::{Bead, BeadState, Error, IntruderAt, Params, Scalar, StepError, World};
 use core::convert::Infallible;
 use rand_core::{Rng, TryRng};
 
@@ -110,8 +110,19 @@ fn symmetric(rng: &mut SplitMix64) -> f64 {
     2.0 * u - 1.0
 }
 
-/// The scene before its first step.
+/// The scene before its first step, built in place by [`scene_into`].
 pub fn scene<S: Scalar>() -> Result<World<S, CAPACITY>, Error> {
+    let mut world = World::empty();
+    scene_into(&mut world)?;
+    Ok(world)
+}
+
+/// Sets `world` up as the scene before its first step, in place (any
+/// earlier state is replaced): the same bits as [`scene`] without a second
+/// world on the stack. The beads are placed ([`World::place_into`]), then
+/// re-added in bead order, each with its random velocity, to the world set
+/// up afresh, as the by-value `launched` of `World` builds them.
+pub fn scene_into<S: Scalar>(world: &mut World<S, CAPACITY>) -> Result<(), Error> {
     let p = params();
     let mut rng = SplitMix64::new(SEED);
     let steel = IntruderAt {
@@ -120,8 +131,23 @@ pub fn scene<S: Scalar>() -> Result<World<S, CAPACITY>, Error> {
         distance: 5.0 * p.bead_radius,
         angle: 0.5,
     };
-    let placed = World::<S, CAPACITY>::place(&p, BACKGROUND, &[steel], &mut rng)?;
-    placed.launched(|| [symmetric(&mut rng) * SPEED, symmetric(&mut rng) * SPEED])
+    world.place_into(&p, BACKGROUND, &[steel], &mut rng)?;
+    // About 3 KB of bead states in physical units: what `launched` reads
+    // from the placed world, a fraction of a world.
+    let placed: [Option<BeadState>; CAPACITY] = core::array::from_fn(|i| world.bead(i));
+    let set_up = *world.params();
+    world.init(&set_up)?;
+    for b in placed.iter().flatten() {
+        let [x, y] = b.position;
+        let bead = if b.intruder {
+            Bead::intruder(x, y, b.radius, b.mass)
+        } else {
+            Bead::background(x, y)
+        };
+        let [vx, vy] = [symmetric(&mut rng) * SPEED, symmetric(&mut rng) * SPEED];
+        world.add_bead(bead.moving(vx, vy))?;
+    }
+    Ok(())
 }
 
 /// The scene's digest after [`STEPS`] steps in scalar `S`.
@@ -130,7 +156,8 @@ pub fn scene<S: Scalar>() -> Result<World<S, CAPACITY>, Error> {
 /// [`for_each`] do not share one stack frame (on a 64 KiB Cortex-M3).
 #[inline(never)]
 pub fn digest<S: Scalar>() -> Result<u64, Failure> {
-    let mut world = scene::<S>().map_err(Failure::Setup)?;
+    let mut world = World::empty();
+    scene_into::<S>(&mut world).map_err(Failure::Setup)?;
     world.run(STEPS).map_err(Failure::Step)?;
     Ok(world.state_digest())
 }
@@ -204,6 +231,55 @@ mod tests {
         let mut b = [0u8; 3];
         r.fill_bytes(&mut b);
         assert_eq!(b, 0x06c4_5d18_8009_454fu64.to_le_bytes()[..3]);
+    }
+
+    /// The state bytes of `w`.
+    fn state<S: Scalar>(
+        w: &World<S, CAPACITY>,
+    ) -> ([u8; World::<f64, CAPACITY>::MAX_STATE_LEN], usize) {
+        let mut buf = [0u8; World::<f64, CAPACITY>::MAX_STATE_LEN];
+        let n = w.write_state(&mut buf).unwrap();
+        (buf, n)
+    }
+
+    /// The scene as `World::launched` builds it (by value), which
+    /// [`scene_into`] reproduces in place.
+    fn launched<S: Scalar>() -> World<S, CAPACITY> {
+        let p = params();
+        let mut rng = SplitMix64::new(SEED);
+        let steel = IntruderAt {
+            radius: 0.67,
+            mass: 10.04,
+            distance: 5.0 * p.bead_radius,
+            angle: 0.5,
+        };
+        let placed = World::<S, CAPACITY>::place(&p, BACKGROUND, &[steel], &mut rng).unwrap();
+        placed
+            .launched(|| [symmetric(&mut rng) * SPEED, symmetric(&mut rng) * SPEED])
+            .unwrap()
+    }
+
+    fn same_in_place<S: Scalar>() {
+        let want = state(&launched::<S>());
+        // Over an empty world and over a used one.
+        let mut w = World::<S, CAPACITY>::empty();
+        for _ in 0..2 {
+            scene_into(&mut w).unwrap();
+            let got = state(&w);
+            assert_eq!(got.0[..got.1], want.0[..want.1], "{}", S::NAME);
+            w.run(10).unwrap();
+        }
+    }
+
+    #[test]
+    fn scene_into_gives_the_bits_of_the_launched_world() {
+        same_in_place::<f32>();
+        same_in_place::<f64>();
+        #[cfg(feature = "fixed")]
+        {
+            same_in_place::<crate::Q16_48>();
+            same_in_place::<crate::Q32_32>();
+        }
     }
 
     #[test]

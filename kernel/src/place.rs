@@ -258,7 +258,9 @@ impl<S: Scalar, const N: usize> World<S, N> {
 
     /// The same beads at the same positions in a new world, each given the
     /// velocity `velocity()` (cm/s, plate frame), in bead order: placed
-    /// beads start at rest, test scenes want them moving.
+    /// beads start at rest, test scenes want them moving (the golden scene
+    /// builds the same in place: `golden::scene_into`).
+    #[cfg(test)]
     pub(crate) fn launched(&self, mut velocity: impl FnMut() -> [f64; 2]) -> Result<Self, Error> {
         let mut world = Self::new(self.params())?;
         for b in (0..self.len()).filter_map(|i| self.bead(i)) {

@@ -168,10 +168,11 @@ fn instructions_per_tick() -> f64 {
 /// bead-step and returns whether the digest still matches.
 #[inline(never)]
 fn measure<S: Scalar>(step: fn(&mut Scene<S>) -> Result<(), StepError>, per_tick: f64) -> bool {
-    let Ok(mut w) = golden::scene::<S>() else {
+    let mut w = Scene::<S>::empty();
+    if golden::scene_into(&mut w).is_err() {
         hprintln!("ipbs {} set-up failed", S::NAME);
         return false;
-    };
+    }
     let mut total: u64 = 0;
     let mut failed = false;
     for _ in 0..golden::STEPS {
