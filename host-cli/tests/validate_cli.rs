@@ -37,3 +37,31 @@ fn bad_override_names_the_key() {
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("eps"), "{err}");
 }
+
+#[test]
+fn resolve_outside_the_unit_interval_is_bad_input() {
+    for rel in ["0", "1.5", "nan"] {
+        let (code, err) = swirl(&["validate", "--preset", "fig7", "--resolve", rel, "--quiet"]);
+        assert_eq!(code, 2, "{rel}: {err}");
+        assert!(err.contains("--resolve"), "{rel}: {err}");
+    }
+}
+
+#[test]
+fn max_seeds_below_the_pilot_names_the_flag() {
+    let (code, err) = swirl(&[
+        "validate",
+        "--preset",
+        "fig7",
+        "--resolve",
+        "0.1",
+        "--seeds",
+        "8",
+        "--max-seeds",
+        "4",
+        "--quiet",
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+    assert!(err.contains("--max-seeds"), "{err}");
+}

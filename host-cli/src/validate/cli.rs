@@ -1,5 +1,6 @@
-//! `swirl validate (FILE | --preset NAME) [--scalar f64|f32] [--quick]
-//! [--json FILE] [--seeds K] [--plot FILE.svg]`: exit 0 when every check
+//! `swirl validate (FILE | --preset NAME) [--scalar f64|f32|fixed]
+//! [--quick] [--json FILE] [--seeds K] [--resolve REL [--max-seeds K]]
+//! [--plot FILE.svg]`: exit 0 when every check
 //! passes, 1 when any fails, 2 on bad input.
 
 use super::{Options, divergence_curves, plot, validate};
@@ -38,6 +39,11 @@ pub struct ValidateArgs {
     /// 99 %, with 80 % power); adds a `resolution` check per observable.
     #[arg(long, value_name = "REL")]
     pub resolve: Option<f64>,
+    /// With --resolve: the largest ensemble it may grow to (each seed is
+    /// one kernel and one reference run); if that is not enough, the
+    /// `resolution` checks fail.
+    #[arg(long, value_name = "K", default_value_t = super::MAX_RESOLVE_SEEDS)]
+    pub max_seeds: usize,
     /// Write the whole report as JSON to FILE.
     #[arg(long, value_name = "FILE")]
     pub json: Option<PathBuf>,
@@ -102,6 +108,7 @@ pub fn command(args: ValidateArgs) -> Result<(), CliError> {
         configurations: args.configurations,
         progress: !args.quiet,
         resolve: args.resolve,
+        max_seeds: args.max_seeds,
         ..if args.quick {
             Options::quick()
         } else {

@@ -76,11 +76,15 @@ pub struct Options {
     pub progress: bool,
     /// Grow the ensembles until the statistics check detects a relative
     /// difference of this size in `w_s`, `theta` and `E_CM` (at 99 %, 80 %
-    /// power), up to [`MAX_RESOLVE_SEEDS`] seeds.
+    /// power), up to `max_seeds` seeds.
     pub resolve: Option<f64>,
+    /// Largest ensemble `resolve` grows to (default
+    /// [`MAX_RESOLVE_SEEDS`]); where it is not enough, the `resolution`
+    /// checks fail.
+    pub max_seeds: usize,
 }
 
-/// Largest ensemble `resolve` grows to.
+/// Default largest ensemble `resolve` grows to.
 pub const MAX_RESOLVE_SEEDS: usize = 256;
 
 impl Options {
@@ -98,6 +102,7 @@ impl Options {
             horizon: (0.5, 1.0),
             progress: true,
             resolve: None,
+            max_seeds: MAX_RESOLVE_SEEDS,
         }
     }
 
@@ -163,7 +168,7 @@ pub fn run<S: Scalar, const N: usize>(
             .filter_map(|c| power::seeds_needed(&c.difference, c.reference.mean, e.seeds, rel))
             .max()
             .unwrap_or(e.seeds)
-            .min(MAX_RESOLVE_SEEDS);
+            .min(opts.max_seeds);
         if need > e.seeds {
             bar.inc_length(ensemble::total_steps(scenario, dt, need, window));
             e = ensemble::check::<S, N>(scenario, need, window, tamper, &tick)?;
@@ -225,6 +230,15 @@ pub fn validate(
         return Err(ScenarioError::at(
             "--seeds",
             "needs at least 2 seeds per ensemble",
+        ));
+    }
+    if opts.resolve.is_some() && opts.max_seeds < opts.seeds {
+        return Err(ScenarioError::at(
+            "--max-seeds",
+            format!(
+                "the ensembles start at --seeds {} and cannot be capped below it, got {}",
+                opts.seeds, opts.max_seeds
+            ),
         ));
     }
     let result = match scalar {
