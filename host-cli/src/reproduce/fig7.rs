@@ -271,7 +271,7 @@ fn r_squared(y: &[f64], t: &[f64], f: impl Fn(f64) -> f64) -> f64 {
 
 /// Jackknife over runs of the inverse-sqrt fit's beta: `(estimate, 95 %
 /// half-width)`.
-fn jackknife(paths: &[Vec<f64>], keep: &[usize], ft: &[f64]) -> (f64, f64) {
+pub(crate) fn jackknife(paths: &[Vec<f64>], keep: &[usize], ft: &[f64]) -> (f64, f64) {
     let n = paths.len();
     if n < 3 {
         return (f64::NAN, f64::NAN);

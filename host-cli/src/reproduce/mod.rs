@@ -19,8 +19,10 @@ pub mod fig45;
 pub mod fig6;
 pub mod fig7;
 pub mod fit;
+pub mod large;
 pub mod plot;
 pub mod report;
+pub mod speed;
 
 use ensemble::{Job, JobResult};
 use serde::{Deserialize, Serialize};
@@ -28,7 +30,7 @@ use std::path::Path;
 
 /// The figures and the claims, in report order.
 pub const FIGURES: &[&str] = &[
-    "fig1", "fig2", "fig4", "fig5", "fig6", "fig7", "omega", "wall",
+    "fig1", "fig2", "fig4", "fig5", "fig6", "fig7", "omega", "wall", "speed", "large",
 ];
 
 /// Run sizes: quick or full, and the overrides.
@@ -85,6 +87,8 @@ pub fn group_of(figure: &str) -> Option<&'static str> {
         "omega" => "omega",
         "wall" => "wall",
         "bottom" => "bottom",
+        "speed" => "speed",
+        "large" => "large",
         _ => return None,
     })
 }
@@ -121,6 +125,8 @@ pub fn group_jobs(group: &str, sizes: &Sizes, seed: u64) -> Vec<Job> {
         "omega" => claims::omega::jobs(sizes, seed),
         "wall" => claims::wall::jobs(sizes, seed),
         "bottom" => claims::bottom::jobs(sizes, seed),
+        "speed" => speed::jobs(sizes, seed),
+        "large" => large::jobs(sizes, seed),
         _ => Vec::new(),
     }
 }
@@ -157,6 +163,8 @@ pub fn analyse(
         "omega" => claims::omega::analyse(&mine, sizes, dir),
         "wall" => claims::wall::analyse(&mine, sizes, dir),
         "bottom" => claims::bottom::analyse(&mine, sizes, dir),
+        "speed" => speed::analyse(&mine, sizes, dir),
+        "large" => large::analyse(&mine, sizes, dir),
         _ => Err(format!("unknown figure `{figure}`")),
     }
 }
