@@ -1,10 +1,10 @@
 //! Fig. 6's large intruders: why a D = 2.5 d intruder with p < 1 drifts
 //! away from the CM in the Fig. 6 set-up (R = 6.9 cm, A = 1.8 cm,
 //! f = 1.2 Hz). Controlled ensembles that change one thing at a time from
-//! the Fig. 6 case `D/d = 2.5, p = 0.7` (started at R/2 opposite the
+//! the Fig. 6 case `D/d = 2.5, p = 0.5` (started at R/2 opposite the
 //! initial drive direction, 70 % coverage): the starting radius, the
-//! coverage, and (at the same p) the intruder's size; every run is three
-//! times as long as Fig. 6's, and the drift is measured in three windows
+//! coverage, and (at the same p) the intruder's size; every run is twice
+//! as long as Fig. 6's, and the drift is measured in three windows
 //! so the run length is varied within the same runs.
 //!
 //! Drift: per run, the slope of a straight line through `|r_i - r_cm|(t)`
@@ -54,12 +54,12 @@ impl Case {
 }
 
 /// The base case and the one-change variants.
-pub const CASES: [Case; 5] = [
+pub const CASES: [Case; 4] = [
     Case {
         name: "base",
-        change: "none (the Fig. 6 case D/d = 2.5, p = 0.7)",
+        change: "none (the Fig. 6 case D/d = 2.5, p = 0.5)",
         size: 2.5,
-        p: 0.7,
+        p: 0.5,
         r0: 0.5 * R,
         coverage: 0.7,
     },
@@ -67,31 +67,23 @@ pub const CASES: [Case; 5] = [
         name: "rim",
         change: "started at the rim, r0 = R - D - 0.1 d",
         size: 2.5,
-        p: 0.7,
+        p: 0.5,
         r0: R - 2.5 * D - 0.1 * D,
         coverage: 0.7,
-    },
-    Case {
-        name: "cov60",
-        change: "60 % coverage",
-        size: 2.5,
-        p: 0.7,
-        r0: 0.5 * R,
-        coverage: 0.6,
     },
     Case {
         name: "cov50",
         change: "50 % coverage",
         size: 2.5,
-        p: 0.7,
+        p: 0.5,
         r0: 0.5 * R,
         coverage: 0.5,
     },
     Case {
         name: "small",
-        change: "smaller intruder at the same p: D/d = 1.5, M/m = 2.57",
+        change: "smaller intruder at the same p: D/d = 1.5, M/m = 4",
         size: 1.5,
-        p: 0.7,
+        p: 0.5,
         r0: 0.5 * R,
         coverage: 0.7,
     },
@@ -99,8 +91,8 @@ pub const CASES: [Case; 5] = [
 
 /// Ensembles per case.
 pub fn jobs(sizes: &Sizes, seed: u64) -> Vec<Job> {
-    let runs = sizes.runs(2, 8);
-    let periods = sizes.periods(1.5, 36.0);
+    let runs = sizes.runs(2, 6);
+    let periods = sizes.periods(1.5, 24.0);
     let mut v = Vec::new();
     for c in CASES {
         for k in 0..runs {
@@ -127,7 +119,442 @@ pub fn jobs(sizes: &Sizes, seed: u64) -> Vec<Job> {
     v
 }
 
-/// Placeholder.
-pub fn analyse(_results: &[JobResult], _sizes: &Sizes, _dir: &Path) -> Result<String, String> {
-    Ok(String::new())
+/// A drift's direction from its 95 % interval.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Direction {
+    /// Away from the CM (interval above 0).
+    Outward,
+    /// Towards the CM (interval below 0).
+    Inward,
+    /// Interval contains 0.
+    Undecided,
+}
+
+impl Direction {
+    /// From a mean and its 95 % half-width.
+    pub fn of(mean: f64, half: f64) -> Self {
+        if !(mean.is_finite() && half.is_finite()) || (mean - half <= 0.0 && mean + half >= 0.0) {
+            Self::Undecided
+        } else if mean > 0.0 {
+            Self::Outward
+        } else {
+            Self::Inward
+        }
+    }
+
+    /// `outward`, `inward`, `undecided`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Outward => "outward",
+            Self::Inward => "inward",
+            Self::Undecided => "undecided",
+        }
+    }
+}
+
+/// Window edges (periods): thirds of the run after the first period.
+pub fn windows(periods: f64) -> [f64; 4] {
+    let start = if periods >= 6.0 { 1.0 } else { 0.0 };
+    let w = (periods - start) / 3.0;
+    [start, start + w, start + 2.0 * w, periods]
+}
+
+/// One case's results.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Outcome {
+    /// The case.
+    pub case: Case,
+    /// Runs that finished.
+    pub runs: usize,
+    /// Drift (cm per period) over the whole run after the first window
+    /// edge: mean, 95 % half-width.
+    pub drift: (f64, f64),
+    /// Drift per window: mean, 95 % half-width.
+    pub by_window: [(f64, f64); 3],
+    /// Distance to the CM at the first window edge and at the end (cm):
+    /// mean, 95 % half-width.
+    pub start: (f64, f64),
+    /// At the end.
+    pub end: (f64, f64),
+}
+
+impl Outcome {
+    /// Direction over the whole run.
+    pub fn direction(&self) -> Direction {
+        Direction::of(self.drift.0, self.drift.1)
+    }
+
+    /// Whether the direction is settled: decided over the whole run and
+    /// not reversed (decided the other way) in any window.
+    pub fn settled(&self) -> bool {
+        let d = self.direction();
+        d != Direction::Undecided
+            && self.by_window.iter().all(|w| {
+                let x = Direction::of(w.0, w.1);
+                x == d || x == Direction::Undecided
+            })
+    }
+}
+
+/// The variants whose direction differs from the base case's (the
+/// changes that account for the base direction), by name.
+pub fn reversing(outcomes: &[Outcome]) -> Vec<&'static str> {
+    let Some(base) = outcomes.first() else {
+        return Vec::new();
+    };
+    outcomes[1..]
+        .iter()
+        .filter(|o| o.direction() != base.direction())
+        .map(|o| o.case.name)
+        .collect()
+}
+
+fn slope(t: &[f64], y: &[f64], from: f64, to: f64, period: f64) -> Option<f64> {
+    let (ft, fy): (Vec<f64>, Vec<f64>) = t
+        .iter()
+        .zip(y)
+        .filter(|(t, _)| **t >= from - 1e-9 && **t <= to + 1e-9)
+        .map(|(a, b)| (*a, *b))
+        .unzip();
+    line(&ft, &fy, None).map(|f| f.slope * period)
+}
+
+fn outcome(results: &[JobResult], case: Case) -> Result<Option<Outcome>, String> {
+    let runs: Vec<&JobResult> = results
+        .iter()
+        .filter(|r| r.failed.is_none() && r.job.label.starts_with(&format!("{} run ", case.name)))
+        .collect();
+    let Some(first) = runs.first() else {
+        return Ok(None);
+    };
+    let period = first.job.scenario()?.period();
+    let e = windows(first.job.periods).map(|x| x * period);
+    let mut whole = Vec::new();
+    let mut parts: [Vec<f64>; 3] = Default::default();
+    let (mut d0, mut d1) = (Vec::new(), Vec::new());
+    for r in &runs {
+        let (t, y) = (r.col("t"), r.col("dist_0"));
+        if let Some(s) = slope(&t, &y, e[0], e[3], period) {
+            whole.push(s);
+        }
+        for (k, part) in parts.iter_mut().enumerate() {
+            if let Some(s) = slope(&t, &y, e[k], e[k + 1], period) {
+                part.push(s);
+            }
+        }
+        if let Some(i) = t.iter().position(|&x| x >= e[0] - 1e-9) {
+            d0.push(y[i]);
+        }
+        if let Some(&last) = y.last() {
+            d1.push(last);
+        }
+    }
+    if whole.is_empty() {
+        return Ok(None);
+    }
+    Ok(Some(Outcome {
+        case,
+        runs: whole.len(),
+        drift: interval(&whole),
+        by_window: [
+            interval(&parts[0]),
+            interval(&parts[1]),
+            interval(&parts[2]),
+        ],
+        start: interval(&d0),
+        end: interval(&d1),
+    }))
+}
+
+/// Mean distance to the CM over the runs of `case`, per sample.
+fn mean_path(results: &[JobResult], case: Case) -> Vec<(f64, f64)> {
+    let runs: Vec<&JobResult> = results
+        .iter()
+        .filter(|r| r.failed.is_none() && r.job.label.starts_with(&format!("{} run ", case.name)))
+        .collect();
+    let Some(first) = runs.first() else {
+        return Vec::new();
+    };
+    let t = first.col("t");
+    let paths: Vec<Vec<f64>> = runs.iter().map(|r| r.col("dist_0")).collect();
+    let n = paths.iter().map(Vec::len).min().unwrap_or(0).min(t.len());
+    (0..n)
+        .map(|i| {
+            let m = paths.iter().map(|p| p[i]).sum::<f64>() / paths.len() as f64;
+            (t[i], m)
+        })
+        .collect()
+}
+
+const COLOURS: [(u8, u8, u8); 5] = [BLACK_, RED_, ORANGE_, GREEN_, BLUE_];
+
+/// Drift per case and window, the plots, the section.
+pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<String, String> {
+    let mut outs = Vec::new();
+    for c in CASES {
+        if let Some(o) = outcome(results, c)? {
+            outs.push(o);
+        }
+    }
+    let periods = results.first().map_or(0.0, |r| r.job.periods);
+    let e = windows(periods);
+    let rows: Vec<Vec<f64>> = outs
+        .iter()
+        .enumerate()
+        .map(|(k, o)| {
+            let mut r = vec![
+                k as f64,
+                o.case.size,
+                o.case.p,
+                o.case.mass_ratio(),
+                o.case.r0,
+                o.case.coverage,
+                o.case.beads() as f64,
+                o.runs as f64,
+                o.drift.0,
+                o.drift.1,
+            ];
+            for w in o.by_window {
+                r.extend([w.0, w.1]);
+            }
+            r.extend([o.start.0, o.start.1, o.end.0, o.end.1]);
+            r
+        })
+        .collect();
+    write_csv(
+        dir,
+        "large.csv",
+        &[
+            "case",
+            "D_over_d",
+            "p",
+            "M_over_m",
+            "r0_cm",
+            "coverage",
+            "N",
+            "runs",
+            "drift_cm_per_period",
+            "drift_ci95",
+            "window1_drift",
+            "window1_ci95",
+            "window2_drift",
+            "window2_ci95",
+            "window3_drift",
+            "window3_ci95",
+            "start_dist_cm",
+            "start_ci95",
+            "end_dist_cm",
+            "end_ci95",
+        ],
+        &rows,
+    )?;
+    let mut paths = Chart::new(
+        "Large intruders: mean distance to the CM (controlled runs)",
+        "t (s)",
+        "mean |r_i - r_cm| (cm)",
+    );
+    for (k, o) in outs.iter().enumerate() {
+        paths.add(Series::new(
+            &format!("{}: {}", o.case.name, short(o.case)),
+            mean_path(results, o.case),
+            COLOURS[k % COLOURS.len()],
+            Style::Line(2),
+        ));
+    }
+    paths.save(dir, "repro-large-paths")?;
+    let mut drift = Chart::new(
+        "Large intruders: drift per third of the run",
+        "window centre (drive periods)",
+        "drift of |r_i - r_cm| (cm per period)",
+    );
+    drift.add(Series::new(
+        "",
+        vec![(0.0, 0.0), (periods, 0.0)],
+        GREY_,
+        Style::Line(1),
+    ));
+    for (k, o) in outs.iter().enumerate() {
+        // Offsets keep the cases' error bars apart.
+        let dx = (k as f64 - 2.0) * 0.02 * periods;
+        drift.add(
+            Series::new(
+                o.case.name,
+                (0..3)
+                    .map(|w| (0.5 * (e[w] + e[w + 1]) + dx, o.by_window[w].0))
+                    .collect(),
+                COLOURS[k % COLOURS.len()],
+                Style::Markers(4),
+            )
+            .with_errors(o.by_window.iter().map(|w| w.1).collect()),
+        );
+    }
+    drift.save(dir, "repro-large-drift")?;
+
+    let runs = outs.first().map_or(0, |o| o.runs);
+    let mut md = String::from("## Fig. 6's large intruders: controlled runs\n\n");
+    let _ = writeln!(
+        md,
+        "Set-up: the Fig. 6 plate (R = 6.9 cm, A = 1.8 cm, f = 1.2 Hz), intruder at angle 180° (opposite the initial drive direction); base case D/d = 2.5, p = 0.5 (M/m = 6), r0 = R/2, 70 % coverage; each other case changes one thing. {} per case, {periods} periods each (Fig. 6: 12). Drift = slope of |r_i - r_cm| per run, in cm per drive period (× 1.2 for cm/s), over periods {:.1}-{:.1} and over each third ({:.1}-{:.1}, {:.1}-{:.1}, {:.1}-{:.1}); mean over runs with its 95 % t interval. {}.\n",
+        count(runs, "run"),
+        e[0],
+        e[3],
+        e[0],
+        e[1],
+        e[1],
+        e[2],
+        e[2],
+        e[3],
+        sizes.describe()
+    );
+    let _ = writeln!(
+        md,
+        "![mean distance to the CM per case](large/repro-large-paths.png)\n"
+    );
+    let _ = writeln!(
+        md,
+        "![drift per window and case](large/repro-large-drift.png)\n"
+    );
+    let cells: Vec<Vec<String>> = outs
+        .iter()
+        .map(|o| {
+            vec![
+                o.case.name.to_owned(),
+                o.case.change.to_owned(),
+                o.case.beads().to_string(),
+                pm(o.drift.0, o.drift.1),
+                pm(o.by_window[0].0, o.by_window[0].1),
+                pm(o.by_window[1].0, o.by_window[1].1),
+                pm(o.by_window[2].0, o.by_window[2].1),
+                format!("{} → {}", pm(o.start.0, o.start.1), pm(o.end.0, o.end.1)),
+                format!(
+                    "{}{}",
+                    o.direction().name(),
+                    if o.settled() { "" } else { " (not settled)" }
+                ),
+            ]
+        })
+        .collect();
+    md += &table(
+        &[
+            "case",
+            "change",
+            "N",
+            "drift (cm/period)",
+            "1st third",
+            "2nd third",
+            "3rd third",
+            "distance (cm)",
+            "direction",
+        ],
+        &cells,
+    );
+    if let Some(base) = outs.first() {
+        let flips = reversing(&outs);
+        let _ = writeln!(
+            md,
+            "\nBase case: {} over the whole run{}. Changes that give a different direction: {}.",
+            base.direction().name(),
+            if base.settled() {
+                ", the same in every third where decided"
+            } else {
+                ", not settled"
+            },
+            if flips.is_empty() {
+                "none".to_owned()
+            } else {
+                flips.join(", ")
+            }
+        );
+    }
+    Ok(md)
+}
+
+/// A case's legend text.
+fn short(c: Case) -> String {
+    format!(
+        "D/d {}, p {}, r0 {:.2} cm, {:.0} %",
+        c.size,
+        c.p,
+        c.r0,
+        100.0 * c.coverage
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Synthetic runs: `r(case, t)` (cm) with a small wobble per run.
+    fn synthetic(sizes: &Sizes, path: impl Fn(&str, f64) -> f64) -> Vec<JobResult> {
+        jobs(sizes, 1)
+            .into_iter()
+            .map(|job| {
+                let name = job.label.split(' ').next().unwrap().to_owned();
+                let k = job.index as f64;
+                let period = job.scenario().unwrap().period();
+                let rows = (0..=120)
+                    .map(|i| {
+                        let t = 0.1 * f64::from(i) * period;
+                        vec![t, path(&name, t) + 0.02 * (5.0 * t + k).sin()]
+                    })
+                    .collect();
+                JobResult {
+                    job,
+                    columns: vec!["t".into(), "dist_0".into()],
+                    rows,
+                    failed: None,
+                    wall_s: 0.0,
+                    bead_steps: 0.0,
+                }
+            })
+            .collect()
+    }
+
+    #[test]
+    fn analysis_writes_its_files_and_names_the_change_that_reverses() {
+        let sizes = Sizes {
+            quick: false,
+            runs: Some(3),
+            periods: Some(12.0),
+        };
+        let dir = std::env::temp_dir().join(format!("swirl-large-test-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = |name: &str, t: f64| match name {
+            "rim" => 6.0 - 0.2 * t,
+            // Out, then back in: decided outward overall, inward at the end.
+            "cov50" => 3.0 + 0.3 * t.min(8.0) - 0.2 * (t - 8.0).max(0.0),
+            _ => 3.0 + 0.1 * t,
+        };
+        let md = analyse(&synthetic(&sizes, path), &sizes, &dir).unwrap();
+        for f in [
+            "large.csv",
+            "repro-large-paths.svg",
+            "repro-large-drift.svg",
+        ] {
+            assert!(dir.join(f).exists(), "{f} missing");
+        }
+        assert!(
+            md.contains("Base case: outward over the whole run, the same in every third"),
+            "{md}"
+        );
+        assert!(md.contains("different direction: rim."), "{md}");
+        assert!(md.contains("outward (not settled)"), "{md}");
+        let md = analyse(&synthetic(&sizes, |_, t| 3.0 + 0.1 * t), &sizes, &dir).unwrap();
+        assert!(md.contains("different direction: none."), "{md}");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn directions_from_intervals() {
+        assert_eq!(Direction::of(0.2, 0.1), Direction::Outward);
+        assert_eq!(Direction::of(-0.2, 0.1), Direction::Inward);
+        assert_eq!(Direction::of(0.05, 0.1), Direction::Undecided);
+        assert_eq!(Direction::of(f64::NAN, 0.1), Direction::Undecided);
+        let expected = [1.0, 26.0 / 3.0, 49.0 / 3.0, 24.0];
+        for (w, e) in windows(24.0).iter().zip(expected) {
+            assert!((w - e).abs() < 1e-12, "{w} vs {e}");
+        }
+        // Short runs keep their first period.
+        assert_eq!(windows(3.0), [0.0, 1.0, 2.0, 3.0]);
+    }
 }
