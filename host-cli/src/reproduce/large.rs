@@ -3,8 +3,8 @@
 //! f = 1.2 Hz). Controlled ensembles that change one thing at a time from
 //! the Fig. 6 case `D/d = 2.5, p = 0.5` (started at R/2 opposite the
 //! initial drive direction, 70 % coverage): the starting radius, the
-//! coverage, and (at the same p) the intruder's size; every run is twice
-//! as long as Fig. 6's, and the drift is measured in three windows
+//! coverage, and (at the same p) the intruder's size; every run is 16 periods
+//! (Fig. 6's: 12), and the drift is measured in three windows
 //! so the run length is varied within the same runs.
 //!
 //! Drift: per run, the slope of a straight line through `|r_i - r_cm|(t)`
@@ -91,8 +91,8 @@ pub const CASES: [Case; 4] = [
 
 /// Ensembles per case.
 pub fn jobs(sizes: &Sizes, seed: u64) -> Vec<Job> {
-    let runs = sizes.runs(2, 6);
-    let periods = sizes.periods(1.5, 24.0);
+    let runs = sizes.runs(2, 4);
+    let periods = sizes.periods(1.5, 16.0);
     let mut v = Vec::new();
     for c in CASES {
         for k in 0..runs {

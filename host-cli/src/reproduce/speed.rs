@@ -45,8 +45,8 @@ pub fn mass_ratio(p: f64) -> f64 {
 
 /// Ensembles per p.
 pub fn jobs(sizes: &Sizes, seed: u64) -> Vec<Job> {
-    let runs = sizes.runs(2, 10);
-    let periods = sizes.periods(2.0, 30.0);
+    let runs = sizes.runs(2, 6);
+    let periods = sizes.periods(2.0, 24.0);
     let plate = 17.0 * D;
     let radius = SIZE * D;
     let mut v = Vec::new();
@@ -92,9 +92,9 @@ impl Trend {
     pub fn fit(points: &[(f64, f64, f64)]) -> Option<Self> {
         let xs: Vec<f64> = points.iter().map(|p| p.0).collect();
         let ys: Vec<f64> = points.iter().map(|p| p.1).collect();
-        // The points' half-widths are 95 % t intervals of ensembles of
-        // 10 runs or more (t quantile 2.26 at 9 dof): sigma = half / 1.96
-        // overstates the weights by at most 15 %.
+        // The points' half-widths are 95 % t intervals of ensembles of 6
+        // runs (t quantile 2.57 at 5 dof): sigma = half / 1.96 is 1.3
+        // standard errors, so the trend's interval is conservative.
         let sigma: Vec<f64> = points.iter().map(|p| (p.2 / 1.96).max(1e-12)).collect();
         let f = line(&xs, &ys, Some(&sigma))?;
         Some(Self {

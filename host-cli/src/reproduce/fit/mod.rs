@@ -245,7 +245,9 @@ impl InverseSqrt {
 }
 
 /// Fits `r0 / sqrt(1 - beta t)` to `(ts, rs)` (all `r > 0`), errors `sigma`
-/// if given. `None` if the data cannot start or finish the fit.
+/// if given, starting from the straight line of `1 / r^2` (or, where that
+/// line's intercept is not positive, from the law through the first and
+/// last points). `None` if the data cannot start or finish the fit.
 pub fn inverse_sqrt(ts: &[f64], rs: &[f64], sigma: Option<&[f64]>) -> Option<InverseSqrt> {
     if rs.iter().any(|&r| r <= 0.0) {
         return None;
@@ -255,10 +257,20 @@ pub fn inverse_sqrt(ts: &[f64], rs: &[f64], sigma: Option<&[f64]>) -> Option<Inv
     let inv_sigma: Option<Vec<f64>> =
         sigma.map(|s| s.iter().zip(rs).map(|(s, r)| 2.0 * s / r.powi(3)).collect());
     let lin = line(ts, &inv, inv_sigma.as_deref())?;
-    if lin.intercept <= 0.0 {
-        return None;
-    }
-    let p0 = [1.0 / lin.intercept.sqrt(), -lin.slope / lin.intercept];
+    let p0 = if lin.intercept > 0.0 {
+        [1.0 / lin.intercept.sqrt(), -lin.slope / lin.intercept]
+    } else {
+        // 1/r^2 curves up (a path falling faster than the law near its
+        // end): start from the law through the first and last points.
+        let (ta, ra) = (*ts.first()?, *rs.first()?);
+        let (tb, rb) = (*ts.last()?, *rs.last()?);
+        let beta = (rb * rb - ra * ra) / (rb * rb * tb - ra * ra * ta);
+        let base = 1.0 - beta * ta;
+        if !(beta.is_finite() && base > 0.0 && 1.0 - beta * tb > 0.0) {
+            return None;
+        }
+        [ra * base.sqrt(), beta]
+    };
     let fit = levenberg_marquardt(&p0, sigma.is_some(), |p, out| {
         out.clear();
         out.extend(ts.iter().zip(rs).enumerate().map(|(i, (&t, &r))| {
@@ -276,4 +288,21 @@ pub fn inverse_sqrt(ts: &[f64], rs: &[f64], sigma: Option<&[f64]>) -> Option<Inv
         dof: fit.dof,
         inverse_square: lin,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn inverse_sqrt_fits_a_path_whose_inverse_square_curves_up() {
+        // A straight fall from 15 to 4.2: 1/r^2 is convex, its line's
+        // intercept negative, and the law still fits with beta < 0.
+        let ts: Vec<f64> = (4..=96).map(|i| 0.25 * f64::from(i)).collect();
+        let rs: Vec<f64> = ts.iter().map(|t| 15.0 - 0.45 * t).collect();
+        let inv: Vec<f64> = rs.iter().map(|r| 1.0 / (r * r)).collect();
+        assert!(line(&ts, &inv, None).unwrap().intercept < 0.0);
+        let f = inverse_sqrt(&ts, &rs, None).unwrap();
+        assert!(f.beta < 0.0 && f.r0 > rs[0] && f.r0 < 1.3 * rs[0], "{f:?}");
+    }
 }
