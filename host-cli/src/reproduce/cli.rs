@@ -3,7 +3,7 @@
 //! and `swirl merge DIR... [--out DIR]`.
 
 use super::ensemble::{JobResult, run_all};
-use super::{FIGURES, Reproduction, Sizes, all_jobs, analyse, figures_of};
+use super::{Reproduction, Sizes, all_jobs, analyse, figure_names, figures_of};
 use crate::cli::shard::{self, MergeArgs, Sharded};
 use crate::cli::{CliError, positive};
 use crate::run::output::{SUMMARY, csv_table};
@@ -66,7 +66,7 @@ pub fn command(args: ReproduceArgs) -> Result<(), CliError> {
         CliError::bad_input(format!(
             "unknown figure `{}` (figures: {}, all)",
             args.figure,
-            FIGURES.join(", ")
+            figure_names().join(", ")
         ))
     })?;
     if args.runs == Some(0) {

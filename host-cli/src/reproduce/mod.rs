@@ -28,10 +28,26 @@ use ensemble::{Job, JobResult};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
-/// The figures and the claims, in report order.
-pub const FIGURES: &[&str] = &[
-    "fig1", "fig2", "fig4", "fig5", "fig6", "fig7", "omega", "wall", "speed", "large",
+/// The figures and the claims, in report order, each with its job group
+/// (figures of one group share its jobs).
+pub const SECTIONS: &[(&str, &str)] = &[
+    ("fig1", "fig1"),
+    ("fig2", "fig2"),
+    ("fig4", "fig45"),
+    ("fig5", "fig45"),
+    ("fig6", "fig6"),
+    ("fig7", "fig7"),
+    ("omega", "omega"),
+    ("wall", "wall"),
+    ("bottom", "bottom"),
+    ("speed", "speed"),
+    ("large", "large"),
 ];
+
+/// The names of [`SECTIONS`], in report order.
+pub fn figure_names() -> Vec<&'static str> {
+    SECTIONS.iter().map(|(f, _)| *f).collect()
+}
 
 /// Run sizes: quick or full, and the overrides.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -78,25 +94,13 @@ impl Sizes {
 
 /// The job group of a figure.
 pub fn group_of(figure: &str) -> Option<&'static str> {
-    Some(match figure {
-        "fig1" => "fig1",
-        "fig2" => "fig2",
-        "fig4" | "fig5" => "fig45",
-        "fig6" => "fig6",
-        "fig7" => "fig7",
-        "omega" => "omega",
-        "wall" => "wall",
-        "bottom" => "bottom",
-        "speed" => "speed",
-        "large" => "large",
-        _ => return None,
-    })
+    SECTIONS.iter().find(|(f, _)| *f == figure).map(|(_, g)| *g)
 }
 
 /// The figures of a `FIG` argument (`all` or one name).
 pub fn figures_of(arg: &str) -> Option<Vec<String>> {
     if arg == "all" {
-        return Some(FIGURES.iter().map(|s| (*s).to_owned()).collect());
+        return Some(figure_names().into_iter().map(str::to_owned).collect());
     }
     group_of(arg).map(|_| vec![arg.to_owned()])
 }
@@ -185,5 +189,34 @@ impl Reproduction {
     /// All its jobs, in global index order.
     pub fn jobs(&self) -> Vec<Job> {
         all_jobs(&self.figures, &self.sizes, self.seed)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every section of `all` has jobs and an analysis: a name added to
+    /// [`SECTIONS`] without its arms in [`group_jobs`] or [`analyse`]
+    /// (or the other way round) fails here.
+    #[test]
+    fn every_section_has_jobs_and_an_analysis() {
+        let sizes = Sizes {
+            quick: true,
+            runs: None,
+            periods: None,
+        };
+        let dir = tempfile::tempdir().unwrap();
+        for (figure, group) in SECTIONS {
+            assert!(
+                !group_jobs(group, &sizes, 1).is_empty(),
+                "{figure}: no jobs"
+            );
+            if let Err(e) = analyse(figure, &[], &sizes, dir.path()) {
+                assert!(!e.contains("unknown figure"), "{figure}: {e}");
+            }
+        }
+        assert_eq!(figures_of("all").unwrap().len(), SECTIONS.len());
+        assert!(figures_of("nope").is_none());
     }
 }
