@@ -8,7 +8,7 @@
 use super::Sizes;
 use super::ensemble::{Job, JobResult};
 use super::fit::line;
-use super::plot::{BLACK_, BLUE_, Chart, GREY_, Series, Style};
+use super::plot::{BLUE_, Chart, Series, Style};
 use super::report::{interval, pm, table, write_csv};
 use std::fmt::Write as _;
 use std::path::Path;
@@ -163,18 +163,7 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
         (a.min(p.1 - p.2), b.max(p.1 + p.2))
     });
     let pmax = pts.iter().map(|p| p.0).fold(1.0, f64::max);
-    c.add(Series::new(
-        "",
-        vec![(0.0, 0.0), (pmax + 0.1, 0.0)],
-        GREY_,
-        Style::Line(1),
-    ));
-    c.add(Series::new(
-        "p = 1",
-        vec![(1.0, lo), (1.0, hi)],
-        BLACK_,
-        Style::Dashed,
-    ));
+    c.p_guides(pmax + 0.1, (lo, hi));
     c.add(
         Series::new(
             "ensemble mean, 95 % CI",

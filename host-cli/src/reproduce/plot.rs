@@ -144,6 +144,23 @@ impl Chart {
         self
     }
 
+    /// The guides of a drift-against-p chart: a grey zero line from p = 0
+    /// to `p_end` and a dashed, labelled `p = 1` marker spanning `y`.
+    pub fn p_guides(&mut self, p_end: f64, y: (f64, f64)) -> &mut Self {
+        self.add(Series::new(
+            "",
+            vec![(0.0, 0.0), (p_end, 0.0)],
+            GREY_,
+            Style::Line(1),
+        ));
+        self.add(Series::new(
+            "p = 1",
+            vec![(1.0, y.0), (1.0, y.1)],
+            BLACK_,
+            Style::Dashed,
+        ))
+    }
+
     fn ranges(&self, size: (u32, u32)) -> ((f64, f64), (f64, f64)) {
         let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
         for s in &self.series {

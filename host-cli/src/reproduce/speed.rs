@@ -19,7 +19,7 @@ use super::Sizes;
 use super::ensemble::{Job, JobResult};
 use super::fig7::jackknife;
 use super::fit::{inverse_sqrt, line};
-use super::plot::{BLACK_, BLUE_, Chart, GREY_, RED_, Series, Style};
+use super::plot::{BLUE_, Chart, GREY_, RED_, Series, Style};
 use super::report::{count, interval, pm, table, write_csv};
 use std::fmt::Write as _;
 use std::path::Path;
@@ -266,18 +266,7 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
         "p = (1 + D/d) / (1 + M/m)",
         "d|r_i - r_cm|/dt (cm per drive period)",
     );
-    c.add(Series::new(
-        "",
-        vec![(0.0, 0.0), (pmax + 0.1, 0.0)],
-        GREY_,
-        Style::Line(1),
-    ));
-    c.add(Series::new(
-        "p = 1",
-        vec![(1.0, lo), (1.0, hi)],
-        BLACK_,
-        Style::Dashed,
-    ));
+    c.p_guides(pmax + 0.1, (lo, hi));
     c.add(
         Series::new(
             "mean over runs, 95 % CI",

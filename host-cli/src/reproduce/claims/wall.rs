@@ -12,7 +12,7 @@ use super::Verdict;
 use crate::reproduce::Sizes;
 use crate::reproduce::ensemble::{Job, JobResult};
 use crate::reproduce::fig6;
-use crate::reproduce::plot::{BLACK_, BLUE_, Chart, GREY_, RED_, Series, Style};
+use crate::reproduce::plot::{BLUE_, Chart, RED_, Series, Style};
 use crate::reproduce::report::{LEVEL, interval, pm, table, window_mean, write_csv};
 use crate::stats::welch;
 use std::fmt::Write as _;
@@ -202,18 +202,7 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
         (a.min(s.1 - s.2), b.max(s.1 + s.2))
     });
     let pmax = series[0].iter().map(|s| s.0).fold(1.0, f64::max) + 0.1;
-    c.add(Series::new(
-        "",
-        vec![(0.0, 0.0), (pmax, 0.0)],
-        GREY_,
-        Style::Line(1),
-    ));
-    c.add(Series::new(
-        "p = 1",
-        vec![(1.0, lo), (1.0, hi)],
-        BLACK_,
-        Style::Dashed,
-    ));
+    c.p_guides(pmax, (lo, hi));
     for (k, (name, colour, dx)) in [
         ("default wall friction, 95 % CI", BLUE_, -0.015),
         ("no wall friction, 95 % CI", RED_, 0.015),
