@@ -91,7 +91,7 @@ pub const CASES: [Case; 4] = [
 
 /// Ensembles per case.
 pub fn jobs(sizes: &Sizes, seed: u64) -> Vec<Job> {
-    let runs = sizes.runs(2, 4);
+    let runs = sizes.runs(2, 12);
     let periods = sizes.periods(1.5, 16.0);
     let mut v = Vec::new();
     for c in CASES {
