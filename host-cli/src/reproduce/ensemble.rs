@@ -118,6 +118,19 @@ pub struct JobResult {
 }
 
 impl JobResult {
+    /// A completed run made of given rows, for the analyses' tests.
+    #[cfg(test)]
+    pub fn synthetic(job: Job, columns: Vec<String>, rows: Vec<Vec<f64>>) -> Self {
+        JobResult {
+            job,
+            columns,
+            rows,
+            failed: None,
+            wall_s: 0.0,
+            bead_steps: 0.0,
+        }
+    }
+
     /// Column `name`, if present.
     pub fn column(&self, name: &str) -> Option<Vec<f64>> {
         let c = self.columns.iter().position(|n| n == name)?;

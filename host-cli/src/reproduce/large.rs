@@ -498,14 +498,7 @@ mod tests {
                         vec![t, path(&name, t) + 0.02 * (5.0 * t + k).sin()]
                     })
                     .collect();
-                JobResult {
-                    job,
-                    columns: vec!["t".into(), "dist_0".into()],
-                    rows,
-                    failed: None,
-                    wall_s: 0.0,
-                    bead_steps: 0.0,
-                }
+                JobResult::synthetic(job, vec!["t".into(), "dist_0".into()], rows)
             })
             .collect()
     }

@@ -415,14 +415,7 @@ mod tests {
                         vec![t, path(p, t) * (1.0 + 0.01 * (7.0 * t + k).sin())]
                     })
                     .collect();
-                JobResult {
-                    job,
-                    columns: vec!["t".into(), "dist_0".into()],
-                    rows,
-                    failed: None,
-                    wall_s: 0.0,
-                    bead_steps: 0.0,
-                }
+                JobResult::synthetic(job, vec!["t".into(), "dist_0".into()], rows)
             })
             .collect()
     }

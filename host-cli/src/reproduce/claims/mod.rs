@@ -55,14 +55,8 @@ mod tests {
     fn fake(job: Job, row: impl Fn(f64) -> [f64; 13]) -> JobResult {
         let mut columns: Vec<String> = COLUMNS.iter().map(|c| (*c).to_owned()).collect();
         columns.push("dist_0".into());
-        JobResult {
-            job,
-            columns,
-            rows: (0..=40).map(|i| row(0.1 * f64::from(i)).to_vec()).collect(),
-            failed: None,
-            wall_s: 0.0,
-            bead_steps: 0.0,
-        }
+        let rows = (0..=40).map(|i| row(0.1 * f64::from(i)).to_vec()).collect();
+        JobResult::synthetic(job, columns, rows)
     }
 
     fn scratch(name: &str) -> PathBuf {
