@@ -16,14 +16,15 @@ use rand_core::Rng;
 use std::hint::black_box;
 use std::time::Duration;
 use swirl_kernel::golden::SplitMix64;
-use swirl_kernel::{Bead, Params, Scalar, World};
+use swirl_kernel::{Bead, Params, Scalar, World, scenes};
 
-/// The plate for `n` beads, physical units (cm).
+/// The plate for `n` beads, physical units (cm): the Fig. 1 plate
+/// ([`scenes::SWIRL375`]) grown at its coverage.
 fn params(n: usize) -> Params {
-    let p = Params::default();
+    let fig1 = scenes::SWIRL375;
     Params {
-        plate_radius: 23.0 * p.bead_radius * (n as f64 / 375.0).sqrt(),
-        ..p
+        plate_radius: fig1.params.plate_radius * (n as f64 / fig1.beads as f64).sqrt(),
+        ..fig1.params
     }
 }
 

@@ -3,8 +3,8 @@
 //! debug and release builds, for each scalar type.
 //!
 //! The scene: the paper's bead and drive ([`Params::default`]) in a smaller
-//! plate (`R = 11 d`, so that the beads touch: 57 % covered), a steel
-//! intruder 5 `d` from the centre and [`BACKGROUND`] background beads placed
+//! plate (`R = 11 d`, so that the beads touch: 57 % covered), the steel
+//! intruder ([`scenes::STEEL`]) 5 `d` from the centre and [`BACKGROUND`] background beads placed
 //! by [`World::place`] with [`SplitMix64`] seeded with [`SEED`], then every
 //! bead given a random velocity of up to [`SPEED`] per component. Set-up
 //! runs in `f64` (libm), the steps in the scalar under test.
@@ -18,7 +18,7 @@
 //! assert_eq!(golden::expected("f64"), Some(golden::digest::<f64>().unwrap()));
 //! ```
 
-use crate::{Bead, BeadState, Error, IntruderAt, Params, Scalar, StepError, World};
+use crate::{Bead, BeadState, Error, IntruderAt, Params, Scalar, StepError, World, scenes};
 use core::convert::Infallible;
 use rand_core::{Rng, TryRng};
 
@@ -126,10 +126,9 @@ pub fn scene_into<S: Scalar>(world: &mut World<S, CAPACITY>) -> Result<(), Error
     let p = params();
     let mut rng = SplitMix64::new(SEED);
     let steel = IntruderAt {
-        radius: 0.67,
-        mass: 10.04,
         distance: 5.0 * p.bead_radius,
         angle: 0.5,
+        ..scenes::STEEL
     };
     world.place_into(&p, BACKGROUND, &[steel], &mut rng)?;
     // About 3 KB of bead states in physical units: what `launched` reads
@@ -248,10 +247,9 @@ mod tests {
         let p = params();
         let mut rng = SplitMix64::new(SEED);
         let steel = IntruderAt {
-            radius: 0.67,
-            mass: 10.04,
             distance: 5.0 * p.bead_radius,
             angle: 0.5,
+            ..scenes::STEEL
         };
         let placed = World::<S, CAPACITY>::place(&p, BACKGROUND, &[steel], &mut rng).unwrap();
         placed

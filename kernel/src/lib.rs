@@ -61,6 +61,7 @@
 //! Modules: [`contact`] (the contact laws as pure functions), [`golden`]
 //! (the golden-digest scene every port reproduces, and the portable
 //! [`golden::SplitMix64`]), [`params`] (the set-up formulas and bounds),
+//! [`scenes`] (the paper's set-ups and the defaults, `const`),
 //! [`snapshot`] (the state layout), and with feature `fault-injection`
 //! `fault` (deliberate defects, tests only). The module `grid` is exported
 //! for the fuzz targets only and is not part of the API.
@@ -88,6 +89,7 @@ mod overlap;
 pub mod params;
 mod place;
 mod scalar;
+pub mod scenes;
 pub mod snapshot;
 mod vec2;
 mod world;

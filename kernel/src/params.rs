@@ -90,20 +90,9 @@ pub struct Params {
 }
 
 impl Default for Params {
+    /// [`scenes::FIG1_PLATE`](crate::scenes::FIG1_PLATE).
     fn default() -> Self {
-        Self {
-            bead_radius: 0.3,
-            bead_mass: 0.39,
-            plate_radius: 6.9,
-            amplitude: 1.8,
-            omega: 2.0 * PI * 1.2,
-            eps: 0.96,
-            mu_k: 1.0e4,
-            mu_c: 0.5,
-            mu_b: 0.0,
-            stiffness: Stiffness::MaxOverlap(0.01),
-            time_step: TimeStep::PerContact(50.0),
-        }
+        crate::scenes::FIG1_PLATE
     }
 }
 

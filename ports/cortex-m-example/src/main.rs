@@ -1,9 +1,9 @@
 //! Example firmware: the paper's Fig. 1 plate on a Cortex-M.
 //!
-//! 375 glass beads (radius 0.3 cm, 0.39 g) and one steel intruder (radius
-//! 0.67 cm, 10.04 g, placed 6 cm from the centre) in a plate of radius
-//! 6.9 cm swirled on a circle of radius 1.8 cm at 1.2 Hz: the intruder
-//! migrates towards the cluster's centre of mass. The scalar is `f32` on a
+//! `swirl_kernel::scenes::FIG1`: 375 glass beads (radius 0.3 cm, 0.39 g)
+//! and the steel intruder (radius 0.67 cm, placed 6 cm from the centre)
+//! in a plate of radius 6.9 cm swirled on a circle of radius 1.8 cm at
+//! 1.2 Hz: the intruder migrates towards the cluster's centre of mass. The scalar is `f32` on a
 //! Cortex-M4F (`thumbv7em-none-eabihf`) and the fixed-point `Q16_48` on a
 //! Cortex-M3 (`thumbv7m-none-eabi`), whose 64 KiB of RAM hold the world.
 //!
@@ -28,7 +28,7 @@ mod stack;
 use cortex_m_rt::entry;
 use cortex_m_semihosting::debug;
 use swirl_kernel::golden::SplitMix64;
-use swirl_kernel::{IntruderAt, Params, Scalar, World};
+use swirl_kernel::{Scalar, World, scenes};
 
 /// The scalar of the step: `f32` where there is an FPU.
 #[cfg(target_abi = "eabihf")]
@@ -37,20 +37,13 @@ pub type S = f32;
 #[cfg(not(target_abi = "eabihf"))]
 pub type S = swirl_kernel::Q16_48;
 
-/// Background beads.
-const BACKGROUND: usize = 375;
+/// Background beads: those of Fig. 1.
+const BACKGROUND: usize = scenes::FIG1.beads;
 /// The world's capacity: the background and the intruder. RAM grows
 /// linearly with it (`size_of::<World<S, N>>()`).
 const N: usize = BACKGROUND + 1;
 /// Seed of the placement of the background beads.
 const SEED: u64 = 1;
-/// The steel intruder near the rim (cm, g, rad).
-const STEEL: IntruderAt = IntruderAt {
-    radius: 0.67,
-    mass: 10.04,
-    distance: 6.0,
-    angle: 0.0,
-};
 /// Lines printed after the one at the start: 4, or `SWIRL_REPORTS` at
 /// build time.
 const REPORTS: u64 = match option_env!("SWIRL_REPORTS") {
@@ -64,11 +57,6 @@ const REPORT_STEPS: Option<u64> = match option_env!("SWIRL_REPORT_STEPS") {
     None => None,
 };
 
-/// The Fig. 1 plate in CGS: `Params::default()` is that set-up.
-fn params() -> Params {
-    Params::default()
-}
-
 #[entry]
 fn main() -> ! {
     // cortex-m-rt turns this into a `&'static mut`: the world lives in RAM
@@ -78,8 +66,13 @@ fn main() -> ! {
     stack::paint();
     let clock = cycles::Clock::start();
     let world = WORLD;
-    let p = params();
-    if let Err(e) = world.place_into(&p, BACKGROUND, &[STEEL], &mut SplitMix64::new(SEED)) {
+    let p = scenes::FIG1.params;
+    if let Err(e) = world.place_into(
+        &p,
+        BACKGROUND,
+        scenes::FIG1.intruders,
+        &mut SplitMix64::new(SEED),
+    ) {
         log::setup_failed(&e);
         exit(false);
     }
