@@ -5,6 +5,35 @@
 use super::{Hooks, Scalar};
 use crate::{MAX_SPECIES, Vec2, overlap};
 
+/// Correctly rounded square roots: `libm`'s software routines, except on
+/// wasm32 with `simd128`, where the vector instruction's lane 0 is the
+/// same IEEE 754 root in one instruction (stable Rust has no scalar
+/// `f32.sqrt` in `no_std`; `libm` reaches it only on nightly).
+mod root {
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    use core::arch::wasm32::{
+        f32x4_extract_lane, f32x4_splat, f32x4_sqrt, f64x2_extract_lane, f64x2_splat, f64x2_sqrt,
+    };
+
+    /// `sqrt(x)` in `f32`, correctly rounded.
+    #[inline]
+    pub fn sqrtf(x: f32) -> f32 {
+        #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+        return f32x4_extract_lane::<0>(f32x4_sqrt(f32x4_splat(x)));
+        #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+        return libm::sqrtf(x);
+    }
+
+    /// `sqrt(x)` in `f64`, correctly rounded.
+    #[inline]
+    pub fn sqrt(x: f64) -> f64 {
+        #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+        return f64x2_extract_lane::<0>(f64x2_sqrt(f64x2_splat(x)));
+        #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+        return libm::sqrt(x);
+    }
+}
+
 macro_rules! float_scalar {
     (
         $T:ty,
@@ -142,7 +171,7 @@ float_scalar!(
     f64,
     name: "f64",
     abs: libm::fabs,
-    sqrt: libm::sqrt,
+    sqrt: root::sqrt,
     bits: u64,
     wall_overlap: overlap::wall_overlap_f64,
     pair_overlap: |_p_i, _p_j, _delta, dist, reach, _err| reach - dist
@@ -152,7 +181,7 @@ float_scalar!(
     f32,
     name: "f32",
     abs: libm::fabsf,
-    sqrt: libm::sqrtf,
+    sqrt: root::sqrtf,
     bits: u32,
     wall_overlap: overlap::wall_overlap_f32,
     pair_overlap: |p_i, p_j, delta, dist, reach, err| {
