@@ -1,20 +1,24 @@
 //! The world exports. Slots are `0..swirl_slots()`; a status is 0 on
 //! success, otherwise one of [`SETUP`], [`STEP`], [`USAGE`] with the
-//! message in [`crate::message`]. No export traps.
+//! message (and the key it is about) in [`crate::message`]. No export
+//! traps.
 
+use crate::check::{check, placement_key};
+use crate::input::{DEFAULTS, INPUT, INTRUDER_OFFSET, INTRUDER_STRIDE, Input, KEYS, VERSION};
 use crate::message;
 use crate::slots::{
-    AnyWorld, CAPACITY, INPUT, INPUT_LEN, MAX_INTRUDERS, OBS_LEN, SLOTS, ScalarCode, Slot, VIEWS,
-    Views, WORLDS, decode,
+    AnyWorld, CAPACITY, MAX_INTRUDERS, OBS_LEN, OBSERVABLES, SLOTS, ScalarCode, Slot, VIEWS, Views,
+    WORLDS,
 };
 use core::mem::{offset_of, size_of};
+use swirl_kernel::scenes::SCENES;
 
 /// Status: the kernel refused the set-up (parameters, capacity, placement).
 pub const SETUP: u32 = 1;
 /// Status: a step failed (runaway, non-finite, deep overlap).
 pub const STEP: u32 = 2;
 /// Status: a call the module cannot serve (no such slot or scalar, an
-/// empty slot, too many intruders).
+/// empty slot, another input layout).
 pub const USAGE: u32 = 3;
 
 /// Beads per world.
@@ -41,18 +45,6 @@ pub extern "C" fn swirl_has_scalar(code: u32) -> u32 {
     u32::from(ScalarCode::from_code(code).is_some())
 }
 
-/// Address of the parameter input ([`INPUT_LEN`] `f64`s).
-#[unsafe(no_mangle)]
-pub extern "C" fn swirl_input_ptr() -> u32 {
-    INPUT.as_ptr() as u32
-}
-
-/// Length of the parameter input, in `f64`s.
-#[unsafe(no_mangle)]
-pub extern "C" fn swirl_input_len() -> u32 {
-    INPUT_LEN as u32
-}
-
 /// Length of the observables, in `f64`s.
 #[unsafe(no_mangle)]
 pub extern "C" fn swirl_observables_len() -> u32 {
@@ -64,29 +56,25 @@ fn usage(what: &str) -> u32 {
     USAGE
 }
 
-/// Builds a world in `slot` from the parameter input: `background` beads
-/// and the first `intruders` intruders, placed from `seed`, in scalar
-/// `scalar`, in place. On a set-up error the slot is left empty; other
-/// slots are untouched.
+/// Builds a world in `slot` from the parameter input ([`INPUT`], checked
+/// by [`check`]) in scalar `scalar`, in place. On a refusal the slot is
+/// left empty and the message names the key; other slots are untouched.
 #[unsafe(no_mangle)]
-pub extern "C" fn swirl_create(
-    slot: u32,
-    scalar: u32,
-    background: u32,
-    intruders: u32,
-    seed: u64,
-) -> u32 {
+pub extern "C" fn swirl_create(slot: u32, scalar: u32) -> u32 {
     let Some(code) = ScalarCode::from_code(scalar) else {
         return usage("this module was built without that scalar");
     };
-    let k = intruders as usize;
-    if k > MAX_INTRUDERS {
-        return usage("more intruders than the module holds (4)");
-    }
     let Some(input) = INPUT.with(|i| *i) else {
         return usage("the module is busy");
     };
-    let (params, at) = decode(&input, k);
+    let c = match check(&input) {
+        Ok(c) => c,
+        Err(e) => {
+            let (key, intruder) = e.key();
+            message::set_at(e, key, intruder);
+            return if key == "version" { USAGE } else { SETUP };
+        }
+    };
     // Set up in place in the slot, which JavaScript hands over free: the
     // world it replaces on the page lives in another slot until this one
     // succeeds.
@@ -97,10 +85,10 @@ pub extern "C" fn swirl_create(
             return None;
         };
         let result = world.place(
-            &params,
-            background as usize,
-            at.get(..k).unwrap_or(&[]),
-            seed,
+            &c.params,
+            c.background,
+            c.at.get(..c.intruders).unwrap_or(&[]),
+            c.seed,
         );
         if result.is_err() {
             *cell = Slot::Empty;
@@ -110,7 +98,8 @@ pub extern "C" fn swirl_create(
     match placed {
         Some(Some(Ok(()))) => {}
         Some(Some(Err(e))) => {
-            message::set(e);
+            let (key, intruder) = placement_key(&e, c.intruders);
+            message::set_at(e, key, intruder);
             return SETUP;
         }
         _ => return usage("no such slot"),
@@ -204,8 +193,112 @@ pub extern "C" fn swirl_species_ptr(slot: u32) -> u32 {
     view(slot, offset_of!(Views, species))
 }
 
-/// Address of `slot`'s observables ([`OBS_LEN`] `f64`s).
+/// Address of `slot`'s observables ([`OBS_LEN`] `f64`s, named by
+/// `swirl_layout`).
 #[unsafe(no_mangle)]
 pub extern "C" fn swirl_observables_ptr(slot: u32) -> u32 {
     view(slot, offset_of!(Views, observables))
+}
+
+/// Address of the parameter input.
+#[unsafe(no_mangle)]
+pub extern "C" fn swirl_input_ptr() -> u32 {
+    INPUT.as_ptr() as u32
+}
+
+/// The input layout's [`VERSION`].
+#[unsafe(no_mangle)]
+pub extern "C" fn swirl_input_version() -> u32 {
+    VERSION
+}
+
+/// Input keys, observables and scenes (presets), by `table` 0, 1, 2.
+fn names(table: u32) -> &'static [&'static str] {
+    const KEY_NAMES: [&str; KEYS.len()] = {
+        let mut n = [""; KEYS.len()];
+        let mut i = 0;
+        while i < KEYS.len() {
+            n[i] = KEYS[i].name;
+            i += 1;
+        }
+        n
+    };
+    const SCENE_NAMES: [&str; SCENES.len()] = {
+        let mut n = [""; SCENES.len()];
+        let mut i = 0;
+        while i < SCENES.len() {
+            n[i] = SCENES[i].name;
+            i += 1;
+        }
+        n
+    };
+    match table {
+        0 => &KEY_NAMES,
+        1 => &OBSERVABLES,
+        2 => &SCENE_NAMES,
+        _ => &[],
+    }
+}
+
+/// Entries of `table` (0 input keys, 1 observables, 2 scenes).
+#[unsafe(no_mangle)]
+pub extern "C" fn swirl_name_count(table: u32) -> u32 {
+    names(table).len() as u32
+}
+
+/// Address of the name of entry `i` of `table` (UTF-8).
+#[unsafe(no_mangle)]
+pub extern "C" fn swirl_name_ptr(table: u32, i: u32) -> u32 {
+    names(table).get(i as usize).map_or(0, |n| n.as_ptr() as u32)
+}
+
+/// Length in bytes of the name of entry `i` of `table`.
+#[unsafe(no_mangle)]
+pub extern "C" fn swirl_name_len(table: u32, i: u32) -> u32 {
+    names(table).get(i as usize).map_or(0, |n| n.len() as u32)
+}
+
+/// Input key `i`: its byte offset (in the input, or in each intruder for
+/// the intruder keys) in the low 16 bits, its type in bits 16-17 (0 f64,
+/// 1 u32, 2 u64) and bit 18 set for an intruder key.
+#[unsafe(no_mangle)]
+pub extern "C" fn swirl_key(i: u32) -> u32 {
+    KEYS.get(i as usize).map_or(u32::MAX, |k| {
+        k.offset as u32 | (k.kind as u32) << 16 | u32::from(k.per_intruder) << 18
+    })
+}
+
+/// Byte offset of the first intruder in the input.
+#[unsafe(no_mangle)]
+pub extern "C" fn swirl_intruder_offset() -> u32 {
+    INTRUDER_OFFSET as u32
+}
+
+/// Bytes from one intruder to the next in the input.
+#[unsafe(no_mangle)]
+pub extern "C" fn swirl_intruder_stride() -> u32 {
+    INTRUDER_STRIDE as u32
+}
+
+/// Writes the defaults (the Fig. 1 plate without its intruder) into the
+/// input.
+#[unsafe(no_mangle)]
+pub extern "C" fn swirl_input_defaults() -> u32 {
+    set_input(DEFAULTS)
+}
+
+/// Writes scene `i` ([`SCENES`], the paper's set-ups) into the input.
+#[unsafe(no_mangle)]
+pub extern "C" fn swirl_input_scene(i: u32) -> u32 {
+    match SCENES.get(i as usize) {
+        Some(s) => set_input(Input::of(s)),
+        None => usage("no such scene"),
+    }
+}
+
+fn set_input(value: Input) -> u32 {
+    match INPUT.with(|i| *i = value) {
+        Some(()) => 0,
+        None => usage("the module is busy"),
+    }
 }

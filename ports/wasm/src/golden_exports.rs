@@ -14,7 +14,7 @@
 use crate::slots::CAPACITY;
 use rand_core::Rng;
 use swirl_kernel::golden::{self, SplitMix64};
-use swirl_kernel::{Bead, IntruderAt, Scalar, World};
+use swirl_kernel::{Bead, IntruderAt, Scalar, World, scenes};
 
 /// A golden run: the digest, `None` on any error.
 type Run = fn() -> Option<u64>;
@@ -45,10 +45,9 @@ fn digest<S: Scalar>() -> Option<u64> {
     let p = golden::params();
     let mut rng = SplitMix64::new(golden::SEED);
     let steel = IntruderAt {
-        radius: 0.67,
-        mass: 10.04,
         distance: 5.0 * p.bead_radius,
         angle: 0.5,
+        ..scenes::STEEL
     };
     let placed = World::<S, CAPACITY>::place(&p, golden::BACKGROUND, &[steel], &mut rng).ok()?;
     let mut world = World::<S, CAPACITY>::new(&p).ok()?;

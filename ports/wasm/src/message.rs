@@ -37,11 +37,29 @@ static MESSAGE: Local<Message> = Local::new(Message {
     len: 0,
 });
 
-/// Replaces the message with `error`'s `Display` text.
+static KEY: Local<Message> = Local::new(Message {
+    bytes: [0; MESSAGE_BYTES],
+    len: 0,
+});
+
+/// Replaces the message with `error`'s `Display` text, about no key.
 pub fn set(error: impl Display) {
+    set_at(error, "", None);
+}
+
+/// Replaces the message with `error`'s text and the key with `key`
+/// (`intruders[i].key` for an intruder key).
+pub fn set_at(error: impl Display, key: &str, intruder: Option<usize>) {
     MESSAGE.with(|m| {
         m.len = 0;
         let _ = write!(m, "{error}");
+    });
+    KEY.with(|k| {
+        k.len = 0;
+        let _ = match intruder {
+            Some(i) => write!(k, "intruders[{i}].{key}"),
+            None => write!(k, "{key}"),
+        };
     });
 }
 
@@ -55,4 +73,16 @@ pub extern "C" fn swirl_message_ptr() -> u32 {
 #[unsafe(no_mangle)]
 pub extern "C" fn swirl_message_len() -> u32 {
     MESSAGE.with(|m| m.len as u32).unwrap_or(0)
+}
+
+/// Address of the last error's key (UTF-8; empty when it names none).
+#[unsafe(no_mangle)]
+pub extern "C" fn swirl_error_key_ptr() -> u32 {
+    KEY.as_ptr() as u32
+}
+
+/// Length in bytes of the last error's key.
+#[unsafe(no_mangle)]
+pub extern "C" fn swirl_error_key_len() -> u32 {
+    KEY.with(|m| m.len as u32).unwrap_or(0)
 }

@@ -7,10 +7,11 @@
 //! memory instead of copies.
 
 use crate::local::Local;
-use core::f64::consts::PI;
 use rand_core::SeedableRng;
 use rand_pcg::Pcg64Mcg;
-use swirl_kernel::{Error, IntruderAt, Params, Scalar, StepError, Stiffness, TimeStep, World};
+use swirl_kernel::{
+    Error, IntruderAt, PairListWorld, Params, Scalar, StepError, World,
+};
 
 /// Beads per world, intruders included.
 pub const CAPACITY: usize = 1024;
@@ -18,16 +19,43 @@ pub const CAPACITY: usize = 1024;
 pub const SLOTS: usize = 4;
 /// Intruders per world.
 pub const MAX_INTRUDERS: usize = 4;
+/// Room in a world's pair list: 4 pairs per bead (the dense plates list
+/// about 2.6).
+pub const PAIRS: usize = 4 * CAPACITY;
 
-/// Parameter input, `f64` in CGS like the scenario files: `d, m, R, A, f
-/// (Hz), eps, mu_k, mu_c, max_overlap (fraction of d), steps_per_contact`,
-/// then `D, M, r0, angle (degrees)` per intruder.
-pub const INPUT_LEN: usize = 10 + 4 * MAX_INTRUDERS;
+/// A slot's world: the kernel's world with a pair list, which steps to the
+/// same bits as the plain world and faster (docs/web.md, Speed).
+pub type Listed<S> = PairListWorld<S, CAPACITY, PAIRS>;
 
-/// Observables output, `f64`: `time, cm x, cm y, cm vx, cm vy, r_cm,
-/// theta (deg), w_s, E_cm, <v_r>, kinetic energy, drive direction x, y,
-/// steps, dt, k, t_c`, then each intruder's distance from the CM.
-pub const OBS_LEN: usize = 17 + MAX_INTRUDERS;
+/// Names of the observables, in the order of the views (`f64` each, plate
+/// frame, CGS; docs/physics.md §4): `steps`, `dt` (s), `k` (g/s²) and
+/// `t_c` (s) are the world's; after them each intruder's distance from
+/// the CM (cm), as `intruder_distance`, [`MAX_INTRUDERS`] values (NaN
+/// past the last intruder).
+pub const OBSERVABLES: [&str; 18] = [
+    "time",
+    "cm_x",
+    "cm_y",
+    "cm_vx",
+    "cm_vy",
+    "r_cm",
+    "theta_deg",
+    "w_s",
+    "e_cm",
+    "v_r_mean",
+    "kinetic_energy",
+    "drive_x",
+    "drive_y",
+    "steps",
+    "dt",
+    "k",
+    "t_c",
+    "intruder_distance",
+];
+
+/// Observables in the views: the named ones, the last repeated per
+/// intruder.
+pub const OBS_LEN: usize = OBSERVABLES.len() - 1 + MAX_INTRUDERS;
 
 /// A scalar type, by the code JavaScript passes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -66,16 +94,16 @@ impl ScalarCode {
 #[allow(clippy::large_enum_variant)]
 pub enum AnyWorld {
     /// `f32`.
-    F32(World<f32, CAPACITY>),
+    F32(Listed<f32>),
     /// `f64`.
     #[cfg(feature = "f64")]
-    F64(World<f64, CAPACITY>),
+    F64(Listed<f64>),
     /// `I16F48`.
     #[cfg(feature = "fixed")]
-    Q16(World<swirl_kernel::Q16_48, CAPACITY>),
+    Q16(Listed<swirl_kernel::Q16_48>),
     /// `I32F32`.
     #[cfg(feature = "fixed")]
-    Q32(World<swirl_kernel::Q32_32, CAPACITY>),
+    Q32(Listed<swirl_kernel::Q32_32>),
 }
 
 /// `$body` with `$w` bound to the world inside `$any`, whatever its scalar.
@@ -129,57 +157,17 @@ pub enum Slot {
 pub static WORLDS: Local<[Slot; SLOTS]> = Local::new([const { Slot::Empty }; SLOTS]);
 /// Their views.
 pub static VIEWS: Local<[Views; SLOTS]> = Local::new([EMPTY_VIEWS; SLOTS]);
-/// Parameter input of the next create.
-pub static INPUT: Local<[f64; INPUT_LEN]> = Local::new([0.0; INPUT_LEN]);
-
-/// The kernel parameters and intruder placements in `input`.
-pub fn decode(input: &[f64; INPUT_LEN], intruders: usize) -> (Params, [IntruderAt; MAX_INTRUDERS]) {
-    let [d, m, r, a, f, eps, mu_k, mu_c, overlap, per_contact, ..] = *input;
-    let params = Params {
-        bead_radius: d,
-        bead_mass: m,
-        plate_radius: r,
-        amplitude: a,
-        omega: 2.0 * PI * f,
-        eps,
-        mu_k,
-        mu_c,
-        mu_b: 0.0,
-        stiffness: Stiffness::MaxOverlap(overlap),
-        time_step: TimeStep::PerContact(per_contact),
-    };
-    let mut placed = [IntruderAt {
-        radius: 0.0,
-        mass: 0.0,
-        distance: 0.0,
-        angle: 0.0,
-    }; MAX_INTRUDERS];
-    for (at, v) in placed
-        .iter_mut()
-        .zip(input[10..].chunks_exact(4))
-        .take(intruders)
-    {
-        *at = IntruderAt {
-            radius: v[0],
-            mass: v[1],
-            distance: v[2],
-            angle: v[3].to_radians(),
-        };
-    }
-    (params, placed)
-}
-
 impl AnyWorld {
     /// An unconfigured world in `scalar` (every bit zero).
     pub const fn empty(scalar: ScalarCode) -> Self {
         match scalar {
-            ScalarCode::F32 => AnyWorld::F32(World::empty()),
+            ScalarCode::F32 => AnyWorld::F32(PairListWorld::empty()),
             #[cfg(feature = "f64")]
-            ScalarCode::F64 => AnyWorld::F64(World::empty()),
+            ScalarCode::F64 => AnyWorld::F64(PairListWorld::empty()),
             #[cfg(feature = "fixed")]
-            ScalarCode::Q16 => AnyWorld::Q16(World::empty()),
+            ScalarCode::Q16 => AnyWorld::Q16(PairListWorld::empty()),
             #[cfg(feature = "fixed")]
-            ScalarCode::Q32 => AnyWorld::Q32(World::empty()),
+            ScalarCode::Q32 => AnyWorld::Q32(PairListWorld::empty()),
         }
     }
 
@@ -195,12 +183,12 @@ impl AnyWorld {
         seed: u64,
     ) -> Result<(), Error> {
         let rng = &mut Pcg64Mcg::seed_from_u64(seed);
-        each!(self, w => w.place_into(params, background, intruders, rng))
+        each!(self, w => w.world_mut().place_into(params, background, intruders, rng))
     }
 
     /// Steps `steps` times, stopping at the first error.
     pub fn run(&mut self, steps: u64) -> Result<(), StepError> {
-        each!(self, w => w.run(steps))
+        each!(self, w => run(w, steps))
     }
 
     /// Beads in the world.
@@ -220,8 +208,21 @@ impl AnyWorld {
 
     /// Writes the beads and observables into `views`.
     pub fn show(&self, views: &mut Views) {
-        each!(self, w => show(w, views))
+        each!(self, w => show(w.world(), views))
     }
+}
+
+/// Steps `steps` times. A full pair list is no error here: that step is
+/// still complete and exact (from the cell list), and the next tries the
+/// list again.
+fn run<S: Scalar>(w: &mut Listed<S>, steps: u64) -> Result<(), StepError> {
+    for _ in 0..steps {
+        match w.step() {
+            Ok(()) | Err(StepError::PairListFull { .. }) => {}
+            Err(e) => return Err(e),
+        }
+    }
+    Ok(())
 }
 
 fn show<S: Scalar, const N: usize>(w: &World<S, N>, v: &mut Views) {
