@@ -3,7 +3,7 @@
 // Fig. 1 (375 beads + the steel intruder) and swirl375, the native
 // harness's case (cargo run --release -p swirl-bench -- --cases swirl375).
 // Time on the CPU (this process's cpuUsage; in Chromium the schedstat run
-// time of every Chromium process under this one), so that other load on
+// time of the Web Worker's thread that runs the kernel), so that other load on
 // the machine does not count; wall-clock figures beside. Median of --runs.
 // Usage: node bench.mjs [--runs 5] [--steps 20000] [--warmup 20000]
 //        [--module swirl.wasm] [--scalars f32,I16F48] [--no-browser]
@@ -21,17 +21,20 @@ const CASES = {
   swirl375: { N: 375 },
 };
 
-/** CPU time (ns) of every thread of `pids`. */
-function schedNs(pids) {
-  let ns = 0;
-  for (const pid of pids) {
+/** CPU time (ns) of each thread named `name` in the processes below this one. */
+function threadNs(name) {
+  const out = new Map();
+  for (const pid of descendants()) {
     let tasks = [];
     try { tasks = fs.readdirSync(`/proc/${pid}/task`); } catch { continue; }
     for (const t of tasks) {
-      try { ns += Number(fs.readFileSync(`/proc/${pid}/task/${t}/schedstat`, "utf8").split(" ")[0]); } catch {}
+      try {
+        if (fs.readFileSync(`/proc/${pid}/task/${t}/comm`, "utf8").trim() !== name) continue;
+        out.set(`${pid}/${t}`, Number(fs.readFileSync(`/proc/${pid}/task/${t}/schedstat`, "utf8").split(" ")[0]));
+      } catch {}
     }
   }
-  return ns;
+  return out;
 }
 
 /** Processes below this one (Chromium's and the server's). */
@@ -83,15 +86,28 @@ for (const [name, sc] of Object.entries(CASES)) {
   }
 }
 
-// Chromium.
+// Chromium: in a Web Worker, as the page runs the kernel, timing the CPU
+// time of that worker's thread alone (the "DedicatedWorker" thread whose
+// run time grew the most over the timed steps).
 if (!process.argv.includes("--no-browser")) {
   const { start } = await import("./test/chromium.mjs");
   const s = await start();
   const page = await s.browser.newPage();
   await page.goto(s.url);
-  await page.evaluate(async (m) => {
-    const { load } = await import("/pkg/swirl.js");
-    window.bench = await load(new URL(`/pkg/${m}`, location.href));
+  await page.waitForFunction(() => window.swirlPage?.created >= 1);
+  await page.click("#play"); // pause the page's own worker
+  await page.evaluate((m) => {
+    const code = `import { load } from "${location.origin}/pkg/swirl.js";
+      const swirl = await load(new URL("/pkg/${m}", "${location.origin}"));
+      let w = null;
+      onmessage = ({ data }) => {
+        if (data.warm) { w = swirl.create(data.sc, { seed: 1, scalar: data.scalar }).step(data.warm); postMessage({ beads: w.length, dt: w.dt }); }
+        else { const t0 = performance.now(); w.step(data.steps); const ms = performance.now() - t0; w.free(); postMessage({ ms }); }
+      };
+      postMessage("ready");`;
+    window.benchWorker = new Worker(URL.createObjectURL(new Blob([code], { type: "text/javascript" })), { type: "module" });
+    window.ask = (msg) => new Promise((r) => { benchWorker.onmessage = ({ data }) => r(data); if (msg) benchWorker.postMessage(msg); });
+    return window.ask(null);
   }, module);
   const version = s.browser.version();
   for (const [name, sc] of Object.entries(CASES)) {
@@ -99,25 +115,14 @@ if (!process.argv.includes("--no-browser")) {
       const cpu = [], wall = [];
       let beads = 0, dt = 0;
       for (let r = 0; r < runs; r++) {
-        // Pause the page's own worker so that only the benchmark runs.
-        await page.click("#play");
-        ({ beads, dt } = await page.evaluate(({ sc, scalar, warmup }) => {
-          window.w = bench.create(sc, { seed: 1, scalar }).step(warmup);
-          return { beads: w.length, dt: w.dt };
-        }, { sc, scalar, warmup }));
-        const pids = descendants();
-        const c0 = schedNs(pids);
-        const ms = await page.evaluate((n) => {
-          const t0 = performance.now();
-          w.step(n);
-          return performance.now() - t0;
-        }, steps);
-        cpu.push(schedNs(pids) - c0);
+        ({ beads, dt } = await page.evaluate((msg) => ask(msg), { sc, scalar, warm: warmup }));
+        const c0 = threadNs("DedicatedWorker");
+        const { ms } = await page.evaluate((n) => ask({ steps: n }), steps);
+        const c1 = threadNs("DedicatedWorker");
+        cpu.push(Math.max(...[...c1].map(([k, v]) => v - (c0.get(k) ?? v))));
         wall.push(ms * 1e6);
-        await page.evaluate(() => w.free());
-        await page.click("#play");
       }
-      report(`Chromium ${version}`, name, scalar, beads, dt, cpu, wall);
+      report(`Chromium ${version}, worker`, name, scalar, beads, dt, cpu, wall);
     }
   }
   await s.close();

@@ -2,7 +2,9 @@
 # CI of the WASM package and page: builds pkg/, holds the f32 module to its
 # budget (60 KB gzipped), runs the JavaScript API test under Node.js and the
 # page test in headless Chromium (installing Debian's chromium and the
-# locked playwright-core when missing). Exit status 0 only if all pass.
+# locked playwright-core when missing), then the npm package test (npm
+# pack, install into a fresh project with esbuild from npm, Node.js and an
+# esbuild bundle in Chromium; about 40 s). Exit status 0 only if all pass.
 # Usage: bash ports/wasm/ci.sh
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -20,3 +22,4 @@ if ! command -v chromium >/dev/null; then
 fi
 [ -d node_modules/playwright-core ] || npm ci --no-audit --no-fund
 node test/browser.mjs --screenshot target/web.png
+node test/npm.mjs

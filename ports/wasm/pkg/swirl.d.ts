@@ -15,7 +15,8 @@ export interface Intruder {
   angle_deg?: number;
 }
 
-/** The scenario files' keys; missing ones come from DEFAULTS. */
+/** The scenario files' keys; missing ones come from Swirl.defaults. Of
+ * f/w, k/max_overlap and dt/steps_per_contact give one. */
 export interface Scenario {
   /** Background beads. */
   N?: number;
@@ -37,16 +38,19 @@ export interface Scenario {
   mu_k?: number;
   /** Coulomb wall friction coefficient. */
   mu_c?: number;
+  /** Bottom friction (1/s; 0, the paper's, for none). */
+  mu_b?: number;
+  /** Normal stiffness (g/s²), instead of max_overlap. */
+  k?: number;
   /** Stiffness as the max overlap, fraction of d, of a bead hitting the wall at A w. */
   max_overlap?: number;
+  /** Time step (s), instead of steps_per_contact. */
+  dt?: number;
   /** Time step as steps per bead-bead contact. */
   steps_per_contact?: number;
   /** At most Swirl.maxIntruders (4); placed first, at bead indices 0..k. */
   intruders?: Intruder[];
 }
-
-/** The paper's Fig. 1 set-up without its intruder. */
-export declare const DEFAULTS: Readonly<Required<Omit<Scenario, "w" | "intruders">>>;
 
 /** A kernel error (its one-line message) or a call the module cannot serve. */
 export declare class SwirlError extends Error {
@@ -54,6 +58,9 @@ export declare class SwirlError extends Error {
   /** "setup": parameters, capacity or placement refused; "step": a step
    * failed (runaway, non-finite, beads passing through); "usage": a bad call. */
   kind: "setup" | "step" | "usage";
+  /** The scenario key it is about, as the caller wrote it ("N", "f",
+   * "intruders[0].r0"), or "" when it names none (a failed step). */
+  key: string;
 }
 
 /** Collective quantities of the background beads (plate frame). */
@@ -82,7 +89,8 @@ export interface Observables {
 
 /** A world in one of the module's slots. */
 export declare class World {
-  readonly scenario: Required<Omit<Scenario, "w">>;
+  /** Every key the world was made with (defaults filled in). */
+  readonly scenario: Scenario & { intruders: Intruder[] };
   readonly seed: number | bigint;
   readonly scalar: Scalar;
   /** Beads, intruders first. */
@@ -125,6 +133,17 @@ export declare class Swirl {
   readonly maxIntruders: number;
   /** Scalars this build has. */
   readonly scalars: Scalar[];
+  /** Scenario keys the module takes, and each intruder's keys (from the module). */
+  readonly keys: string[];
+  readonly intruderKeys: string[];
+  /** The defaults, read from the module: the paper's Fig. 1 plate without its intruder. */
+  readonly defaults: Readonly<Scenario & { intruders: Intruder[] }>;
+  /** The paper's set-ups, read from the module (the kernel's scenes):
+   * fig1, swirl375, fig45, fig7. */
+  readonly presets: Readonly<Record<string, Readonly<Scenario & { intruders: Intruder[] }>>>;
+  /** Checks a scenario as create() would (keys, the kernel's rules, the
+   * placement) without keeping a world; throws SwirlError with its key. */
+  trial(scenario?: Scenario, options?: { seed?: number | bigint; scalar?: Scalar }): { length: number; dt: number; stiffness: number; contactTime: number };
   /** A world; its beads placed from `seed` (0 ..= 2^63 - 1) as `swirl run
    * --seed` places them. Throws SwirlError; at most 4 worlds at once. */
   create(scenario?: Scenario, options?: { seed?: number | bigint; scalar?: Scalar }): World;
@@ -134,8 +153,9 @@ export declare class Swirl {
   message(): string;
 }
 
-/** Loads swirl.wasm (default: beside swirl.js), from a URL, a Response or bytes. */
-export declare function load(source?: URL | string | Response | Promise<Response> | BufferSource): Promise<Swirl>;
+/** Loads swirl.wasm (default: beside swirl.js, by `new URL(..., import.meta.url)`;
+ * a file: URL in Node.js), from a URL, a Response, bytes or a compiled module. */
+export declare function load(source?: URL | string | Response | Promise<Response> | BufferSource | WebAssembly.Module): Promise<Swirl>;
 
 /** p = (1 + D/d) / (1 + M/m): below 1 an intruder migrates inward, above 1 outward. */
-export declare function migrationParameter(D: number, M: number, d?: number, m?: number): number;
+export declare function migrationParameter(D: number, M: number, d: number, m: number): number;

@@ -38,7 +38,15 @@ export class SwirlError extends Error {
  * WebAssembly.Module. */
 export async function load(source = new URL("./swirl.wasm", import.meta.url)) {
   source = await source;
-  if (source instanceof URL || typeof source === "string") source = await fetch(source);
+  if (typeof source === "string") source = new URL(source, globalThis.location?.href);
+  if (source instanceof URL) {
+    if (source.protocol === "file:") {
+      // Node.js: fetch() has no file: URLs. The specifier is a variable
+      // so that bundlers for the browser leave it alone.
+      const fs = "node:fs/promises";
+      source = await (await import(/* @vite-ignore */ fs)).readFile(source);
+    } else source = await fetch(source);
+  }
   let instance;
   if (source instanceof WebAssembly.Module) {
     instance = await WebAssembly.instantiate(source);

@@ -126,7 +126,11 @@ impl fmt::Display for InputError {
                 key, value, what, ..
             } => {
                 let unit = unit_of(key);
-                let sep = if unit.is_empty() || !value.is_finite() { "" } else { " " };
+                let sep = if unit.is_empty() || !value.is_finite() {
+                    ""
+                } else {
+                    " "
+                };
                 let unit = if value.is_finite() { unit } else { "" };
                 write!(f, "{key} = {value}{sep}{unit} {what}")
             }
@@ -214,18 +218,21 @@ fn one_of(
 /// "overlap" and always checks `w`, which the user may have given as `f`).
 fn kernel_key(e: &Error, hz: bool) -> &'static str {
     match *e {
-        Error::NonFinite { name, .. } | Error::NonPositive { name, .. } | Error::Negative { name, .. } => {
-            match name {
-                "overlap" => "max_overlap",
-                "w" if hz => "f",
-                n => n,
-            }
-        }
+        Error::NonFinite { name, .. }
+        | Error::NonPositive { name, .. }
+        | Error::Negative { name, .. } => match name {
+            "overlap" => "max_overlap",
+            "w" if hz => "f",
+            n => n,
+        },
         Error::RestitutionOutOfRange { .. } => "eps",
         Error::TimeStepTooLargeForFriction { .. } => "mu_k",
         Error::TimeStepTooLargeForBottomFriction { .. } => "mu_b",
         Error::CapacityExceeded { .. } => "N",
-        Error::BeadsDoNotFit { requested: 1, fit: 0 } => "R",
+        Error::BeadsDoNotFit {
+            requested: 1,
+            fit: 0,
+        } => "R",
         Error::BeadsDoNotFit { .. } => "N",
         Error::PlateTooLargeForScalar { .. } => "R",
         _ => "",
@@ -260,7 +267,10 @@ pub fn check(input: &Input) -> Result<Checked, InputError> {
         Ok(x) => Stiffness::MaxOverlap(x),
         Err(k) => Stiffness::Direct(k),
     };
-    let time_step = match one_of(("steps_per_contact", input.steps_per_contact), ("dt", input.dt))? {
+    let time_step = match one_of(
+        ("steps_per_contact", input.steps_per_contact),
+        ("dt", input.dt),
+    )? {
         Ok(n) => TimeStep::PerContact(n),
         Err(dt) => TimeStep::Direct(dt),
     };
@@ -374,17 +384,35 @@ mod tests {
         assert_eq!(e.key(), ("r0", Some(0)));
         assert_eq!(t.as_str(), "r0 + D = 7.17 cm exceeds R = 6.9 cm");
         let (e, t) = refused(|i| i.n = 0);
-        assert_eq!((e.key(), t.as_str()), (("N", None), "N = 0: the plate needs at least 1 background bead"));
+        assert_eq!(
+            (e.key(), t.as_str()),
+            (
+                ("N", None),
+                "N = 0: the plate needs at least 1 background bead"
+            )
+        );
         let (e, t) = refused(|i| i.f = 0.0);
-        assert_eq!((e.key(), t.as_str()), (("f", None), "f = 0 Hz must be positive"));
+        assert_eq!(
+            (e.key(), t.as_str()),
+            (("f", None), "f = 0 Hz must be positive")
+        );
         let (e, t) = refused(|i| i.intruder[0].mass = f64::NAN);
-        assert_eq!((e.key(), t.as_str()), (("M", Some(0)), "M = NaN is not a finite number"));
+        assert_eq!(
+            (e.key(), t.as_str()),
+            (("M", Some(0)), "M = NaN is not a finite number")
+        );
         let (e, t) = refused(|i| i.eps = 0.0);
-        assert_eq!((e.key(), t.as_str()), (("eps", None), "eps = 0 is outside (0, 1]"));
+        assert_eq!(
+            (e.key(), t.as_str()),
+            (("eps", None), "eps = 0 is outside (0, 1]")
+        );
         let (e, _) = refused(|i| i.max_overlap = -1.0);
         assert_eq!(e.key(), ("max_overlap", None));
         let (e, t) = refused(|i| i.w = 7.0);
-        assert_eq!((e.key(), t.as_str()), (("f", None), "give f or w, not both"));
+        assert_eq!(
+            (e.key(), t.as_str()),
+            (("f", None), "give f or w, not both")
+        );
         let (e, _) = refused(|i| i.n = 2000);
         assert_eq!(e.key(), ("N", None));
         let (e, _) = refused(|i| i.version = 0);

@@ -249,7 +249,9 @@ pub extern "C" fn swirl_name_count(table: u32) -> u32 {
 /// Address of the name of entry `i` of `table` (UTF-8).
 #[unsafe(no_mangle)]
 pub extern "C" fn swirl_name_ptr(table: u32, i: u32) -> u32 {
-    names(table).get(i as usize).map_or(0, |n| n.as_ptr() as u32)
+    names(table)
+        .get(i as usize)
+        .map_or(0, |n| n.as_ptr() as u32)
 }
 
 /// Length in bytes of the name of entry `i` of `table`.

@@ -214,7 +214,12 @@ pub const KEYS: [Key; 22] = [
     key("k", "g/s²", Kind::F64, offset_of!(Input, k)),
     key("max_overlap", "", Kind::F64, offset_of!(Input, max_overlap)),
     key("dt", "s", Kind::F64, offset_of!(Input, dt)),
-    key("steps_per_contact", "", Kind::F64, offset_of!(Input, steps_per_contact)),
+    key(
+        "steps_per_contact",
+        "",
+        Kind::F64,
+        offset_of!(Input, steps_per_contact),
+    ),
     intruder_key("D", "cm", offset_of!(IntruderInput, radius)),
     intruder_key("M", "g", offset_of!(IntruderInput, mass)),
     intruder_key("r0", "cm", offset_of!(IntruderInput, r0)),
@@ -229,7 +234,5 @@ pub const INTRUDER_STRIDE: usize = size_of::<IntruderInput>();
 
 /// The key called `name` (not per intruder).
 pub fn unit_of(name: &str) -> &'static str {
-    KEYS.iter()
-        .find(|k| k.name == name)
-        .map_or("", |k| k.unit)
+    KEYS.iter().find(|k| k.name == name).map_or("", |k| k.unit)
 }

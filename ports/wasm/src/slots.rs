@@ -9,9 +9,7 @@
 use crate::local::Local;
 use rand_core::SeedableRng;
 use rand_pcg::Pcg64Mcg;
-use swirl_kernel::{
-    Error, IntruderAt, PairListWorld, Params, Scalar, StepError, World,
-};
+use swirl_kernel::{Error, IntruderAt, PairListWorld, Params, Scalar, StepError, World};
 
 /// Beads per world, intruders included.
 pub const CAPACITY: usize = 1024;

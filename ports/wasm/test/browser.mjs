@@ -3,6 +3,8 @@
 // WASM engine equal the committed ones (kernel/src/golden.rs) for every
 // scalar, in both modules; beads move between two screenshots; a bad
 // control value is reported on the page while the previous world runs on;
+// (each of the bad fields below is refused, marked and put back; the
+// prediction, the speed readout and three layout widths are checked);
 // over a fixed number of periods a p < 1 intruder ends closer to the CM
 // and a p > 1 one farther. Exit status 0 only if all hold.
 // Usage: node test/browser.mjs [--screenshot PATH [--screenshot-time S]]   (after build.sh)
@@ -65,24 +67,118 @@ check(sb.time > sa.time && moved > 0, `simulated time ${sa.time.toFixed(3)} -> $
 // Reported, not asserted (headless frame pacing is the browser's own).
 console.log(`     the page drew ${sb.frames - sa.frames} frames in that second`);
 
-// A bad control value: reported, the previous world keeps running.
-for (const [name, value, says] of [["N", "5000", "capacity"], ["eps", "0", "eps = 0"]]) {
+// Bad fields: each is refused where it is typed and applied, the field is
+// marked, the message names it, the field goes back to the running value,
+// and the running world (same creation, time advancing) goes on.
+await page.click("[data-preset=fig1]");
+await page.waitForFunction(() => swirlPage.info?.intruders === 1 && swirlPage.frame?.obs.time > 0.01, null, { timeout: 20000 });
+const bad = [
+  ["N", "", "N is empty"],
+  ["seed", "", "seed is empty"],
+  ["f", "1000000", "f = 1000000 Hz is above the page's limit of 10"],
+  ["N", "1e", "N is not a number"],
+  ["N", "0", "N = 0: the plate needs at least 1 background bead"],
+  ["N", "12.5", "N = 12.5 must be a whole number"],
+  ["N", "5000", "exceed the world's capacity of 1024"],
+  ["N", "600", "do not fit in the plate"],
+  ["eps", "0", "eps = 0 is outside (0, 1]"],
+  ["mu_b", "-1", "mu_b = -1 must not be negative"],
+  ["D", "1.17", "r0 + D = 7.17 cm exceeds R = 6.9 cm"],
+  ["M", "0", "M = 0 g must be positive"],
+  ["R", "0.2", "A = 1.8 cm exceeds R = 0.2 cm"],
+];
+for (const [name, value, says] of bad) {
   const before = await state();
   const old = await page.inputValue(`[name=${name}]`);
-  await page.fill(`[name=${name}]`, value);
+  const refused = await page.evaluate(() => swirlPage.refused);
+  await page.fill(`[name=${name}]`, "");
+  if (value) await page.type(`[name=${name}]`, value);
+  const typed = await page.evaluate((n) => document.querySelector(`[name=${n}]`).classList.contains("invalid"), name);
   await page.dispatchEvent(`[name=${name}]`, "change");
-  await page.waitForFunction(() => swirlPage.error, null, { timeout: 10000 });
-  await page.waitForTimeout(500);
+  await page.waitForFunction((r) => swirlPage.refused > r, refused, { timeout: 10000 });
+  await page.waitForTimeout(300);
   const after = await state();
   const shown = await page.textContent("#error");
-  check(await page.isVisible("#error") && shown.includes(says), `${name} = ${value}: the page shows "${shown}"`);
+  const field = await page.evaluate((n) => {
+    const el = document.querySelector(`[name=${n}]`);
+    return { invalid: el.classList.contains("invalid") && el.getAttribute("aria-invalid") === "true", value: el.value };
+  }, name);
+  check(typed && field.invalid && (await page.isVisible("#error")) && shown.includes(says) && shown.startsWith(`Not applied. ${name}:`),
+    `${name} = "${value}": marked as typed and on change, "${shown}"`);
+  check(field.value === old, `${name} = "${value}": the field is put back to the running value ${old} (shows "${field.value}")`);
   check(after.created === before.created && after.time > before.time,
-    `${name} = ${value}: the previous world runs on (t ${before.time.toFixed(3)} -> ${after.time.toFixed(3)} s)`);
-  await page.fill(`[name=${name}]`, old);
-  await page.dispatchEvent(`[name=${name}]`, "change");
-  await page.waitForFunction((n) => swirlPage.created > n && !swirlPage.error, before.created, { timeout: 10000 });
+    `${name} = "${value}": the running world is unchanged and runs on (t ${before.time.toFixed(3)} -> ${after.time.toFixed(3)} s)`);
 }
-check(!(await page.isVisible("#error")), "the error goes once a valid value is applied");
+// After a refusal a valid change applies, and the mark and message go.
+{
+  const before = await state();
+  await page.fill("[name=seed]", "2");
+  await page.dispatchEvent("[name=seed]", "change");
+  await page.waitForFunction((n) => swirlPage.created > n, before.created, { timeout: 10000 });
+  const marked = await page.evaluate(() => document.querySelectorAll(".invalid").length);
+  check(!(await page.isVisible("#error")) && marked === 0, "a valid value after refusals applies; no mark or message remains");
+}
+// The prediction names the running world, and the pending one while typed.
+{
+  await page.fill("[name=M]", "0.39");
+  const text = await page.textContent("#prediction");
+  check(/running.*p = \(1 \+ D\/d\)\/\(1 \+ M\/m\) = 0\.121.*inward/s.test(text) && /pending.*= 1\.617.*outward/s.test(text),
+    `prediction while M = 0.39 is typed: "${text}"`);
+  await page.fill("[name=M]", "10.04");
+  await page.dispatchEvent("[name=M]", "input");
+}
+
+// The speed readout: achieved never above max, and the page says when the
+// requested speed is not reached (5.01 simulated s per s here).
+{
+  await page.fill("[name=speed]", "0.7");
+  await page.dispatchEvent("[name=speed]", "input");
+  const seen = [];
+  for (let i = 0; i < 6; i++) {
+    await page.waitForTimeout(700);
+    seen.push(await page.evaluate(() => ({ ...swirlPage.speed, slow: !document.getElementById("r-slow").hidden,
+      text: document.getElementById("r-slow").textContent })));
+  }
+  const measured = seen.filter((v) => Number.isFinite(v.achieved) && Number.isFinite(v.max));
+  check(measured.length > 0 && measured.every((v) => v.achieved <= v.max * (1 + 1e-9)),
+    `achieved <= max in every reading: ${measured.map((v) => `${v.achieved.toFixed(2)}/${v.max.toFixed(2)}`).join(", ")}`);
+  check(measured.every((v) => v.slow === (v.achieved < 0.95 * v.requested)) && measured.some((v) => v.slow && v.text.startsWith("Requested 5.01")),
+    `the page says when ${seen[0].requested.toFixed(2)} is not reached: "${seen.at(-1).text}"`);
+  await page.fill("[name=speed]", "0");
+  await page.dispatchEvent("[name=speed]", "input");
+}
+
+// Layout at three widths: no horizontal scroll, titles whole, readout
+// values inside their boxes, the readout no wider than the page.
+for (const width of [1280, 1920, 390]) {
+  await page.setViewportSize({ width, height: width === 390 ? 844 : 1000 });
+  await page.waitForTimeout(400);
+  const l = await page.evaluate(() => {
+    const boxes = [...document.querySelectorAll(".readout div")];
+    const doc = document.documentElement;
+    return {
+      scroll: doc.scrollWidth, inner: window.innerWidth,
+      titles: Object.values(swirlPage.plots).every((p) => p.titleFits),
+      boxes: boxes.every((b) => b.scrollWidth <= b.clientWidth && b.getBoundingClientRect().right <= doc.clientWidth),
+      plate: document.getElementById("plate").clientWidth,
+      used: Math.max(...[...document.querySelectorAll("main > *")].map((e) => e.getBoundingClientRect().right)),
+    };
+  });
+  check(l.scroll <= l.inner && l.titles && l.boxes,
+    `${width} px: page ${l.scroll} px wide, plot titles whole ${l.titles}, readout values inside ${l.boxes}; plate ${l.plate} px, content to ${Math.round(l.used)} px`);
+}
+// A long readout value ("no intruder") stays in its box at 390 px.
+await page.click("[name=intruder]");
+await page.waitForFunction(() => swirlPage.info?.intruders === 0, null, { timeout: 10000 });
+await page.waitForTimeout(300);
+{
+  const r = await page.evaluate(() => {
+    const dd = document.getElementById("r-dist");
+    return { text: dd.textContent, fits: dd.parentElement.scrollWidth <= dd.parentElement.clientWidth, scroll: document.documentElement.scrollWidth <= innerWidth };
+  });
+  check(r.text === "no intruder" && r.fits && r.scroll, `390 px, no intruder: "${r.text}" inside its box, no horizontal scroll`);
+}
+await page.setViewportSize({ width: 1040, height: 1040 });
 
 // Migration, on the module in the page: mean intruder-CM distance over the
 // last simulated period against the distance at the start. Fig. 7's set-up

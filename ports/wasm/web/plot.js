@@ -70,10 +70,14 @@ export class Plot {
       g.beginPath(); g.moveTo(x, pad.t); g.lineTo(x, pad.t + ph); g.stroke();
       g.fillText(`${t.toFixed(0)} s`, x, pad.t + ph + 5);
     }
+    // The title from the left edge, in a smaller font if the canvas is narrow.
     g.textAlign = "left";
     g.fillStyle = "#c9d1e0";
-    g.font = "600 12px system-ui, sans-serif";
-    g.fillText(`${this.label}${this.unit ? ` (${this.unit})` : ""}`, pad.l, 4);
+    const title = `${this.label}${this.unit ? ` (${this.unit})` : ""}`;
+    let px = 12;
+    do g.font = `600 ${px}px system-ui, sans-serif`; while (g.measureText(title).width > w - 16 && --px > 8);
+    g.fillText(title, 8, 4);
+    this.titleFits = g.measureText(title).width <= w - 16;
     if (!this.t.length && this.empty) {
       g.textAlign = "center";
       g.fillStyle = "#8a94a6";

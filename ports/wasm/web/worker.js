@@ -1,5 +1,11 @@
 // The kernel's thread: owns the world, steps it at the requested speed
 // (simulated seconds per wall second) and posts frames to the page.
+//
+// Speed, measured here over windows of at least a second (docs/web.md):
+// - achieved: simulated time advanced / wall time of the window;
+// - max: simulated time advanced / wall time spent stepping in the window,
+//   what the kernel reaches flat out on this thread.
+// Stepping time is part of the window's time, so achieved <= max.
 import { load } from "../pkg/swirl.js";
 
 const swirl = await load();
@@ -9,23 +15,27 @@ let speed = 1;
 let simBehind = 0; // simulated seconds still owed to the clock
 let last = performance.now();
 let lastPost = 0;
-// Kernel speed: simulated time per wall time spent stepping, over ~1 s.
-let meter = { sim: 0, wall: 0 };
-let kernelSpeed = NaN;
+let meter = null; // { since, sim, stepping } of the current window
+let measured = { achieved: NaN, max: NaN };
 
 const BUDGET_MS = 12; // stepping per tick, so frames keep coming
 const CHUNK = 200; // steps between clock checks
+const WINDOW_MS = 1000;
 
 function info(w) {
   return {
     length: w.length, radii: w.radii.slice(), species: w.species.slice(),
-    dt: w.dt, R: w.scenario.R, d: w.scenario.d, m: w.scenario.m,
-    scalar: w.scalar, seed: w.seed, intruders: w.intruders,
+    dt: w.dt, scenario: w.scenario, scalar: w.scalar, seed: w.seed, intruders: w.intruders,
   };
 }
 
 function frame() {
-  return { type: "frame", positions: world.positions.slice(), obs: world.observe(), kernelSpeed, playing };
+  return { type: "frame", positions: world.positions.slice(), obs: world.observe(), speed: measured, requested: speed, playing };
+}
+
+function restartMeter() {
+  meter = { since: performance.now(), sim: 0, stepping: 0 };
+  measured = { achieved: NaN, max: NaN };
 }
 
 function create({ scenario, seed, scalar }) {
@@ -33,14 +43,13 @@ function create({ scenario, seed, scalar }) {
   try {
     next = swirl.create(scenario, { seed, scalar });
   } catch (e) {
-    postMessage({ type: "error", during: "create", message: e.message });
+    postMessage({ type: "error", during: "create", message: e.message, key: e.key ?? "" });
     return;
   }
   world?.free();
   world = next;
   simBehind = 0;
-  meter = { sim: 0, wall: 0 };
-  kernelSpeed = NaN;
+  restartMeter();
   postMessage({ type: "created", info: info(world) });
   postMessage(frame());
 }
@@ -65,14 +74,16 @@ function tick() {
       playing = false;
       postMessage({ type: "error", during: "step", message: e.message });
     }
-    const wall = (performance.now() - t0) / 1000;
-    if (stepped > 0) {
-      meter.sim += stepped * world.dt;
-      meter.wall += wall;
-      if (meter.wall > 0.5) {
-        kernelSpeed = meter.sim / meter.wall;
-        meter = { sim: 0, wall: 0 };
-      }
+    const t1 = performance.now();
+    meter.sim += stepped * world.dt;
+    meter.stepping += (t1 - t0) / 1000;
+    const span = (t1 - meter.since) / 1000;
+    if (span * 1000 >= WINDOW_MS) {
+      measured = {
+        achieved: meter.sim / span,
+        max: meter.stepping > 0 ? meter.sim / meter.stepping : NaN,
+      };
+      meter = { since: t1, sim: 0, stepping: 0 };
     }
   }
   if (world && now - lastPost > 15) {
@@ -89,11 +100,11 @@ const wake = channel.port2;
 onmessage = ({ data }) => {
   switch (data.type) {
     case "create": create(data); break;
-    case "play": playing = true; last = performance.now(); break;
-    case "pause": playing = false; break;
-    case "speed": speed = data.value; break;
+    case "play": playing = true; last = performance.now(); restartMeter(); break;
+    case "pause": playing = false; measured = { achieved: 0, max: measured.max }; break;
+    case "speed": speed = data.value; restartMeter(); break;
   }
 };
 
-postMessage({ type: "ready", scalars: swirl.scalars, capacity: swirl.capacity });
+postMessage({ type: "ready" });
 tick();
