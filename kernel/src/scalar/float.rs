@@ -19,18 +19,26 @@ mod root {
     #[inline]
     pub fn sqrtf(x: f32) -> f32 {
         #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
-        return f32x4_extract_lane::<0>(f32x4_sqrt(f32x4_splat(x)));
+        {
+            f32x4_extract_lane::<0>(f32x4_sqrt(f32x4_splat(x)))
+        }
         #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
-        return libm::sqrtf(x);
+        {
+            libm::sqrtf(x)
+        }
     }
 
     /// `sqrt(x)` in `f64`, correctly rounded.
     #[inline]
     pub fn sqrt(x: f64) -> f64 {
         #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
-        return f64x2_extract_lane::<0>(f64x2_sqrt(f64x2_splat(x)));
+        {
+            f64x2_extract_lane::<0>(f64x2_sqrt(f64x2_splat(x)))
+        }
         #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
-        return libm::sqrt(x);
+        {
+            libm::sqrt(x)
+        }
     }
 }
 
