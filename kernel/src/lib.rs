@@ -102,7 +102,10 @@ pub use params::{MAX_SPECIES, Params, Resolved, Stiffness, TimeStep};
 pub use place::IntruderAt;
 pub use scalar::Scalar;
 pub use vec2::Vec2;
-pub use world::{Bead, BeadState, Kind, PairListWorld, RUNAWAY_DISPLACEMENT, Units, World};
+pub use world::{
+    Bead, BeadState, CHANNELS, Channel, EnergyLedger, EnergyTotals, Kind, PairListWorld,
+    RUNAWAY_DISPLACEMENT, Units, World,
+};
 
 /// With feature `defmt`, the types a firmware logs implement
 /// `defmt::Format` (checked at compile time).

@@ -86,6 +86,11 @@ impl<S: Scalar, const N: usize> World<S, N> {
 }
 
 impl<S: Scalar, const N: usize> Contacts<'_, S, N> {
+    /// The positions, velocities and species the search reads, by slot.
+    pub(super) fn state(&self) -> (&[Vec2<S>], &[Vec2<S>], &[u8]) {
+        (self.pos, self.vel, self.species)
+    }
+
     /// The index of the bead in slot `slot`.
     pub(super) fn bead(&self, slot: usize) -> usize {
         self.grid.bead(slot)

@@ -31,11 +31,13 @@ mod inspect;
 mod kick;
 #[cfg(test)]
 mod lazy_grid;
+mod ledger;
 mod pair_list;
 mod species;
 mod step;
 
 pub use bead::{Bead, BeadState, Kind, Units};
+pub use ledger::{CHANNELS, Channel, EnergyLedger, EnergyTotals};
 pub use pair_list::PairListWorld;
 
 /// A bead that moves more than this many `d` in one step is a runaway (the
