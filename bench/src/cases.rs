@@ -1,8 +1,7 @@
 //! The benchmarked systems: the two paper set-ups and the constant-coverage
 //! size sweep, all in CGS units.
 
-use core::f64::consts::PI;
-use swirl_kernel::Params;
+use swirl_kernel::{Params, scenes};
 
 /// Bead counts of the size sweep (`--scaling`); also the capacities the
 /// worker is compiled for.
@@ -21,42 +20,36 @@ pub struct Case {
 }
 
 impl Case {
-    /// The paper's Fig. 7 set-up: `N = 185`, `R = 17 d`, `A = 1 cm`,
-    /// `w = 2 pi 1/s`, `eps = 0.96`, everything else as `Params::default()`.
+    /// The paper's Fig. 7 set-up without its intruder
+    /// ([`scenes::FIG7`]: `N = 185`, `R = 17 d`, `A = 1 cm`, `w = 2 pi 1/s`).
     pub fn fig7() -> Self {
-        let base = Params::default();
-        Self {
-            name: "fig7".into(),
-            params: Params {
-                plate_radius: 17.0 * base.bead_radius,
-                amplitude: 1.0,
-                omega: 2.0 * PI,
-                eps: 0.96,
-                ..base
-            },
-            beads: 185,
-        }
+        Self::of(&scenes::FIG7)
     }
 
-    /// The paper's Fig. 1 set-up without intruder: `Params::default()`,
-    /// `N = 375`.
+    /// The paper's Fig. 1 set-up without intruder ([`scenes::SWIRL375`]:
+    /// `Params::default()`, `N = 375`).
     pub fn swirl375() -> Self {
+        Self::of(&scenes::SWIRL375)
+    }
+
+    /// `scene`'s plate and background beads, under its name.
+    fn of(scene: &scenes::Scene) -> Self {
         Self {
-            name: "swirl375".into(),
-            params: Params::default(),
-            beads: 375,
+            name: scene.name.into(),
+            params: scene.params,
+            beads: scene.beads,
         }
     }
 
     /// `swirl375` grown to `beads` beads at its own coverage
     /// `N d² / R²` (70.9 %): `R = 6.9 cm sqrt(N / 375)`.
     pub fn scaled(beads: usize) -> Self {
-        let base = Params::default();
+        let base = Self::swirl375();
         Self {
             name: format!("n{beads}"),
             params: Params {
-                plate_radius: base.plate_radius * (beads as f64 / 375.0).sqrt(),
-                ..base
+                plate_radius: base.params.plate_radius * (beads as f64 / base.beads as f64).sqrt(),
+                ..base.params
             },
             beads,
         }

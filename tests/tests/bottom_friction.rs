@@ -219,7 +219,7 @@ const TOLERANCE_F32: f64 = 2e-4;
 /// I32F32: its `2^-32` is 0.7 % of the drive's acceleration per step
 /// (3.3e-8 `d`), a rounding the closed form takes in (`exact_in`). What is
 /// left is the rounding of the products, biased by about 0.02 of a last
-/// place per kick (`kernel/tests/fixed_point.rs`, the Coulomb lag): under the drag a bias `b` per
+/// place per kick (`tests/tests/fixed_point.rs`, the Coulomb lag): under the drag a bias `b` per
 /// step becomes a drift of the orbit at `b / (mu dt)`, `0.04 q n / (mu dt)`
 /// over `n` steps, 1.1e-2, 5.3e-3 and 1.8e-3 of `A` at the three drags.
 /// Measured 4.55e-3, 3.32e-3 and 5.28e-4 of `A`: 2e-2 is 4 times the worst.

@@ -25,9 +25,15 @@
 //! test*: for the wall that is `t_c(m_eff = m) / dt`, √2 times the kernel's
 //! `steps_per_contact` (which refers to two background beads), a stricter
 //! resolution than the kernel's default gives the wall.
+//!
+//! The fixed-point scalars (`I16F48`, `I32F32`) run the same contacts: their
+//! rebound within 1 % of `eps`, and within the bound predicted from their
+//! resolution of what `f64` measures in the same set-up (the error
+//! analysis is in `docs/fixed-point.md`). Run with `--nocapture` to see the
+//! measured numbers.
 
 use core::f64::consts::PI;
-use swirl_kernel::{Bead, Params, Stiffness, TimeStep, World};
+use swirl_kernel::{Bead, Params, Q16_48, Q32_32, Scalar, Stiffness, TimeStep, Vec2, World};
 use swirl_tests::zero_crossing;
 
 /// Bead radius `d` (cm), mass `m` (g), stiffness `k` (g/s²), impact speed (cm/s).
@@ -70,25 +76,41 @@ struct Rebound {
     restitution: f64,
     /// Time between the interpolated zero crossings of the overlap.
     duration: f64,
+    /// Steps that ended in contact (overlap `>= 0`).
+    steps: u32,
+}
+
+/// A contact of scalar `S`: the setting-up function's signature, `(eps,
+/// steps per contact, entry phase)` to the rebound and the formula's `t_c`.
+type Contact = fn(f64, f64, f64) -> (Rebound, f64);
+
+/// `v`'s components in `f64`.
+fn xy<S: Scalar>(v: Option<Vec2<S>>) -> [f64; 2] {
+    let v = v.expect("bead");
+    [v.x.to_f64(), v.y.to_f64()]
 }
 
 /// Runs one contact. `overlap(world)` is the overlap (units of `d`) and
-/// `normal_speed(world)` the approach speed along the normal (cm/s,
+/// `normal_speed(world)` the approach speed along the normal (any unit,
 /// positive when approaching).
-fn run_contact(
-    mut world: World<f64, 4>,
-    overlap: impl Fn(&World<f64, 4>) -> f64,
-    normal_speed: impl Fn(&World<f64, 4>) -> f64,
+fn run_contact<S: Scalar>(
+    mut world: World<S, 4>,
+    overlap: impl Fn(&World<S, 4>) -> f64,
+    normal_speed: impl Fn(&World<S, 4>) -> f64,
     max_steps: usize,
 ) -> Rebound {
     let dt = world.resolved().dt;
     let before = normal_speed(&world);
     let (mut entry, mut exit) = (None, None);
+    let mut steps = 0;
     let mut prev = overlap(&world);
     assert!(prev < 0.0, "the bodies must start apart");
     for n in 1..=max_steps {
         world.step().expect("contact step");
         let xi = overlap(&world);
+        if xi >= 0.0 {
+            steps += 1;
+        }
         if entry.is_none() && prev < 0.0 && xi >= 0.0 {
             entry = Some(zero_crossing((n - 1) as f64, prev, n as f64, xi));
         } else if entry.is_some() && prev >= 0.0 && xi < 0.0 {
@@ -100,22 +122,26 @@ fn run_contact(
         prev = xi;
     }
     let (Some(entry), Some(exit)) = (entry, exit) else {
-        panic!("contact did not complete within {max_steps} steps");
+        panic!(
+            "{}: contact did not complete within {max_steps} steps",
+            S::NAME
+        );
     };
     assert!(overlap(&world) < 0.0);
     Rebound {
         restitution: -normal_speed(&world) / before,
         duration: (exit - entry) * dt,
+        steps,
     }
 }
 
 /// Two background beads meeting head-on at relative speed `V0`, with
 /// `steps` steps per contact and the entry phase `phase` in `[0, 1)` of a
 /// step. Returns the rebound and the formula's `t_c`.
-fn bead_bead(eps: f64, steps: f64, phase: f64) -> (Rebound, f64) {
+fn bead_bead<S: Scalar>(eps: f64, steps: f64, phase: f64) -> (Rebound, f64) {
     let t_c = contact_duration(0.5 * M, K, eps);
     let dt = t_c / steps;
-    let mut world = World::<f64, 4>::new(&params(eps, dt)).expect("params");
+    let mut world = World::<S, 4>::new(&params(eps, dt)).expect("params");
     let gap = (3.0 + phase) * V0 * dt;
     let half = D + 0.5 * gap;
     world
@@ -124,16 +150,17 @@ fn bead_bead(eps: f64, steps: f64, phase: f64) -> (Rebound, f64) {
     world
         .add_bead(Bead::background(half, 0.0).moving(-0.5 * V0, 0.0))
         .expect("bead 1");
-    let overlap = |w: &World<f64, 4>| {
-        let (a, b) = (w.position(0).expect("0"), w.position(1).expect("1"));
-        let (dx, dy) = (b.x - a.x, b.y - a.y);
+    let overlap = |w: &World<S, 4>| {
+        let (a, b) = (xy(w.position(0)), xy(w.position(1)));
+        let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
         2.0 - (dx * dx + dy * dy).sqrt()
     };
-    let approach = |w: &World<f64, 4>| {
-        let (a, b) = (w.bead(0).expect("0"), w.bead(1).expect("1"));
-        let (dx, dy) = (b.position[0] - a.position[0], b.position[1] - a.position[1]);
+    let approach = |w: &World<S, 4>| {
+        let (a, b) = (xy(w.position(0)), xy(w.position(1)));
+        let (va, vb) = (xy(w.velocity(0)), xy(w.velocity(1)));
+        let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
         let r = (dx * dx + dy * dy).sqrt();
-        let (dvx, dvy) = (b.velocity[0] - a.velocity[0], b.velocity[1] - a.velocity[1]);
+        let (dvx, dvy) = (vb[0] - va[0], vb[1] - va[1]);
         -(dvx * dx + dvy * dy) / r
     };
     let max = (10.0 * steps) as usize + 100;
@@ -141,30 +168,29 @@ fn bead_bead(eps: f64, steps: f64, phase: f64) -> (Rebound, f64) {
 }
 
 /// A background bead hitting the wall radially at speed `V0`.
-fn bead_wall(eps: f64, steps: f64, phase: f64) -> (Rebound, f64) {
+fn bead_wall<S: Scalar>(eps: f64, steps: f64, phase: f64) -> (Rebound, f64) {
     let t_c = contact_duration(M, K, eps);
     let dt = t_c / steps;
-    let mut world = World::<f64, 4>::new(&params(eps, dt)).expect("params");
+    let mut world = World::<S, 4>::new(&params(eps, dt)).expect("params");
     let free = PLATE - D;
     let gap = (3.0 + phase) * V0 * dt;
     world
         .add_bead(Bead::background(free - gap, 0.0).moving(V0, 0.0))
         .expect("bead");
-    let overlap = |w: &World<f64, 4>| {
-        let p = w.position(0).expect("bead");
-        (p.x * p.x + p.y * p.y).sqrt() - free / D
+    let overlap = |w: &World<S, 4>| {
+        let [x, y] = xy(w.position(0));
+        (x * x + y * y).sqrt() - free / D
     };
-    let approach = |w: &World<f64, 4>| {
-        let b = w.bead(0).expect("0");
-        let [x, y] = b.position;
-        (b.velocity[0] * x + b.velocity[1] * y) / (x * x + y * y).sqrt()
+    let approach = |w: &World<S, 4>| {
+        let ([x, y], [vx, vy]) = (xy(w.position(0)), xy(w.velocity(0)));
+        (vx * x + vy * y) / (x * x + y * y).sqrt()
     };
     let max = (10.0 * steps) as usize + 100;
     (run_contact(world, overlap, approach, max), t_c)
 }
 
 /// Worst relative errors over the entry phases: `(restitution, duration)`.
-fn worst(case: fn(f64, f64, f64) -> (Rebound, f64), eps: f64, steps: f64) -> (f64, f64) {
+fn worst(case: Contact, eps: f64, steps: f64) -> (f64, f64) {
     (0..PHASES)
         .map(|i| {
             let (r, t_c) = case(eps, steps, (i as f64 + 0.04) / PHASES as f64);
@@ -178,7 +204,7 @@ fn worst(case: fn(f64, f64, f64) -> (Rebound, f64), eps: f64, steps: f64) -> (f6
 
 /// Checks every `eps` at `steps` per contact: restitution within 0.5 % of
 /// `eps`, duration within 2 % of `t_c`.
-fn check(name: &str, case: fn(f64, f64, f64) -> (Rebound, f64), eps_set: &[f64], steps: f64) {
+fn check(name: &str, case: Contact, eps_set: &[f64], steps: f64) {
     let mut failures = Vec::new();
     for &eps in eps_set {
         let (e_err, t_err) = worst(case, eps, steps);
@@ -200,28 +226,28 @@ fn check(name: &str, case: fn(f64, f64, f64) -> (Rebound, f64), eps_set: &[f64],
 /// with `m_eff = m / 2`, at 500 steps per contact.
 #[test]
 fn bead_bead_rebound_at_500_steps_per_contact() {
-    check("bead-bead", bead_bead, &EPS_ALL, 500.0);
+    check("bead-bead", bead_bead::<f64>, &EPS_ALL, 500.0);
 }
 
 /// docs/physics.md §1 (unclamped): bead-wall rebound `eps`, duration `pi / w_d`
 /// with `m_eff = m`, at 500 steps per wall contact.
 #[test]
 fn bead_wall_rebound_at_500_steps_per_contact() {
-    check("bead-wall", bead_wall, &EPS_ALL, 500.0);
+    check("bead-wall", bead_wall::<f64>, &EPS_ALL, 500.0);
 }
 
 /// docs/physics.md §1 (unclamped), the paper's regime `eps` in {0.96, 1}, at the
 /// kernel's default 50 steps per bead-bead contact.
 #[test]
 fn bead_bead_rebound_at_default_resolution() {
-    check("bead-bead", bead_bead, &[0.96, 1.0], 50.0);
+    check("bead-bead", bead_bead::<f64>, &[0.96, 1.0], 50.0);
 }
 
 /// docs/physics.md §1 (unclamped), `eps` in {0.96, 1}, at 50 steps per *wall*
 /// contact (the kernel's default gives the wall 50 √2 ≈ 71).
 #[test]
 fn bead_wall_rebound_at_default_resolution() {
-    check("bead-wall", bead_wall, &[0.96, 1.0], 50.0);
+    check("bead-wall", bead_wall::<f64>, &[0.96, 1.0], 50.0);
 }
 
 /// Prints the table of `docs/integrator.md`: worst-case relative errors of
@@ -231,11 +257,8 @@ fn bead_wall_rebound_at_default_resolution() {
 #[ignore = "prints the accuracy table of docs/integrator.md"]
 fn integrator_accuracy_table() {
     for (name, case) in [
-        (
-            "bead-bead",
-            bead_bead as fn(f64, f64, f64) -> (Rebound, f64),
-        ),
-        ("bead-wall", bead_wall),
+        ("bead-bead", bead_bead::<f64> as Contact),
+        ("bead-wall", bead_wall::<f64>),
     ] {
         println!(
             "\n{name}: worst restitution error / worst duration error over {PHASES} entry phases\n"
@@ -253,4 +276,125 @@ fn integrator_accuracy_table() {
             println!("| {eps} | {} |", cells.join(" | "));
         }
     }
+}
+
+/// Over the entry phases, for one scalar: the worst relative error
+/// against `eps`, the worst relative difference from `f64` among contacts
+/// that lasted as many steps as in `f64`, the same among those that lasted
+/// one step more or less, and how many did.
+fn worst_against_f64(
+    case: Contact,
+    reference: Contact,
+    eps: f64,
+    steps: f64,
+) -> (f64, f64, f64, usize) {
+    let mut w = (0.0, 0.0, 0.0, 0);
+    for i in 0..PHASES {
+        let phase = (i as f64 + 0.04) / PHASES as f64;
+        let ((got, _), (f64_got, _)) = (case(eps, steps, phase), reference(eps, steps, phase));
+        w.0 = f64::max(w.0, (got.restitution / eps - 1.0).abs());
+        let diff = (got.restitution / f64_got.restitution - 1.0).abs();
+        if got.steps == f64_got.steps {
+            w.1 = f64::max(w.1, diff);
+        } else {
+            assert_eq!(got.steps.abs_diff(f64_got.steps), 1, "contact length");
+            w.2 = f64::max(w.2, diff);
+            w.3 += 1;
+        }
+    }
+    w
+}
+
+/// Predicted bound on the relative difference from `f64` of a rebound in a
+/// format of resolution `q`: every half kick rounds the velocity by up to
+/// `q / 2` (unbiased: products round to nearest), so over the `2 steps`
+/// half kicks of a contact the error walks to about `sqrt(2 steps) q / 2`;
+/// relative to the bead's speed per step `v` (scaled units), with a factor
+/// 8 for the several roundings per kick and the worst of the phases.
+fn rounding_bound(q: f64, steps: f64, v: f64) -> f64 {
+    4.0 * (2.0 * steps).sqrt() * q / v
+}
+
+/// When the rounded positions end the contact one step earlier or later
+/// than `f64` does (the last overlap lies within the accumulated position
+/// error of zero), the rebound moves by up to the integrator's own phase
+/// sensitivity: the unclamped dashpot force `gamma xi_dot` jumps at the
+/// boundary, sampling it one step more or less changes `e` by up to
+/// `2 b dt = -2 ln(eps) / steps` (`b t_c = -ln eps`, docs/physics.md §1).
+fn one_step_bound(eps: f64, steps: f64) -> f64 {
+    -2.0 * eps.ln() / steps
+}
+
+/// Resolution of scalar `S`: the step from 1 to the next value.
+fn resolution<S: Scalar>() -> f64 {
+    let mut q: f64 = 1.0;
+    while q > 1e-30 && S::ONE + S::from_f64(q / 2.0) != S::ONE {
+        q /= 2.0;
+    }
+    q
+}
+
+/// The fixed-point cases: `(eps, steps per contact)`. 50 steps for `eps`
+/// near 1 (the kernel default); 500 for the strongly damped ones, where the
+/// integrator's own first-order error exceeds 1 % at 50 steps (in `f64`
+/// too, see [`integrator_accuracy_table`]).
+const FIXED_CASES: [(f64, f64); 5] = [
+    (0.3, 500.0),
+    (0.6, 500.0),
+    (0.9, 50.0),
+    (0.96, 50.0),
+    (1.0, 50.0),
+];
+
+/// docs/physics.md §1 in scalar `S`: within 1 % of `eps`, and within the
+/// rounding bounds of `f64`'s rebound in the same set-up.
+fn check_against_f64<S: Scalar>() {
+    for (eps, steps) in FIXED_CASES {
+        let contacts: [(&str, Contact, Contact, f64, f64); 2] = [
+            (
+                "bead-bead",
+                bead_bead::<S>,
+                bead_bead::<f64>,
+                0.5 * M,
+                0.5 * V0,
+            ),
+            ("bead-wall", bead_wall::<S>, bead_wall::<f64>, M, V0),
+        ];
+        for (label, case, reference, m_eff, speed) in contacts {
+            let (rel, same, shifted, n_shifted) = worst_against_f64(case, reference, eps, steps);
+            let v = speed * contact_duration(m_eff, K, eps) / steps / D;
+            let bound = rounding_bound(resolution::<S>(), steps, v);
+            let step_bound = bound + one_step_bound(eps, steps);
+            println!(
+                "{} {label} eps {eps} at {steps} steps/contact: worst |e/eps - 1| = {rel:.2e}; \
+                 |e/e_f64 - 1| <= {same:.2e} (bound {bound:.1e}), and {shifted:.2e} \
+                 (bound {step_bound:.1e}) in {n_shifted} of {PHASES} phases where the contact \
+                 lasted one step more or less",
+                S::NAME
+            );
+            assert!(rel < 0.01, "{} {label} eps {eps}: off by {rel}", S::NAME);
+            assert!(
+                same < bound,
+                "{} {label} eps {eps}: {same} from f64",
+                S::NAME
+            );
+            assert!(
+                shifted < step_bound,
+                "{} {label} eps {eps}: {shifted}",
+                S::NAME
+            );
+        }
+    }
+}
+
+/// docs/physics.md §1 in I16F48, against `eps` and `f64`.
+#[test]
+fn rebound_in_i16f48() {
+    check_against_f64::<Q16_48>();
+}
+
+/// docs/physics.md §1 in I32F32, against `eps` and `f64`.
+#[test]
+fn rebound_in_i32f32() {
+    check_against_f64::<Q32_32>();
 }

@@ -25,16 +25,14 @@ mod bottom;
 mod contacts;
 #[cfg(feature = "fault-injection")]
 mod fault_hook;
-#[cfg(test)]
-mod in_place;
 mod inspect;
 mod kick;
-#[cfg(test)]
-mod lazy_grid;
 mod ledger;
 mod pair_list;
 mod species;
 mod step;
+#[cfg(test)]
+mod tests;
 
 pub use bead::{Bead, BeadState, Kind, Units};
 pub use ledger::{CHANNELS, Channel, EnergyLedger, EnergyTotals};

@@ -2,7 +2,7 @@
 //! of its listed cell: no contact is missed, the list is reused, and a
 //! snapshot carries it (the order in which forces add up follows it).
 
-use super::World;
+use crate::World;
 use crate::contact::bead_wall;
 use crate::golden::SplitMix64;
 use crate::{Bead, IntruderAt, Params, Scalar, Vec2};

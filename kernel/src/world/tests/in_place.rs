@@ -1,7 +1,7 @@
 //! Tests of the worlds set up in place: the same bits as the by-value
 //! constructors, from any earlier state, and what an error leaves behind.
 
-use super::World;
+use crate::World;
 use crate::golden::SplitMix64;
 use crate::snapshot::SnapshotError;
 use crate::{Bead, Error, IntruderAt, Params, Scalar};
