@@ -51,6 +51,14 @@ const DRIFT_ROUNDING: f64 = 1.0 / 1_048_576.0;
 /// than the rounding of its cell coordinates (about `1e-6 d` in `f32`).
 const WALL_MARGIN: f64 = 1e-3;
 
+/// Smallest cell side of the cell list (scaled units): the background
+/// contact distance 2 plus room for each bead to drift 0.2 before a
+/// rebuild. Cells of side exactly 2 (a plate of a whole number of bead
+/// radii in a world whose capacity does not cap the cells, such as
+/// Fig. 1's `R = 23 d` at `N = 1024`) leave no slack, and the list is then
+/// rebuilt every step.
+const MIN_CELL_SIDE: f64 = 2.4;
+
 /// The per-kind constants, scaled.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub(crate) struct Species<S> {
@@ -208,7 +216,7 @@ impl<S: Scalar, const N: usize> World<S, N> {
                 scalar: S::NAME,
             });
         }
-        self.grid.init(plate, 2.0);
+        self.grid.init(plate, MIN_CELL_SIDE);
         // 5 % of the slack covers the rounding of the cell coordinates.
         let max_drift = 0.95 * self.grid.slack(2.0);
         // A background bead listed inside this disc, having moved at most
