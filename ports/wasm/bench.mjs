@@ -7,6 +7,7 @@
 // the machine does not count; wall-clock figures beside. Median of --runs.
 // Usage: node bench.mjs [--runs 5] [--steps 20000] [--warmup 20000]
 //        [--module swirl.wasm] [--scalars f32,I16F48] [--no-browser]
+//        [--json docs/data/web-bench.json]   (also writes the rows as JSON)
 import fs from "node:fs";
 import { load } from "./pkg/swirl.js";
 
@@ -133,4 +134,11 @@ console.log("| where | case | scalar | beads | CPU ns/bead-step | real-time fact
 console.log("| --- | --- | --- | --- | --- | --- | --- | --- |");
 for (const r of rows) {
   console.log(`| ${r.where} | ${r.name} | ${r.scalar} | ${r.beads} | ${r.cpu.toFixed(1)} | ${r.rtf.toFixed(2)}× | ${r.wall.toFixed(1)} | ${r.rtfWall.toFixed(2)}× |`);
+}
+
+const json = arg("json", null);
+if (json) {
+  const out = { command: `node ports/wasm/bench.mjs ${process.argv.slice(2).join(" ")}`, runs, steps, warmup, module, rows };
+  fs.writeFileSync(json, JSON.stringify(out, null, 2) + "\n");
+  console.log(`\nwrote ${json}`);
 }
