@@ -103,7 +103,7 @@ for (const [name, value, says] of bad) {
     const el = document.querySelector(`[name=${n}]`);
     return { invalid: el.classList.contains("invalid") && el.getAttribute("aria-invalid") === "true", value: el.value };
   }, name);
-  check(typed && field.invalid && (await page.isVisible("#error")) && shown.includes(says) && shown.startsWith(`Not applied. ${name}:`),
+  check(typed && field.invalid && (await page.isVisible("#error")) && shown.includes(says) && shown.startsWith(`Not applied. ${name}`),
     `${name} = "${value}": marked as typed and on change, "${shown}"`);
   check(field.value === old, `${name} = "${value}": the field is put back to the running value ${old} (shows "${field.value}")`);
   check(after.created === before.created && after.time > before.time,

@@ -163,13 +163,18 @@ function blame(field) {
   return { marked: [...new Set([field, edited].filter(Boolean))], named: edited ?? field };
 }
 
+/** `message`, led by the field's name unless it already starts with it. */
+function said(name, message) {
+  return message.startsWith(`${name} `) ? message : `${name}: ${message}`;
+}
+
 /** A refusal: mark the fields, say why, put the running values back. */
 function refuse(field, message) {
   const { marked, named } = blame(field);
   clearMarks();
   for (const f of marked) mark(f, true);
   page.refused += 1;
-  const shown = named ? `${named.name}: ${message}` : message;
+  const shown = named ? `${said(named.name, message)}` : message;
   putBack();
   showError(`Not applied. ${shown}. The field is back to the running value; the world runs on.`, named);
   syncPrediction();
@@ -261,7 +266,7 @@ form.addEventListener("input", (e) => {
   if (p.error) {
     const { marked, named } = blame(p.field);
     for (const f of marked) mark(f, true);
-    showError(`${named ? named.name + ": " : ""}${p.error}. Not applied yet: the running world goes on.`, named);
+    showError(`${named ? said(named.name, p.error) : p.error}. Not applied yet: the running world goes on.`, named);
   } else showError(null);
   syncPrediction();
 });
