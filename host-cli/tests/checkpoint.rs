@@ -175,7 +175,7 @@ fn stopped_by(signal: &str, code: i32) {
     let done = child.wait_with_output().unwrap();
     let err = String::from_utf8_lossy(&done.stderr);
     assert_eq!(done.status.code(), Some(code), "{err}");
-    assert!(err.contains("swirl run --resume"), "{err}");
+    assert!(err.contains(" run --resume "), "{err}");
     let mut left = names(&dir);
     left.sort();
     assert_eq!(

@@ -320,7 +320,7 @@ fn short_run_writes_both_files_with_the_right_columns() {
 #[test]
 fn existing_output_is_kept_unless_forced() {
     let dir = scratch("force");
-    let args = [
+    let scene = [
         "run",
         "--preset",
         "swirl375",
@@ -330,6 +330,8 @@ fn existing_output_is_kept_unless_forced() {
         "0.02",
         "--quiet",
     ];
+    // An explicit --out (without it, a second run goes to out/swirl375-2).
+    let args = [&scene[..], &["--out", "out/swirl375"]].concat();
     assert!(swirl(&dir, &args).status.success());
     let marker = dir.join("out/swirl375/mine.txt");
     fs::write(&marker, "keep").unwrap();
@@ -347,8 +349,7 @@ fn existing_output_is_kept_unless_forced() {
     let mine = dir.join("mine");
     fs::create_dir(&mine).unwrap();
     fs::write(mine.join("notes.txt"), "keep").unwrap();
-    let mut elsewhere = forced.clone();
-    elsewhere.extend(["--out", "mine"]);
+    let elsewhere = [&scene[..], &["--out", "mine", "--force"]].concat();
     let o = swirl(&dir, &elsewhere);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
     assert!(mine.join("notes.txt").exists());
@@ -425,9 +426,10 @@ fn the_closing_report_lists_every_file_and_how_to_run_longer() {
         .lines()
         .find(|l| l.starts_with("run longer:"))
         .unwrap();
-    assert_eq!(
-        longer,
-        "run longer: swirl run --resume out/fig7 --periods 1"
+    // The program as it was started (cargo run under cargo; tests/run_dir.rs).
+    assert!(
+        longer.ends_with(" run --resume out/fig7 --periods 1"),
+        "{longer}"
     );
     let o = swirl(&dir, &[&args[..], &["--out", "plain"]].concat());
     let report = stdout(&o);
@@ -442,7 +444,11 @@ fn the_closing_report_lists_every_file_and_how_to_run_longer() {
         assert_eq!(&v[k], x, "{k}");
     }
     assert_eq!(v["directory"], "json");
-    assert_eq!(v["run_longer"], "swirl run --resume json --periods 1");
+    let longer = v["run_longer"].as_str().unwrap();
+    assert!(
+        longer.ends_with(" run --resume json --periods 1"),
+        "{longer}"
+    );
     assert_eq!(v["files"].as_array().unwrap().len(), 4);
 }
 

@@ -4,7 +4,7 @@
 use super::{CliError, presets::unknown_preset};
 use crate::run::checkpoint::Checkpoint;
 use crate::run::dump::dump_steps;
-use crate::scenario::{Scenario, ScenarioError, apply_override, parse_table};
+use crate::scenario::{Scenario, ScenarioError, apply_override, parse_table, read_file};
 use clap::Args;
 use std::path::PathBuf;
 use toml::{Table, Value};
@@ -143,9 +143,7 @@ pub(super) fn scenario_table(args: &RunArgs) -> Result<(Table, Origin), CliError
             (parse_table(&s.to_toml())?, Origin::Preset(name.clone()))
         }
         (None, Some(path)) => {
-            let text = std::fs::read_to_string(path).map_err(|e| {
-                CliError::bad_input(format!("cannot read scenario {}: {e}", path.display()))
-            })?;
+            let text = read_file(path).map_err(|e| CliError::bad_input(e.to_string()))?;
             let table = parse_table(&text)
                 .map_err(|e| CliError::bad_input(format!("{}: {e}", path.display())))?;
             if table.contains_key("sweep") {

@@ -14,13 +14,15 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 /// `summary.json` of a run of `scenario` that ended in `sim` after
-/// the samples summed in `sums`, `wall` seconds of stepping.
+/// the samples summed in `sums`, `wall` seconds of stepping, as run
+/// `run_id`.
 pub(super) fn summary(
     scenario: &Scenario,
     origin: &Origin,
     sim: &dyn Simulation,
     sums: &MeanSums,
     wall: f64,
+    run_id: String,
 ) -> Result<Summary, CliError> {
     let from = scenario.average_from();
     let means = sums
@@ -60,12 +62,44 @@ pub(super) fn summary(
         r_intruder_initial: sums.first_intruders.clone(),
         r_intruder_final: sums.last_intruders.clone(),
         state_digest: format!("{:016x}", sim.state_digest()),
+        run_id,
     })
 }
 
-/// The command that extends the run in `dir` to `periods` periods.
+/// The command that extends the run in `dir` to `periods` periods, the
+/// way this one was started ([`invocation`]).
 pub(super) fn longer_command(dir: &Path, periods: f64) -> String {
-    format!("swirl run --resume {} --periods {periods}", dir.display())
+    let dir = quoted(&dir.display().to_string());
+    format!("{} run --resume {dir} --periods {periods}", invocation())
+}
+
+/// How this process was started: `cargo run [--release] -p PACKAGE --`
+/// under `cargo run` (cargo sets `CARGO_PKG_NAME` for the program it runs
+/// from its `target` directory), else the program as typed (`swirl`,
+/// `./target/release/swirl`).
+pub(super) fn invocation() -> String {
+    let exe = std::env::current_exe().unwrap_or_default();
+    let in_target = exe.ancestors().any(|a| a.ends_with("target"));
+    match std::env::var("CARGO_PKG_NAME") {
+        Ok(package) if !package.is_empty() && in_target => {
+            let release = exe.parent().is_some_and(|p| p.ends_with("release"));
+            let profile = if release { " --release" } else { "" };
+            format!("cargo run{profile} -p {package} --")
+        }
+        _ => std::env::args()
+            .next()
+            .map_or_else(|| "swirl".to_owned(), |a| quoted(&a)),
+    }
+}
+
+/// `text` as one shell word (single-quoted if it needs it).
+fn quoted(text: &str) -> String {
+    let plain = |c: char| c.is_ascii_alphanumeric() || "-_./=:+,@%".contains(c);
+    if !text.is_empty() && text.chars().all(plain) {
+        text.to_owned()
+    } else {
+        format!("'{}'", text.replace('\'', "'\\''"))
+    }
 }
 
 /// The files of a run directory.

@@ -2,28 +2,35 @@
 //! stepping with the run directory written as it goes, and the closing
 //! report.
 //!
-//! A fresh run creates its directory at once and writes `scenario.toml`,
-//! then `timeseries.csv` and `trajectory.xyz` as it goes, its checkpoint
-//! at every interval, at the end and on SIGINT/SIGTERM, and
-//! `summary.json` when it finishes (its absence marks a run that has not).
-//! A run that fails removes the directory it created; an interrupted one
-//! keeps it, complete up to its checkpoint, for `--resume`.
+//! Every run holds its directory's lock ([`crate::run::lock`]) from before
+//! its first change to its exit. A fresh run creates its directory
+//! exclusively (without `--out`, the first free `out/NAME`, `out/NAME-2`,
+//! ...), writes `scenario.toml`, the header of `timeseries.csv` and a first
+//! checkpoint at step 0, then `timeseries.csv` and `trajectory.xyz` as it
+//! goes, its checkpoint at every interval, at the end and on
+//! SIGINT/SIGTERM, and `summary.json` when it finishes (its absence marks
+//! a run that has not). `--resume` first checks the whole directory
+//! ([`crate::run::resume::verify`]) and refuses a damaged one (exit 2)
+//! before changing a byte. A step error removes the directory a fresh run
+//! created; an I/O error (a full disk) keeps it with its checkpoint.
 
 use super::args::{Origin, RunArgs, resumed_origin, resumed_scenario, scenario_table};
 use super::progress::Progress;
-use super::report::{closing_report, json_report, longer_command, summary};
+use super::report::{closing_report, invocation, json_report, longer_command, summary};
 use super::signals::Signals;
 use super::{CliError, print};
-use crate::run::checkpoint::{self, Checkpoint};
+use crate::run::checkpoint::{self, Checkpoint, LoadError};
 use crate::run::dump::dump_steps;
+use crate::run::lock::DirLock;
 use crate::run::output::{self, read_timeseries};
 use crate::run::record::Recorder;
+use crate::run::resume::{self, DamageError, Verified};
 use crate::run::staging::check_target;
-use crate::run::{Ended, Plan, Schedule, Simulation, build, drive, world};
+use crate::run::{Ended, Plan, Schedule, Simulation, atomic, build, drive, world};
 use crate::scenario::Scenario;
 use std::fs;
-use std::path::PathBuf;
-use std::time::Instant;
+use std::io;
+use std::path::{Path, PathBuf};
 
 /// Refused: a run estimated to take longer than this (seconds, a year).
 const REFUSE_WALL: f64 = 365.0 * 86_400.0;
@@ -46,6 +53,9 @@ struct Job {
     dir: PathBuf,
     /// `--dump-every` of a fresh run (periods).
     dump_every: Option<f64>,
+    /// The default directory taken by an earlier run, if this run goes to
+    /// a numbered one instead.
+    taken: Option<PathBuf>,
 }
 
 impl Job {
@@ -54,7 +64,18 @@ impl Job {
     fn new(args: &RunArgs) -> Result<Self, CliError> {
         if let Some(path) = &args.resume {
             let file = checkpoint::path_for(path);
-            let c = Checkpoint::load(&file).map_err(CliError::bad_input)?;
+            let c = match Checkpoint::load(&file) {
+                Err(LoadError::Read { source, .. })
+                    if source.kind() == io::ErrorKind::NotFound
+                        && resume::never_checkpointed(path) =>
+                {
+                    let dir = path.to_path_buf();
+                    return Err(CliError::bad_input(
+                        DamageError::NeverCheckpointed { dir }.to_string(),
+                    ));
+                }
+                loaded => loaded.map_err(|e| CliError::bad_input(e.to_string()))?,
+            };
             let dir = match file.parent() {
                 Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
                 _ => PathBuf::from("."),
@@ -66,15 +87,16 @@ impl Job {
                 resumed_from: file,
                 dir,
                 dump_every: None,
+                taken: None,
             });
         }
         let (table, origin) = scenario_table(args)?;
         let scenario = Scenario::from_table(table)?;
         super::positive("--dump-every", args.dump_every)?;
-        let dir = args
-            .out
-            .clone()
-            .unwrap_or_else(|| PathBuf::from("out").join(origin.label()));
+        let (dir, taken) = match &args.out {
+            Some(out) => (out.clone(), None),
+            None => default_dir(&origin.label(), args.force),
+        };
         check_target(&dir, args.force).map_err(CliError::bad_input)?;
         Ok(Self {
             scenario,
@@ -83,6 +105,7 @@ impl Job {
             resumed_from: PathBuf::new(),
             dir,
             dump_every: args.dump_every,
+            taken,
         })
     }
 
@@ -109,6 +132,13 @@ impl Job {
                 "--periods {}: the run is already at {} periods (step {at}); give at least that",
                 s.run.periods,
                 at as f64 * dt / s.period()
+            )));
+        }
+        if s.run.periods * s.period() < dt {
+            return Err(CliError::bad_input(format!(
+                "periods = {}: shorter than one time step (dt = {dt:.4e}, {:.4e} periods)",
+                s.run.periods,
+                dt / s.period()
             )));
         }
         let steps = s.run.periods * s.period() / dt - at as f64;
@@ -147,38 +177,71 @@ impl Job {
         })
     }
 
-    /// Creates the run directory (replacing a previous run's with
-    /// `--force`), or marks a resumed one unfinished; writes
-    /// `scenario.toml`. Returns the outermost directory created, which a
-    /// failed fresh run removes.
-    fn prepare(&self, force: bool) -> Result<Option<PathBuf>, CliError> {
-        let failed = |e: std::io::Error| {
-            CliError::failure(format!("cannot write to {}: {e}", self.dir.display()))
-        };
-        let created = if self.resumed.is_some() {
-            match fs::remove_file(self.dir.join(output::SUMMARY)) {
-                Err(e) if e.kind() != std::io::ErrorKind::NotFound => return Err(failed(e)),
-                _ => None,
-            }
+    /// Takes the run directory: locks it, and either checks a resumed one
+    /// whole (then marks it unfinished) or creates a fresh one
+    /// exclusively (with `force`, empties a previous run's); writes
+    /// `scenario.toml`. Returns the lock, what the checks found, and the
+    /// outermost directory created, which a step error removes.
+    fn claim(&self, sim: &dyn Simulation, force: bool) -> Result<Claim, CliError> {
+        let failed = |e: io::Error| io_failure(&self.dir, e.to_string(), false);
+        let locked =
+            |dir: &Path| DirLock::acquire(dir).map_err(|e| CliError::bad_input(e.to_string()));
+        let (lock, verified, created) = if let Some(c) = &self.resumed {
+            let lock = locked(&self.dir)?;
+            let checkpointed = c.scenario().map_err(CliError::bad_input)?;
+            let v = resume::verify(
+                &self.dir,
+                &self.resumed_from,
+                c,
+                &checkpointed,
+                sim.steps(),
+                sim.resolved().dt,
+            )
+            .map_err(|e| CliError::bad_input(e.to_string()))?;
+            atomic::sweep_stale(&self.dir).map_err(failed)?;
+            atomic::remove(&self.dir.join(output::SUMMARY)).map_err(failed)?;
+            (lock, Some(v), None)
         } else {
-            if force && self.dir.is_dir() {
-                fs::remove_dir_all(&self.dir).map_err(failed)?;
-            }
             let outermost = self
                 .dir
                 .ancestors()
                 .take_while(|a| !a.as_os_str().is_empty() && !a.exists())
                 .last()
                 .map(PathBuf::from);
-            fs::create_dir_all(&self.dir).map_err(failed)?;
-            outermost
+            if let Some(parent) = self.dir.parent().filter(|p| !p.as_os_str().is_empty()) {
+                fs::create_dir_all(parent).map_err(failed)?;
+            }
+            let made = match fs::create_dir(&self.dir) {
+                Ok(()) => true,
+                Err(e) if e.kind() == io::ErrorKind::AlreadyExists => false,
+                Err(e) => return Err(failed(e)),
+            };
+            let lock = locked(&self.dir)?;
+            // Under the lock: another process may have written it meanwhile.
+            check_target(&self.dir, force).map_err(CliError::bad_input)?;
+            if force {
+                empty(&self.dir).map_err(failed)?;
+            }
+            if let Some(taken) = &self.taken {
+                eprintln!(
+                    "swirl: note: {} holds an earlier run; this one goes to {} (--out DIR chooses the directory, --force replaces {})",
+                    taken.display(),
+                    self.dir.display(),
+                    taken.display()
+                );
+            }
+            (lock, None, if made { outermost } else { None })
         };
-        fs::write(
-            self.dir.join(output::SCENARIO),
+        atomic::write(
+            &self.dir.join(output::SCENARIO),
             self.scenario.to_toml().as_bytes(),
         )
         .map_err(failed)?;
-        Ok(created)
+        Ok(Claim {
+            _lock: lock,
+            verified,
+            created,
+        })
     }
 
     /// The fixed fields of the run's checkpoints.
@@ -188,19 +251,92 @@ impl Job {
             .resumed
             .as_ref()
             .map_or((0, 0), |c| (c.timeseries_len, c.trajectory_len));
+        let (run_id, wall_time_s) = match &self.resumed {
+            Some(c) if !c.run_id.is_empty() => (c.run_id.clone(), c.wall_time_s),
+            resumed => (
+                new_run_id(&self.dir),
+                resumed.as_ref().map_or(0.0, |c| c.wall_time_s),
+            ),
+        };
         Checkpoint {
             label: self.origin.label(),
             preset,
             file,
             scenario: self.scenario.to_toml(),
+            run_id,
             next_sample: 0,
             timeseries_len,
             trajectory_len,
             dump_every: dump_every.unwrap_or(0),
             checkpoint_every: checkpoint_every.unwrap_or(0),
+            timeseries_digest: None,
+            trajectory_digest: None,
+            wall_time_s,
             state: Vec::new(),
         }
     }
+}
+
+/// What [`Job::claim`] leaves the run: the directory's lock (held to the
+/// process's end), the checked prefixes of a resumed run, and the
+/// directory a fresh run created.
+struct Claim {
+    _lock: DirLock,
+    verified: Option<Verified>,
+    created: Option<PathBuf>,
+}
+
+/// The default directory of a run labelled `label`: `out/LABEL`, or, if an
+/// earlier run holds it and `force` is not given, the first free
+/// `out/LABEL-2`, `out/LABEL-3`, ... with the taken one.
+fn default_dir(label: &str, force: bool) -> (PathBuf, Option<PathBuf>) {
+    let first = PathBuf::from("out").join(label);
+    if force || check_target(&first, false).is_ok() {
+        return (first, None);
+    }
+    let free = (2..10_000)
+        .map(|k| PathBuf::from("out").join(format!("{label}-{k}")))
+        .find(|d| !d.exists());
+    match free {
+        Some(d) => (d, Some(first)),
+        None => (first, None),
+    }
+}
+
+/// Removes everything in `dir` (the locked directory itself stays).
+fn empty(dir: &Path) -> io::Result<()> {
+    for entry in fs::read_dir(dir)? {
+        let entry = entry?;
+        if entry.file_type()?.is_dir() {
+            fs::remove_dir_all(entry.path())?;
+        } else {
+            fs::remove_file(entry.path())?;
+        }
+    }
+    atomic::sync_dir(dir)
+}
+
+/// A fresh run id: 16 hex digits from the clock, the pid and the directory.
+fn new_run_id(dir: &Path) -> String {
+    let nanos = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_nanos());
+    let seed = format!("{nanos}:{}:{}", std::process::id(), dir.display());
+    format!("{:016x}", swirl_kernel::snapshot::fnv1a(seed.as_bytes()))
+}
+
+/// A write of the run directory `dir` failed: the directory stays with its
+/// checkpoint (exit 1), and the message says how to go on.
+fn io_failure(dir: &Path, message: String, checkpointed: bool) -> CliError {
+    let shown = dir.display();
+    CliError::failure(if checkpointed {
+        format!(
+            "{message}; the run is kept: free space, then `{} run --resume {shown}`",
+            invocation()
+        )
+    } else {
+        format!("{message}; free space, then run again with --force")
+    })
 }
 
 /// `3.2 s`, `4.1 h`, `2.5e3 years`.
@@ -233,30 +369,41 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
         checkpoint_every,
         dump_every: job.dump_steps(sim.as_ref()),
     };
-    let created = job.prepare(args.force)?;
+    let claim = job.claim(sim.as_ref(), args.force)?;
     let fresh = job.resumed.is_none();
-    let failed = |message: String| {
-        if let Some(dir) = &created {
+    let checkpointed = || job.dir.join(checkpoint::FILE).is_file();
+    let mut progress = Progress::new(plan.total_steps, !args.quiet && !args.json);
+    let template = job.template(schedule.dump_every, schedule.checkpoint_every);
+    let run_id = template.run_id.clone();
+    let intruders = job.scenario.intruders.len();
+    let mut recorder = Recorder::open(&job.dir, template, claim.verified, intruders, |d| {
+        progress.update(d)
+    })
+    .map_err(|e| io_failure(&job.dir, e.to_string(), checkpointed()))?;
+    let started = if fresh {
+        recorder.start(sim.as_ref())
+    } else {
+        Ok(())
+    };
+    let ended = started
+        .and_then(|()| drive(sim.as_mut(), &plan, schedule, signals.flag(), &mut recorder))
+        .and_then(|ended| recorder.finish(sim.as_ref(), ended).map(|()| ended));
+    let wall = recorder.wall_time_s();
+    let io_failed = recorder.failure.is_some();
+    drop(recorder);
+    progress.finish();
+    let ended = ended.map_err(|message| {
+        if io_failed {
+            return io_failure(&job.dir, message, checkpointed());
+        }
+        if let Some(dir) = &claim.created {
             let _ = fs::remove_dir_all(dir);
         }
         CliError::failure(message)
-    };
-    let mut progress = Progress::new(plan.total_steps, !args.quiet && !args.json);
-    let start = Instant::now();
-    let template = job.template(schedule.dump_every, schedule.checkpoint_every);
-    let intruders = job.scenario.intruders.len();
-    let mut recorder = Recorder::open(&job.dir, template, !fresh, intruders, |d| {
-        progress.update(d)
-    })
-    .map_err(|e| failed(format!("cannot write to {}: {e}", job.dir.display())))?;
-    let ended = drive(sim.as_mut(), &plan, schedule, signals.flag(), &mut recorder)
-        .and_then(|ended| recorder.finish(sim.as_ref(), ended).map(|()| ended));
-    drop(recorder);
-    let wall = start.elapsed().as_secs_f64();
-    progress.finish();
-    match ended.map_err(failed)? {
+    })?;
+    match ended {
         Ended::Interrupted { .. } => Err(interrupted(&job, sim.as_ref(), &signals)),
-        Ended::Finished { .. } => finish(&args, &job, sim.as_ref(), wall),
+        Ended::Finished { .. } => finish(&args, &job, sim.as_ref(), wall, run_id),
     }
 }
 
@@ -267,25 +414,39 @@ fn interrupted(job: &Job, sim: &dyn Simulation, signals: &Signals) -> CliError {
     CliError {
         code: signals.exit_code(),
         message: format!(
-            "stopped by {} at step {} ({periods:.4} periods); {} holds its checkpoint: continue with swirl run --resume {}",
+            "stopped by {} at step {} ({periods:.4} periods); {} holds its checkpoint: continue with {} run --resume {}",
             signals.name(),
             sim.steps(),
             job.dir.display(),
+            invocation(),
             job.dir.display()
         ),
     }
 }
 
-/// Writes `summary.json` of a finished run and prints the closing report.
-fn finish(args: &RunArgs, job: &Job, sim: &dyn Simulation, wall: f64) -> Result<(), CliError> {
+/// Writes `summary.json` of a finished run (`wall`: seconds of stepping
+/// over the whole run, resumed parts included) and prints the closing report.
+fn finish(
+    args: &RunArgs,
+    job: &Job,
+    sim: &dyn Simulation,
+    wall: f64,
+    run_id: String,
+) -> Result<(), CliError> {
     let s = &job.scenario;
     let sums = read_timeseries(&job.dir.join(output::TIMESERIES), s.average_from())
         .map_err(CliError::failure)?;
-    let summary = summary(s, &job.origin, sim, &sums, wall)?;
+    let summary = summary(s, &job.origin, sim, &sums, wall, run_id)?;
     let json = serde_json::to_string_pretty(&summary)
         .map_err(|e| CliError::failure(format!("cannot encode the summary: {e}")))?;
-    fs::write(job.dir.join(output::SUMMARY), format!("{json}\n"))
-        .map_err(|e| CliError::failure(format!("cannot write to {}: {e}", job.dir.display())))?;
+    let path = job.dir.join(output::SUMMARY);
+    atomic::write(&path, format!("{json}\n").as_bytes()).map_err(|e| {
+        io_failure(
+            &job.dir,
+            format!("cannot write {}: {e}", path.display()),
+            true,
+        )
+    })?;
     let longer = longer_command(&job.dir, 10.0 * s.run.periods);
     let dumped = job.dir.join(crate::run::dump::TRAJECTORY).is_file();
     if args.json {

@@ -18,27 +18,99 @@
 //! File layout, version [`VERSION`], integers little-endian:
 //! magic [`MAGIC`] (8 bytes), version `u32`, body length `u64`, the body,
 //! then the FNV-1a 64 of everything before it. The body: label, preset,
-//! file and scenario TOML as length-prefixed (`u32`) UTF-8 strings; the
-//! next sample index, the two file lengths, the dump and checkpoint
-//! intervals in steps (0: none) as `u64`; the kernel state
-//! (length-prefixed bytes).
+//! file, scenario TOML and run id as length-prefixed (`u32`) UTF-8
+//! strings; the next sample index, the two file lengths, the dump and
+//! checkpoint intervals in steps (0: none), the FNV-1a 64 of the two file
+//! prefixes and the wall-clock seconds of stepping so far (`f64` bits) as
+//! `u64`; the kernel state (length-prefixed bytes). Version 2 (no run id,
+//! digests or wall time) is still read.
 //!
-//! Writes are atomic: a temporary file beside the target, synced, then
-//! renamed over it, so a crash leaves the previous checkpoint or the new
-//! one, never half of one.
+//! The run id and the digests tie a checkpoint to its directory: a resumed
+//! run first checks that `timeseries.csv` and `trajectory.xyz` begin with
+//! the very bytes the checkpoint continues ([`super::resume`]).
+//!
+//! Writes are atomic ([`super::atomic::write`]), so a crash leaves the
+//! previous checkpoint or the new one, never half of one.
 
+use super::atomic;
 use crate::scenario::Scenario;
 use std::fs;
-use std::io::{self, Write};
+use std::io;
 use std::path::{Path, PathBuf};
 use swirl_kernel::snapshot::fnv1a;
 
 /// First eight bytes of every checkpoint file.
 pub const MAGIC: [u8; 8] = *b"SWIRLCKP";
 /// Layout version written (version 1 held every sample; it is not read).
-pub const VERSION: u32 = 2;
+pub const VERSION: u32 = 3;
+/// The oldest layout version read.
+pub const OLDEST: u32 = 2;
 /// The checkpoint's file name in a run directory.
 pub const FILE: &str = "checkpoint.bin";
+
+/// What is wrong with a checkpoint's bytes.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum DecodeError {
+    /// The file ends early.
+    #[error("truncated")]
+    Truncated,
+    /// Not a checkpoint at all.
+    #[error("not a swirl checkpoint (bad magic)")]
+    BadMagic,
+    /// A layout this swirl does not read.
+    #[error("checkpoint version {0} is not supported (this swirl reads {OLDEST} to {VERSION})")]
+    Version(u32),
+    /// Bytes after the checksum.
+    #[error("trailing bytes after the checksum (corrupted)")]
+    Trailing,
+    /// The checksum does not match.
+    #[error("checksum mismatch (corrupted)")]
+    Checksum,
+    /// A field that cannot be.
+    #[error("malformed body ({0})")]
+    Malformed(&'static str),
+}
+
+/// A checkpoint file that cannot be used.
+#[derive(Debug, thiserror::Error)]
+pub enum LoadError {
+    /// Not readable.
+    #[error("cannot read checkpoint {}: {source}", path.display())]
+    Read {
+        /// The file.
+        path: PathBuf,
+        /// The system's error.
+        source: io::Error,
+    },
+    /// Readable but damaged.
+    #[error("checkpoint {}: {error}", path.display())]
+    Damaged {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong.
+        error: DecodeError,
+    },
+}
+
+/// FNV-1a 64 of a byte stream, fed a piece at a time (the same value as
+/// [`fnv1a`] of the whole).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Digest(pub u64);
+
+impl Default for Digest {
+    fn default() -> Self {
+        Self(0xcbf2_9ce4_8422_2325)
+    }
+}
+
+impl Digest {
+    /// Feeds `bytes`.
+    pub fn update(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.0 = (self.0 ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3);
+        }
+    }
+}
 
 /// A run's resumable state.
 #[derive(Clone, Debug, PartialEq)]
@@ -51,6 +123,8 @@ pub struct Checkpoint {
     pub file: Option<String>,
     /// The scenario, overrides applied, as TOML.
     pub scenario: String,
+    /// The run's id (also in `summary.json`; empty in version 2).
+    pub run_id: String,
     /// Index of the next sample ([`super::Plan::sample_step`]).
     pub next_sample: u64,
     /// Bytes of `timeseries.csv` written before that sample.
@@ -61,6 +135,12 @@ pub struct Checkpoint {
     pub dump_every: u64,
     /// Steps between checkpoints (0: only at the end and on a signal).
     pub checkpoint_every: u64,
+    /// FNV-1a 64 of the first `timeseries_len` bytes (`None` in version 2).
+    pub timeseries_digest: Option<u64>,
+    /// FNV-1a 64 of the first `trajectory_len` bytes (`None` in version 2).
+    pub trajectory_digest: Option<u64>,
+    /// Wall-clock seconds of stepping up to this state (0 in version 2).
+    pub wall_time_s: f64,
     /// The kernel state ([`swirl_kernel::World::write_state`]).
     pub state: Vec<u8>,
 }
@@ -86,50 +166,55 @@ struct Reader<'a> {
 }
 
 impl Reader<'_> {
-    fn take(&mut self, n: usize) -> Result<&[u8], String> {
+    fn take(&mut self, n: usize) -> Result<&[u8], DecodeError> {
         if n > self.bytes.len() {
-            return Err("truncated".into());
+            return Err(DecodeError::Truncated);
         }
         let (head, rest) = self.bytes.split_at(n);
         self.bytes = rest;
         Ok(head)
     }
-    fn u32(&mut self) -> Result<u32, String> {
+    fn u32(&mut self) -> Result<u32, DecodeError> {
         let b = self.take(4)?;
         Ok(u32::from_le_bytes([b[0], b[1], b[2], b[3]]))
     }
-    fn u64(&mut self) -> Result<u64, String> {
+    fn u64(&mut self) -> Result<u64, DecodeError> {
         let mut a = [0u8; 8];
         a.copy_from_slice(self.take(8)?);
         Ok(u64::from_le_bytes(a))
     }
-    fn bytes(&mut self) -> Result<Vec<u8>, String> {
+    fn bytes(&mut self) -> Result<Vec<u8>, DecodeError> {
         let n = self.u32()? as usize;
         Ok(self.take(n)?.to_vec())
     }
-    fn string(&mut self) -> Result<String, String> {
-        String::from_utf8(self.bytes()?).map_err(|_| "a text field is not UTF-8".into())
+    fn string(&mut self) -> Result<String, DecodeError> {
+        String::from_utf8(self.bytes()?)
+            .map_err(|_| DecodeError::Malformed("a text field is not UTF-8"))
     }
-    fn optional(&mut self) -> Result<Option<String>, String> {
+    fn optional(&mut self) -> Result<Option<String>, DecodeError> {
         let s = self.string()?;
         Ok((!s.is_empty()).then_some(s))
     }
 }
 
 impl Checkpoint {
-    /// The file's bytes.
+    /// The file's bytes (layout [`VERSION`]).
     pub fn encode(&self) -> Vec<u8> {
         let mut body = Vec::new();
         put_str(&mut body, &self.label);
         put_str(&mut body, self.preset.as_deref().unwrap_or(""));
         put_str(&mut body, self.file.as_deref().unwrap_or(""));
         put_str(&mut body, &self.scenario);
+        put_str(&mut body, &self.run_id);
         for x in [
             self.next_sample,
             self.timeseries_len,
             self.trajectory_len,
             self.dump_every,
             self.checkpoint_every,
+            self.timeseries_digest.unwrap_or(0),
+            self.trajectory_digest.unwrap_or(0),
+            self.wall_time_s.to_bits(),
         ] {
             body.extend_from_slice(&x.to_le_bytes());
         }
@@ -145,92 +230,98 @@ impl Checkpoint {
         out
     }
 
-    /// A checkpoint from a file's bytes. Errors name what is wrong: not a
-    /// checkpoint, an unsupported version, truncated, checksum mismatch
-    /// (corrupted), or a malformed field.
-    pub fn decode(bytes: &[u8]) -> Result<Self, String> {
+    /// A checkpoint from a file's bytes (layout [`OLDEST`] to [`VERSION`]).
+    pub fn decode(bytes: &[u8]) -> Result<Self, DecodeError> {
         let magic = bytes.get(..8).unwrap_or(bytes);
         if magic != MAGIC {
             return Err(if MAGIC.starts_with(magic) {
-                "truncated".into()
+                DecodeError::Truncated
             } else {
-                "not a swirl checkpoint (bad magic)".into()
+                DecodeError::BadMagic
             });
         }
         let r = &mut Reader { bytes: &bytes[8..] };
         let version = r.u32()?;
-        if version != VERSION {
-            return Err(format!(
-                "checkpoint version {version} is not supported (this swirl reads {VERSION})"
-            ));
+        if !(OLDEST..=VERSION).contains(&version) {
+            return Err(DecodeError::Version(version));
         }
-        let len = usize::try_from(r.u64()?).map_err(|_| "truncated".to_owned())?;
-        let end = 20usize.checked_add(len).ok_or("truncated")?;
+        let len = usize::try_from(r.u64()?).map_err(|_| DecodeError::Truncated)?;
+        let end = 20usize.checked_add(len).ok_or(DecodeError::Truncated)?;
         if bytes.len() < end.saturating_add(8) {
-            return Err("truncated".into());
+            return Err(DecodeError::Truncated);
         }
         if bytes.len() > end + 8 {
-            return Err("trailing bytes after the checksum (corrupted)".into());
+            return Err(DecodeError::Trailing);
         }
         let mut sum = [0u8; 8];
         sum.copy_from_slice(&bytes[end..end + 8]);
         if fnv1a(&bytes[..end]) != u64::from_le_bytes(sum) {
-            return Err("checksum mismatch (corrupted)".into());
+            return Err(DecodeError::Checksum);
         }
         let r = &mut Reader {
             bytes: &bytes[20..end],
         };
+        let v3 = version >= 3;
         let label = r.string()?;
         let preset = r.optional()?;
         let file = r.optional()?;
         let scenario = r.string()?;
-        let next_sample = r.u64()?;
-        let timeseries_len = r.u64()?;
-        let trajectory_len = r.u64()?;
-        let dump_every = r.u64()?;
-        let checkpoint_every = r.u64()?;
+        let run_id = if v3 { r.string()? } else { String::new() };
+        let mut ints = [0u64; 8];
+        for x in ints.iter_mut().take(if v3 { 8 } else { 5 }) {
+            *x = r.u64()?;
+        }
         let state = r.bytes()?;
         if !r.bytes.is_empty() {
-            return Err("malformed body (extra bytes)".into());
+            return Err(DecodeError::Malformed("extra bytes"));
+        }
+        let [
+            next_sample,
+            timeseries_len,
+            trajectory_len,
+            dump_every,
+            checkpoint_every,
+            ts,
+            xyz,
+            wall,
+        ] = ints;
+        let wall_time_s = f64::from_bits(wall);
+        if !(wall_time_s.is_finite() && wall_time_s >= 0.0) {
+            return Err(DecodeError::Malformed("wall time"));
         }
         Ok(Self {
             label,
             preset,
             file,
             scenario,
+            run_id,
             next_sample,
             timeseries_len,
             trajectory_len,
             dump_every,
             checkpoint_every,
+            timeseries_digest: v3.then_some(ts),
+            trajectory_digest: v3.then_some(xyz),
+            wall_time_s,
             state,
         })
     }
 
     /// Reads and decodes `path`; errors name the file.
-    pub fn load(path: &Path) -> Result<Self, String> {
-        let shown = path.display();
-        let bytes = fs::read(path).map_err(|e| format!("cannot read checkpoint {shown}: {e}"))?;
-        Self::decode(&bytes).map_err(|e| format!("checkpoint {shown}: {e}"))
+    pub fn load(path: &Path) -> Result<Self, LoadError> {
+        let bytes = fs::read(path).map_err(|source| LoadError::Read {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        Self::decode(&bytes).map_err(|error| LoadError::Damaged {
+            path: path.to_path_buf(),
+            error,
+        })
     }
 
-    /// Writes `path` atomically: a temporary file beside it, synced, then
-    /// renamed over it.
+    /// Writes `path` atomically ([`atomic::write`]).
     pub fn save(&self, path: &Path) -> io::Result<()> {
-        let name = path
-            .file_name()
-            .map_or_else(|| "checkpoint".into(), |n| n.to_string_lossy().into_owned());
-        let tmp = path.with_file_name(format!(".{name}.tmp-{}", std::process::id()));
-        let written = (|| {
-            let mut f = fs::File::create(&tmp)?;
-            f.write_all(&self.encode())?;
-            f.sync_all()?;
-            fs::rename(&tmp, path)
-        })();
-        if written.is_err() {
-            let _ = fs::remove_file(&tmp);
-        }
-        written
+        atomic::write(path, &self.encode())
     }
 
     /// The scenario, parsed and validated again.
@@ -250,11 +341,15 @@ mod tests {
             preset: Some("fig1".into()),
             file: None,
             scenario: "N = 3\n".into(),
+            run_id: "0123456789abcdef".into(),
             next_sample: 4,
             timeseries_len: 1234,
             trajectory_len: 0,
             dump_every: 0,
             checkpoint_every: 500,
+            timeseries_digest: Some(7),
+            trajectory_digest: Some(0),
+            wall_time_s: 1.5,
             state: vec![1, 2, 3, 4, 5],
         }
     }
@@ -270,7 +365,10 @@ mod tests {
         let bytes = example().encode();
         for cut in 0..bytes.len() {
             let e = Checkpoint::decode(&bytes[..cut]).unwrap_err();
-            assert!(e.contains("truncated") || e.contains("magic"), "{cut}: {e}");
+            assert!(
+                matches!(e, DecodeError::Truncated | DecodeError::BadMagic),
+                "{cut}: {e}"
+            );
         }
         for i in 0..bytes.len() {
             let mut b = bytes.clone();
@@ -279,9 +377,34 @@ mod tests {
         }
         let mut b = bytes.clone();
         b[30] ^= 1;
-        assert_eq!(
-            Checkpoint::decode(&b),
-            Err("checksum mismatch (corrupted)".into())
-        );
+        assert_eq!(Checkpoint::decode(&b), Err(DecodeError::Checksum));
+    }
+
+    /// A version 2 file (no run id, digests or wall time) is still read.
+    #[test]
+    fn reads_version_2() {
+        let c = example();
+        let mut body = Vec::new();
+        for s in [&c.label, "fig1", "", &c.scenario] {
+            put_str(&mut body, s);
+        }
+        for x in [4u64, 1234, 0, 0, 500] {
+            body.extend_from_slice(&x.to_le_bytes());
+        }
+        body.extend_from_slice(&5u32.to_le_bytes());
+        body.extend_from_slice(&c.state);
+        let mut old = MAGIC.to_vec();
+        old.extend_from_slice(&2u32.to_le_bytes());
+        old.extend_from_slice(&(body.len() as u64).to_le_bytes());
+        old.extend_from_slice(&body);
+        old.extend_from_slice(&fnv1a(&old).to_le_bytes());
+        let read = Checkpoint::decode(&old).unwrap();
+        assert_eq!(read.run_id, "");
+        assert_eq!((read.timeseries_digest, read.wall_time_s), (None, 0.0));
+        assert_eq!((read.next_sample, read.timeseries_len), (4, 1234));
+        let mut d = Digest::default();
+        d.update(b"ab");
+        d.update(b"c");
+        assert_eq!(d.0, fnv1a(b"abc"));
     }
 }

@@ -126,6 +126,11 @@ pub fn drive(
     }
     let mut done = sim.steps();
     let mut next = plan.sample_step(index);
+    if next < done.min(plan.total_steps) {
+        return Err(format!(
+            "sample {index} is due at step {next}, before the state's step {done}"
+        ));
+    }
     while done < plan.total_steps {
         if stop.load(Ordering::Relaxed) {
             return Ok(Ended::Interrupted { next_sample: index });

@@ -4,16 +4,21 @@
 //! Dependencies point one way: `plan` and `world` know only the scenario,
 //! `driver` steps a `world` through a `plan`, `checkpoint`, `dump` and
 //! `output` build on `driver`'s samples, `record` writes a run directory
-//! from `driver`'s hooks, `pool` runs many at once under one progress bar,
-//! `staging` needs nothing but the file names.
+//! from `driver`'s hooks after `resume` checked the directory it
+//! continues, `pool` runs many at once under one progress bar, `staging`
+//! needs nothing but the file names; `atomic` (whole files) and `lock`
+//! (one writer per directory) need nothing at all.
 
+pub mod atomic;
 pub mod checkpoint;
 pub mod driver;
 pub mod dump;
+pub mod lock;
 pub mod output;
 pub mod plan;
 pub mod pool;
 pub mod record;
+pub mod resume;
 pub mod staging;
 pub mod world;
 

@@ -85,7 +85,7 @@ pub fn sample_row(s: &Sample) -> Vec<String> {
 }
 
 /// One CSV record (the csv crate's quoting and line end).
-fn record<I: AsRef<[u8]>>(fields: impl IntoIterator<Item = I>) -> io::Result<Vec<u8>> {
+pub(crate) fn record<I: AsRef<[u8]>>(fields: impl IntoIterator<Item = I>) -> io::Result<Vec<u8>> {
     let mut w = csv::WriterBuilder::new()
         .has_headers(false)
         .from_writer(Vec::new());
@@ -335,6 +335,8 @@ pub struct Summary {
     pub r_intruder_final: Vec<f64>,
     /// FNV-1a digest of the final state.
     pub state_digest: String,
+    /// The run's id, also in its checkpoint (ties the two together).
+    pub run_id: String,
 }
 
 #[cfg(test)]

@@ -1,28 +1,49 @@
 //! A run directory written as the run goes: `timeseries.csv` a row per
 //! sample, `trajectory.xyz` a frame per dump interval, and the latest
-//! [`Checkpoint`] beside them. Memory does not grow with the run's length.
-//! A resumed run cuts both files back to the lengths its checkpoint
-//! recorded and appends.
+//! [`Checkpoint`] beside them, with the length and FNV-1a digest of each
+//! file's bytes so far and the wall-clock time of stepping. Memory does
+//! not grow with the run's length. A resumed run cuts both files back to
+//! the prefixes [`super::resume::verify`] checked and appends.
 
-use super::checkpoint::{self, Checkpoint};
+use super::checkpoint::{self, Checkpoint, Digest};
 use super::driver::{Ended, Hooks, Sample};
 use super::dump::{TRAJECTORY, write_state};
 use super::output::{TIMESERIES, Timeseries};
+use super::resume::{Prefix, Verified};
 use super::world::Simulation;
 use std::fs::{File, OpenOptions};
 use std::io::{self, BufWriter, Seek, SeekFrom, Write};
 use std::path::{Path, PathBuf};
+use std::time::Instant;
 
-/// A buffered file that counts the bytes it is given.
+/// A write of the run directory failed.
+#[derive(Debug, thiserror::Error)]
+pub enum RecordError {
+    /// A data file or the checkpoint could not be written.
+    #[error("cannot write {}: {source}", path.display())]
+    Write {
+        /// The file.
+        path: PathBuf,
+        /// The system's error.
+        source: io::Error,
+    },
+    /// The kernel state could not be encoded.
+    #[error("cannot save the kernel state: {0}")]
+    State(String),
+}
+
+/// A buffered file that counts and digests the bytes it is given.
 struct Counting {
     inner: BufWriter<File>,
     bytes: u64,
+    digest: Digest,
 }
 
 impl Write for Counting {
     fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
         let n = self.inner.write(buf)?;
         self.bytes += n as u64;
+        self.digest.update(&buf[..n]);
         Ok(n)
     }
     fn flush(&mut self) -> io::Result<()> {
@@ -30,25 +51,20 @@ impl Write for Counting {
     }
 }
 
-/// `path` opened for appending after its first `len` bytes (cut there);
-/// created empty if `len` is 0 and it does not exist.
-fn reopen(path: &Path, len: u64) -> io::Result<Counting> {
+/// `path` opened for appending after its checked `prefix` (cut there);
+/// created if the prefix is empty and it does not exist.
+fn reopen(path: &Path, prefix: Prefix) -> io::Result<Counting> {
     let mut f = OpenOptions::new()
-        .create(len == 0)
+        .create(prefix.len == 0)
         .truncate(false)
         .write(true)
         .open(path)?;
-    if f.metadata()?.len() < len {
-        return Err(io::Error::other(format!(
-            "{} is shorter than its checkpoint says ({len} bytes)",
-            path.display()
-        )));
-    }
-    f.set_len(len)?;
-    f.seek(SeekFrom::Start(len))?;
+    f.set_len(prefix.len)?;
+    f.seek(SeekFrom::Start(prefix.len))?;
     Ok(Counting {
         inner: BufWriter::new(f),
-        bytes: len,
+        bytes: prefix.len,
+        digest: Digest(prefix.digest),
     })
 }
 
@@ -56,69 +72,111 @@ fn reopen(path: &Path, len: u64) -> io::Result<Counting> {
 pub struct Recorder<F: FnMut(u64)> {
     dir: PathBuf,
     csv: Timeseries<Counting>,
-    /// Bytes of `timeseries.csv` before the last sample's row.
-    before_last: u64,
+    /// Bytes and digest of `timeseries.csv` before the last sample's row.
+    before_last: Prefix,
     xyz: Option<Counting>,
-    /// Label, origin, scenario and intervals of every checkpoint written.
+    /// Label, origin, scenario, run id, intervals and the wall time before
+    /// this process of every checkpoint written.
     template: Checkpoint,
+    started: Instant,
     progress: F,
+    /// The first write that failed, typed (the hooks hand on its message).
+    pub failure: Option<RecordError>,
 }
 
 impl<F: FnMut(u64)> Recorder<F> {
     /// Starts the files of a run in the existing directory `dir`: fresh
-    /// ones, or (`resumed`) the files cut back to its checkpoint's lengths.
-    /// `template` gives the checkpoints' fixed fields (its `dump_every`
-    /// decides whether frames are written).
+    /// ones, or (`resumed`) the checked prefixes. `template` gives the
+    /// checkpoints' fixed fields (its `dump_every` decides whether frames
+    /// are written, its `wall_time_s` the stepping time before now).
     pub fn open(
         dir: &Path,
         template: Checkpoint,
-        resumed: bool,
+        resumed: Option<Verified>,
         intruders: usize,
         progress: F,
-    ) -> io::Result<Self> {
-        let (csv_len, xyz_len) = if resumed {
-            (template.timeseries_len, template.trajectory_len)
-        } else {
-            (0, 0)
+    ) -> Result<Self, RecordError> {
+        let empty = Prefix {
+            len: 0,
+            digest: Digest::default().0,
         };
-        let csv = Timeseries::new(reopen(&dir.join(TIMESERIES), csv_len)?, intruders, !resumed)?;
+        let fail = |file: &str| {
+            let path = dir.join(file);
+            move |source| RecordError::Write { path, source }
+        };
+        let csv_prefix = resumed.map_or(empty, |v| v.timeseries);
+        let csv = reopen(&dir.join(TIMESERIES), csv_prefix)
+            .and_then(|f| Timeseries::new(f, intruders, resumed.is_none()))
+            .map_err(fail(TIMESERIES))?;
+        let xyz_prefix = resumed.and_then(|v| v.trajectory).unwrap_or(empty);
         let xyz = (template.dump_every > 0)
-            .then(|| reopen(&dir.join(TRAJECTORY), xyz_len))
-            .transpose()?;
+            .then(|| reopen(&dir.join(TRAJECTORY), xyz_prefix))
+            .transpose()
+            .map_err(fail(TRAJECTORY))?;
         Ok(Self {
             dir: dir.to_path_buf(),
-            before_last: csv.get_ref().bytes,
+            before_last: prefix(csv.get_ref()),
             csv,
             xyz,
             template,
+            started: Instant::now(),
             progress,
+            failure: None,
         })
     }
 
+    /// Wall-clock seconds of stepping over the whole run so far.
+    pub fn wall_time_s(&self) -> f64 {
+        self.template.wall_time_s + self.started.elapsed().as_secs_f64()
+    }
+
+    /// Keeps `e` as the failure and returns its message.
+    fn failed(&mut self, e: RecordError) -> String {
+        let message = e.to_string();
+        self.failure.get_or_insert(e);
+        message
+    }
+
     /// Flushes the files and saves the checkpoint of `sim` with
-    /// `next_sample` next, `timeseries_len` bytes of `timeseries.csv`
-    /// belonging to the run before it.
+    /// `next_sample` next and `timeseries` of `timeseries.csv` belonging
+    /// to the run before it.
     fn save(
         &mut self,
         sim: &dyn Simulation,
         next_sample: u64,
-        timeseries_len: u64,
+        timeseries: Prefix,
     ) -> Result<(), String> {
-        let failed = |e: io::Error| format!("cannot write to {}: {e}", self.dir.display());
-        self.csv.flush().map_err(failed)?;
-        if let Some(x) = &mut self.xyz {
-            x.flush().map_err(failed)?;
-        }
-        let path = self.dir.join(checkpoint::FILE);
-        Checkpoint {
-            next_sample,
-            timeseries_len,
-            trajectory_len: self.xyz.as_ref().map_or(0, |x| x.bytes),
-            state: sim.write_state()?,
-            ..self.template.clone()
-        }
-        .save(&path)
-        .map_err(|e| format!("cannot write checkpoint {}: {e}", path.display()))
+        let saved = (|| {
+            let fail = |file: &str| {
+                let path = self.dir.join(file);
+                move |source| RecordError::Write { path, source }
+            };
+            self.csv.flush().map_err(fail(TIMESERIES))?;
+            if let Some(x) = &mut self.xyz {
+                x.flush().map_err(fail(TRAJECTORY))?;
+            }
+            let state = sim.write_state().map_err(RecordError::State)?;
+            let xyz = self.xyz.as_ref().map(prefix);
+            Checkpoint {
+                next_sample,
+                timeseries_len: timeseries.len,
+                timeseries_digest: Some(timeseries.digest),
+                trajectory_len: xyz.map_or(0, |p| p.len),
+                trajectory_digest: Some(xyz.map_or(Digest::default().0, |p| p.digest)),
+                wall_time_s: self.wall_time_s(),
+                state,
+                ..self.template.clone()
+            }
+            .save(&self.dir.join(checkpoint::FILE))
+            .map_err(fail(checkpoint::FILE))
+        })();
+        saved.map_err(|e| self.failed(e))
+    }
+
+    /// The checkpoint of a fresh run before its first step.
+    pub fn start(&mut self, sim: &dyn Simulation) -> Result<(), String> {
+        let at = prefix(self.csv.get_ref());
+        self.save(sim, 0, at)
     }
 
     /// The checkpoint of a run that `ended` in `sim`: at its end, it holds
@@ -128,32 +186,49 @@ impl<F: FnMut(u64)> Recorder<F> {
         match ended {
             Ended::Finished { last_sample } => self.save(sim, last_sample, self.before_last),
             Ended::Interrupted { next_sample } => {
-                let len = self.csv.get_ref().bytes;
-                self.save(sim, next_sample, len)
+                let at = prefix(self.csv.get_ref());
+                self.save(sim, next_sample, at)
             }
         }
     }
 }
 
+/// Length and digest of what `c` has been given.
+fn prefix(c: &Counting) -> Prefix {
+    Prefix {
+        len: c.bytes,
+        digest: c.digest.0,
+    }
+}
+
 impl<F: FnMut(u64)> Hooks for Recorder<F> {
     fn sample(&mut self, _sim: &dyn Simulation, sample: Sample) -> Result<(), String> {
-        self.before_last = self.csv.get_ref().bytes;
-        self.csv
-            .row(&sample)
-            .map_err(|e| format!("cannot write {}: {e}", self.dir.join(TIMESERIES).display()))
+        self.before_last = prefix(self.csv.get_ref());
+        match self.csv.row(&sample) {
+            Ok(()) => Ok(()),
+            Err(source) => {
+                let path = self.dir.join(TIMESERIES);
+                Err(self.failed(RecordError::Write { path, source }))
+            }
+        }
     }
 
     fn frame(&mut self, sim: &dyn Simulation) -> Result<(), String> {
         let Some(out) = &mut self.xyz else {
             return Ok(());
         };
-        write_state(out, sim)
-            .map_err(|e| format!("cannot write {}: {e}", self.dir.join(TRAJECTORY).display()))
+        match write_state(out, sim) {
+            Ok(()) => Ok(()),
+            Err(source) => {
+                let path = self.dir.join(TRAJECTORY);
+                Err(self.failed(RecordError::Write { path, source }))
+            }
+        }
     }
 
     fn checkpoint(&mut self, sim: &dyn Simulation, next_sample: u64) -> Result<(), String> {
-        let len = self.csv.get_ref().bytes;
-        self.save(sim, next_sample, len)
+        let at = prefix(self.csv.get_ref());
+        self.save(sim, next_sample, at)
     }
 
     fn progress(&mut self, done: u64) {

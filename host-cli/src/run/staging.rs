@@ -5,6 +5,7 @@
 
 use super::checkpoint::FILE as CHECKPOINT;
 use super::output::SUMMARY;
+use super::resume::never_checkpointed;
 use std::fs;
 use std::io;
 use std::path::{Path, PathBuf};
@@ -56,7 +57,8 @@ pub struct Staging {
 
 /// `Ok` if `target` may be written: absent, an empty directory, or — with
 /// `force` — a previous run's output directory (one holding
-/// `summary.json` or a checkpoint). `--force` never deletes any other directory, and the
+/// `summary.json`, a checkpoint, or a `scenario.toml` of a run stopped
+/// before its first checkpoint). `--force` never deletes any other directory, and the
 /// target must have a name of its own (not `.`, `..` or `/`). The message
 /// says why not.
 pub fn check_target(target: &Path, force: bool) -> Result<(), String> {
@@ -68,7 +70,9 @@ pub fn check_target(target: &Path, force: bool) -> Result<(), String> {
     }
     match fs::read_dir(target) {
         Ok(mut entries) => {
-            let run = target.join(SUMMARY).is_file() || target.join(CHECKPOINT).is_file();
+            let run = target.join(SUMMARY).is_file()
+                || target.join(CHECKPOINT).is_file()
+                || never_checkpointed(target);
             if entries.next().is_none() || (force && run) {
                 Ok(())
             } else if force {

@@ -13,9 +13,11 @@
 //! - `set`: `--set KEY=VALUE` overrides.
 //! - `error`: [`ScenarioError`] and the kernel-error-to-key map.
 //! - `write`: [`Scenario::to_toml`].
+//! - `file`: [`read_file`], size-capped before parsing.
 //! - [`presets`]: the paper's set-ups as built-in scenarios.
 
 mod error;
+mod file;
 mod keys;
 mod parse;
 pub mod presets;
@@ -23,6 +25,7 @@ mod set;
 mod write;
 
 pub use error::ScenarioError;
+pub use file::{FileError, MAX_FILE_BYTES, read_file};
 pub use keys::{INTRUDER_KEYS, KEYS, KeyDoc};
 pub(crate) use parse::closest;
 pub use parse::parse_table;

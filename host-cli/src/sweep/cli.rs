@@ -64,8 +64,8 @@ pub struct SweepArgs {
 fn definition(args: &SweepArgs) -> Result<(Definition, String), CliError> {
     let (mut table, stem) = match (&args.file, &args.preset) {
         (Some(path), _) => {
-            let text = std::fs::read_to_string(path)
-                .map_err(|e| CliError::bad_input(format!("cannot read {}: {e}", path.display())))?;
+            let text =
+                crate::scenario::read_file(path).map_err(|e| CliError::bad_input(e.to_string()))?;
             let table = parse_table(&text)
                 .map_err(|e| CliError::bad_input(format!("{}: {e}", path.display())))?;
             let stem = path

@@ -63,9 +63,9 @@ fn scenario(args: &ValidateArgs) -> Result<Scenario, CliError> {
                 CliError::bad_input(format!("unknown preset `{name}` (see: swirl presets)"))
             })?
             .to_toml(),
-        (None, Some(path)) => std::fs::read_to_string(path).map_err(|e| {
-            CliError::bad_input(format!("cannot read scenario {}: {e}", path.display()))
-        })?,
+        (None, Some(path)) => {
+            crate::scenario::read_file(path).map_err(|e| CliError::bad_input(e.to_string()))?
+        }
         (None, None) => return Err(CliError::bad_input("give a scenario FILE or --preset NAME")),
     };
     let mut table = parse_table(&text)?;
