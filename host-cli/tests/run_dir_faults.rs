@@ -120,11 +120,14 @@ fn every_flipped_checkpoint_byte_is_refused_and_changes_nothing() {
 #[ignore = "slow: run by .ci/run"]
 fn killed_at_random_points_a_run_resumes_bit_for_bit() {
     let base = common::scratch("faults", "kill");
+    let started = std::time::Instant::now();
     let (code, err) = run(&base, "whole", "0.4");
     assert_eq!(code, 0, "{err}");
+    // Kills anywhere in a run's time (mostly syncs of its checkpoints).
+    let span = started.elapsed().as_millis() as u64 + 1;
     let exe = env!("CARGO_BIN_EXE_swirl");
     let mut resumed = 0;
-    for (k, ms) in delays(25, 1500).into_iter().enumerate() {
+    for (k, ms) in delays(25, span).into_iter().enumerate() {
         let out = format!("k{k}");
         let mut child = Command::new(exe)
             .current_dir(&base)
