@@ -7,7 +7,7 @@ use super::{Reproduction, Sizes, all_jobs, analyse, figure_names, figures_of};
 use crate::cli::shard::{self, MergeArgs, Sharded};
 use crate::cli::{CliError, positive};
 use crate::run::output::{SUMMARY, csv_table};
-use crate::run::staging::{Staging, check_target};
+use crate::run::staging::{Staging, StagingError, check_target};
 use clap::Args;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -141,7 +141,10 @@ pub fn command(args: ReproduceArgs) -> Result<(), CliError> {
 /// The outputs of one job run alone: `job.csv`, `summary.json`.
 fn write_one(out: &Path, index: usize, r: &JobResult, force: bool) -> Result<(), CliError> {
     let fail = |e: String| CliError::failure(format!("cannot write {}: {e}", out.display()));
-    let staging = Staging::create(out).map_err(|e| fail(e.to_string()))?;
+    let staging = Staging::create(out).map_err(|e| match e {
+        StagingError::Held(held) => CliError::bad_input(held.to_string()),
+        e => fail(e.to_string()),
+    })?;
     let header: Vec<&str> = r.columns.iter().map(String::as_str).collect();
     super::report::write_csv(&staging.path(""), "job.csv", &header, &r.rows).map_err(fail)?;
     let meta = serde_json::json!({
@@ -182,7 +185,10 @@ pub fn finish(
     } = def;
     let seed = *seed;
     let fail = |e: String| CliError::failure(format!("cannot write {}: {e}", out.display()));
-    let staging = Staging::create(out).map_err(|e| fail(e.to_string()))?;
+    let staging = Staging::create(out).map_err(|e| match e {
+        StagingError::Held(held) => CliError::bad_input(held.to_string()),
+        e => fail(e.to_string()),
+    })?;
     let root = staging.path("");
     let mut report = String::from("# swirl reproduce: report\n\n");
     let _ = writeln!(

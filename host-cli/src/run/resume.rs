@@ -54,10 +54,25 @@ pub struct Verified {
     pub trajectory: Option<Prefix>,
 }
 
-/// `true` if `dir` looks like a run stopped before its first checkpoint:
-/// it has a `scenario.toml` and no checkpoint.
+/// `true` if `dir` is a run stopped before its first checkpoint: not
+/// empty, and holding nothing but `scenario.toml`, `timeseries.csv`,
+/// `trajectory.xyz` and temporaries ([`super::atomic::is_temporary`]).
 pub fn never_checkpointed(dir: &Path) -> bool {
-    dir.join(SCENARIO).is_file() && !dir.join(super::checkpoint::FILE).exists()
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return false;
+    };
+    let mut any = false;
+    for e in entries {
+        let Ok(e) = e else { return false };
+        let name = e.file_name().to_string_lossy().into_owned();
+        let ours = [SCENARIO, TIMESERIES, TRAJECTORY].contains(&name.as_str())
+            || super::atomic::is_temporary(&name);
+        if !ours || !e.file_type().is_ok_and(|t| t.is_file()) {
+            return false;
+        }
+        any = true;
+    }
+    any
 }
 
 /// What a prefix holds: its digest, its lines and whether it ends a line.

@@ -1,9 +1,15 @@
 //! Output directories that appear whole or not at all: a staging
-//! directory beside the target, renamed onto it at the end, so a failed
-//! run leaves no half-written output directory; and the checks that a
-//! target may be written before a run starts.
+//! directory beside the target, its files synced, renamed onto it at the
+//! end and the parent synced, so a failed or killed command leaves no
+//! half-written output directory; and the checks that a target may be
+//! written before a command starts. The target is locked
+//! ([`super::lock::DirLock`]) from staging to commit, so two commands never
+//! write one directory, and stale staging directories of killed commands
+//! (`.NAME.partial-*` beside it) are removed under that lock.
 
+use super::atomic::sync_dir;
 use super::checkpoint::FILE as CHECKPOINT;
+use super::lock::{DirLock, LockError};
 use super::output::SUMMARY;
 use super::resume::never_checkpointed;
 use std::fs;
@@ -46,13 +52,50 @@ fn creatable(target: &Path) -> Result<(), String> {
     }
 }
 
+/// Why a staging directory could not be made.
+#[derive(Debug, thiserror::Error)]
+pub enum StagingError {
+    /// Another process writes the target (bad input: exit 2).
+    #[error(transparent)]
+    Held(#[from] LockError),
+    /// The file system refused.
+    #[error(transparent)]
+    Io(#[from] io::Error),
+}
+
+/// Fsyncs every file and directory under `dir`, `dir` last.
+fn sync_tree(dir: &Path) -> io::Result<()> {
+    for entry in fs::read_dir(dir)? {
+        let entry = entry?;
+        if entry.file_type()?.is_dir() {
+            sync_tree(&entry.path())?;
+        } else {
+            fs::File::open(entry.path())?.sync_all()?;
+        }
+    }
+    sync_dir(dir)
+}
+
 /// A staging directory beside `target`, renamed onto it by
-/// [`Staging::commit`]; removed when dropped uncommitted.
+/// [`Staging::commit`]; removed when dropped uncommitted, with the empty
+/// target it created.
 #[derive(Debug)]
 pub struct Staging {
     target: PathBuf,
     /// Removed when dropped (tempfile), unless committed.
-    dir: tempfile::TempDir,
+    dir: Option<tempfile::TempDir>,
+    /// Held from creation to commit.
+    _lock: DirLock,
+    /// The target did not exist: it was created (empty) to be locked.
+    created: bool,
+}
+
+impl Drop for Staging {
+    fn drop(&mut self) {
+        if self.dir.is_some() && self.created {
+            let _ = fs::remove_dir(&self.target);
+        }
+    }
 }
 
 /// `Ok` if `target` may be written: absent, an empty directory, or — with
@@ -98,9 +141,10 @@ pub fn check_target(target: &Path, force: bool) -> Result<(), String> {
 }
 
 impl Staging {
-    /// Creates the staging directory `.<name>.partial-XXXXXX` beside
-    /// `target` (and `target`'s parent if needed), a tempfile directory.
-    pub fn create(target: &Path) -> io::Result<Self> {
+    /// Locks `target` (creating it empty if absent, and its parent if
+    /// needed), removes stale `.<name>.partial-*` directories beside it,
+    /// and creates the staging directory `.<name>.partial-XXXXXX` there.
+    pub fn create(target: &Path) -> Result<Self, StagingError> {
         let name = target
             .file_name()
             .map_or_else(|| "out".into(), |n| n.to_string_lossy().into_owned());
@@ -109,18 +153,40 @@ impl Staging {
             _ => PathBuf::from("."),
         };
         fs::create_dir_all(&parent)?;
+        let created = match fs::create_dir(target) {
+            Ok(()) => true,
+            Err(e) if e.kind() == io::ErrorKind::AlreadyExists => false,
+            Err(e) => return Err(e.into()),
+        };
+        let lock = DirLock::acquire(target).inspect_err(|_| {
+            if created {
+                let _ = fs::remove_dir(target);
+            }
+        })?;
+        let prefix = format!(".{name}.partial-");
+        for entry in fs::read_dir(&parent)? {
+            let entry = entry?;
+            if entry.file_name().to_string_lossy().starts_with(&prefix) {
+                fs::remove_dir_all(entry.path())?;
+            }
+        }
         let dir = tempfile::Builder::new()
-            .prefix(&format!(".{name}.partial-"))
+            .prefix(&prefix)
             .tempdir_in(&parent)?;
         Ok(Self {
             target: target.to_path_buf(),
-            dir,
+            dir: Some(dir),
+            _lock: lock,
+            created,
         })
     }
 
     /// Path of `file` inside the staging directory.
     pub fn path(&self, file: &str) -> PathBuf {
-        self.dir.path().join(file)
+        match &self.dir {
+            Some(d) => d.path().join(file),
+            None => self.target.join(file),
+        }
     }
 
     /// Writes `contents` to `file` in the staging directory.
@@ -128,20 +194,27 @@ impl Staging {
         fs::write(self.path(file), contents)
     }
 
-    /// Replaces `target` (absent, empty, or — with `force` — anything)
-    /// by the staging directory.
-    pub fn commit(self, force: bool) -> io::Result<PathBuf> {
-        if self.target.is_dir() {
-            if force {
-                fs::remove_dir_all(&self.target)?;
-            } else {
-                fs::remove_dir(&self.target)?;
-            }
+    /// Replaces `target` (empty, or — with `force` — anything) by the
+    /// staging directory: every file synced, renamed, the parent synced.
+    pub fn commit(mut self, force: bool) -> io::Result<PathBuf> {
+        let staged = self.path("");
+        sync_tree(&staged)?;
+        if force {
+            fs::remove_dir_all(&self.target)?;
+        } else {
+            fs::remove_dir(&self.target)?;
         }
-        fs::rename(self.dir.path(), &self.target)?;
+        fs::rename(&staged, &self.target)?;
         // Renamed away: nothing is left for the TempDir to remove.
-        let _ = self.dir.keep();
-        Ok(self.target)
+        if let Some(d) = self.dir.take() {
+            let _ = d.keep();
+        }
+        let parent = match self.target.parent() {
+            Some(p) if !p.as_os_str().is_empty() => p,
+            _ => Path::new("."),
+        };
+        sync_dir(parent)?;
+        Ok(self.target.clone())
     }
 }
 
@@ -156,9 +229,15 @@ mod tests {
         let st = Staging::create(&target).unwrap();
         st.write("a.txt", b"x").unwrap();
         let partial = st.path("");
+        assert!(Staging::create(&target).is_err(), "one writer at a time");
         drop(st);
         assert!(!partial.exists());
         assert!(!target.exists());
+        // A killed command's staging directory goes with the next one.
+        let stale = base.join(".run.partial-dead");
+        fs::create_dir_all(stale.join("plots")).unwrap();
+        drop(Staging::create(&target).unwrap());
+        assert!(!stale.exists());
         let st = Staging::create(&target).unwrap();
         st.write("a.txt", b"x").unwrap();
         st.commit(false).unwrap();

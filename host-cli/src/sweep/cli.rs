@@ -8,7 +8,7 @@ use super::{plots, tables};
 use crate::cli::shard::{self, Sharded};
 use crate::cli::{CliError, positive};
 use crate::run::output::SUMMARY;
-use crate::run::staging::{Staging, check_target};
+use crate::run::staging::{Staging, StagingError, check_target};
 use crate::scenario::{Scenario, apply_override, parse_table};
 use clap::Args;
 use serde_json::json;
@@ -217,7 +217,10 @@ fn finish(
     let intruders = def.check().map_err(CliError::bad_input)?;
     let names = observables(intruders);
     let points = tables::points(def, results, names.len());
-    let staging = Staging::create(out).map_err(|e| fail(e.to_string()))?;
+    let staging = Staging::create(out).map_err(|e| match e {
+        StagingError::Held(held) => CliError::bad_input(held.to_string()),
+        e => fail(e.to_string()),
+    })?;
     let write = |file: &str, text: &str| {
         staging
             .write(file, text.as_bytes())
