@@ -12,7 +12,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 repo=$PWD
 export SWIRL=${SWIRL:-$repo/target/release/swirl}
-[ -x "$SWIRL" ] || { echo "test-slurm: $SWIRL not found (cargo build --release -p swirl-host)" >&2; exit 1; }
+[ -x "$SWIRL" ] || { echo "test-slurm: $SWIRL not found (cargo build --release -p swirl-cli)" >&2; exit 1; }
 
 work=$(mktemp -d /tmp/swirl-slurm.XXXXXX)
 cleanup() {

@@ -20,7 +20,7 @@ if [ -z "$SWIRL" ]; then
     [ -x "$b" ] && SWIRL=$ROOT/$b && break
   done
 fi
-[ -x "${SWIRL:-}" ] || { echo "build swirl first (cargo build --release -p swirl-host) or set SWIRL" >&2; exit 2; }
+[ -x "${SWIRL:-}" ] || { echo "build swirl first (cargo build --release -p swirl-cli) or set SWIRL" >&2; exit 2; }
 command -v python3 >/dev/null || { echo "needs python3" >&2; exit 2; }
 
 W=$(mktemp -d /tmp/swirl-faults.XXXXXX)

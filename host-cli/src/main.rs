@@ -1,10 +1,33 @@
 //! `swirl`: run the horizontal Brazil nut effect kernel from the command
-//! line. Each subcommand's arguments and body live in `swirl_host::cli`;
-//! add a subcommand by adding a variant here and a line to the `match`.
+//! line. One file per subcommand (its arguments and body); add a
+//! subcommand by adding its file, a variant here and a line to the
+//! `match`.
+//!
+//! - `run`: `swirl run`, from its arguments to the run directory, with
+//!   `args` (its flags and the scenario table they make), `signals`
+//!   (SIGINT/SIGTERM stop a run with its checkpoint), `report`
+//!   (`summary.json`'s contents and the closing report) and `progress`
+//!   (the stderr progress bar).
+//! - `presets`, `validate`, `reproduce`, `sweep`, `merge`, `completions`,
+//!   `man`: the other subcommands.
+//! - `exit`: exit codes, one-line errors.
+
+mod args;
+mod completions;
+mod exit;
+mod man;
+mod merge;
+mod presets;
+mod progress;
+mod report;
+mod reproduce;
+mod run;
+mod signals;
+mod sweep;
+mod validate;
 
 use clap::{CommandFactory, Parser, Subcommand};
 use std::process::ExitCode;
-use swirl_host::cli;
 
 /// Simulate beads in a swirled circular plate (the horizontal Brazil nut
 /// effect).
@@ -19,45 +42,42 @@ struct Cli {
 enum Command {
     /// Run a scenario file or preset; writes timeseries.csv, summary.json
     /// and scenario.toml into the output directory.
-    Run(cli::RunArgs),
+    Run(args::RunArgs),
     /// List the presets, or print one as a scenario TOML (--show NAME).
-    Presets(cli::PresetsArgs),
+    Presets(presets::PresetsArgs),
     /// Check the kernel against the independent f64 reference: forces,
     /// short-horizon divergence, ensemble statistics (exit 1 if any fails).
-    Validate(swirl_host::validate::cli::ValidateArgs),
+    Validate(validate::ValidateArgs),
     /// Reproduce the paper's figures: runs, fits, plots and report.md
     /// (fig1, fig2, fig4, fig5, fig6, fig7 = Figs. 7 and 8; the claims
     /// omega, wall, bottom, speed, large; all).
-    Reproduce(swirl_host::reproduce::cli::ReproduceArgs),
+    Reproduce(reproduce::ReproduceArgs),
     /// Run a scenario over a grid of parameter values and seeds: tidy and
     /// aggregated tables, plots (--grid KEY=VALUES, --seeds K).
-    Sweep(swirl_host::sweep::cli::SweepArgs),
+    Sweep(sweep::SweepArgs),
     /// Combine the shard files of `swirl reproduce` or `swirl sweep`
     /// runs with --shard K/N.
-    Merge(cli::shard::MergeArgs),
+    Merge(merge::MergeArgs),
     /// Print a shell completion script: swirl completions bash >
     /// ~/.local/share/bash-completion/completions/swirl
-    Completions(cli::CompletionsArgs),
+    Completions(completions::CompletionsArgs),
     /// Print the man page (roff): swirl man | man -l -, swirl man run
-    Man(cli::ManArgs),
+    Man(man::ManArgs),
 }
 
 fn main() -> ExitCode {
-    let args = match cli::parse_args::<Cli>() {
+    let args = match exit::parse_args::<Cli>() {
         Ok(args) => args,
         Err(code) => return code,
     };
-    cli::exit(match args.command {
-        Command::Run(a) => cli::run(a),
-        Command::Presets(a) => cli::presets(a),
-        Command::Validate(a) => swirl_host::validate::cli::command(a),
-        Command::Reproduce(a) => swirl_host::reproduce::cli::command(a),
-        Command::Sweep(a) => swirl_host::sweep::cli::command(a),
-        Command::Merge(a) if cli::shard::holds::<swirl_host::sweep::runs::Definition>(&a.dirs) => {
-            swirl_host::sweep::cli::merge(a)
-        }
-        Command::Merge(a) => swirl_host::reproduce::cli::merge(a),
-        Command::Completions(a) => cli::completions(a, Cli::command()),
-        Command::Man(a) => cli::man(a, Cli::command()),
+    exit::exit(match args.command {
+        Command::Run(a) => run::run(a),
+        Command::Presets(a) => presets::presets(a),
+        Command::Validate(a) => validate::command(a),
+        Command::Reproduce(a) => reproduce::command(a),
+        Command::Sweep(a) => sweep::command(a),
+        Command::Merge(a) => merge::command(a),
+        Command::Completions(a) => completions::completions(a, Cli::command()),
+        Command::Man(a) => man::man(a, Cli::command()),
     })
 }

@@ -5,10 +5,10 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::atomic::AtomicBool;
-use swirl_host::reproduce::fit::{Roulette, inverse_sqrt, line, trochoid};
 use swirl_host::run::dump::{parse, write_state};
 use swirl_host::run::{Hooks, Plan, Sample, Schedule, Simulation, build, drive};
 use swirl_host::scenario::{ScalarKind, Scenario};
+use swirl_paper::fit::{Roulette, inverse_sqrt, line, trochoid};
 
 /// Deterministic noise in [-1, 1] (SplitMix64).
 fn noise(i: u64) -> f64 {

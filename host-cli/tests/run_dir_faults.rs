@@ -1,6 +1,6 @@
 //! The slow fault loops of issue 26 on run directories, `#[ignore]`d so
 //! that `cargo test --workspace` stays short; `.ci/run` runs them with
-//! `cargo test -p swirl-host --test run_dir_faults -- --ignored`:
+//! `cargo test -p swirl-cli --test run_dir_faults -- --ignored`:
 //!
 //! - every byte of a real checkpoint flipped in turn: `--resume` exits 2
 //!   and leaves the directory byte for byte as it was;

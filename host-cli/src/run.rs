@@ -1,0 +1,459 @@
+//! `swirl run`: from the arguments to a checked [`Job`], a world, the
+//! stepping with the run directory written as it goes, and the closing
+//! report.
+//!
+//! Every run holds its directory's lock (`swirl_host::run::lock`) from before
+//! its first change to its exit. A fresh run creates its directory
+//! exclusively (without `--out`, the first free `out/NAME`, `out/NAME-2`,
+//! ...), writes `scenario.toml`, the header of `timeseries.csv` and a first
+//! checkpoint at step 0, then `timeseries.csv` and `trajectory.xyz` as it
+//! goes, its checkpoint at every interval, at the end and on
+//! SIGINT/SIGTERM, and `summary.json` when it finishes (its absence marks
+//! a run that has not). `--resume` first checks the whole directory
+//! (`swirl_host::run::resume::verify`) and refuses a damaged one (exit 2)
+//! before changing a byte. A step error removes the directory a fresh run
+//! created; an I/O error (a full disk) keeps it with its checkpoint.
+
+use crate::args::{Origin, RunArgs, resumed_origin, resumed_scenario, scenario_table};
+use crate::exit::{CliError, print};
+use crate::progress::Progress;
+use crate::report::{closing_report, invocation, json_report, longer_command, summary};
+use crate::signals::Signals;
+use std::fs;
+use std::io;
+use std::path::{Path, PathBuf};
+use swirl_host::run::checkpoint::{self, Checkpoint, LoadError};
+use swirl_host::run::dump::dump_steps;
+use swirl_host::run::lock::DirLock;
+use swirl_host::run::output::{self, read_timeseries};
+use swirl_host::run::record::Recorder;
+use swirl_host::run::resume::{self, DamageError, Verified};
+use swirl_host::run::staging::check_target;
+use swirl_host::run::{Ended, Plan, Schedule, Simulation, atomic, build, drive, world};
+use swirl_host::scenario::Scenario;
+
+/// Refused: a run estimated to take longer than this (seconds, a year).
+const REFUSE_WALL: f64 = 365.0 * 86_400.0;
+/// Warned about: a run estimated to take longer (a day) or to write more
+/// bytes (10 GB) than this.
+const WARN_WALL: f64 = 86_400.0;
+const WARN_BYTES: f64 = 1e10;
+/// The rough cost of a bead-step used for the estimates (seconds); the
+/// bench measures 10-40 ns on a desktop core.
+const BEAD_STEP: f64 = 20e-9;
+
+/// A run as the arguments ask for it, checked before the first step.
+struct Job {
+    scenario: Scenario,
+    origin: Origin,
+    /// The checkpoint resumed, and its file, if any.
+    resumed: Option<Checkpoint>,
+    resumed_from: PathBuf,
+    /// The run directory.
+    dir: PathBuf,
+    /// `--dump-every` of a fresh run (periods).
+    dump_every: Option<f64>,
+    /// The default directory taken by an earlier run, if this run goes to
+    /// a numbered one instead.
+    taken: Option<PathBuf>,
+}
+
+impl Job {
+    /// Loads the scenario (or the checkpoint) and checks the flags and the
+    /// run directory.
+    fn new(args: &RunArgs) -> Result<Self, CliError> {
+        if let Some(path) = &args.resume {
+            let file = checkpoint::path_for(path);
+            let c = match Checkpoint::load(&file) {
+                Err(LoadError::Read { source, .. })
+                    if source.kind() == io::ErrorKind::NotFound
+                        && resume::never_checkpointed(path) =>
+                {
+                    let dir = path.to_path_buf();
+                    return Err(CliError::bad_input(
+                        DamageError::NeverCheckpointed { dir }.to_string(),
+                    ));
+                }
+                loaded => loaded.map_err(|e| CliError::bad_input(e.to_string()))?,
+            };
+            let dir = match file.parent() {
+                Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+                _ => PathBuf::from("."),
+            };
+            return Ok(Self {
+                scenario: resumed_scenario(&c, args.periods)?,
+                origin: resumed_origin(&c),
+                resumed: Some(c),
+                resumed_from: file,
+                dir,
+                dump_every: None,
+                taken: None,
+            });
+        }
+        let (table, origin) = scenario_table(args)?;
+        let scenario = Scenario::from_table(table)?;
+        crate::exit::positive("--dump-every", args.dump_every)?;
+        let (dir, taken) = match &args.out {
+            Some(out) => (out.clone(), None),
+            None => default_dir(&origin.label(), args.force),
+        };
+        check_target(&dir, args.force).map_err(CliError::bad_input)?;
+        Ok(Self {
+            scenario,
+            origin,
+            resumed: None,
+            resumed_from: PathBuf::new(),
+            dir,
+            dump_every: args.dump_every,
+            taken,
+        })
+    }
+
+    /// The world: the checkpoint's state, or a new one from the seed.
+    fn world(&self) -> Result<Box<dyn Simulation>, CliError> {
+        let s = &self.scenario;
+        match &self.resumed {
+            Some(c) => world::restore(s, &c.state).map_err(|e| {
+                CliError::bad_input(format!("checkpoint {}: {e}", self.resumed_from.display()))
+            }),
+            None => Ok(build(s, s.run.seed, s.run.scalar)?),
+        }
+    }
+
+    /// Refuses a run that ends before the resumed state or would take more
+    /// than a year; warns of one that takes more than a day or writes more
+    /// than 10 GB.
+    fn check_length(&self, plan: &Plan, sim: &dyn Simulation, quiet: bool) -> Result<(), CliError> {
+        let s = &self.scenario;
+        let dt = sim.resolved().dt;
+        let at = sim.steps();
+        if plan.total_steps < at {
+            return Err(CliError::bad_input(format!(
+                "--periods {}: the run is already at {} periods (step {at}); give at least that",
+                s.run.periods,
+                at as f64 * dt / s.period()
+            )));
+        }
+        if s.run.periods * s.period() < dt {
+            return Err(CliError::bad_input(format!(
+                "periods = {}: shorter than one time step (dt = {dt:.4e}, {:.4e} periods)",
+                s.run.periods,
+                dt / s.period()
+            )));
+        }
+        let steps = s.run.periods * s.period() / dt - at as f64;
+        let beads = sim.len() as f64;
+        let wall = steps * beads * BEAD_STEP;
+        let columns = 9.0 + s.intruders.len() as f64;
+        let rows = s.run.periods / s.run.sample_every;
+        let frames = self.dump_steps(sim).map_or(0.0, |k| steps / k as f64);
+        let bytes = rows * columns * 22.0 + frames * (beads * 90.0 + 150.0);
+        let estimate = format!(
+            "{steps:.3e} steps of {beads} beads, roughly {} at ~{:.0} ns per bead-step, and {bytes:.2e} bytes of output",
+            duration(wall),
+            BEAD_STEP * 1e9
+        );
+        if wall > REFUSE_WALL || steps > 2f64.powi(53) {
+            return Err(CliError::bad_input(format!(
+                "--periods {}: {estimate}; give fewer --periods",
+                s.run.periods
+            )));
+        }
+        if !quiet && (wall > WARN_WALL || bytes > WARN_BYTES) {
+            eprintln!("swirl: warning: a long run: {estimate} (Ctrl-C stops it with a checkpoint)");
+        }
+        Ok(())
+    }
+
+    /// Steps between trajectory frames: the checkpoint's, or `--dump-every`.
+    fn dump_steps(&self, sim: &dyn Simulation) -> Option<u64> {
+        match &self.resumed {
+            Some(c) => (c.dump_every > 0).then_some(c.dump_every),
+            None => None,
+        }
+        .or_else(|| {
+            self.dump_every
+                .map(|p| dump_steps(p, self.scenario.period(), sim.resolved().dt))
+        })
+    }
+
+    /// Takes the run directory: locks it, and either checks a resumed one
+    /// whole (then marks it unfinished) or creates a fresh one
+    /// exclusively (with `force`, empties a previous run's); writes
+    /// `scenario.toml`. Returns the lock, what the checks found, and the
+    /// outermost directory created, which a step error removes.
+    fn claim(&self, sim: &dyn Simulation, force: bool) -> Result<Claim, CliError> {
+        let failed = |e: io::Error| io_failure(&self.dir, e.to_string(), false);
+        let locked =
+            |dir: &Path| DirLock::acquire(dir).map_err(|e| CliError::bad_input(e.to_string()));
+        let (lock, verified, created) = if let Some(c) = &self.resumed {
+            let lock = locked(&self.dir)?;
+            let checkpointed = c.scenario().map_err(CliError::bad_input)?;
+            let v = resume::verify(
+                &self.dir,
+                &self.resumed_from,
+                c,
+                &checkpointed,
+                sim.steps(),
+                sim.resolved().dt,
+            )
+            .map_err(|e| CliError::bad_input(e.to_string()))?;
+            atomic::sweep_stale(&self.dir).map_err(failed)?;
+            atomic::remove(&self.dir.join(output::SUMMARY)).map_err(failed)?;
+            (lock, Some(v), None)
+        } else {
+            let outermost = self
+                .dir
+                .ancestors()
+                .take_while(|a| !a.as_os_str().is_empty() && !a.exists())
+                .last()
+                .map(PathBuf::from);
+            if let Some(parent) = self.dir.parent().filter(|p| !p.as_os_str().is_empty()) {
+                fs::create_dir_all(parent).map_err(failed)?;
+            }
+            let made = match fs::create_dir(&self.dir) {
+                Ok(()) => true,
+                Err(e) if e.kind() == io::ErrorKind::AlreadyExists => false,
+                Err(e) => return Err(failed(e)),
+            };
+            let lock = locked(&self.dir)?;
+            // Under the lock: another process may have written it meanwhile.
+            check_target(&self.dir, force).map_err(CliError::bad_input)?;
+            if force {
+                empty(&self.dir).map_err(failed)?;
+            }
+            if let Some(taken) = &self.taken {
+                eprintln!(
+                    "swirl: note: {} holds an earlier run; this one goes to {} (--out DIR chooses the directory, --force replaces {})",
+                    taken.display(),
+                    self.dir.display(),
+                    taken.display()
+                );
+            }
+            (lock, None, if made { outermost } else { None })
+        };
+        atomic::write(
+            &self.dir.join(output::SCENARIO),
+            self.scenario.to_toml().as_bytes(),
+        )
+        .map_err(failed)?;
+        Ok(Claim {
+            _lock: lock,
+            verified,
+            created,
+        })
+    }
+
+    /// The fixed fields of the run's checkpoints.
+    fn template(&self, dump_every: Option<u64>, checkpoint_every: Option<u64>) -> Checkpoint {
+        let (preset, file) = self.origin.preset_and_file();
+        let (timeseries_len, trajectory_len) = self
+            .resumed
+            .as_ref()
+            .map_or((0, 0), |c| (c.timeseries_len, c.trajectory_len));
+        let (run_id, wall_time_s) = match &self.resumed {
+            Some(c) if !c.run_id.is_empty() => (c.run_id.clone(), c.wall_time_s),
+            resumed => (
+                new_run_id(&self.dir),
+                resumed.as_ref().map_or(0.0, |c| c.wall_time_s),
+            ),
+        };
+        Checkpoint {
+            label: self.origin.label(),
+            preset,
+            file,
+            scenario: self.scenario.to_toml(),
+            run_id,
+            next_sample: 0,
+            timeseries_len,
+            trajectory_len,
+            dump_every: dump_every.unwrap_or(0),
+            checkpoint_every: checkpoint_every.unwrap_or(0),
+            timeseries_digest: None,
+            trajectory_digest: None,
+            wall_time_s,
+            state: Vec::new(),
+        }
+    }
+}
+
+/// What [`Job::claim`] leaves the run: the directory's lock (held to the
+/// process's end), the checked prefixes of a resumed run, and the
+/// directory a fresh run created.
+struct Claim {
+    _lock: DirLock,
+    verified: Option<Verified>,
+    created: Option<PathBuf>,
+}
+
+/// The default directory of a run labelled `label`: `out/LABEL`, or, if an
+/// earlier run holds it and `force` is not given, the first free
+/// `out/LABEL-2`, `out/LABEL-3`, ... with the taken one.
+fn default_dir(label: &str, force: bool) -> (PathBuf, Option<PathBuf>) {
+    let first = PathBuf::from("out").join(label);
+    if force || check_target(&first, false).is_ok() {
+        return (first, None);
+    }
+    let free = (2..10_000)
+        .map(|k| PathBuf::from("out").join(format!("{label}-{k}")))
+        .find(|d| !d.exists());
+    match free {
+        Some(d) => (d, Some(first)),
+        None => (first, None),
+    }
+}
+
+/// Removes everything in `dir` (the locked directory itself stays).
+fn empty(dir: &Path) -> io::Result<()> {
+    for entry in fs::read_dir(dir)? {
+        let entry = entry?;
+        if entry.file_type()?.is_dir() {
+            fs::remove_dir_all(entry.path())?;
+        } else {
+            fs::remove_file(entry.path())?;
+        }
+    }
+    atomic::sync_dir(dir)
+}
+
+/// A fresh run id: 16 hex digits from the clock, the pid and the directory.
+fn new_run_id(dir: &Path) -> String {
+    let nanos = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_nanos());
+    let seed = format!("{nanos}:{}:{}", std::process::id(), dir.display());
+    format!("{:016x}", swirl_kernel::snapshot::fnv1a(seed.as_bytes()))
+}
+
+/// A write of the run directory `dir` failed: the directory stays with its
+/// checkpoint (exit 1), and the message says how to go on.
+fn io_failure(dir: &Path, message: String, checkpointed: bool) -> CliError {
+    let shown = dir.display();
+    CliError::failure(if checkpointed {
+        format!(
+            "{message}; the run is kept: free space, then `{} run --resume {shown}`",
+            invocation()
+        )
+    } else {
+        format!("{message}; free space, then run again with --force")
+    })
+}
+
+/// `3.2 s`, `4.1 h`, `2.5e3 years`.
+fn duration(seconds: f64) -> String {
+    match seconds {
+        s if s < 120.0 => format!("{s:.1} s"),
+        s if s < 7200.0 => format!("{:.1} min", s / 60.0),
+        s if s < 172_800.0 => format!("{:.1} h", s / 3600.0),
+        s if s < 3.2e7 => format!("{:.1} days", s / 86_400.0),
+        s => format!("{:.2e} years", s / 3.156e7),
+    }
+}
+
+/// `swirl run`: loads the scenario, runs it, writes the run directory.
+pub fn run(args: RunArgs) -> Result<(), CliError> {
+    let signals = Signals::install()?;
+    let job = Job::new(&args)?;
+    let mut sim = job.world()?;
+    let dt = sim.resolved().dt;
+    let plan = Plan::new(&job.scenario, dt);
+    job.check_length(&plan, sim.as_ref(), args.quiet)?;
+    let period = job.scenario.period();
+    let checkpoint_every = match (&args.checkpoint_every, &job.resumed) {
+        (Some(i), _) => Some(i.steps(period, dt)),
+        (None, Some(c)) => (c.checkpoint_every > 0).then_some(c.checkpoint_every),
+        (None, None) => None,
+    };
+    let schedule = Schedule {
+        next_sample: job.resumed.as_ref().map_or(0, |c| c.next_sample),
+        checkpoint_every,
+        dump_every: job.dump_steps(sim.as_ref()),
+    };
+    let claim = job.claim(sim.as_ref(), args.force)?;
+    let fresh = job.resumed.is_none();
+    let checkpointed = || job.dir.join(checkpoint::FILE).is_file();
+    let mut progress = Progress::new(plan.total_steps, !args.quiet && !args.json);
+    let template = job.template(schedule.dump_every, schedule.checkpoint_every);
+    let run_id = template.run_id.clone();
+    let intruders = job.scenario.intruders.len();
+    let mut recorder = Recorder::open(&job.dir, template, claim.verified, intruders, |d| {
+        progress.update(d)
+    })
+    .map_err(|e| io_failure(&job.dir, e.to_string(), checkpointed()))?;
+    let started = if fresh {
+        recorder.start(sim.as_ref())
+    } else {
+        Ok(())
+    };
+    let ended = started
+        .and_then(|()| drive(sim.as_mut(), &plan, schedule, signals.flag(), &mut recorder))
+        .and_then(|ended| recorder.finish(sim.as_ref(), ended).map(|()| ended));
+    let wall = recorder.wall_time_s();
+    let io_failed = recorder.failure.is_some();
+    drop(recorder);
+    progress.finish();
+    let ended = ended.map_err(|message| {
+        if io_failed {
+            return io_failure(&job.dir, message, checkpointed());
+        }
+        if let Some(dir) = &claim.created {
+            let _ = fs::remove_dir_all(dir);
+        }
+        CliError::failure(message)
+    })?;
+    match ended {
+        Ended::Interrupted { .. } => Err(interrupted(&job, sim.as_ref(), &signals)),
+        Ended::Finished { .. } => finish(&args, &job, sim.as_ref(), wall, run_id),
+    }
+}
+
+/// The error of a run stopped by a signal: where it stopped and how to go
+/// on (exit code 128 + the signal's number).
+fn interrupted(job: &Job, sim: &dyn Simulation, signals: &Signals) -> CliError {
+    let periods = sim.time() / job.scenario.period();
+    CliError {
+        code: signals.exit_code(),
+        message: format!(
+            "stopped by {} at step {} ({periods:.4} periods); {} holds its checkpoint: continue with {} run --resume {}",
+            signals.name(),
+            sim.steps(),
+            job.dir.display(),
+            invocation(),
+            job.dir.display()
+        ),
+    }
+}
+
+/// Writes `summary.json` of a finished run (`wall`: seconds of stepping
+/// over the whole run, resumed parts included) and prints the closing report.
+fn finish(
+    args: &RunArgs,
+    job: &Job,
+    sim: &dyn Simulation,
+    wall: f64,
+    run_id: String,
+) -> Result<(), CliError> {
+    let s = &job.scenario;
+    let sums = read_timeseries(&job.dir.join(output::TIMESERIES), s.average_from())
+        .map_err(CliError::failure)?;
+    let summary = summary(s, &job.origin, sim, &sums, wall, run_id)?;
+    let json = serde_json::to_string_pretty(&summary)
+        .map_err(|e| CliError::failure(format!("cannot encode the summary: {e}")))?;
+    let path = job.dir.join(output::SUMMARY);
+    atomic::write(&path, format!("{json}\n").as_bytes()).map_err(|e| {
+        io_failure(
+            &job.dir,
+            format!("cannot write {}: {e}", path.display()),
+            true,
+        )
+    })?;
+    let longer = longer_command(&job.dir, 10.0 * s.run.periods);
+    let dumped = job.dir.join(swirl_host::run::dump::TRAJECTORY).is_file();
+    if args.json {
+        print(&json_report(&summary, &job.dir, dumped, &longer)?)
+    } else if args.quiet {
+        Ok(())
+    } else {
+        print(&closing_report(&summary, s, &job.dir, dumped, &longer))
+    }
+}

@@ -1,0 +1,10 @@
+//! `swirl sweep`: a scenario run over a grid of parameter values and
+//! seeds ([`grid`]), every run reduced to time means and drifts
+//! ([`runs`]), tidy and aggregated tables ([`tables`]), default plots
+//! ([`plots`]), and shards for clusters that `swirl merge` combines into
+//! the same bytes (`crate::shard`). See `docs/sweep.md`.
+
+pub mod grid;
+pub mod plots;
+pub mod runs;
+pub mod tables;

@@ -1,0 +1,326 @@
+//! Jobs of a reproduction: one seeded run of a preset with overrides each,
+//! sampled into a table through the run driver's hooks; run in parallel
+//! ([`swirl_host::run::pool`]).
+//!
+//! A job's seed is `base_seed + index` (its index in the figure's job
+//! list), so any job re-runs alone: `swirl reproduce FIG --only-job I`, or
+//! the `swirl run` command listed for it in `jobs.csv` (same scenario, same
+//! seed, same trajectory; `swirl run` records fewer columns).
+
+use crate::JobKey;
+use crate::PaperError;
+use serde::{Deserialize, Serialize};
+use std::fs::File;
+use std::io::{BufWriter, Write};
+use std::path::Path;
+use std::sync::atomic::AtomicBool;
+use std::time::Instant;
+use swirl_host::run::dump::{dump_steps, write_state};
+use swirl_host::run::{Hooks, Plan, Sample, Schedule, Simulation, build, drive, pool};
+use swirl_host::scenario::{Override, Scenario};
+
+/// The fixed columns of every job's table (then `dist_k` per intruder and
+/// `x_i, y_i` per tracked bead). Radial velocities, over background
+/// beads: `v_r` signed and `v_r_abs`, `v_r_rms` about the plate centre;
+/// `v_cm_r` the CM's own radial velocity about the plate centre (signed);
+/// `v_rel_abs` the mean over beads of `|(r - r_cm) . (v - v_cm)| / |r - r_cm|`,
+/// the radial speed relative to the CM (zero for a rigid cluster).
+pub const COLUMNS: [&str; 12] = [
+    "t",
+    "cm_x",
+    "cm_y",
+    "r_cm",
+    "theta_deg",
+    "w_s",
+    "e_cm",
+    "v_r",
+    "v_r_abs",
+    "v_r_rms",
+    "v_cm_r",
+    "v_rel_abs",
+];
+
+/// One run to do.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Job {
+    /// Which section's run it is, and which point of it.
+    pub key: JobKey,
+    /// Index in the group's job list.
+    pub index: usize,
+    /// Preset the scenario starts from.
+    pub preset: String,
+    /// Overrides applied to it, in order.
+    pub sets: Vec<Override>,
+    /// Placement seed.
+    pub seed: u64,
+    /// Run length in drive periods.
+    pub periods: f64,
+    /// Sampling interval in drive periods.
+    pub sample_every: f64,
+    /// Bead indices whose plate-frame positions are recorded.
+    pub tracked: Vec<usize>,
+}
+
+impl Job {
+    /// The job group (`fig45`, `omega`, ...): `jobs.csv`, dump file names.
+    pub fn group(&self) -> &'static str {
+        self.key.group().name()
+    }
+
+    /// What the job is, for people (e.g. `A=1.5 N=100 run 0`).
+    pub fn label(&self) -> String {
+        self.key.to_string()
+    }
+
+    /// The scenario of the job (preset, overrides, run settings, seed).
+    pub fn scenario(&self) -> Result<Scenario, PaperError> {
+        let base = Scenario::preset(&self.preset)
+            .ok_or_else(|| PaperError::UnknownPreset(self.preset.clone()))?;
+        let mut table = base.to_table();
+        let run = [
+            Override::float("periods", self.periods),
+            Override::float("sample_every", self.sample_every),
+            Override::int("seed", self.seed as i64),
+        ];
+        let invalid = |source| PaperError::Scenario {
+            label: self.label(),
+            source,
+        };
+        for s in self.sets.iter().chain(&run) {
+            s.apply(&mut table).map_err(invalid)?;
+        }
+        Scenario::from_table(table).map_err(invalid)
+    }
+
+    /// The `swirl run` command of the same scenario and seed.
+    pub fn command(&self) -> String {
+        let mut c = format!("swirl run --preset {}", self.preset);
+        for s in &self.sets {
+            c += &format!(" --set {s}");
+        }
+        c + &format!(
+            " --periods {} --sample-every {} --seed {}",
+            self.periods, self.sample_every, self.seed
+        )
+    }
+
+    /// Steps of the run.
+    pub fn steps(&self) -> Result<u64, PaperError> {
+        let s = self.scenario()?;
+        let dt = s
+            .resolved()
+            .map_err(|source| PaperError::Scenario {
+                label: self.label(),
+                source,
+            })?
+            .dt;
+        Ok(Plan::new(&s, dt).total_steps)
+    }
+}
+
+/// A job's recorded table.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct JobResult {
+    /// The job.
+    pub job: Job,
+    /// Column names.
+    pub columns: Vec<String>,
+    /// One row per sample.
+    pub rows: Vec<Vec<f64>>,
+    /// Step error, if the run stopped early (rows up to then are kept).
+    pub failed: Option<String>,
+    /// Wall time of the run (s).
+    pub wall_s: f64,
+    /// Beads times steps run.
+    pub bead_steps: f64,
+}
+
+impl JobResult {
+    /// A completed run made of given rows, for the analyses' tests.
+    #[cfg(test)]
+    pub fn synthetic(job: Job, columns: Vec<String>, rows: Vec<Vec<f64>>) -> Self {
+        JobResult {
+            job,
+            columns,
+            rows,
+            failed: None,
+            wall_s: 0.0,
+            bead_steps: 0.0,
+        }
+    }
+
+    /// Column `name`, if present.
+    pub fn column(&self, name: &str) -> Option<Vec<f64>> {
+        let c = self.columns.iter().position(|n| n == name)?;
+        Some(self.rows.iter().filter_map(|r| r.get(c).copied()).collect())
+    }
+
+    /// Column `name`, or an empty vector.
+    pub fn column_or_empty(&self, name: &str) -> Vec<f64> {
+        self.column(name).unwrap_or_default()
+    }
+}
+
+/// A job's row of `sim` at sample `s`.
+fn row(sim: &dyn Simulation, s: &Sample, tracked: &[usize]) -> Vec<f64> {
+    let o = &s.obs;
+    let (c, vc) = (o.cm, o.cm_velocity);
+    let (mut n, mut abs, mut sq, mut rel) = (0.0, 0.0, 0.0, 0.0);
+    for b in (0..sim.len()).filter_map(|i| sim.bead(i)) {
+        if b.intruder {
+            continue;
+        }
+        let [x, y] = b.position;
+        let r = x.hypot(y);
+        if r > 0.0 {
+            let vr = (x * b.velocity[0] + y * b.velocity[1]) / r;
+            abs += vr.abs();
+            sq += vr * vr;
+        }
+        let (dx, dy) = (x - c[0], y - c[1]);
+        let dr = dx.hypot(dy);
+        if dr > 0.0 {
+            rel += (dx * (b.velocity[0] - vc[0]) + dy * (b.velocity[1] - vc[1])).abs() / dr;
+        }
+        n += 1.0;
+    }
+    let n: f64 = if n > 0.0 { n } else { 1.0 };
+    let v_cm_r = if o.r_cm > 0.0 {
+        (c[0] * vc[0] + c[1] * vc[1]) / o.r_cm
+    } else {
+        0.0
+    };
+    let mut v = swirl_host::run::output::observable_row(o).to_vec();
+    v.extend([abs / n, (sq / n).sqrt(), v_cm_r, rel / n]);
+    v.extend_from_slice(&s.intruders);
+    for &i in tracked {
+        let p = sim.bead(i).map_or([0.0, 0.0], |b| b.position);
+        v.extend(p);
+    }
+    v
+}
+
+/// The driver's hooks of a job: a row per sample, a frame per dump
+/// interval, progress as step increments.
+struct Table<'a> {
+    tracked: &'a [usize],
+    rows: Vec<Vec<f64>>,
+    xyz: Option<(BufWriter<File>, &'a Path)>,
+    /// The dump's write error: the command's failure, not the job's.
+    dump_error: Option<String>,
+    tick: &'a (dyn Fn(u64) + Sync),
+    done: u64,
+}
+
+impl Hooks for Table<'_> {
+    fn sample(&mut self, sim: &dyn Simulation, sample: Sample) -> Result<(), String> {
+        self.rows.push(row(sim, &sample, self.tracked));
+        Ok(())
+    }
+    fn frame(&mut self, sim: &dyn Simulation) -> Result<(), String> {
+        let Some((out, path)) = &mut self.xyz else {
+            return Ok(());
+        };
+        write_state(out, sim).map_err(|e| {
+            let message = format!("cannot write {}: {e}", path.display());
+            self.dump_error = Some(message.clone());
+            message
+        })
+    }
+    fn progress(&mut self, done: u64) {
+        (self.tick)(done - self.done);
+        self.done = done;
+    }
+}
+
+/// Runs one job; `dump` is `(every periods, file)` for an XYZ dump.
+pub fn run_job(
+    job: &Job,
+    dump: Option<(f64, &Path)>,
+    tick: &(dyn Fn(u64) + Sync),
+) -> Result<JobResult, PaperError> {
+    let scenario = job.scenario()?;
+    let mut world = build(&scenario, job.seed, scenario.run.scalar)
+        .map_err(|e| PaperError::Run(e.to_string()))?;
+    let dt = world.resolved().dt;
+    let plan = Plan::new(&scenario, dt);
+    let mut columns: Vec<String> = COLUMNS.iter().map(|s| (*s).to_owned()).collect();
+    columns.extend((0..scenario.intruders.len()).map(|k| format!("dist_{k}")));
+    for i in &job.tracked {
+        columns.push(format!("x_{i}"));
+        columns.push(format!("y_{i}"));
+    }
+    let xyz = dump
+        .map(|(_, path)| {
+            File::create(path)
+                .map(|f| (BufWriter::new(f), path))
+                .map_err(|e| PaperError::Run(format!("{}: {e}", path.display())))
+        })
+        .transpose()?;
+    let schedule = Schedule {
+        dump_every: dump.map(|(every, _)| dump_steps(every, scenario.period(), dt)),
+        ..Schedule::default()
+    };
+    let mut table = Table {
+        tracked: &job.tracked,
+        rows: Vec::new(),
+        xyz,
+        dump_error: None,
+        tick,
+        done: 0,
+    };
+    let start = Instant::now();
+    let outcome = drive(
+        world.as_mut(),
+        &plan,
+        schedule,
+        &AtomicBool::new(false),
+        &mut table,
+    );
+    if let Some(e) = table.dump_error {
+        return Err(PaperError::Run(e));
+    }
+    if let Some((out, path)) = &mut table.xyz {
+        out.flush()
+            .map_err(|e| PaperError::Run(format!("cannot write {}: {e}", path.display())))?;
+    }
+    let failed = outcome.err();
+    if failed.is_some() {
+        tick(plan.total_steps.saturating_sub(table.done));
+    }
+    Ok(JobResult {
+        job: job.clone(),
+        columns,
+        rows: table.rows,
+        failed,
+        wall_s: start.elapsed().as_secs_f64(),
+        bead_steps: world.steps() as f64 * world.len() as f64,
+    })
+}
+
+/// Runs `jobs` in parallel on `threads` threads (0: rayon's default) with
+/// one progress bar over all their steps; results in the order of `jobs`.
+/// `dump_dir` with `dump_every` writes `DIR/<group>-<index>.xyz` per job.
+pub fn run_all(
+    jobs: &[Job],
+    threads: usize,
+    progress: bool,
+    dump: Option<(f64, &Path)>,
+) -> Result<Vec<JobResult>, PaperError> {
+    let mut sizes = Vec::with_capacity(jobs.len());
+    for j in jobs {
+        let steps = j.steps()?;
+        let beads = j.scenario()?.total_beads() as u64;
+        sizes.push(pool::Size {
+            steps,
+            cost: steps.saturating_mul(beads),
+        });
+    }
+    pool::run_all(&sizes, threads, progress, |i, tick| {
+        let j = &jobs[i];
+        let path =
+            dump.map(|(every, dir)| (every, dir.join(format!("{}-{:04}.xyz", j.group(), j.index))));
+        run_job(j, path.as_ref().map(|(e, p)| (*e, p.as_path())), tick).map_err(|e| e.to_string())
+    })
+    .map_err(PaperError::Run)
+}
