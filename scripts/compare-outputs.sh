@@ -14,7 +14,11 @@
 # included. Timing is the only thing allowed to differ, and only these
 # fields are blanked before the comparison:
 #
-#   run/summary.json         "wall_time_s", "ns_per_bead_step"
+#   run/summary.json         "wall_time_s", "ns_per_bead_step", "run_id"
+#                            (the run id is drawn from the clock)
+#   run/checkpoint.bin       left out: it holds the run id and the
+#                            stepping time (the run's kernel state is the
+#                            same as timeseries.csv shows)
 #   reproduce/summary.json   "run_time_s", "wall_s"
 #   reproduce/jobs.csv       the wall_s column
 #   reproduce/report.md      the run-time line ("... s summed run time
@@ -27,7 +31,7 @@
 # default 2; the outputs do not depend on it).
 set -euo pipefail
 
-[ $# -ge 2 ] || { sed -n '2,27p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
+[ $# -ge 2 ] || { awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; exit 2; }
 old=$1 new=$2
 shift 2
 sections=("${@:-all}")
@@ -64,7 +68,8 @@ outputs() {
     "$bin" reproduce "$s" --quick --seed 1 --jobs "$jobs" --out "$out/reproduce-$s" --quiet >/dev/null
   done
   # Timing fields (listed above), blanked.
-  sed -i -E 's/("(wall_time_s|ns_per_bead_step)": )[^,}]*/\1T/' "$out/run/summary.json"
+  sed -i -E 's/("(wall_time_s|ns_per_bead_step|run_id)": )[^,}]*/\1T/' "$out/run/summary.json"
+  rm -f "$out/run/checkpoint.bin"
   for d in "$out"/reproduce-*; do
     sed -i -E 's/("(run_time_s|wall_s)": )[^,}]*/\1T/' "$d/summary.json"
     python3 - "$d/jobs.csv" <<'PY'
