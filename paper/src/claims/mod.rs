@@ -219,7 +219,7 @@ mod tests {
         assert_eq!(same.bracket, bottom::Bracket::Above(3.0));
         assert_eq!(same.runs, 3);
         assert!(same.unlocked.is_empty(), "{:?}", same.unlocked);
-        bottom::render(&same, &QUICK, &dir).unwrap();
+        bottom::render::render(&same, &QUICK, &dir).unwrap();
         for f in [
             "bottom.csv",
             "repro-bottom-drift.svg",

@@ -2,7 +2,7 @@
 //! the sign changes of `w_s` ([`super::crossing`]) and our own `c1`, `c2`.
 
 use super::crossing::{Direction, measured_down, model_crossings, n_full, threshold};
-use super::{AMPLITUDES, PAPER_C, Point, critical, points, setup, theta_eq4, w_s_model};
+use super::{AMPLITUDES, PAPER_C, Point, critical, curve, points, setup, theta_eq4, w_s_model};
 use crate::PaperError;
 use crate::Sizes;
 use crate::ensemble::JobResult;
@@ -39,14 +39,6 @@ fn fit_c(fit: &[&Point], d: f64, r: f64, w: f64, measured: bool) -> Option<Nonli
             out.push(w_s_model(p.n as f64, d, r, w, th, (c[0], c[1])) - p.w_s.0);
         }
     })
-}
-
-/// The curve of `f(N)` over `(0, nmax]` where it is defined.
-fn curve(nmax: f64, f: impl Fn(f64) -> Option<f64>) -> Vec<(f64, f64)> {
-    (1..=200)
-        .map(|i| nmax * f64::from(i) / 200.0)
-        .filter_map(|n| Some((n, f(n)?)))
-        .collect()
 }
 
 /// The analysis: `fig5.csv`, two charts and the markdown section.

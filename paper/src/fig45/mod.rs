@@ -269,3 +269,11 @@ fn setup(results: &[JobResult]) -> Result<(f64, f64, f64, f64), PaperError> {
         s.frequency.omega(),
     ))
 }
+
+/// The curve of `f(N)` over `(0, nmax]` where it is defined.
+pub(super) fn curve(nmax: f64, f: impl Fn(f64) -> Option<f64>) -> Vec<(f64, f64)> {
+    (1..=200)
+        .map(|i| nmax * f64::from(i) / 200.0)
+        .filter_map(|n| Some((n, f(n)?)))
+        .collect()
+}

@@ -6,10 +6,14 @@
 //! carry only the decimals the tick spacing needs; a positive quantity's
 //! error bars stop at zero.
 
+mod legend;
+mod png;
+
+use legend::{LEGEND_WIDTH, legend_entry};
+
 use plotters::prelude::*;
+pub use png::png;
 use std::path::{Path, PathBuf};
-#[cfg(feature = "png")]
-use std::sync::{Arc, OnceLock};
 
 /// Why a chart could not be made.
 #[derive(Debug, thiserror::Error)]
@@ -350,41 +354,6 @@ impl Chart {
     }
 }
 
-/// Width of the legend panel right of the plot (pixels).
-const LEGEND_WIDTH: u32 = 250;
-/// Height of one legend entry (pixels).
-const LEGEND_ROW: i32 = 18;
-
-/// Legend entry `k` in the panel: a sample of the style and the name.
-fn legend_entry(
-    panel: &DrawingArea<SVGBackend<'_>, plotters::coord::Shift>,
-    k: usize,
-    name: &str,
-    style: Style,
-    colour: RGBAColor,
-) -> Result<(), Box<dyn std::error::Error>> {
-    let y = 40 + LEGEND_ROW * k as i32;
-    match style {
-        Style::Markers(r) => panel.draw(&Circle::new((14, y), r, colour.filled()))?,
-        Style::Line(w) => {
-            panel.draw(&PathElement::new([(4, y), (26, y)], colour.stroke_width(w)))?
-        }
-        Style::Dashed => {
-            panel.draw(&PathElement::new([(4, y), (11, y)], colour.stroke_width(2)))?;
-            panel.draw(&PathElement::new(
-                [(16, y), (26, y)],
-                colour.stroke_width(2),
-            ))?;
-        }
-    }
-    panel.draw(&Text::new(
-        name.to_owned(),
-        (32, y - 7),
-        ("sans-serif", 13).into_font(),
-    ))?;
-    Ok(())
-}
-
 /// Tick labels for an axis spanning `lo..hi`: as many decimals as a tenth
 /// of the span needs, no more (`20`, not `20.0`; `0.25`, not
 /// `0.2500`), trailing zeros removed.
@@ -400,52 +369,6 @@ pub fn tick_format(lo: f64, hi: f64) -> impl Fn(f64) -> String {
         };
         if t == "-0" { "0".to_owned() } else { t }
     }
-}
-
-/// The system fonts, loaded once; `None` if there are none.
-#[cfg(feature = "png")]
-fn fonts() -> Option<Arc<resvg::usvg::fontdb::Database>> {
-    static DB: OnceLock<Option<Arc<resvg::usvg::fontdb::Database>>> = OnceLock::new();
-    DB.get_or_init(|| {
-        let mut db = resvg::usvg::fontdb::Database::new();
-        db.load_system_fonts();
-        let family = db
-            .faces()
-            .flat_map(|f| f.families.iter().map(|(n, _)| n.clone()))
-            .find(|n| n == "DejaVu Sans" || n == "Liberation Sans" || n == "Arial")
-            .or_else(|| {
-                db.faces()
-                    .next()
-                    .and_then(|f| f.families.first().map(|(n, _)| n.clone()))
-            })?;
-        db.set_sans_serif_family(family);
-        Some(Arc::new(db))
-    })
-    .clone()
-}
-
-/// Rasterises SVG text to PNG bytes; `None` without fonts or on failure.
-#[cfg(feature = "png")]
-pub fn png(svg: &str) -> Option<Vec<u8>> {
-    let opt = resvg::usvg::Options {
-        fontdb: fonts()?,
-        ..resvg::usvg::Options::default()
-    };
-    let tree = resvg::usvg::Tree::from_str(svg, &opt).ok()?;
-    let size = tree.size().to_int_size();
-    let mut pixmap = resvg::tiny_skia::Pixmap::new(size.width(), size.height())?;
-    resvg::render(
-        &tree,
-        resvg::tiny_skia::Transform::default(),
-        &mut pixmap.as_mut(),
-    );
-    pixmap.encode_png().ok()
-}
-
-/// Without the `png` feature there is no rasteriser: never PNG bytes.
-#[cfg(not(feature = "png"))]
-pub fn png(_svg: &str) -> Option<Vec<u8>> {
-    None
 }
 
 /// A circle of radius `r` about the origin as a closed line (plate rim).
