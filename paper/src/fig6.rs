@@ -16,9 +16,10 @@ use std::fmt::Write as _;
 use std::path::Path;
 use swirl_host::chart::{Chart, Series, Style, colour};
 use swirl_host::scenario::Override;
+use swirl_kernel::scenes;
 
-const D: f64 = 0.3;
-const R: f64 = 6.9;
+const D: f64 = scenes::BEAD_RADIUS;
+const R: f64 = scenes::FIG1_PLATE.plate_radius;
 
 /// The p values: 8 below 1 and 8 above (full), 2 and 2 (quick).
 pub fn p_values(sizes: &Sizes) -> Vec<f64> {
@@ -109,7 +110,7 @@ pub fn jobs(sizes: &Sizes, seed: u64) -> Vec<Job> {
                 }),
                 index,
                 preset: "fig1".into(),
-                sets: set_up(dd * D, mm * 0.39),
+                sets: set_up(dd * D, mm * scenes::BEAD_MASS),
                 seed: seed + index as u64,
                 periods,
                 sample_every: 0.1,

@@ -21,8 +21,9 @@ use std::fmt::Write as _;
 use std::path::Path;
 use swirl_host::chart::{Chart, Series, Style, colour};
 use swirl_host::scenario::Override;
+use swirl_kernel::scenes;
 
-const D: f64 = 0.3;
+const D: f64 = scenes::BEAD_RADIUS;
 /// Inward intruder: D = 2 d, M = 6 m, p = 3/7.
 pub const INWARD: (f64, f64) = (2.0, 6.0);
 
@@ -78,7 +79,7 @@ pub fn jobs(sizes: &Sizes, seed: u64) -> Vec<Job> {
                 let radius = INWARD.0 * D;
                 vec![
                     Override::float("intruder[0].D", radius),
-                    Override::float("intruder[0].M", INWARD.1 * 0.39),
+                    Override::float("intruder[0].M", INWARD.1 * scenes::BEAD_MASS),
                     Override::float("intruder[0].r0", r - radius - 0.1 * D),
                 ]
             };

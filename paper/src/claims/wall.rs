@@ -21,10 +21,11 @@ use std::path::Path;
 use swirl_host::chart::{Chart, Series, Style, colour};
 use swirl_host::scenario::Override;
 use swirl_host::stats::welch;
+use swirl_kernel::scenes;
 
 /// Background bead radius and mass of the Fig. 1 preset (cm, g).
-const D: f64 = 0.3;
-const M: f64 = 0.39;
+const D: f64 = scenes::BEAD_RADIUS;
+const M: f64 = scenes::BEAD_MASS;
 
 /// One intruder: what it is, radius and mass (cm, g).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -59,8 +60,8 @@ pub fn intruders(sizes: &Sizes) -> Vec<Intruder> {
     let all = [
         Intruder {
             name: "Fig. 1 steel",
-            radius: 0.67,
-            mass: 10.04,
+            radius: scenes::STEEL.radius,
+            mass: scenes::STEEL.mass,
         },
         // M/m = (1 + D/d) / p - 1 for p = 0.2 (D = 1.5 d) and 1.9 (2.5 d).
         Intruder::of("D = 1.5 d, p = 0.2", 1.5, 2.5 / 0.2 - 1.0),

@@ -22,10 +22,11 @@ use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::path::Path;
 use swirl_host::scenario::Override;
+use swirl_kernel::scenes;
 
-const D: f64 = 0.3;
-const M: f64 = 0.39;
-const R: f64 = 6.9;
+const D: f64 = scenes::BEAD_RADIUS;
+const M: f64 = scenes::BEAD_MASS;
+const R: f64 = scenes::FIG1_PLATE.plate_radius;
 
 /// One controlled case.
 #[derive(Clone, Copy, Debug, PartialEq)]

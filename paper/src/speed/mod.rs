@@ -28,9 +28,10 @@ use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::path::Path;
 use swirl_host::scenario::Override;
+use swirl_kernel::scenes;
 
-const D: f64 = 0.3;
-const M: f64 = 0.39;
+const D: f64 = scenes::BEAD_RADIUS;
+const M: f64 = scenes::BEAD_MASS;
 /// Intruder radius over bead radius, the same for every `p`.
 pub const SIZE: f64 = 2.0;
 

@@ -23,11 +23,12 @@ use std::fmt;
 use std::path::Path;
 use swirl_host::scenario::Override;
 use swirl_host::stats::welch;
+use swirl_kernel::scenes;
 
 /// Background beads of the swirl runs.
 pub const SWIRL_N: usize = 100;
 /// The steel intruder of Fig. 1 (cm, g): p = 0.12, inward.
-const STEEL: (f64, f64) = (0.67, 10.04);
+const STEEL: (f64, f64) = (scenes::STEEL.radius, scenes::STEEL.mass);
 
 /// The bottom drag values (1/s), 0 first; the drive is 7.54 1/s.
 pub fn mu_values(sizes: &Sizes) -> Vec<f64> {
