@@ -10,6 +10,7 @@ use super::fit::line;
 use super::report::{interval, pm, table, write_csv};
 use super::{JobKey, Sizes};
 use crate::PaperError;
+use crate::claims::Verdict;
 use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::fmt::Write as _;
@@ -121,12 +122,35 @@ pub fn jobs(sizes: &Sizes, seed: u64) -> Vec<Job> {
     v
 }
 
-/// Drift velocities per p, the plot, the section.
-pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<String, PaperError> {
-    let mut rows = Vec::new();
-    let mut cells = Vec::new();
-    let mut pts = Vec::new();
-    let (mut agree, mut disagree, mut undecided) = (0, 0, 0);
+/// One p's ensemble.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Point {
+    /// `p`.
+    pub p: f64,
+    /// `D/d`.
+    pub size_ratio: f64,
+    /// `M/m`.
+    pub mass_ratio: f64,
+    /// Runs with a drift.
+    pub runs: usize,
+    /// Drift (cm/s): ensemble mean and 95 % half-width.
+    pub drift: (f64, f64),
+    /// Its sign against the paper's `sign(p - 1)`.
+    pub verdict: Verdict,
+}
+
+/// The measurements of Fig. 6, as numbers.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Analysis {
+    /// Per p with runs.
+    pub points: Vec<Point>,
+    /// Drive periods per run.
+    pub periods: f64,
+}
+
+/// Drift velocities per p and their verdicts.
+pub fn analyse(results: &[JobResult], sizes: &Sizes) -> Result<Analysis, PaperError> {
+    let mut points = Vec::new();
     for (k, p) in p_values(sizes).into_iter().enumerate() {
         let runs: Vec<&JobResult> = results
             .iter()
@@ -145,31 +169,65 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
         } else {
             m.signum()
         };
-        let expected = (p - 1.0).signum();
         let verdict = if found == 0.0 {
-            undecided += 1;
-            "CI contains 0"
-        } else if found == expected {
-            agree += 1;
-            "agrees"
+            Verdict::Undecided
+        } else if found == (p - 1.0).signum() {
+            Verdict::Agrees
         } else {
-            disagree += 1;
-            "disagrees"
+            Verdict::Disagrees
         };
-        let (dd, mm) = ratios(k, p);
-        rows.push(vec![p, dd, mm, slopes.len() as f64, m, h]);
+        let (size_ratio, mass_ratio) = ratios(k, p);
+        points.push(Point {
+            p,
+            size_ratio,
+            mass_ratio,
+            runs: slopes.len(),
+            drift: (m, h),
+            verdict,
+        });
+    }
+    Ok(Analysis {
+        points,
+        periods: results.first().map_or(0.0, |r| r.job.periods),
+    })
+}
+
+/// Fig. 6's files (`fig6.csv`, the chart) and its section.
+pub fn report(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<String, PaperError> {
+    render(&analyse(results, sizes)?, sizes, dir)
+}
+
+/// Writes `fig6.csv` and the chart into `dir`; returns the section.
+pub fn render(a: &Analysis, sizes: &Sizes, dir: &Path) -> Result<String, PaperError> {
+    let mut rows = Vec::new();
+    let mut cells = Vec::new();
+    let mut pts = Vec::new();
+    let count = |v: Verdict| a.points.iter().filter(|q| q.verdict == v).count();
+    let (agree, disagree, undecided) = (
+        count(Verdict::Agrees),
+        count(Verdict::Disagrees),
+        count(Verdict::Undecided),
+    );
+    for q in &a.points {
+        let (p, dd, mm, (m, h)) = (q.p, q.size_ratio, q.mass_ratio, q.drift);
+        rows.push(vec![p, dd, mm, q.runs as f64, m, h]);
         cells.push(vec![
             format!("{p}"),
             format!("{dd}"),
             format!("{mm:.3}"),
-            slopes.len().to_string(),
+            q.runs.to_string(),
             pm(m, h),
-            if expected < 0.0 {
+            if p < 1.0 {
                 "inward".into()
             } else {
                 "outward".into()
             },
-            verdict.to_owned(),
+            match q.verdict {
+                Verdict::Undecided => "CI contains 0",
+                Verdict::Agrees => "agrees",
+                Verdict::Disagrees => "disagrees",
+            }
+            .to_owned(),
         ]);
         pts.push((p, m, h));
     }
@@ -206,7 +264,7 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
         .with_errors(pts.iter().map(|p| p.2).collect()),
     );
     c.save(dir, "repro-fig6")?;
-    let periods = results.first().map_or(0.0, |r| r.job.periods);
+    let periods = a.periods;
     let mut md = String::from("## Fig. 6: migration direction against p\n\n");
     let _ = writeln!(
         md,
@@ -224,4 +282,60 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
         agree + disagree + undecided
     );
     Ok(md)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Runs whose distance to the CM is `3 + v(p) t` (cm) with a small
+    /// per-run scatter of the speed.
+    fn runs(sizes: &Sizes, v: impl Fn(f64) -> f64) -> Vec<JobResult> {
+        jobs(sizes, 1)
+            .into_iter()
+            .map(|job| {
+                let JobKey::Fig6(key) = job.key else {
+                    panic!("not a Fig. 6 job: {}", job.label());
+                };
+                let speed = v(key.p) * (1.0 + 0.05 * key.run as f64);
+                let rows = (0..=40)
+                    .map(|i| {
+                        let t = 0.1 * f64::from(i);
+                        vec![t, 3.0 + speed * t]
+                    })
+                    .collect();
+                JobResult::synthetic(job, vec!["t".into(), "dist_0".into()], rows)
+            })
+            .collect()
+    }
+
+    #[test]
+    fn the_direction_verdict_follows_the_sign_of_the_drift() {
+        let sizes = Sizes {
+            quick: true,
+            runs: Some(3),
+            periods: None,
+        };
+        let paper = analyse(&runs(&sizes, |p| 0.1 * (p - 1.0).signum()), &sizes).unwrap();
+        assert_eq!(paper.points.len(), 4);
+        for q in &paper.points {
+            assert_eq!(q.verdict, Verdict::Agrees, "p = {}", q.p);
+            // 0.1 cm/s times the mean of 1, 1.05, 1.1.
+            assert!((q.drift.0.abs() - 0.105).abs() < 1e-9, "{:?}", q.drift);
+        }
+        let reversed = analyse(&runs(&sizes, |p| -0.1 * (p - 1.0).signum()), &sizes).unwrap();
+        assert!(
+            reversed
+                .points
+                .iter()
+                .all(|q| q.verdict == Verdict::Disagrees)
+        );
+        let still = analyse(&runs(&sizes, |_| 0.0), &sizes).unwrap();
+        assert!(still.points.iter().all(|q| q.verdict == Verdict::Undecided));
+        let dir = tempfile::tempdir().unwrap();
+        render(&paper, &sizes, dir.path()).unwrap();
+        assert!(
+            dir.path().join("fig6.csv").is_file() && dir.path().join("repro-fig6.svg").is_file()
+        );
+    }
 }

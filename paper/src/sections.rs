@@ -174,7 +174,7 @@ pub const SECTIONS: [Section; 11] = [
     Section {
         name: "fig6",
         group: Group::Fig6,
-        report: fig6::analyse,
+        report: fig6::report,
     },
     Section {
         name: "fig7",
