@@ -19,15 +19,18 @@ const TEMPLATE: &str = include_str!("../lammps/swirl.in");
 
 /// How LAMMPS applies the drive's body force (both give the same
 /// trajectory to round-off).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, clap::ValueEnum)]
 pub enum Drive {
-    /// `fix addforce` with equal-style variables (the default).
+    /// `fix addforce` with equal-style variables.
     Addforce,
     /// `fix gravity` along a variable unit vector (cheaper in LAMMPS).
     Gravity,
 }
 
 impl Drive {
+    /// Both decks, in run order.
+    pub const ALL: [Drive; 2] = [Drive::Addforce, Drive::Gravity];
+
     /// File name and text of the included drive file.
     fn file(self) -> (&'static str, &'static str) {
         match self {
@@ -185,8 +188,12 @@ pub struct Job<'a> {
 impl Job<'_> {
     /// Path of the final-state dump the job writes.
     pub fn dump_path(&self) -> PathBuf {
-        self.dir
-            .join(format!("{}.{}.lammps.dump", self.case.name, self.tag))
+        self.dir.join(format!(
+            "{}.{}.lammps-{}.dump",
+            self.case.name,
+            self.tag,
+            self.drive.fix()
+        ))
     }
 
     /// Runs `lmp` on core 0 and parses its output. The data file must exist.

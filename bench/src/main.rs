@@ -17,8 +17,10 @@ mod harness;
 mod lammps;
 mod memory;
 mod pin;
+mod precision;
 mod sample;
 mod scaling;
+mod stepper;
 mod table;
 mod worker;
 
@@ -59,10 +61,11 @@ struct Cli {
     /// Seed of the bead placement (`World::place`, `Pcg64Mcg`).
     #[arg(long, default_value_t = 1)]
     seed: u64,
-    /// How LAMMPS applies the drive: `addforce` (the default) or
-    /// `gravity` (same force, cheaper in LAMMPS).
-    #[arg(long, value_enum, default_value_t = lammps::Drive::Addforce)]
-    lammps_drive: lammps::Drive,
+    /// Which LAMMPS drive decks to run: `fastest` (the default: both
+    /// `addforce` and `gravity`, each checked and timed, the ratios taken
+    /// against the cheaper that passes the check), `addforce` or `gravity`.
+    #[arg(long, value_enum, default_value_t = Decks::Fastest)]
+    lammps_drive: Decks,
     /// Steps of the trajectory check (untimed; from the placed beads with
     /// random velocities up to the plate speed A w).
     #[arg(long, default_value_t = 2_000)]
@@ -87,9 +90,35 @@ struct Cli {
     /// Also write the markdown to this file (written only when all is done).
     #[arg(long)]
     markdown: Option<PathBuf>,
+    /// Also write the comparison's numbers as `bench-speed.csv` and
+    /// `bench-ratios.csv` into this directory (the docs quote
+    /// `docs/data/`), when all is done.
+    #[arg(long)]
+    data: Option<PathBuf>,
     /// Keep the scratch directory (LAMMPS input, data file, end-state dumps).
     #[arg(long)]
     keep_scratch: bool,
+}
+
+/// The LAMMPS drive decks of `--lammps-drive`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum Decks {
+    /// Both decks; the headline uses the cheaper one that passes the check.
+    Fastest,
+    /// `fix addforce` only.
+    Addforce,
+    /// `fix gravity` only.
+    Gravity,
+}
+
+impl Decks {
+    fn drives(self) -> &'static [lammps::Drive] {
+        match self {
+            Decks::Fastest => &lammps::Drive::ALL,
+            Decks::Addforce => &[lammps::Drive::Addforce],
+            Decks::Gravity => &[lammps::Drive::Gravity],
+        }
+    }
 }
 
 #[derive(Debug, Subcommand)]
@@ -219,7 +248,11 @@ fn bench(cli: &Cli) -> Result<(), Failure> {
     } else {
         let _ = std::fs::remove_dir_all(&dir);
     }
-    let (body, same_physics) = result.map_err(|e| Failure(e, 1))?;
+    let Sections {
+        body,
+        same_physics,
+        compared,
+    } = result.map_err(|e| Failure(e, 1))?;
     let text = format!(
         "## swirl-bench\n\nMachine: {machine_at_start} (at start); swirl-kernel {}.\n\n{body}",
         env!("CARGO_PKG_VERSION")
@@ -227,6 +260,10 @@ fn bench(cli: &Cli) -> Result<(), Failure> {
     print!("{text}");
     if let Some(path) = &cli.markdown {
         write_atomically(path, &text).map_err(|e| Failure(format!("markdown: {e}"), 1))?;
+    }
+    if let (Some(dir), Some((lmp, measured))) = (&cli.data, &compared) {
+        let plan = plan(cli, &cases, &scalars, lmp.as_deref());
+        compare::write_data(dir, &plan, measured).map_err(|e| Failure(format!("data: {e}"), 1))?;
     }
     if same_physics {
         Ok(())
@@ -239,15 +276,45 @@ fn bench(cli: &Cli) -> Result<(), Failure> {
     }
 }
 
+/// What [`sections`] made.
+struct Sections {
+    /// Markdown.
+    body: String,
+    /// Whether every LAMMPS deck passed the trajectory check.
+    same_physics: bool,
+    /// `lmp` and the comparison's measurements, if cases ran.
+    compared: Option<(Option<PathBuf>, Vec<compare::Measured>)>,
+}
+
+/// The comparison the options ask for.
+fn plan<'a>(
+    cli: &Cli,
+    cases: &'a [Case],
+    scalars: &'a [Precision],
+    lmp: Option<&'a Path>,
+) -> compare::Plan<'a> {
+    compare::Plan {
+        cases,
+        scalars,
+        runs: cli.runs,
+        steps: cli.steps,
+        check_steps: cli.check_steps,
+        lmp,
+        skin: cli.skin,
+        drives: cli.lammps_drive.drives(),
+    }
+}
+
 /// The markdown sections asked for, and whether the physics check passed.
 fn sections(
     cli: &Cli,
     b: &Bench,
     cases: &[Case],
     scalars: &[Precision],
-) -> Result<(String, bool), String> {
+) -> Result<Sections, String> {
     let mut out = Vec::new();
     let mut same_physics = true;
+    let mut compared = None;
     if !cases.is_empty() {
         let lmp = lammps::find_lmp();
         if lmp.is_none() {
@@ -256,21 +323,10 @@ fn sections(
                  to get the LAMMPS column"
             );
         }
-        let report = compare::run(
-            b,
-            &compare::Plan {
-                cases,
-                scalars,
-                runs: cli.runs,
-                steps: cli.steps,
-                check_steps: cli.check_steps,
-                lmp: lmp.as_deref(),
-                skin: cli.skin,
-                drive: cli.lammps_drive,
-            },
-        )?;
+        let report = compare::run(b, &plan(cli, cases, scalars, lmp.as_deref()))?;
         same_physics = report.same_physics;
         out.push(report.markdown);
+        compared = Some((lmp, report.measured));
     }
     if cli.scaling {
         out.push(scaling::sizes(b, cli.runs, cli.bead_steps)?);
@@ -285,11 +341,15 @@ fn sections(
             memory::table()
         ));
     }
-    Ok((out.join("\n"), same_physics))
+    Ok(Sections {
+        body: out.join("\n"),
+        same_physics,
+        compared,
+    })
 }
 
 /// Writes `text` to a sibling temporary file, then renames it over `path`.
-fn write_atomically(path: &Path, text: &str) -> Result<(), String> {
+pub(crate) fn write_atomically(path: &Path, text: &str) -> Result<(), String> {
     let tmp = path.with_extension("partial");
     std::fs::write(&tmp, text).map_err(|e| format!("cannot write {}: {e}", tmp.display()))?;
     std::fs::rename(&tmp, path).map_err(|e| format!("cannot write {}: {e}", path.display()))

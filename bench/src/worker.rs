@@ -12,78 +12,16 @@
 //! worlds are copies.
 
 use crate::cases::Case;
+pub use crate::precision::Precision;
 use crate::sample::Sample;
+use crate::stepper::{Outcome, Stepper, outcome, start, thread_cpu_seconds};
 use rand_core::SeedableRng;
 use rand_pcg::Pcg64Mcg;
-use std::fs;
 use std::path::PathBuf;
 use std::sync::Barrier;
 use std::thread;
 use std::time::Instant;
-use swirl_kernel::{Bead, Fixed, PairListWorld, Scalar, StepError, World};
-
-/// The kernel's scalar types the harness measures, in the order the
-/// comparison runs them.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, clap::ValueEnum)]
-pub enum Precision {
-    /// `f32`.
-    F32,
-    /// `f64`.
-    F64,
-    /// The kernel's default fixed-point scalar `Fixed` (`Fx<I16F48>`).
-    Fixed,
-    /// `f32` in a `PairListWorld` (room for 4 pairs per bead).
-    F32Pairs,
-    /// `f64` in a `PairListWorld`.
-    F64Pairs,
-    /// `Fixed` in a `PairListWorld`.
-    FixedPairs,
-}
-
-impl Precision {
-    /// Every scalar, in run order.
-    pub const ALL: [Precision; 3] = [Precision::F32, Precision::F64, Precision::Fixed];
-
-    /// The scalar's own name, [`Scalar::NAME`]: `"f32"`, `"f64"`,
-    /// `"I16F48"`.
-    pub fn name(self) -> &'static str {
-        match self {
-            Precision::F32 | Precision::F32Pairs => <f32 as Scalar>::NAME,
-            Precision::F64 | Precision::F64Pairs => <f64 as Scalar>::NAME,
-            Precision::Fixed | Precision::FixedPairs => <Fixed as Scalar>::NAME,
-        }
-    }
-
-    /// Whether the world keeps a pair list.
-    pub fn pair_list(self) -> bool {
-        matches!(
-            self,
-            Precision::F32Pairs | Precision::F64Pairs | Precision::FixedPairs
-        )
-    }
-
-    /// The same scalar without the pair list.
-    pub fn plain(self) -> Precision {
-        match self {
-            Precision::F32 | Precision::F32Pairs => Precision::F32,
-            Precision::F64 | Precision::F64Pairs => Precision::F64,
-            Precision::Fixed | Precision::FixedPairs => Precision::Fixed,
-        }
-    }
-
-    /// The command-line value (`--scalar`, `--scalars`) and table label:
-    /// `"f32"`, `"f64"`, `"fixed"`, `"f32-pairs"`, ...
-    pub fn label(self) -> &'static str {
-        match self {
-            Precision::F32 => "f32",
-            Precision::F64 => "f64",
-            Precision::Fixed => "fixed",
-            Precision::F32Pairs => "f32-pairs",
-            Precision::F64Pairs => "f64-pairs",
-            Precision::FixedPairs => "fixed-pairs",
-        }
-    }
-}
+use swirl_kernel::{Fixed, Scalar, World};
 
 /// What the worker is asked to do.
 #[derive(Clone, Debug, clap::Args)]
@@ -203,16 +141,6 @@ fn placed<S: Scalar, const N: usize>(case: &Case, seed: u64) -> Result<Vec<[f64;
         .collect())
 }
 
-/// The end state of one world.
-struct Outcome {
-    /// On-CPU time of the timed steps (s; NaN if unknown).
-    cpu_seconds: f64,
-    kinetic_energy: f64,
-    r_cm: f64,
-    contacts_per_bead: f64,
-    state: Vec<[f64; 4]>,
-}
-
 fn ensemble<S: Scalar + Send, const N: usize, const P: usize>(
     case: &Case,
     args: &WorkerArgs,
@@ -269,80 +197,6 @@ fn ensemble<S: Scalar + Send, const N: usize, const P: usize>(
     })
 }
 
-/// A world on the heap (a `World<f64, 5000>` is about 0.3 MB), with or
-/// without a pair list of room for `P` pairs.
-#[derive(Clone)]
-enum Stepper<S, const N: usize, const P: usize> {
-    Plain(Box<World<S, N>>),
-    Listed(Box<PairListWorld<S, N, P>>),
-}
-
-impl<S: Scalar, const N: usize, const P: usize> Stepper<S, N, P> {
-    fn empty(listed: bool) -> Self {
-        if listed {
-            Stepper::Listed(Box::new(PairListWorld::empty()))
-        } else {
-            Stepper::Plain(Box::new(World::empty()))
-        }
-    }
-
-    fn world(&self) -> &World<S, N> {
-        match self {
-            Stepper::Plain(w) => w,
-            Stepper::Listed(w) => w.world(),
-        }
-    }
-
-    fn world_mut(&mut self) -> &mut World<S, N> {
-        match self {
-            Stepper::Plain(w) => w,
-            Stepper::Listed(w) => w.world_mut(),
-        }
-    }
-
-    fn step(&mut self) -> Result<(), StepError> {
-        match self {
-            Stepper::Plain(w) => w.step(),
-            Stepper::Listed(w) => w.step(),
-        }
-    }
-
-    fn run(&mut self, steps: u64) -> Result<(), StepError> {
-        match self {
-            Stepper::Plain(w) => w.run(steps),
-            Stepper::Listed(w) => w.run(steps),
-        }
-    }
-}
-
-/// The starting world: `initial` if given, else placed with `seed`. Set up
-/// in place on the heap.
-fn start<S: Scalar, const N: usize, const P: usize>(
-    case: &Case,
-    seed: u64,
-    initial: Option<&[[f64; 4]]>,
-    listed: bool,
-) -> Result<Stepper<S, N, P>, String> {
-    let mut stepper = Stepper::empty(listed);
-    let w = stepper.world_mut();
-    let Some(rows) = initial else {
-        w.place_into(
-            &case.params,
-            case.beads,
-            &[],
-            &mut Pcg64Mcg::seed_from_u64(seed),
-        )
-        .map_err(|e| format!("placement: {e}"))?;
-        return Ok(stepper);
-    };
-    w.init(&case.params).map_err(|e| format!("initial: {e}"))?;
-    for r in rows {
-        w.add_bead(Bead::background(r[0], r[1]).moving(r[2], r[3]))
-            .map_err(|e| format!("initial: {e}"))?;
-    }
-    Ok(stepper)
-}
-
 /// Warms `start` up, meets the others at `barrier`, then runs the timed
 /// steps. Always reaches the barrier, so one failing world cannot hang the
 /// rest.
@@ -364,26 +218,6 @@ fn one_world<S: Scalar, const N: usize, const P: usize>(
         .map_err(|e| format!("timed run: {e}"))?;
     let cpu_seconds = thread_cpu_seconds() - cpu_start;
     Ok(outcome(case, world.world(), cpu_seconds))
-}
-
-/// What is reported of `world` after its timed steps.
-fn outcome<S: Scalar, const N: usize>(
-    case: &Case,
-    world: &World<S, N>,
-    cpu_seconds: f64,
-) -> Outcome {
-    let obs = world.observe();
-    let state: Vec<[f64; 4]> = (0..world.len())
-        .filter_map(|i| world.bead(i))
-        .map(|b| [b.position[0], b.position[1], b.velocity[0], b.velocity[1]])
-        .collect();
-    Outcome {
-        cpu_seconds,
-        kinetic_energy: obs.kinetic_energy,
-        r_cm: obs.r_cm,
-        contacts_per_bead: contacts_per_bead(&state, 2.0 * case.params.bead_radius),
-        state,
-    }
 }
 
 /// `args.in_turn` worlds on the calling thread, each warmed up, then
@@ -430,45 +264,4 @@ fn in_turn<S: Scalar, const N: usize, const P: usize>(
         r_cm: first.r_cm,
         contacts_per_bead: first.contacts_per_bead,
     })
-}
-
-/// Time the calling thread has spent on a CPU (s), from the first field
-/// of `/proc/thread-self/schedstat` (ns); NaN where that file is missing.
-/// Unlike the wall clock it does not count time other processes held the
-/// core.
-fn thread_cpu_seconds() -> f64 {
-    fs::read_to_string("/proc/thread-self/schedstat")
-        .ok()
-        .and_then(|t| t.split_whitespace().next()?.parse::<u64>().ok())
-        .map_or(f64::NAN, |ns| ns as f64 * 1e-9)
-}
-
-/// Bead-bead contacts (centre distance below `reach`) per bead; O(N²),
-/// outside the timed window.
-fn contacts_per_bead(state: &[[f64; 4]], reach: f64) -> f64 {
-    let mut contacts = 0usize;
-    for (i, a) in state.iter().enumerate() {
-        for b in state.iter().skip(i + 1) {
-            let (dx, dy) = (a[0] - b[0], a[1] - b[1]);
-            if dx * dx + dy * dy < reach * reach {
-                contacts += 1;
-            }
-        }
-    }
-    contacts as f64 / state.len().max(1) as f64
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use clap::ValueEnum;
-
-    #[test]
-    fn labels_are_the_command_line_values() {
-        for p in Precision::ALL {
-            assert_eq!(Precision::from_str(p.label(), false), Ok(p));
-        }
-        assert_eq!(Precision::Fixed.name(), <Fixed as Scalar>::NAME);
-        assert!(Precision::ALL.windows(2).all(|w| w[0] < w[1]));
-    }
 }
