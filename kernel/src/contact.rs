@@ -118,7 +118,7 @@ pub fn bead_bead<S: Scalar>(
 }
 
 /// [`bead_bead`]'s force together with the overlap `xi > 0`.
-#[inline]
+#[inline(always)]
 pub(crate) fn pair_contact<S: Scalar>(
     p_i: Vec2<S>,
     p_j: Vec2<S>,

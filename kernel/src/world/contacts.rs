@@ -229,13 +229,25 @@ impl<S: Scalar, const N: usize> Contacts<'_, S, N> {
         let pos = self.pos;
         let background = self.pair_of(BACKGROUND, BACKGROUND);
         let bb_reach = background.1.sum;
+        let (law, reach, smaller) = background;
         for &[i, j] in pairs.background {
             let (i, j) = (i as usize, j as usize);
             let (Some(&pi), Some(&pj)) = (pos.get(i), pos.get(j)) else {
                 continue;
             };
-            if S::may_touch(pi, pj, bb_reach) {
-                self.touch((i, j), Some(&background), &mut through, &mut visit);
+            if !S::may_touch(pi, pj, bb_reach) {
+                continue;
+            }
+            // `touch_pair` of a background pair, inline: most listed pairs
+            // that pass the preselection touch.
+            let (Some(&vi), Some(&vj)) = (self.vel.get(i), self.vel.get(j)) else {
+                continue;
+            };
+            if let Some((f, overlap)) = pair_contact(pi, pj, vi, vj, reach, law) {
+                if overlap > smaller && through.is_none() {
+                    through = Some(i);
+                }
+                visit(i, Some(j), f);
             }
         }
         for &[i, j] in pairs.other {
