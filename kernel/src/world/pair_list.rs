@@ -33,8 +33,8 @@ const SKIN_ROUNDING: f64 = 1e-3;
 /// is faster where beads have few neighbours within the skin compared
 /// with the cell list's candidates. Each pair of the list takes 4 bytes:
 /// `P = 4 N` adds 16 bytes per bead (the dense swirl-plate scenes list
-/// about 2.6 pairs per bead). Read the world through [`Deref`] or
-/// [`world`](Self::world); change it only through
+/// about 1.3 pairs per bead within the skin of 0.043 d). Read the world
+/// through [`Deref`] or [`world`](Self::world); change it only through
 /// [`world_mut`](Self::world_mut), which drops the list.
 ///
 /// ```
