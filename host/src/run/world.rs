@@ -127,8 +127,9 @@ pub fn build_world<S: Scalar, const CAP: usize>(
     .map_err(|e| scenario.kernel_error(e))
 }
 
-/// Makes a world once [`dispatch`] has picked its scalar and capacity.
-trait Make {
+/// Where a new world comes from (a placement or a snapshot): it builds the
+/// world once [`dispatch`] has picked its scalar and capacity.
+trait WorldSource {
     type Error;
     fn make<S: Scalar + 'static, const CAP: usize>(
         self,
@@ -137,12 +138,12 @@ trait Make {
 
 /// The one capacity dispatch: `make` instantiated for the scalar `kind`
 /// and the capacity `cap` (one of [`CAPACITIES`]).
-fn dispatch<M: Make>(
+fn dispatch<M: WorldSource>(
     kind: ScalarKind,
     cap: usize,
     make: M,
 ) -> Result<Box<dyn Simulation>, M::Error> {
-    fn in_capacity<S: Scalar + 'static, M: Make>(
+    fn in_capacity<S: Scalar + 'static, M: WorldSource>(
         cap: usize,
         make: M,
     ) -> Result<Box<dyn Simulation>, M::Error> {
@@ -183,7 +184,7 @@ struct Place<'a> {
     seed: u64,
 }
 
-impl Make for Place<'_> {
+impl WorldSource for Place<'_> {
     type Error = ScenarioError;
     fn make<S: Scalar + 'static, const CAP: usize>(
         self,
@@ -195,7 +196,7 @@ impl Make for Place<'_> {
 /// A world read back from its kernel state.
 struct Read<'a>(&'a [u8]);
 
-impl Make for Read<'_> {
+impl WorldSource for Read<'_> {
     type Error = SnapshotError;
     fn make<S: Scalar + 'static, const CAP: usize>(
         self,
