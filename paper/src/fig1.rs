@@ -137,10 +137,12 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
     let mut md = String::from("## Fig. 1: intruder trajectory (cyclic spiral)\n\n");
     let _ = writeln!(
         md,
-        "Set-up: preset `fig1` (N = {}, R = {} cm, A = {} cm, f = 1.2 Hz, steel intruder D = 0.67 cm, M = 10.04 g, p = {p:.3}), {} periods, seed {}. {}.\n",
+        "Set-up: preset `fig1` (N = {}, R = {} cm, A = {} cm, f = 1.2 Hz, steel intruder D = {} cm, M = {} g, p = {p:.3}), {} periods, seed {}. {}.\n",
         s.n_beads,
         s.plate_radius,
         s.amplitude,
+        s.intruders.first().map_or(f64::NAN, |b| b.radius),
+        s.intruders.first().map_or(f64::NAN, |b| b.mass),
         r.job.periods,
         r.job.seed,
         sizes.describe()
