@@ -28,7 +28,9 @@
 # Exit 0 if everything matches, 1 with a diff of what does not.
 # Environment: TARGET_DIR (shared cargo target directory, default
 # target/compare-outputs), JOBS (worker threads of sweep and reproduce,
-# default 2; the outputs do not depend on it).
+# default 2; the outputs do not depend on it), OLD_BIN / NEW_BIN (a `swirl`
+# already built from that revision: used instead of building it; any
+# profile will do, the kernel's results are the same bits in every one).
 set -euo pipefail
 
 [ $# -ge 2 ] || { awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; exit 2; }
@@ -48,7 +50,13 @@ trap cleanup EXIT
 
 # build REV NAME: worktree of REV, release `swirl` copied to $work/NAME/swirl.
 build() {
-  local rev=$1 name=$2 tree=$work/$2-tree
+  local rev=$1 name=$2 tree=$work/$2-tree prebuilt=$3
+  if [ -n "$prebuilt" ]; then
+    mkdir -p "$work/$name"
+    cp "$prebuilt" "$work/$name/swirl"
+    echo "using $prebuilt for $name ($(git -C "$repo" rev-parse --short "$rev"))"
+    return
+  fi
   git -C "$repo" worktree add --detach --quiet "$tree" "$rev"
   trees+=("$tree")
   (cd "$tree" && cargo build --release --locked --quiet --bin swirl --target-dir "$target")
@@ -85,8 +93,8 @@ PY
   done
 }
 
-build "$old" old
-build "$new" new
+build "$old" old "${OLD_BIN:-}"
+build "$new" new "${NEW_BIN:-}"
 for n in old new; do outputs "$n"; done
 files=$(cd "$work/old/out" && find . -type f | wc -l)
 if diff -r "$work/old/out" "$work/new/out" >"$work/diff.txt"; then
