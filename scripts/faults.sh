@@ -146,7 +146,7 @@ check "two fresh runs with one --out (12 tries)" "both wrote it in $twice; holde
 echo "== 3. atomic writes, stale temporaries, disk full, --force"
 stale=0 exact=0 kills=0
 for k in $(seq 1 20); do
-  fresh 0.4 K$k 2>/dev/null & p=$!
+  "$SWIRL" run "${SCENE[@]}" -q --periods 0.4 --out K$k 2>/dev/null & p=$!
   sleep "0.$((RANDOM % 10))$((RANDOM % 10))"
   kill -9 $p 2>/dev/null; wait $p 2>/dev/null
   kills=$((kills + 1))

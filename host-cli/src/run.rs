@@ -137,7 +137,7 @@ impl Job {
         if s.run.periods * s.period() < dt {
             return Err(CliError::bad_input(format!(
                 "periods = {}: shorter than one time step (dt = {dt:.4e}, {:.4e} periods)",
-                s.run.periods,
+                output::number(s.run.periods),
                 dt / s.period()
             )));
         }
@@ -183,7 +183,11 @@ impl Job {
     /// `scenario.toml`. Returns the lock, what the checks found, and the
     /// outermost directory created, which a step error removes.
     fn claim(&self, sim: &dyn Simulation, force: bool) -> Result<Claim, CliError> {
-        let failed = |e: io::Error| io_failure(&self.dir, e.to_string(), false);
+        // A resumed directory keeps its checkpoint; a fresh one has none yet.
+        let failed = |e: io::Error| {
+            let message = format!("cannot write to {}: {e}", self.dir.display());
+            io_failure(&self.dir, message, self.resumed.is_some())
+        };
         let locked =
             |dir: &Path| DirLock::acquire(dir).map_err(|e| CliError::bad_input(e.to_string()));
         let (lock, verified, created) = if let Some(c) = &self.resumed {
