@@ -79,7 +79,7 @@ fn definition(args: &SweepArgs) -> Result<(Definition, String), CliError> {
                     "unknown preset `{name}` (list them: swirl presets)"
                 ))
             })?;
-            (parse_table(&s.to_toml())?, name.clone())
+            (s.to_table(), name.clone())
         }
         (None, None) => return Err(CliError::bad_input("give a scenario FILE or --preset NAME")),
     };

@@ -57,18 +57,18 @@ pub struct ValidateArgs {
 }
 
 fn scenario(args: &ValidateArgs) -> Result<Scenario, CliError> {
-    let text = match (&args.preset, &args.file) {
+    let mut table = match (&args.preset, &args.file) {
         (Some(name), _) => Scenario::preset(name)
             .ok_or_else(|| {
                 CliError::bad_input(format!("unknown preset `{name}` (see: swirl presets)"))
             })?
-            .to_toml(),
-        (None, Some(path)) => {
-            swirl_host::scenario::read_file(path).map_err(|e| CliError::bad_input(e.to_string()))?
-        }
+            .to_table(),
+        (None, Some(path)) => parse_table(
+            &swirl_host::scenario::read_file(path)
+                .map_err(|e| CliError::bad_input(e.to_string()))?,
+        )?,
         (None, None) => return Err(CliError::bad_input("give a scenario FILE or --preset NAME")),
     };
-    let mut table = parse_table(&text)?;
     for s in &args.set {
         apply_override(&mut table, s)?;
     }
