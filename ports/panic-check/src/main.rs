@@ -33,6 +33,7 @@
 use core::hint::black_box;
 use core::panic::PanicInfo;
 use swirl_kernel::golden::SplitMix64;
+use swirl_kernel::scenes::STEEL;
 use swirl_kernel::{Bead, IntruderAt, PairListWorld, Params, Q16_48, Q32_32, Scalar, World};
 
 /// Everything a firmware does with the kernel, on opaque inputs, in scalar
@@ -46,15 +47,14 @@ fn exercise<S: Scalar, const N: usize, const B: usize, const P: usize>() -> u64 
     if let Ok(mut w) = World::<S, N>::new(&p) {
         let x = black_box(1.0);
         let _ = w.add_bead(Bead::background(x, 0.0).moving(black_box(3.0), 0.0));
-        let _ = w.add_bead(Bead::intruder(-x, 0.2, 0.67, 10.04));
+        let _ = w.add_bead(Bead::intruder(-x, 0.2, STEEL.radius, STEEL.mass));
         let _ = w.run(black_box(100));
         acc ^= w.state_digest();
     }
     let steel = black_box(IntruderAt {
-        radius: 0.67,
-        mass: 10.04,
         distance: 5.0,
         angle: 0.5,
+        ..STEEL
     });
     let mut rng = SplitMix64::new(black_box(7));
     let background = black_box(40);
