@@ -37,7 +37,7 @@ pub fn presets(args: PresetsArgs) -> Result<(), CliError> {
         None => {
             let mut text = String::new();
             for p in PRESETS {
-                let _ = writeln!(text, "{:<9} {}", p.name, p.summary);
+                let _ = writeln!(text, "{:<9} {}", p.name, p.summary());
             }
             text.push_str(
                 "\nrun one: swirl run --preset NAME; see one: swirl presets --show NAME\n",

@@ -26,7 +26,7 @@ mod write;
 
 pub use error::ScenarioError;
 pub use file::{FileError, MAX_FILE_BYTES, read_file};
-pub use keys::{INTRUDER_KEYS, KEYS, KeyDoc};
+pub use keys::{INTRUDER_KEYS, KEYS, KeyDefault, KeyDoc};
 pub use parse::closest;
 pub use parse::parse_table;
 pub use set::{Number, Override, apply_override};
@@ -52,7 +52,7 @@ pub enum ScalarKind {
 
 impl ScalarKind {
     /// `"f32"`, `"f64"` or `"fixed"`.
-    pub fn name(self) -> &'static str {
+    pub const fn name(self) -> &'static str {
         match self {
             ScalarKind::F32 => "f32",
             ScalarKind::F64 => "f64",
@@ -68,6 +68,15 @@ pub enum Frequency {
     Hz(f64),
     /// `w` (rad per time unit).
     Angular(f64),
+}
+
+impl From<swirl_kernel::scenes::Frequency> for Frequency {
+    fn from(f: swirl_kernel::scenes::Frequency) -> Self {
+        match f {
+            swirl_kernel::scenes::Frequency::Hz(f) => Frequency::Hz(f),
+            swirl_kernel::scenes::Frequency::Angular(w) => Frequency::Angular(w),
+        }
+    }
 }
 
 impl Frequency {
@@ -102,6 +111,10 @@ pub struct Intruder {
 }
 
 impl Intruder {
+    /// The direction an intruder starts in when `angle_deg` is left out:
+    /// the drive direction at `t = 0` (degrees).
+    pub const DEFAULT_ANGLE_DEG: f64 = 0.0;
+
     /// The migration parameter `p = (1 + D/d) / (1 + M/m)` of the paper:
     /// `p < 1` migrates towards the CM, `p > 1` away from it.
     pub fn p(&self, d: f64, m: f64) -> f64 {
@@ -123,6 +136,18 @@ pub struct RunSettings {
     pub seed: u64,
     /// Kernel scalar type.
     pub scalar: ScalarKind,
+}
+
+impl RunSettings {
+    /// The run settings a scenario may leave out: 10 periods, a sample
+    /// every 0.05 periods, means over the second half, seed 1, `f32`.
+    pub const DEFAULT: RunSettings = RunSettings {
+        periods: 10.0,
+        sample_every: 0.05,
+        average_from: None,
+        seed: 1,
+        scalar: ScalarKind::F32,
+    };
 }
 
 /// A validated scenario: the physics, the beads and the run settings, as

@@ -2,10 +2,11 @@
 //! missing keys, value types, ranges, then the kernel's own checks, every
 //! problem a [`ScenarioError`] naming the key.
 
-use super::keys::{INTRUDER_KEYS, KEYS, KeyDoc};
+use super::keys::{INTRUDER_KEYS, KEYS, KeyDefault, KeyDoc};
 use super::{Frequency, Intruder, MAX_BEADS, RunSettings, ScalarKind, Scenario, ScenarioError};
 use serde::Deserialize;
 use swirl_kernel::params::contact_time;
+use swirl_kernel::scenes;
 use swirl_kernel::{Stiffness, TimeStep};
 use toml::{Table, Value};
 
@@ -117,7 +118,7 @@ fn check_keys(table: &Table, known: &[KeyDoc], prefix: &str) -> Result<(), Scena
             ));
         }
     }
-    for doc in known.iter().filter(|d| d.default == "required") {
+    for doc in known.iter().filter(|d| d.default == KeyDefault::Required) {
         if !table.contains_key(doc.key) {
             return Err(ScenarioError::at(
                 format!("{prefix}{}", doc.key),
@@ -210,7 +211,10 @@ fn intruder(i: usize, t: Table) -> Result<Intruder, ScenarioError> {
         radius: positive(&at("D"), r.radius)?,
         mass: positive(&at("M"), r.mass)?,
         r0: non_negative(&at("r0"), r.r0)?,
-        angle_deg: finite(&at("angle_deg"), r.angle_deg.unwrap_or(0.0))?,
+        angle_deg: finite(
+            &at("angle_deg"),
+            r.angle_deg.unwrap_or(Intruder::DEFAULT_ANGLE_DEG),
+        )?,
     })
 }
 
@@ -262,34 +266,41 @@ impl Scenario {
                 Frequency::Angular,
                 None,
             )?,
-            eps: finite("eps", raw.eps.unwrap_or(0.96))?,
-            mu_k: non_negative("mu_k", raw.mu_k.unwrap_or(1.0e4))?,
-            mu_c: non_negative("mu_c", raw.mu_c.unwrap_or(0.5))?,
-            mu_b: non_negative("mu_b", raw.mu_b.unwrap_or(0.0))?,
+            eps: finite("eps", raw.eps.unwrap_or(scenes::EPS))?,
+            mu_k: non_negative("mu_k", raw.mu_k.unwrap_or(scenes::MU_K))?,
+            mu_c: non_negative("mu_c", raw.mu_c.unwrap_or(scenes::MU_C))?,
+            mu_b: non_negative("mu_b", raw.mu_b.unwrap_or(scenes::MU_B))?,
             stiffness: one_of(
                 ("k", raw.k),
                 ("max_overlap", raw.max_overlap),
                 Stiffness::Direct,
                 Stiffness::MaxOverlap,
-                Some(Stiffness::MaxOverlap(0.01)),
+                Some(scenes::STIFFNESS),
             )?,
             time_step: one_of(
                 ("dt", raw.dt),
                 ("steps_per_contact", raw.steps_per_contact),
                 TimeStep::Direct,
                 TimeStep::PerContact,
-                Some(TimeStep::PerContact(50.0)),
+                Some(scenes::TIME_STEP),
             )?,
             intruders,
             run: RunSettings {
-                periods: positive("periods", raw.periods.unwrap_or(10.0))?,
-                sample_every: positive("sample_every", raw.sample_every.unwrap_or(0.05))?,
+                periods: positive(
+                    "periods",
+                    raw.periods.unwrap_or(RunSettings::DEFAULT.periods),
+                )?,
+                sample_every: positive(
+                    "sample_every",
+                    raw.sample_every
+                        .unwrap_or(RunSettings::DEFAULT.sample_every),
+                )?,
                 average_from: raw
                     .average_from
                     .map(|t| non_negative("average_from", t))
                     .transpose()?,
-                seed: raw.seed.unwrap_or(1),
-                scalar: raw.scalar.unwrap_or(ScalarKind::F32),
+                seed: raw.seed.unwrap_or(RunSettings::DEFAULT.seed),
+                scalar: raw.scalar.unwrap_or(RunSettings::DEFAULT.scalar),
             },
         };
         s.check()?;

@@ -1,71 +1,144 @@
-//! Built-in scenarios from the paper, in CGS (cm, g, s).
+//! Built-in scenarios from the paper, in CGS (cm, g, s): the scenes of
+//! [`swirl_kernel::scenes`] with a run length.
 //!
 //! Every preset leaves `eps`, `mu_k`, `mu_c`, `mu_b`, the stiffness and the
 //! time step at their defaults (0.96, 1e4 1/s, 0.5, 0, 1 % overlap, 50
 //! steps per contact). Run lengths are chosen so that each preset finishes in a
 //! few to a few tens of seconds in release builds; `--periods` runs longer.
 
-use super::{Frequency, Intruder, RunSettings, ScalarKind, Scenario};
-use swirl_kernel::{Stiffness, TimeStep};
+use super::{Intruder, RunSettings, Scenario};
+use core::f64::consts::TAU;
+use swirl_kernel::scenes::{self, Frequency, Scene};
 
-/// A preset's name and one-line description.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// A preset: one of the paper's scenes and how long it runs.
+#[derive(Clone, Copy, Debug)]
 pub struct PresetInfo {
-    /// Name for `--preset`.
+    /// Name for `--preset` (the scene's).
     pub name: &'static str,
-    /// What it is.
-    pub summary: &'static str,
+    /// The set-up.
+    pub scene: &'static Scene,
+    /// Run length in drive periods.
+    pub periods: f64,
+    /// Its one-line description from the scene's numbers.
+    describe: fn(&Scene) -> String,
 }
 
 /// All presets, in the order `swirl presets` lists them.
 pub const PRESETS: &[PresetInfo] = &[
-    PresetInfo {
-        name: "fig1",
-        summary: "paper Fig. 1: 375 beads, R = 6.9 cm, A = 1.8 cm, 1.2 Hz, steel intruder (D = 0.67 cm, M = 10.04 g, p = 0.12 < 1: migrates inward) starting near the rim",
-    },
-    PresetInfo {
-        name: "swirl375",
-        summary: "the Fig. 1 set-up without the intruder: the collective swirling cluster",
-    },
-    PresetInfo {
-        name: "fig45",
-        summary: "base of the Fig. 4/5 sweeps: R = 4.5 cm, w = 7.54 1/s, N = 100, A = 1.5 cm (vary N and A with --set)",
-    },
-    PresetInfo {
-        name: "fig7",
-        summary: "paper Fig. 7: N = 185, R = 17 d, A = 1 cm, T = 1 s, eps = 0.96 (from its caption); assumed, not in the paper: d = 0.3 cm, m = 0.39 g (the Fig. 1 beads) and the intruder D = 2 d, M = m (p = 1.5 > 1: migrates outward) near the centre",
-    },
+    preset_of(&scenes::FIG1, 6.0, fig1),
+    preset_of(&scenes::SWIRL375, 6.0, swirl375),
+    preset_of(&scenes::FIG45, 20.0, fig45),
+    preset_of(&scenes::FIG7, 20.0, fig7),
 ];
 
-/// Background bead radius `d` of every preset (cm).
-const D: f64 = 0.3;
-/// Background bead mass `m` of every preset (g).
-const M: f64 = 0.39;
+const fn preset_of(
+    scene: &'static Scene,
+    periods: f64,
+    describe: fn(&Scene) -> String,
+) -> PresetInfo {
+    PresetInfo {
+        name: scene.name,
+        scene,
+        periods,
+        describe,
+    }
+}
 
-fn base(name: &str, description: &str) -> Scenario {
-    Scenario {
-        name: Some(name.to_owned()),
-        description: Some(description.to_owned()),
-        n_beads: 375,
-        bead_radius: D,
-        bead_mass: M,
-        plate_radius: 6.9,
-        amplitude: 1.8,
-        frequency: Frequency::Hz(1.2),
-        eps: 0.96,
-        mu_k: 1.0e4,
-        mu_c: 0.5,
-        mu_b: 0.0,
-        stiffness: Stiffness::MaxOverlap(0.01),
-        time_step: TimeStep::PerContact(50.0),
-        intruders: Vec::new(),
-        run: RunSettings {
-            periods: 6.0,
-            sample_every: 0.05,
-            average_from: None,
-            seed: 1,
-            scalar: ScalarKind::F32,
-        },
+/// `p = (1 + D/d) / (1 + M/m)` of a scene's first intruder.
+fn p(s: &Scene) -> f64 {
+    let (q, b) = (&s.params, &s.intruders[0]);
+    (1.0 + b.radius / q.bead_radius) / (1.0 + b.mass / q.bead_mass)
+}
+
+/// The drive frequency in Hz.
+fn hz(f: Frequency) -> f64 {
+    match f {
+        Frequency::Hz(f) => f,
+        Frequency::Angular(w) => w / TAU,
+    }
+}
+
+fn fig1(s: &Scene) -> String {
+    let (q, b) = (&s.params, &s.intruders[0]);
+    format!(
+        "paper Fig. 1: {} beads, R = {} cm, A = {} cm, {} Hz, steel intruder (D = {} cm, M = {} g, p = {:.2} < 1: migrates inward) starting near the rim",
+        s.beads,
+        q.plate_radius,
+        q.amplitude,
+        hz(s.frequency),
+        b.radius,
+        b.mass,
+        p(s)
+    )
+}
+
+fn swirl375(_: &Scene) -> String {
+    "the Fig. 1 set-up without the intruder: the collective swirling cluster".into()
+}
+
+fn fig45(s: &Scene) -> String {
+    let q = &s.params;
+    format!(
+        "base of the Fig. 4/5 sweeps: R = {} cm, w = {} 1/s, N = {}, A = {} cm (vary N and A with --set)",
+        q.plate_radius, q.omega, s.beads, q.amplitude
+    )
+}
+
+fn fig7(s: &Scene) -> String {
+    let q = &s.params;
+    let d = q.bead_radius;
+    format!(
+        "paper Fig. 7: N = {}, R = {:.0} d, A = {} cm, T = {} s, eps = {} (from its caption); assumed, not in the paper: d = {d} cm, m = {} g (the Fig. 1 beads) and the intruder D = {:.0} d, M = m (p = {} > 1: migrates outward) near the centre",
+        s.beads,
+        q.plate_radius / d,
+        q.amplitude,
+        1.0 / hz(s.frequency),
+        q.eps,
+        q.bead_mass,
+        s.intruders[0].radius / d,
+        p(s)
+    )
+}
+
+impl PresetInfo {
+    /// What it is, in one line, with the scene's numbers.
+    pub fn summary(&self) -> String {
+        (self.describe)(self.scene)
+    }
+
+    /// The preset as a scenario.
+    pub fn scenario(&self) -> Scenario {
+        let (s, q) = (self.scene, &self.scene.params);
+        Scenario {
+            name: Some(self.name.to_owned()),
+            description: Some(self.summary()),
+            n_beads: s.beads,
+            bead_radius: q.bead_radius,
+            bead_mass: q.bead_mass,
+            plate_radius: q.plate_radius,
+            amplitude: q.amplitude,
+            frequency: s.frequency.into(),
+            eps: q.eps,
+            mu_k: q.mu_k,
+            mu_c: q.mu_c,
+            mu_b: q.mu_b,
+            stiffness: q.stiffness,
+            time_step: q.time_step,
+            intruders: s
+                .intruders
+                .iter()
+                .map(|b| Intruder {
+                    radius: b.radius,
+                    mass: b.mass,
+                    r0: b.distance,
+                    angle_deg: b.angle.to_degrees(),
+                })
+                .collect(),
+            run: RunSettings {
+                periods: self.periods,
+                ..RunSettings::DEFAULT
+            },
+        }
     }
 }
 
@@ -78,46 +151,16 @@ impl Scenario {
 
 /// The preset called `name`, if there is one.
 pub fn preset(name: &str) -> Option<Scenario> {
-    let info = PRESETS.iter().find(|p| p.name == name)?;
-    let mut s = base(info.name, info.summary);
-    match name {
-        "fig1" => {
-            s.intruders.push(Intruder {
-                radius: 0.67,
-                mass: 10.04,
-                r0: 6.0,
-                angle_deg: 0.0,
-            });
-        }
-        "swirl375" => {}
-        "fig45" => {
-            s.n_beads = 100;
-            s.plate_radius = 4.5;
-            s.amplitude = 1.5;
-            s.frequency = Frequency::Angular(7.54);
-            s.run.periods = 20.0;
-        }
-        "fig7" => {
-            s.n_beads = 185;
-            s.plate_radius = 17.0 * D;
-            s.amplitude = 1.0;
-            s.frequency = Frequency::Hz(1.0);
-            s.intruders.push(Intruder {
-                radius: 2.0 * D,
-                mass: M,
-                r0: D,
-                angle_deg: 0.0,
-            });
-            s.run.periods = 20.0;
-        }
-        _ => return None,
-    }
-    Some(s)
+    PRESETS
+        .iter()
+        .find(|p| p.name == name)
+        .map(PresetInfo::scenario)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use swirl_kernel::scenes::{BEAD_MASS, BEAD_RADIUS};
 
     #[test]
     fn every_listed_preset_exists_and_validates() {
@@ -125,6 +168,7 @@ mod tests {
             let s = preset(p.name).unwrap();
             let text = s.to_toml();
             assert_eq!(Scenario::from_toml_str(&text).unwrap(), s, "{}", p.name);
+            assert_eq!(s.params(), p.scene.params, "{}", p.name);
         }
         assert!(preset("nope").is_none());
     }
@@ -132,8 +176,10 @@ mod tests {
     #[test]
     fn migration_parameters_match_the_descriptions() {
         let fig1 = preset("fig1").unwrap();
-        assert!((fig1.intruders[0].p(D, M) - 0.1209).abs() < 1e-4);
+        assert!((fig1.intruders[0].p(BEAD_RADIUS, BEAD_MASS) - 0.1209).abs() < 1e-4);
+        assert!(fig1.description.unwrap().contains("p = 0.12 < 1"));
         let fig7 = preset("fig7").unwrap();
-        assert!((fig7.intruders[0].p(D, M) - 1.5).abs() < 1e-12);
+        assert!((fig7.intruders[0].p(BEAD_RADIUS, BEAD_MASS) - 1.5).abs() < 1e-12);
+        assert!(fig7.description.unwrap().contains("p = 1.5 > 1"));
     }
 }
