@@ -20,6 +20,7 @@ mod pin;
 mod precision;
 mod sample;
 mod scaling;
+mod second;
 mod stepper;
 mod table;
 mod worker;
@@ -126,6 +127,9 @@ enum Command {
     /// Internal: one pinned swirl measurement (the parent starts this).
     #[command(hide = true)]
     Worker(worker::WorkerArgs),
+    /// Any scenario in swirl and in LAMMPS over K seeds: the ensemble
+    /// comparison of r_cm, theta, w_s, E_CM and the intruder's drift.
+    SecondOpinion(second::Args),
 }
 
 /// A failure: its one-line message and exit code.
@@ -139,6 +143,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match &cli.command {
         Some(Command::Worker(args)) => worker::main(args).map_err(usage),
+        Some(Command::SecondOpinion(args)) => second::main(args).map_err(|e| Failure(e, 1)),
         None => bench(&cli),
     };
     match result {

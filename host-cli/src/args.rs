@@ -60,8 +60,15 @@ pub struct RunArgs {
     /// Continue the run in DIR (or from its checkpoint file), bit for bit
     /// as if never stopped; with --periods, extend or continue it to that
     /// length.
-    #[arg(long, value_name = "DIR", conflicts_with_all = ["file", "preset", "set", "scalar", "seed", "sample_every", "average_from", "out", "dump_every"])]
+    #[arg(long, value_name = "DIR", conflicts_with_all = ["file", "preset", "set", "scalar", "seed", "sample_every", "average_from", "out", "dump_every", "ledger"])]
     pub resume: Option<PathBuf>,
+    /// Also keep the energy ledger (docs/physics.md 4b) and write
+    /// ledger.csv: per sample the work of the drive, the springs, the
+    /// dashpots and the frictions, the kinetic and elastic energy, and the
+    /// ledger's closing error with its bound (erg in CGS). The same steps
+    /// to the bit; fresh runs only.
+    #[arg(long)]
+    pub ledger: bool,
     /// Print the closing report as one JSON object (summary.json's fields,
     /// the directory, its files and the command that runs longer).
     #[arg(long)]

@@ -24,6 +24,7 @@ use std::io;
 use std::path::{Path, PathBuf};
 use swirl_host::run::checkpoint::{self, Checkpoint, LoadError};
 use swirl_host::run::dump::dump_steps;
+use swirl_host::run::ledger::{WithLedger, build_ledgered};
 use swirl_host::run::lock::DirLock;
 use swirl_host::run::output::{self, read_timeseries};
 use swirl_host::run::record::Recorder;
@@ -53,6 +54,8 @@ struct Job {
     dir: PathBuf,
     /// `--dump-every` of a fresh run (periods).
     dump_every: Option<f64>,
+    /// `--ledger`: step with the energy ledger and write `ledger.csv`.
+    ledger: bool,
     /// The default directory taken by an earlier run, if this run goes to
     /// a numbered one instead.
     taken: Option<PathBuf>,
@@ -87,6 +90,7 @@ impl Job {
                 resumed_from: file,
                 dir,
                 dump_every: None,
+                ledger: false,
                 taken: None,
             });
         }
@@ -105,6 +109,7 @@ impl Job {
             resumed_from: PathBuf::new(),
             dir,
             dump_every: args.dump_every,
+            ledger: args.ledger,
             taken,
         })
     }
@@ -116,6 +121,7 @@ impl Job {
             Some(c) => world::restore(s, &c.state).map_err(|e| {
                 CliError::bad_input(format!("checkpoint {}: {e}", self.resumed_from.display()))
             }),
+            None if self.ledger => Ok(build_ledgered(s, s.run.seed, s.run.scalar)?),
             None => Ok(build(s, s.run.seed, s.run.scalar)?),
         }
     }
@@ -390,7 +396,14 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
         Ok(())
     };
     let ended = started
-        .and_then(|()| drive(sim.as_mut(), &plan, schedule, signals.flag(), &mut recorder))
+        .and_then(|()| {
+            if !job.ledger {
+                return drive(sim.as_mut(), &plan, schedule, signals.flag(), &mut recorder);
+            }
+            let mut hooks = WithLedger::open(&mut recorder, &job.dir)?;
+            let ended = drive(sim.as_mut(), &plan, schedule, signals.flag(), &mut hooks)?;
+            hooks.flush().map(|()| ended)
+        })
         .and_then(|ended| recorder.finish(sim.as_ref(), ended).map(|()| ended));
     let wall = recorder.wall_time_s();
     let io_failed = recorder.failure.is_some();

@@ -6,13 +6,16 @@
 //! `output` build on `driver`'s samples, `record` writes a run directory
 //! from `driver`'s hooks after `resume` checked the directory it
 //! continues, `pool` runs many at once under one progress bar, `staging`
-//! needs nothing but the file names; `atomic` (whole files) and `lock`
-//! (one writer per directory) need nothing at all.
+//! needs nothing but the file names, `ledger` steps a `world` with the
+//! kernel's energy ledger and writes its file from `driver`'s hooks;
+//! `atomic` (whole files) and `lock` (one writer per directory) need
+//! nothing at all.
 
 pub mod atomic;
 pub mod checkpoint;
 pub mod driver;
 pub mod dump;
+pub mod ledger;
 pub mod lock;
 pub mod output;
 pub mod plan;

@@ -6,7 +6,7 @@ use crate::scenario::{MAX_BEADS, ScalarKind, Scenario, ScenarioError};
 use rand_core::SeedableRng;
 use rand_pcg::Pcg64Mcg;
 use swirl_kernel::snapshot::SnapshotError;
-use swirl_kernel::{BeadState, Observables, Resolved, Scalar, StepError, World};
+use swirl_kernel::{BeadState, EnergyTotals, Observables, Resolved, Scalar, StepError, World};
 
 /// The const capacities the host instantiates; a scenario gets the
 /// smallest that holds its beads. The last is [`MAX_BEADS`].
@@ -55,6 +55,11 @@ pub trait Simulation {
     /// (by default: not supported).
     fn write_state(&self) -> Result<Vec<u8>, String> {
         Err("this simulation cannot be checkpointed".into())
+    }
+    /// The energy ledger's totals, if the world is stepped with one
+    /// (`run::ledger`).
+    fn energy(&self) -> Option<EnergyTotals> {
+        None
     }
 }
 
@@ -129,7 +134,7 @@ pub fn build_world<S: Scalar, const CAP: usize>(
 
 /// Where a new world comes from (a placement or a snapshot): it builds the
 /// world once [`dispatch`] has picked its scalar and capacity.
-trait WorldSource {
+pub(super) trait WorldSource {
     type Error;
     fn make<S: Scalar + 'static, const CAP: usize>(
         self,
@@ -138,7 +143,7 @@ trait WorldSource {
 
 /// The one capacity dispatch: `make` instantiated for the scalar `kind`
 /// and the capacity `cap` (one of [`CAPACITIES`]).
-fn dispatch<M: WorldSource>(
+pub(super) fn dispatch<M: WorldSource>(
     kind: ScalarKind,
     cap: usize,
     make: M,
@@ -166,7 +171,7 @@ fn dispatch<M: WorldSource>(
 
 /// The capacity a scenario's world gets; an error blamed on `N` if none
 /// holds its beads.
-fn capacity_of(scenario: &Scenario) -> Result<usize, ScenarioError> {
+pub(super) fn capacity_of(scenario: &Scenario) -> Result<usize, ScenarioError> {
     capacity_for(scenario.total_beads()).ok_or_else(|| {
         ScenarioError::at(
             "N",
