@@ -16,15 +16,7 @@ pub struct PresetsArgs {
 }
 
 pub(super) fn unknown_preset(name: &str) -> CliError {
-    let names: Vec<&str> = PRESETS.iter().map(|p| p.name).collect();
-    let hint = match swirl_host::scenario::closest(name, &names) {
-        Some(near) => format!("did you mean `{near}`? "),
-        None => String::new(),
-    };
-    CliError::bad_input(format!(
-        "unknown preset `{name}` ({hint}presets: {})",
-        names.join(", ")
-    ))
+    CliError::bad_input(swirl_host::scenario::presets::unknown(name))
 }
 
 /// Lists the presets, or prints one as TOML.

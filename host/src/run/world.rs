@@ -23,7 +23,9 @@ pub fn capacity_for(beads: usize) -> Option<usize> {
 }
 
 /// What a run needs from a world, whatever its scalar and capacity.
-pub trait Simulation {
+/// `Send`, so that a world can be stepped on another thread (a rayon
+/// pool, or Python's `swirl` stepping with the GIL released).
+pub trait Simulation: Send {
     /// Steps `steps` times, stopping at the first error.
     fn run_steps(&mut self, steps: u64) -> Result<(), StepError>;
     /// Observables of the current state.
@@ -63,7 +65,7 @@ pub trait Simulation {
     }
 }
 
-impl<S: Scalar, const N: usize> Simulation for World<S, N> {
+impl<S: Scalar + Send, const N: usize> Simulation for World<S, N> {
     fn run_steps(&mut self, steps: u64) -> Result<(), StepError> {
         self.run(steps)
     }
@@ -136,7 +138,7 @@ pub fn build_world<S: Scalar, const CAP: usize>(
 /// world once [`dispatch`] has picked its scalar and capacity.
 pub(super) trait WorldSource {
     type Error;
-    fn make<S: Scalar + 'static, const CAP: usize>(
+    fn make<S: Scalar + Send + 'static, const CAP: usize>(
         self,
     ) -> Result<Box<dyn Simulation>, Self::Error>;
 }
@@ -148,7 +150,7 @@ pub(super) fn dispatch<M: WorldSource>(
     cap: usize,
     make: M,
 ) -> Result<Box<dyn Simulation>, M::Error> {
-    fn in_capacity<S: Scalar + 'static, M: WorldSource>(
+    fn in_capacity<S: Scalar + Send + 'static, M: WorldSource>(
         cap: usize,
         make: M,
     ) -> Result<Box<dyn Simulation>, M::Error> {
@@ -191,7 +193,7 @@ struct Place<'a> {
 
 impl WorldSource for Place<'_> {
     type Error = ScenarioError;
-    fn make<S: Scalar + 'static, const CAP: usize>(
+    fn make<S: Scalar + Send + 'static, const CAP: usize>(
         self,
     ) -> Result<Box<dyn Simulation>, ScenarioError> {
         Ok(build_world::<S, CAP>(self.scenario, self.seed)?)
@@ -203,7 +205,7 @@ struct Read<'a>(&'a [u8]);
 
 impl WorldSource for Read<'_> {
     type Error = SnapshotError;
-    fn make<S: Scalar + 'static, const CAP: usize>(
+    fn make<S: Scalar + Send + 'static, const CAP: usize>(
         self,
     ) -> Result<Box<dyn Simulation>, SnapshotError> {
         Ok(Box::new(World::<S, CAP>::read_state(self.0)?))

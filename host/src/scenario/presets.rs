@@ -149,6 +149,18 @@ impl Scenario {
     }
 }
 
+/// The error message for a preset name that is not one, with the closest
+/// name if there is one (what `swirl run --preset` and Python's
+/// `swirl.Scenario` say).
+pub fn unknown(name: &str) -> String {
+    let names: Vec<&str> = PRESETS.iter().map(|p| p.name).collect();
+    let hint = match super::closest(name, &names) {
+        Some(near) => format!("did you mean `{near}`? "),
+        None => String::new(),
+    };
+    format!("unknown preset `{name}` ({hint}presets: {})", names.join(", "))
+}
+
 /// The preset called `name`, if there is one.
 pub fn preset(name: &str) -> Option<Scenario> {
     PRESETS

@@ -1,0 +1,72 @@
+"""swirl.run, swirl.sweep and swirl.read_run against the `swirl` binary."""
+
+import csv
+import json
+
+import numpy as np
+import pytest
+
+import swirl
+
+
+@pytest.mark.parametrize("scalar", ["f32", "f64", "fixed"])
+def test_run_equals_cli_timeseries(cli, tmp_path, scalar):
+    out = tmp_path / "run"
+    cli("run", "--preset", "fig1", "--periods", 0.1, "--sample-every", 0.02,
+        "--scalar", scalar, "--seed", 5, "--out", out, "--quiet")
+    s = swirl.Scenario("fig1", periods=0.1, sample_every=0.02, scalar=scalar, seed=5)
+    text, digest = swirl._timeseries_csv(s)
+    assert text == (out / "timeseries.csv").read_text()
+    summary = json.loads((out / "summary.json").read_text())
+    assert f"{digest:016x}" == summary["state_digest"]
+    # The columns: the CSV's numbers exactly (shortest round-trip text).
+    cols = swirl.run("fig1", periods=0.1, sample_every=0.02, scalar=scalar, seed=5, frame=False)
+    with open(out / "timeseries.csv") as f:
+        rows = list(csv.reader(f))
+    assert list(cols) == rows[0]
+    for j, name in enumerate(rows[0]):
+        assert np.array_equal(cols[name], np.array([float(r[j]) for r in rows[1:]]))
+
+
+def test_world_equals_cli_run(cli, tmp_path):
+    out = tmp_path / "run"
+    cli("run", "--preset", "fig45", "--periods", 0.2, "--out", out, "--quiet")
+    w = swirl.World("fig45")
+    w.run(periods=0.2)
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["steps"] == w.steps
+    assert f"{w.state_digest():016x}" == summary["state_digest"]
+
+
+def test_read_run(cli, tmp_path):
+    out = tmp_path / "run"
+    cli("run", "--preset", "fig1", "--periods", 0.05, "--sample-every", 0.01,
+        "--dump-every", 0.025, "--out", out, "--quiet")
+    r = swirl.read_run(out, frame=False)
+    assert r.scenario == swirl.Scenario("fig1", periods=0.05, sample_every=0.01)
+    assert len(r.timeseries["time"]) == 6
+    assert r.summary["n_beads"] == 375
+    assert [round(f.time / 0.025 * 1.2, 6) for f in r.frames] == [0.0, 1.0, 2.0]
+    last = r.frames[-1]
+    assert last.positions.shape == (376, 2) and (last.species == "I").sum() == 1
+    w = swirl.World.load(r.checkpoint)
+    assert f"{w.state_digest():016x}" == r.summary["state_digest"]
+    # The frame holds the same state as the world (printed with fewer digits).
+    assert np.allclose(last.positions, w.positions, atol=1e-5)
+
+
+def test_sweep_equals_cli_runs_csv(cli, tmp_path):
+    out = tmp_path / "sweep"
+    cli("sweep", "--preset", "fig45", "--grid", "N=40,60", "--seeds", 2,
+        "--periods", 0.05, "--sample-every", 0.01, "--jobs", 2, "--out", out, "--quiet")
+    s = swirl.Scenario("fig45", periods=0.05, sample_every=0.01)
+    ours = swirl.sweep(s, {"N": [40, 60]}, seeds=2, jobs=2, frame=False)
+    with open(out / "runs.csv") as f:
+        rows = list(csv.reader(f))
+    assert list(ours) == rows[0]
+    for j, name in enumerate(rows[0]):
+        theirs = [r[j] for r in rows[1:]]
+        if name == "failed":
+            assert list(ours[name]) == theirs
+        else:
+            assert np.array_equal(ours[name], np.array([float(x) for x in theirs])), name
