@@ -417,17 +417,23 @@ def _parse_csv(text: str) -> Tuple[List[str], List[List[str]]]:
     return rows[0], rows[1:]
 
 
-def _column(cells: Sequence[str]) -> np.ndarray:
-    """Floats if every non-empty cell is a number (empty: NaN), else strings."""
+def _column(cells: Sequence[str], text: bool = False) -> np.ndarray:
+    """Floats if every non-empty cell is a number (empty: NaN), else (or
+    with ``text``) strings."""
+    if text:
+        return np.array(list(cells), dtype=object)
     try:
         return np.array([float(c) if c != "" else math.nan for c in cells], dtype=np.float64)
     except ValueError:
         return np.array(list(cells), dtype=object)
 
 
-def _table(text: str, frame: Optional[bool]) -> Any:
+def _table(text: str, frame: Optional[bool], texts: Sequence[str] = ()) -> Any:
     header, rows = _parse_csv(text)
-    cols = {name: _column([r[i] if i < len(r) else "" for r in rows]) for i, name in enumerate(header)}
+    cols = {
+        name: _column([r[i] if i < len(r) else "" for r in rows], name in texts)
+        for i, name in enumerate(header)
+    }
     return _maybe_frame(cols, frame)
 
 
@@ -535,7 +541,7 @@ def sweep(
             raise SwirlError(f"{name}: expected a non-negative integer, not {v!r}")
     axes = [(str(k), v if isinstance(v, str) else list(v)) for k, v in grid.items()]
     text = _swirl.sweep_runs(scenario._native, axes, int(seeds), int(jobs))
-    return _table(text, frame)
+    return _table(text, frame, texts=("failed",))
 
 
 @dataclass(frozen=True)

@@ -46,19 +46,25 @@ def test_read_run(cli, tmp_path):
     assert r.scenario == swirl.Scenario("fig1", periods=0.05, sample_every=0.01)
     assert len(r.timeseries["time"]) == 6
     assert r.summary["n_beads"] == 375
-    assert [round(f.time / 0.025 * 1.2, 6) for f in r.frames] == [0.0, 1.0, 2.0]
-    last = r.frames[-1]
-    assert last.positions.shape == (376, 2) and (last.species == "I").sum() == 1
-    w = swirl.World.load(r.checkpoint)
-    assert f"{w.state_digest():016x}" == r.summary["state_digest"]
-    # The frame holds the same state as the world (printed with fewer digits).
-    assert np.allclose(last.positions, w.positions, atol=1e-5)
-
+    assert len(r.frames) == 3 and r.frames[0].time == 0.0
+    period = r.scenario.period
+    assert np.allclose([f.time for f in r.frames], [0, 0.025 * period, 0.05 * period], atol=1e-4)
+    assert r.frames[-1].positions.shape == (376, 2) and (r.frames[-1].species == "I").sum() == 1
+    # Each frame is the state a World reaches at that step, to the bit
+    # (the frames are written with shortest round-trip digits).
+    w = swirl.World(r.scenario)
+    for f in r.frames:
+        w.step(round(f.time / w.dt) - w.steps)
+        assert np.array_equal(f.positions, w.positions)
+        assert np.array_equal(f.velocities, w.velocities)
+        assert np.array_equal(f.radii, w.radii)
+    c = swirl.World.load(r.checkpoint)
+    assert f"{c.state_digest():016x}" == r.summary["state_digest"]
 
 def test_sweep_equals_cli_runs_csv(cli, tmp_path):
     out = tmp_path / "sweep"
-    cli("sweep", "--preset", "fig45", "--grid", "N=40,60", "--seeds", 2,
-        "--periods", 0.05, "--sample-every", 0.01, "--jobs", 2, "--out", out, "--quiet")
+    cli("sweep", "--preset", "fig45", "--set", "sample_every=0.01", "--grid", "N=40,60",
+        "--seeds", 2, "--periods", 0.05, "--jobs", 2, "--out", out, "--quiet")
     s = swirl.Scenario("fig45", periods=0.05, sample_every=0.01)
     ours = swirl.sweep(s, {"N": [40, 60]}, seeds=2, jobs=2, frame=False)
     with open(out / "runs.csv") as f:

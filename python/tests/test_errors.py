@@ -47,12 +47,16 @@ def test_bad_input_raises_swirl_error(make, words):
 
 
 def test_failed_step_raises_and_keeps_the_world():
-    # A time step far beyond the contact time: the kernel refuses a runaway step.
-    w = swirl.World(swirl.Scenario("fig45", dt=0.05, A=1.5))
+    # Soft contacts at the coarsest allowed step blow up: the kernel's
+    # runaway guard stops the step (as the CLI's bad_inputs test shows).
+    s = swirl.Scenario("fig45", N=60, max_overlap=1.0, steps_per_contact=10, mu_k=1.0)
+    w = swirl.World(s)
     with pytest.raises(swirl.SwirlError) as e:
-        w.step(100000)
+        w.run(periods=2)
     assert "the run failed" in str(e.value)
-    w.positions  # the world can still be read
+    assert "moved more than a tenth of its radius in one step" in str(e.value)
+    assert 0 < w.steps < round(2 * s.period / w.dt)
+    assert w.positions.shape == (60, 2)  # the world can still be read
 
 
 def test_damaged_checkpoints(tmp_path):
