@@ -7,13 +7,18 @@ ns_per_bead_step) for the same scenario.
 
 The loop and the single call alternate (A/B pairs) so that load on a
 shared machine hits both alike; the result is the median of the pairs'
-ratios. Numbers, not assertions: see docs/python.md.
+ratios. With --callgrind it counts instructions instead (valgrind's
+callgrind: load-independent): the same script in three processes, set-up
+only, the loop, the single call; per bead-step after subtracting the
+set-up. Numbers, not assertions: see docs/python.md.
 """
 
 import argparse
 import json
+import os
 import statistics
 import subprocess
+import sys
 import tempfile
 import time
 
@@ -27,6 +32,46 @@ def timed(world: swirl.World, calls: int, per_call: int) -> float:
     return time.perf_counter() - t0
 
 
+def instructions(args: argparse.Namespace, mode: str) -> int:
+    """Instructions callgrind counts for this script in `mode`."""
+    with tempfile.TemporaryDirectory() as d:
+        out = os.path.join(d, "cg.out")
+        subprocess.run(
+            ["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}",
+             sys.executable, __file__, "--preset", args.preset, "--scalar", args.scalar,
+             "--calls", str(args.calls), "--only", mode],
+            check=True, capture_output=True,
+        )
+        with open(out) as f:
+            for line in f:
+                if line.startswith(("summary:", "totals:")):
+                    return int(line.split()[1])
+    raise RuntimeError("no totals in the callgrind output")
+
+
+def only(args: argparse.Namespace) -> None:
+    """One mode, for --callgrind: set-up (and warm-up) alone, or with the steps."""
+    w = swirl.World(swirl.Scenario(args.preset, scalar=args.scalar))
+    w.step(2000)
+    if args.only == "loop":
+        for _ in range(args.calls):
+            w.step(1000)
+    elif args.only == "native":
+        w.step(args.calls * 1000)
+
+
+def callgrind(args: argparse.Namespace) -> None:
+    beads = len(swirl.World(swirl.Scenario(args.preset, scalar=args.scalar)))
+    base = instructions(args, "setup")
+    work = args.calls * 1000 * beads
+    loop = (instructions(args, "loop") - base) / work
+    native = (instructions(args, "native") - base) / work
+    print(f"{args.preset} ({beads} beads, {args.scalar}), {args.calls * 1000} steps, callgrind")
+    print(f"python loop of step(1000): {loop:9.3f} instructions/bead-step")
+    print(f"one native call:           {native:9.3f} instructions/bead-step")
+    print(f"loop / native:             {loop / native:9.5f}")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--preset", default="fig1")
@@ -34,7 +79,13 @@ def main() -> None:
     ap.add_argument("--pairs", type=int, default=7)
     ap.add_argument("--calls", type=int, default=20, help="step(1000) calls per loop")
     ap.add_argument("--swirl", default=None, help="path of the swirl binary to compare with")
+    ap.add_argument("--callgrind", action="store_true", help="count instructions (valgrind)")
+    ap.add_argument("--only", choices=["setup", "loop", "native"], help=argparse.SUPPRESS)
     args = ap.parse_args()
+    if args.only:
+        return only(args)
+    if args.callgrind:
+        return callgrind(args)
 
     scenario = swirl.Scenario(args.preset, scalar=args.scalar)
     loop_w, one_w = swirl.World(scenario), swirl.World(scenario)

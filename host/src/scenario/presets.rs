@@ -158,7 +158,10 @@ pub fn unknown(name: &str) -> String {
         Some(near) => format!("did you mean `{near}`? "),
         None => String::new(),
     };
-    format!("unknown preset `{name}` ({hint}presets: {})", names.join(", "))
+    format!(
+        "unknown preset `{name}` ({hint}presets: {})",
+        names.join(", ")
+    )
 }
 
 /// The preset called `name`, if there is one.
