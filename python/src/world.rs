@@ -228,11 +228,15 @@ impl NativeWorld {
             preset,
             file,
             scenario: s.inner.to_toml(),
+            run_id: String::new(),
             next_sample: next_sample(&plan, sim.steps()),
             timeseries_len: 0,
             trajectory_len: 0,
             dump_every: 0,
             checkpoint_every: 0,
+            timeseries_digest: None,
+            trajectory_digest: None,
+            wall_time_s: 0.0,
             state: sim.write_state().map_err(fail)?,
         };
         let p = Path::new(path);

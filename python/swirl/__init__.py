@@ -279,10 +279,11 @@ class World:
         return cls._wrap(_swirl.NativeWorld.load(os.fspath(path)))
 
     def save(self, path: PathLike) -> None:
-        """Writes this world as a CLI checkpoint (``checkpoint.bin`` format),
-        atomically: ``swirl run --resume PATH`` continues it to the
-        scenario's ``periods`` (or ``--periods P``) bit for bit, as
-        :meth:`load` does."""
+        """Writes this world as a checkpoint in the CLI's ``checkpoint.bin``
+        format, atomically; :meth:`load` continues it bit for bit.
+        ``swirl run --resume`` needs a whole run directory (its
+        ``scenario.toml`` and ``timeseries.csv`` rows), which a World does
+        not keep, so it refuses a bare saved world."""
         self._native.save(os.fspath(path))
 
     def step(self, n: int = 1) -> None:

@@ -26,7 +26,12 @@ def test_cli_checkpoint_loads_in_python_and_continues(cli, tmp_path):
     assert f"{w.state_digest():016x}" == digest_of(long)
 
 
-def test_python_checkpoint_resumes_in_the_cli(cli, tmp_path):
+def test_python_checkpoint_is_the_cli_format(cli, tmp_path):
+    """A world saved from Python decodes as a CLI checkpoint (World.load reads
+    both alike). `swirl run --resume` needs a whole run directory
+    (scenario.toml and the timeseries.csv rows the checkpoint counts), which
+    a World does not keep: the CLI refuses it with exit 2 naming the
+    missing file, changing nothing."""
     s = swirl.Scenario("fig45", periods=0.2, scalar="fixed", seed=3)
     w = swirl.World(s)
     w.run(periods=0.1)
@@ -36,20 +41,11 @@ def test_python_checkpoint_resumes_in_the_cli(cli, tmp_path):
     back = swirl.World.load(run / "checkpoint.bin")
     assert back.state_digest() == w.state_digest() and back.steps == w.steps
     assert back.scenario == s and back.scalar == "I16F48"
-    cli("run", "--resume", run, "--quiet")
-    w.step(summary(run)["steps"] - w.steps)
-    assert f"{w.state_digest():016x}" == digest_of(run)
-    # The resumed run's timeseries.csv: the header, then the rows of the
-    # whole run from the saved step on (samples every 0.05 periods: 0.1,
-    # 0.15, 0.2).
-    whole_text, _ = swirl._timeseries_csv(s)
-    lines = whole_text.splitlines(keepends=True)
-    assert (run / "timeseries.csv").read_text() == "".join([lines[0], *lines[-3:]])
-    # And the same as a CLI run that was never interrupted.
-    whole = tmp_path / "whole"
-    cli("run", "--preset", "fig45", "--periods", 0.2, "--scalar", "fixed", "--seed", 3,
-        "--out", whole, "--quiet")
-    assert digest_of(whole) == digest_of(run)
+    before = sorted(p.name for p in run.iterdir())
+    r = cli("run", "--resume", run, "--quiet", check=False)
+    assert r.returncode == 2, r.stderr
+    assert "scenario.toml" in r.stderr or "timeseries.csv" in r.stderr, r.stderr
+    assert sorted(p.name for p in run.iterdir()) == before
 
 
 def test_save_load_in_python(tmp_path):
