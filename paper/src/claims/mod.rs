@@ -2,7 +2,8 @@
 //! reproduction with its own job group: [`omega`] (the drive frequency
 //! changes the energy, not N_c), [`wall`] (wall friction does not move
 //! the intruder) and [`bottom`] (bottom friction up to a certain value
-//! changes nothing).
+//! changes nothing); [`rim`] measures an intruder's arrival at the rim
+//! (time to it, last distance) for the wall claim.
 //!
 //! Every verdict compares ensembles through intervals (95 %); where no
 //! difference is found the section says how large a difference the runs
@@ -10,6 +11,7 @@
 
 pub mod bottom;
 pub mod omega;
+pub mod rim;
 pub mod wall;
 
 /// A verdict on one half of a claim, in words for the report.
@@ -174,6 +176,20 @@ mod tests {
         let stops = |off: bool, p: f64| if off && p > 1.0 { 0.0 } else { sign(p) };
         let stopped = wall::analyse(&wall_runs(stops), &QUICK).unwrap();
         assert_eq!(stopped.verdict, Verdict::Disagrees);
+        // Thrown out at 1.00-1.02 cm/s without friction: every run reaches
+        // R - D - 2 d = 5.85 cm (the D = 1.5 d intruder) at 2.8-2.9 s, 3.3-3.5
+        // periods of 0.833 s; the last period (3.2-4 s) averages 3 + 1.01 * 3.6 cm.
+        let thrown =
+            wall::analyse(&wall_runs(|off, _| if off { 1.0 } else { -0.1 }), &QUICK).unwrap();
+        let rim = thrown.measured[0].rim;
+        assert_eq!((rim[0].reached, rim[1].reached, rim[1].runs), (0, 3, 3));
+        assert!((3.3..3.5).contains(&rim[1].periods_to_rim.0), "{rim:?}");
+        assert!((rim[1].last.0 - (3.0 + 1.01 * 3.6)).abs() < 1e-6, "{rim:?}");
+        let md = wall::render(&thrown, &QUICK, &dir).unwrap();
+        assert!(
+            md.contains("| never |") && md.contains("| 3 of 3 |"),
+            "{md}"
+        );
         let _ = std::fs::remove_dir_all(dir);
     }
 

@@ -6,9 +6,12 @@
 //! and none (`mu_k = mu_c = 0`). Migration is the drift of
 //! `|r_i - r_cm|` ([`fig6::drift`]); the claim's test is Welch's interval
 //! of the difference (off − on) per intruder; the cluster's spin `w_s`
-//! shows what the friction does change.
+//! shows what the friction does change. Where an intruder is thrown to
+//! the rim the drift is only a window slope: [`rim`] gives the time to the
+//! rim and the distance at the end.
 
 use super::Verdict;
+use super::rim::{self, Arrival, Summary};
 use crate::PaperError;
 use crate::ensemble::{Job, JobResult};
 use crate::fig6;
@@ -166,6 +169,8 @@ pub struct Measured {
     pub drifts: [Vec<f64>; 2],
     /// Per-run cluster spin `w_s` (1/s): `[default friction, none]`.
     pub w_s: [Vec<f64>; 2],
+    /// Arrival at the rim: `[default friction, none]`.
+    pub rim: [Summary; 2],
 }
 
 /// The measurements of the claim, as numbers.
@@ -186,6 +191,8 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes) -> Result<Analysis, PaperEr
     for b in intruders(sizes) {
         let mut drifts: [Vec<f64>; 2] = Default::default();
         let mut w_s: [Vec<f64>; 2] = Default::default();
+        let mut arrivals: [Vec<Arrival>; 2] = Default::default();
+        let mut period = 1.0;
         for (k, (_, on)) in FRICTION.iter().enumerate() {
             let mine = |key: &JobKey| matches!(key, JobKey::Wall(w) if w.intruder == b.name && w.wall_friction == *on);
             for r in results
@@ -194,6 +201,10 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes) -> Result<Analysis, PaperEr
             {
                 drifts[k].extend(fig6::drift(r)?);
                 let t = r.column_or_empty("t");
+                let s = r.job.scenario()?;
+                period = s.period();
+                let at = rim::rim_distance(s.plate_radius, b.radius, s.bead_radius);
+                arrivals[k].extend(rim::arrival(&t, &r.column_or_empty("dist_0"), at, period));
                 let from = 0.5 * t.last().copied().unwrap_or(0.0);
                 w_s[k].push(window_mean(&t, &r.column_or_empty("w_s"), from));
             }
@@ -202,6 +213,7 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes) -> Result<Analysis, PaperEr
             intruder: b,
             drifts,
             w_s,
+            rim: arrivals.map(|a| rim::summarise(&a, period)),
         });
     }
     let pairs: Vec<(Vec<f64>, Vec<f64>)> = measured
@@ -227,12 +239,17 @@ pub fn render(a: &Analysis, sizes: &Sizes, dir: &Path) -> Result<String, PaperEr
     let mut pairs = Vec::new();
     let mut series: [Vec<(f64, f64, f64)>; 2] = Default::default();
     let mut spin = Vec::new();
+    let mut arrivals = Vec::new();
     for Measured {
         intruder: b,
         drifts,
         w_s,
+        rim,
     } in &a.measured
     {
+        for (k, (setting, _)) in FRICTION.iter().enumerate() {
+            arrivals.push((b.name.to_owned(), (*setting).to_owned(), rim[k]));
+        }
         let p = b.p();
         let mut cell = vec![b.name.to_owned(), format!("{p:.3}")];
         for k in 0..2 {
@@ -330,13 +347,18 @@ pub fn render(a: &Analysis, sizes: &Sizes, dir: &Path) -> Result<String, PaperEr
         &[
             "intruder",
             "p",
-            "drift, default (cm/s)",
-            "drift, no friction (cm/s)",
+            "window slope, default (cm/s)",
+            "window slope, no friction (cm/s)",
             "Δ (cm/s)",
             "friction's contribution",
         ],
         &cells,
     );
+    let _ = writeln!(
+        md,
+        "\nThe slopes are of a straight line through the whole run after its first period: where the intruder is thrown to the rim and stays there they average a jump over the run's length and are not migration speeds. The arrival at the rim (distance to the CM at least R − D − 2 d; time to the first such sample; last distance: mean over the last period; means with 95 % t intervals over runs):\n"
+    );
+    md += &rim::render(&arrivals);
     let _ = writeln!(
         md,
         "\nThe cluster's spin w_s (1/s, mean over the second half of each run), which the wall friction drives:\n"
