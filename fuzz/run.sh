@@ -10,7 +10,7 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 seconds="${1:-60}"
-targets=(bead_bead bead_wall grid world_step collision snapshot scenario)
+targets=(bead_bead bead_wall grid world_step collision snapshot scenario shard)
 cargo +nightly fuzz build --features host
 for t in "${targets[@]}"; do
   mkdir -p "corpus/$t"

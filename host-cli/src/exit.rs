@@ -77,7 +77,10 @@ pub fn exit(result: Result<(), CliError>) -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("swirl: {}", e.message);
+            eprintln!(
+                "swirl: {}",
+                swirl_host::text::clip_to(&e.message, swirl_host::text::MESSAGE)
+            );
             ExitCode::from(e.code)
         }
     }

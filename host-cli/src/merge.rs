@@ -5,7 +5,7 @@
 use crate::exit::CliError;
 use clap::Args;
 use std::path::{Path, PathBuf};
-use swirl_host::shard::{self, Sharded};
+use swirl_host::shard::{self, ShardError, Sharded};
 pub use swirl_host::shard::{indices, read_all};
 
 /// `swirl merge` arguments.
@@ -28,15 +28,26 @@ pub struct MergeArgs {
 pub fn command(args: MergeArgs) -> Result<(), CliError> {
     let sweep = <swirl_host::sweep::runs::Definition as Sharded>::FORMAT;
     let reproduce = <swirl_paper::Reproduction as Sharded>::FORMAT;
-    let tag = shard::format_in(&args.dirs).map_err(CliError::bad_input)?;
+    let tag = shard::format_in(&args.dirs)?;
     if tag == sweep {
         crate::sweep::merge(args)
     } else if tag == reproduce {
         crate::reproduce::merge(args)
     } else {
         Err(CliError::bad_input(format!(
-            "shard files of format `{tag}`: swirl merge reads `{sweep}` and `{reproduce}`"
+            "shard files of format `{}`: swirl merge reads `{sweep}` and `{reproduce}`",
+            swirl_host::text::clip(&tag)
         )))
+    }
+}
+
+impl From<ShardError> for CliError {
+    fn from(e: ShardError) -> Self {
+        if e.is_bad_input() {
+            Self::bad_input(e.to_string())
+        } else {
+            Self::failure(e.to_string())
+        }
     }
 }
 
@@ -54,7 +65,7 @@ pub fn write<D: Sharded>(
     results: Vec<D::Result>,
     done: &str,
 ) -> Result<(), CliError> {
-    let path = shard::write(dir, definition, (k, n), results).map_err(CliError::failure)?;
+    let path = shard::write(dir, definition, (k, n), results)?;
     println!(
         "shard {k}/{n}: {done} -> {} (combine the shards with: swirl merge {})",
         path.display(),

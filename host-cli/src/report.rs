@@ -12,6 +12,8 @@ use swirl_host::run::checkpoint;
 use swirl_host::run::dump::TRAJECTORY;
 use swirl_host::run::output::{self, MeanSums, Summary};
 use swirl_host::scenario::Scenario;
+use swirl_host::text::{count, short};
+use swirl_host::units::Dim;
 
 /// `summary.json` of a run of `scenario` that ended in `sim` after
 /// the samples summed in `sums`, `wall` seconds of stepping, as run
@@ -106,6 +108,7 @@ fn quoted(text: &str) -> String {
 fn files(dumped: bool) -> Vec<&'static str> {
     let mut files = vec![
         output::TIMESERIES,
+        swirl_host::units::TIMESERIES_UNITS,
         output::SUMMARY,
         output::SCENARIO,
         checkpoint::FILE,
@@ -154,21 +157,30 @@ pub(super) fn closing_report(
     let mut t = String::new();
     let _ = writeln!(
         t,
-        "{}: {} beads + {} intruder(s), {}, {} periods = {:.4} time units in {} steps, {:.1} s wall ({:.0} ns/bead-step)",
+        "{}: {} + {}, {}, {} = {} s in {}, {:.1} s wall ({:.0} ns/bead-step)",
         s.scenario,
-        s.n_beads,
-        s.n_intruders,
+        count(s.n_beads as f64, "bead"),
+        count(s.n_intruders as f64, "intruder"),
         s.scalar,
-        s.periods,
-        s.sim_time_s,
-        s.steps,
+        count(s.periods, "period"),
+        short(s.sim_time_s),
+        count(s.steps as f64, "step"),
         s.wall_time_s,
         s.ns_per_bead_step
     );
     let _ = writeln!(
         t,
-        "means over t > {:.4}: r_cm = {:.4}, theta = {:.2} deg (resultant {:.3}), w_s = {:.4}, E_CM = {:.4e}, <v_r> = {:.4e}",
-        s.average_from_s, s.r_cm, s.theta_deg, s.theta_resultant, s.w_s, s.e_cm, s.v_r_mean
+        "means over t > {} s: r_cm = {} {length}, theta = {} deg (resultant {}), w_s = {} rad/s, E_CM = {} {energy}, <v_r> = {} {velocity}",
+        short(s.average_from_s),
+        short(s.r_cm),
+        short(s.theta_deg),
+        short(s.theta_resultant),
+        short(s.w_s),
+        short(s.e_cm),
+        short(s.v_r_mean),
+        length = scenario.units.unit(Dim::Length),
+        energy = scenario.units.unit(Dim::Energy),
+        velocity = scenario.units.unit(Dim::Velocity),
     );
     for (k, b) in scenario.intruders.iter().enumerate() {
         let (r0, r1) = (
@@ -177,8 +189,11 @@ pub(super) fn closing_report(
         );
         let _ = writeln!(
             t,
-            "intruder {k} (p = {:.3}): distance from the CM {r0:.4} -> {r1:.4}",
-            b.p(scenario.bead_radius, scenario.bead_mass)
+            "intruder {k} (p = {:.3}): distance from the CM {} -> {} {}",
+            b.p(scenario.bead_radius, scenario.bead_mass),
+            short(r0),
+            short(r1),
+            scenario.units.unit(Dim::Length)
         );
     }
     let _ = writeln!(

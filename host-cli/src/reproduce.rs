@@ -129,7 +129,10 @@ pub fn command(args: ReproduceArgs) -> Result<(), CliError> {
     .map_err(|e| CliError::failure(e.to_string()))?;
     let wall = start.elapsed().as_secs_f64();
     if let Some(k_n) = shard {
-        let done = format!("{} jobs in {wall:.1} s", results.len());
+        let done = format!(
+            "{} in {wall:.1} s",
+            swirl_host::text::count(results.len() as f64, "job")
+        );
         let results = selected.into_iter().zip(results).collect();
         return shard::write(&out, def, k_n, results, &done);
     }
@@ -276,8 +279,7 @@ pub fn finish(
 
 /// `swirl merge DIR... [--out DIR]` for reproduce shards.
 pub fn merge(args: MergeArgs) -> Result<(), CliError> {
-    let (def, results, _) =
-        shard::read_all::<Reproduction>(&args.dirs).map_err(CliError::bad_input)?;
+    let (def, results, _) = shard::read_all::<Reproduction>(&args.dirs)?;
     let results: Vec<JobResult> = results.into_iter().map(|(_, r)| r).collect();
     let out = args
         .out

@@ -32,6 +32,9 @@ use swirl_host::run::resume::{self, DamageError, Verified};
 use swirl_host::run::staging::check_target;
 use swirl_host::run::{Ended, Plan, Schedule, Simulation, atomic, build, drive, world};
 use swirl_host::scenario::Scenario;
+use swirl_host::text::{count, short};
+use swirl_host::units;
+use swirl_kernel::TimeStep;
 
 /// Refused: a run estimated to take longer than this (seconds, a year).
 const REFUSE_WALL: f64 = 365.0 * 86_400.0;
@@ -135,16 +138,17 @@ impl Job {
         let at = sim.steps();
         if plan.total_steps < at {
             return Err(CliError::bad_input(format!(
-                "--periods {}: the run is already at {} periods (step {at}); give at least that",
-                s.run.periods,
-                at as f64 * dt / s.period()
+                "--periods {}: the run is already at {} (step {at}); give at least that",
+                short(s.run.periods),
+                count(at as f64 * dt / s.period(), "period")
             )));
         }
         if s.run.periods * s.period() < dt {
             return Err(CliError::bad_input(format!(
-                "periods = {}: shorter than one time step (dt = {dt:.4e}, {:.4e} periods)",
-                output::number(s.run.periods),
-                dt / s.period()
+                "periods = {}: shorter than one time step (dt = {}, {})",
+                short(s.run.periods),
+                short(dt),
+                count(dt / s.period(), "period")
             )));
         }
         let steps = s.run.periods * s.period() / dt - at as f64;
@@ -155,15 +159,23 @@ impl Job {
         let frames = self.dump_steps(sim).map_or(0.0, |k| steps / k as f64);
         let bytes = rows * columns * 22.0 + frames * (beads * 90.0 + 150.0);
         let estimate = format!(
-            "{steps:.3e} steps of {beads} beads, roughly {} at ~{:.0} ns per bead-step, and {bytes:.2e} bytes of output",
+            "{} steps of {beads} beads, roughly {} at ~{:.0} ns per bead-step, and {bytes:.2e} bytes of output",
+            short(steps),
             duration(wall),
             BEAD_STEP * 1e9
         );
         if wall > REFUSE_WALL || steps > 2f64.powi(53) {
-            return Err(CliError::bad_input(format!(
-                "--periods {}: {estimate}; give fewer --periods",
-                s.run.periods
-            )));
+            let periods = count(s.run.periods, "period");
+            return Err(CliError::bad_input(match s.time_step {
+                TimeStep::Direct(dt) => format!(
+                    "scenario key `dt`: dt = {} for {periods}: {estimate}; raise dt or give fewer --periods",
+                    short(dt)
+                ),
+                TimeStep::PerContact(_) => format!(
+                    "--periods {}: {estimate}; give fewer --periods",
+                    short(s.run.periods)
+                ),
+            }));
         }
         if !quiet && (wall > WARN_WALL || bytes > WARN_BYTES) {
             eprintln!("swirl: warning: a long run: {estimate} (Ctrl-C stops it with a checkpoint)");
@@ -247,6 +259,10 @@ impl Job {
             self.scenario.to_toml().as_bytes(),
         )
         .map_err(failed)?;
+        let columns = units::timeseries_columns(self.scenario.intruders.len());
+        let sidecar = units::sidecar(output::TIMESERIES, self.scenario.units, &columns, |_| None);
+        atomic::write(&self.dir.join(units::TIMESERIES_UNITS), sidecar.as_bytes())
+            .map_err(failed)?;
         Ok(Claim {
             _lock: lock,
             verified,

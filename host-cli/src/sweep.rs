@@ -11,9 +11,12 @@ use std::time::Instant;
 use swirl_host::run::output::SUMMARY;
 use swirl_host::run::staging::{Staging, StagingError, check_target};
 use swirl_host::scenario::{Scenario, apply_override, parse_table};
+use swirl_host::sweep::SweepError;
 use swirl_host::sweep::grid::{Axis, Grid};
 use swirl_host::sweep::runs::{Definition, RunResult, observables, run_all};
 use swirl_host::sweep::{plots, tables};
+use swirl_host::text::count;
+use swirl_host::units::sidecar_name;
 use toml::Value;
 
 /// `swirl sweep` arguments.
@@ -85,11 +88,11 @@ fn definition(args: &SweepArgs) -> Result<(Definition, String), CliError> {
     };
     let (mut axes, file_seeds) = match table.remove("sweep") {
         None => (Vec::new(), None),
-        Some(Value::Table(t)) => sweep_table(&t).map_err(CliError::bad_input)?,
+        Some(Value::Table(t)) => sweep_table(&t)?,
         Some(_) => return Err(CliError::bad_input("`sweep` must be a table ([sweep])")),
     };
     for spec in &args.grid {
-        let a = Axis::parse(spec).map_err(CliError::bad_input)?;
+        let a = Axis::parse(spec)?;
         match axes.iter_mut().find(|b| b.key == a.key) {
             Some(b) => *b = a,
             None => axes.push(a),
@@ -108,7 +111,7 @@ fn definition(args: &SweepArgs) -> Result<(Definition, String), CliError> {
     }
     let def = Definition {
         scenario: base.to_toml(),
-        grid: Grid::new(axes).map_err(CliError::bad_input)?,
+        grid: Grid::new(axes)?,
         seeds,
     };
     if let Some(a) = def.grid.axes.iter().find(|a| a.key == "seed")
@@ -123,7 +126,8 @@ fn definition(args: &SweepArgs) -> Result<(Definition, String), CliError> {
 }
 
 /// A `[sweep]` table: `grid = ["KEY=VALUES", ...]`, `seeds = K`.
-fn sweep_table(t: &toml::Table) -> Result<(Vec<Axis>, Option<usize>), String> {
+fn sweep_table(t: &toml::Table) -> Result<(Vec<Axis>, Option<usize>), SweepError> {
+    let bad = |why: String| SweepError::Axis(why);
     let mut axes = Vec::new();
     let mut seeds = None;
     for (k, v) in t {
@@ -131,28 +135,32 @@ fn sweep_table(t: &toml::Table) -> Result<(Vec<Axis>, Option<usize>), String> {
             ("grid", Value::Array(items)) => {
                 for item in items {
                     let Value::String(spec) = item else {
-                        return Err("[sweep] grid: each entry is a string \"KEY=VALUES\"".into());
+                        return Err(bad(
+                            "[sweep] grid: each entry is a string \"KEY=VALUES\"".into()
+                        ));
                     };
-                    axes.push(Axis::parse(spec).map_err(|e| format!("[sweep] {e}"))?);
+                    axes.push(Axis::parse(spec).map_err(|e| bad(format!("[sweep] {e}")))?);
                 }
             }
             ("seeds", Value::Integer(n)) if *n >= 1 => {
-                seeds = Some(usize::try_from(*n).map_err(|_| "[sweep] seeds: too large")?);
+                seeds =
+                    Some(usize::try_from(*n).map_err(|_| bad("[sweep] seeds: too large".into()))?);
             }
             ("grid" | "seeds", _) => {
-                return Err(format!(
+                return Err(bad(format!(
                     "[sweep] {k}: expected {}",
                     if k == "grid" {
                         "an array of \"KEY=VALUES\" strings"
                     } else {
                         "an integer >= 1"
                     }
-                ));
+                )));
             }
             _ => {
-                return Err(format!(
-                    "[sweep] {k}: unknown key (known keys: grid, seeds)"
-                ));
+                return Err(bad(format!(
+                    "[sweep] {}: unknown key (known keys: grid, seeds)",
+                    swirl_host::text::clip(k)
+                )));
             }
         }
     }
@@ -163,7 +171,8 @@ fn sweep_table(t: &toml::Table) -> Result<(Vec<Axis>, Option<usize>), String> {
 pub fn command(args: SweepArgs) -> Result<(), CliError> {
     positive("--periods", args.periods)?;
     let (def, stem) = definition(&args)?;
-    def.check().map_err(CliError::bad_input)?;
+    def.check()?;
+    def.total()?;
     let shard = args.shard.as_deref().map(shard::parse).transpose()?;
     let out = args
         .out
@@ -174,19 +183,23 @@ pub fn command(args: SweepArgs) -> Result<(), CliError> {
     }
     let indices = shard::indices(shard, def.runs());
     let start = Instant::now();
-    let results = run_all(&def, &indices, args.jobs, !args.quiet).map_err(CliError::failure)?;
+    let results = run_all(&def, &indices, args.jobs, !args.quiet)
+        .map_err(|e| CliError::failure(e.to_string()))?;
     let wall = start.elapsed().as_secs_f64();
     let rate = rate(&results, wall);
     if let Some(k_n) = shard {
-        let done = format!("{} runs in {wall:.1} s ({rate})", results.len());
+        let done = format!(
+            "{} in {wall:.1} s ({rate})",
+            count(results.len() as f64, "run")
+        );
         return shard::write(&out, def, k_n, results, &done);
     }
     let dir = finish(&def, &results, &out, args.force)?;
     println!(
-        "sweep: {} points x {} seeds = {} runs in {wall:.1} s ({rate}) -> {}",
-        def.grid.len(),
-        def.seeds,
-        results.len(),
+        "sweep: {} x {} = {} in {wall:.1} s ({rate}) -> {}",
+        count(def.grid.len() as f64, "point"),
+        count(def.seeds as f64, "seed"),
+        count(results.len() as f64, "run"),
         dir.display()
     );
     Ok(())
@@ -214,9 +227,10 @@ fn finish(
     force: bool,
 ) -> Result<PathBuf, CliError> {
     let fail = |e: String| CliError::failure(format!("cannot write {}: {e}", out.display()));
-    let intruders = def.check().map_err(CliError::bad_input)?;
+    let intruders = def.check()?;
     let names = observables(intruders);
-    let points = tables::points(def, results, names.len());
+    let points = tables::points(def, results, &names);
+    let system = def.scenario(0)?.units;
     let staging = Staging::create(out).map_err(|e| match e {
         StagingError::Held(held) => CliError::bad_input(held.to_string()),
         e => fail(e.to_string()),
@@ -226,20 +240,25 @@ fn finish(
             .write(file, text.as_bytes())
             .map_err(|e| fail(e.to_string()))
     };
+    let table = |e: SweepError| fail(e.to_string());
     write(
         "runs.csv",
-        &tables::runs_csv(def, results, &names).map_err(fail)?,
+        &tables::runs_csv(def, results, &names).map_err(table)?,
     )?;
     write(
         "points.csv",
-        &tables::points_csv(def, &points, &names).map_err(fail)?,
+        &tables::points_csv(def, &points, &names).map_err(table)?,
     )?;
+    let (runs_units, points_units) = tables::sidecars(def, &names, system);
+    write(&sidecar_name("runs.csv"), &runs_units)?;
+    write(&sidecar_name("points.csv"), &points_units)?;
     write(
         "points.json",
         &tables::points_json(def, &points, &names, results),
     )?;
     write("sweep.toml", &sweep_toml(def))?;
-    let plotted = plots::draw(def, &points, &names, &staging.path("plots")).map_err(fail)?;
+    let plotted =
+        plots::draw(def, &points, &names, system, &staging.path("plots")).map_err(table)?;
     let failed = results.iter().filter(|r| r.failed.is_some()).count();
     let summary = json!({
         "points": def.grid.len(),
@@ -247,7 +266,11 @@ fn finish(
         "runs": results.len(),
         "failed_runs": failed,
         "bead_steps": results.iter().map(|r| r.bead_steps).sum::<f64>(),
-        "axes": def.grid.axes,
+        "axes": def.grid.axes.iter().map(|a| json!({
+            "key": a.key,
+            "values": a.values.iter().map(|v| tables::value(v)).collect::<Vec<_>>(),
+        })).collect::<Vec<_>>(),
+        "unit_system": system.name(),
         "observables": names,
         "plots": plotted.as_ref().ok(),
     });
@@ -258,7 +281,8 @@ fn finish(
     }
     if failed > 0 {
         eprintln!(
-            "swirl: {failed} runs stopped by a step error (listed in points.json; excluded from the means)"
+            "swirl: {} stopped by a step error (listed in points.json; excluded from the means)",
+            count(failed as f64, "run")
         );
     }
     Ok(dir)
@@ -286,17 +310,26 @@ fn sweep_toml(def: &Definition) -> String {
 
 /// `swirl merge DIR... [--out DIR]` for sweep shards.
 pub fn merge(args: shard::MergeArgs) -> Result<(), CliError> {
-    let (def, results, files) =
-        shard::read_all::<Definition>(&args.dirs).map_err(CliError::bad_input)?;
+    let (def, results, files) = shard::read_all::<Definition>(&args.dirs)?;
     let out = args
         .out
         .unwrap_or_else(|| PathBuf::from("out/sweep-merged"));
     check_target(&out, args.force).map_err(CliError::bad_input)?;
     let dir = finish(&def, &results, &out, args.force)?;
     println!(
-        "sweep: {} runs from {files} shards merged -> {}",
-        results.len(),
+        "sweep: {} from {} merged -> {}",
+        count(results.len() as f64, "run"),
+        count(files as f64, "shard"),
         dir.display()
     );
     Ok(())
+}
+
+impl From<SweepError> for CliError {
+    fn from(e: SweepError) -> Self {
+        match e {
+            SweepError::Run(_) | SweepError::Output(_) => Self::failure(e.to_string()),
+            _ => Self::bad_input(e.to_string()),
+        }
+    }
 }

@@ -40,6 +40,30 @@ struct Case {
 
 const CASES: &[Case] = &[
     Case {
+        name: "soft k blamed for the friction step",
+        input: Input::Args,
+        args: &["--preset", "fig7", "--set", "k=10"],
+        message: "scenario key `k`: mu_k * dt = 87.75 must be below 1",
+    },
+    Case {
+        name: "tiny dt blamed for a long run",
+        input: Input::Args,
+        args: &["--preset", "fig7", "--set", "dt=1e-12", "--periods", "100"],
+        message: "scenario key `dt`: dt = 1e-12 for 100 periods: 1e14 steps",
+    },
+    Case {
+        name: "huge R in 4 digits",
+        input: Input::Args,
+        args: &["--preset", "fig7", "--set", "R=1e308"],
+        message: "scenario key `R`: R = 1e308 is too large for the f32 scalar",
+    },
+    Case {
+        name: "large dt in 4 digits",
+        input: Input::Args,
+        args: &["--preset", "fig7", "--set", "dt=1"],
+        message: "scenario key `dt`: dt = 1 exceeds t_c/10 = 1.061e-4: the contact",
+    },
+    Case {
         name: "missing key",
         input: Input::Set("R", None),
         args: &[],
@@ -135,13 +159,13 @@ const CASES: &[Case] = &[
         name: "time step too large for the contact",
         input: Input::Set("steps_per_contact", Some("5.0")),
         args: &[],
-        message: "scenario key `steps_per_contact`: dt = 1.1785830244125826e-4 exceeds t_c/10",
+        message: "scenario key `steps_per_contact`: dt = 1.179e-4 exceeds t_c/10",
     },
     Case {
         name: "time step too large for the friction",
         input: Input::Set("mu_k", Some("1e9")),
         args: &[],
-        message: "scenario key `mu_k`: mu_k * dt = 11785.830244125826 must be below 1",
+        message: "scenario key `mu_k`: mu_k * dt = 1.179e4 must be below 1",
     },
     Case {
         name: "zero stiffness",
@@ -474,5 +498,78 @@ fn a_runaway_stops_the_run_and_asks_for_a_smaller_time_step() {
     // The run directory it created is gone, checkpoints and all (resuming
     // would blow up the same way).
     assert!(listing(&dir).is_empty(), "{:?}", listing(&dir));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Messages stay one bounded line whatever was typed, and huge scenario
+/// files are refused before they are parsed: a 100 kB key in `--set` and
+/// a 1 MB key in a file are cut, a 2 MB file is refused by its size,
+/// 25 000 `[[intruder]]` tables under the
+/// size cap by their count; a one-period run says "1 period".
+#[test]
+fn echoed_input_is_bounded_and_huge_files_are_refused_early() {
+    let dir = scratch("bounded");
+    let run = |extra: &[&str]| {
+        let mut args: Vec<String> = ["run", "--out", "out", "-q"].map(String::from).to_vec();
+        args.extend(extra.iter().map(|s| (*s).to_owned()));
+        swirl(&dir, &args)
+    };
+    // One argument holds at most 128 KiB on Linux; a file, 1 MiB.
+    let key = format!("{}=1", "x".repeat(100_000));
+    let (code, err) = run(&["--preset", "fig7", "--set", &key]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.len() < 400 && err.contains("(100000 characters)"),
+        "{err}"
+    );
+    let long = format!("{BASE}{} = 1\n", "y".repeat(1_000_000));
+    std::fs::write(dir.join("key.toml"), long).unwrap();
+    let (code, err) = run(&["key.toml"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.len() < 700 && err.contains("(1000000 characters)"),
+        "{err}"
+    );
+    let table = "[[intruder]]\nD = 0.6\nM = 1\nr0 = 0\n";
+    std::fs::write(
+        dir.join("big.toml"),
+        format!("{BASE}{}", table.repeat(60_000)),
+    )
+    .unwrap();
+    let (code, err) = run(&["big.toml"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("big.toml is larger than 1024 KiB"), "{err}");
+    std::fs::write(
+        dir.join("many.toml"),
+        format!("{BASE}{}", table.repeat(25_000)),
+    )
+    .unwrap();
+    let (code, err) = run(&["many.toml"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("scenario key `intruder`: 25000 [[intruder]] tables exceed the largest world"),
+        "{err}"
+    );
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_swirl"))
+        .current_dir(&dir)
+        .args([
+            "run",
+            "--preset",
+            "fig7",
+            "--set",
+            "N=10",
+            "--periods",
+            "1",
+            "--out",
+            "one",
+        ])
+        .output()
+        .unwrap();
+    let report = String::from_utf8_lossy(&out.stdout);
+    assert!(report.contains(", 1 period = 1 s in "), "{report}");
+    assert!(
+        report.contains(" cm, theta = ") && report.contains(" erg, "),
+        "{report}"
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -414,6 +414,7 @@ fn the_closing_report_lists_every_file_and_how_to_run_longer() {
     let outputs = report.lines().find(|l| l.starts_with("outputs:")).unwrap();
     for f in [
         "timeseries.csv",
+        "timeseries.units.json",
         "summary.json",
         "scenario.toml",
         "checkpoint.bin",
@@ -449,7 +450,11 @@ fn the_closing_report_lists_every_file_and_how_to_run_longer() {
         longer.ends_with(" run --resume json --periods 1"),
         "{longer}"
     );
-    assert_eq!(v["files"].as_array().unwrap().len(), 4);
+    assert_eq!(
+        v["files"].as_array().unwrap().len(),
+        5,
+        "timeseries.csv, timeseries.units.json, summary.json, scenario.toml, checkpoint.bin"
+    );
 }
 
 #[test]

@@ -136,12 +136,19 @@ fn tables_aggregates_and_plots_of_a_small_grid() {
                 (got - mean).abs() <= 1e-12 * mean.abs().max(1e-300),
                 "{obs} point {p}: {got} vs {mean}"
             );
+            // Distances and energies are not negative: their interval is
+            // cut at 0; a drift's is not.
             let half = 4.302_652_729_911_275 * sd / 3f64.sqrt();
+            let want = if obs == "drift_0" {
+                mean - half
+            } else {
+                (mean - half).max(0.0)
+            };
             assert!(
-                ((got - lo) - half).abs() <= 1e-9 * half.max(1e-300),
-                "{obs} point {p}: {} vs {half}",
-                got - lo
+                (lo - want).abs() <= 1e-9 * half.max(1e-300),
+                "{obs} point {p}: {lo} vs {want}"
             );
+            assert!(obs == "drift_0" || lo >= 0.0, "{obs}: {lo}");
         }
     }
     let json: serde_json::Value =
@@ -322,7 +329,7 @@ fn shards_merge_to_the_unsharded_bytes_and_a_missing_shard_is_named() {
     assert!(err.contains("different sweep"), "{err}");
     let (code, err) = swirl_in(None, &["merge", s, s, "--out", m, "--force"]);
     assert_eq!(code, 2);
-    assert!(err.contains("in shard 1/3 and in shard 1/3"), "{err}");
+    assert!(err.contains("are both shard 1/3"), "{err}");
 }
 
 #[test]

@@ -4,8 +4,11 @@
 //! paper's reproduction (`swirl-paper`) build on it. The whole map, one
 //! line per module; a module uses only those above it in this list:
 //!
+//! - [`text`]: numbers, counts and echoed input in messages.
+//! - [`units`]: unit systems, column units, the `*.units.json` sidecars.
 //! - [`stats`]: Student-t intervals, Welch's test, circular means, line fits.
 //! - [`stats::mean`]: time means of sampled series, plain and circular.
+//! - [`stats::bounded`]: intervals inside their quantity's range.
 //! - [`scenario`]: scenario TOML ↔ [`scenario::Scenario`], key-named errors.
 //! - `scenario::keys`: every key, its default and meaning, listed once.
 //! - `scenario::parse`: text → table → validated scenario.
@@ -28,7 +31,8 @@
 //! - [`run::staging`]: output directories that appear whole or not at all.
 //! - [`reference`]: the independent f64 reference integrator.
 //! - [`chart`]: the one chart type (plotters SVG; PNG with feature `png`).
-//! - [`shard`]: shard files of a job list (`--shard K/N`, `swirl merge`).
+//! - [`shard`]: shard files of a job list (`--shard K/N`, `swirl merge`):
+//!   their format, digest and checks, and the merge.
 //! - [`validate`]: the kernel against the reference (`swirl validate`).
 //! - [`sweep`]: a scenario over a grid of values and seeds, its tables and
 //!   plots (`swirl sweep`).
@@ -40,4 +44,6 @@ pub mod scenario;
 pub mod shard;
 pub mod stats;
 pub mod sweep;
+pub mod text;
+pub mod units;
 pub mod validate;

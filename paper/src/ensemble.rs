@@ -133,6 +133,8 @@ pub struct JobResult {
     pub wall_s: f64,
     /// Beads times steps run.
     pub bead_steps: f64,
+    /// The kernel's state digest at the end of the run (16 hex digits).
+    pub state_digest: String,
 }
 
 impl JobResult {
@@ -146,6 +148,7 @@ impl JobResult {
             failed: None,
             wall_s: 0.0,
             bead_steps: 0.0,
+            state_digest: format!("{:016x}", 0),
         }
     }
 
@@ -295,6 +298,7 @@ pub fn run_job(
         failed,
         wall_s: start.elapsed().as_secs_f64(),
         bead_steps: world.steps() as f64 * world.len() as f64,
+        state_digest: format!("{:016x}", world.state_digest()),
     })
 }
 

@@ -99,10 +99,48 @@ impl swirl_host::shard::Sharded for Reproduction {
     const WHOLE: &'static str = "reproduction";
     const ITEM: &'static str = "job";
     const PARTS: &'static str = "figures, sizes or seed";
-    fn total(&self) -> usize {
-        self.jobs().len()
+    fn total(&self) -> Result<usize, String> {
+        if self.figures.len() > 64 {
+            return Err(format!("{} figures", self.figures.len()));
+        }
+        let n = self.jobs().len();
+        if n > swirl_host::shard::MAX_ITEMS {
+            return Err(format!(
+                "{n} jobs, more than {}",
+                swirl_host::shard::MAX_ITEMS
+            ));
+        }
+        Ok(n)
     }
     fn index(result: &(usize, JobResult)) -> usize {
         result.0
+    }
+    /// The job must be this reproduction's job at its index (so its seed),
+    /// every row as long as the columns, with a state digest.
+    fn check(&self, (i, r): &(usize, JobResult)) -> Result<(), String> {
+        let jobs = self.jobs();
+        let Some(want) = jobs.get(*i) else {
+            return Err(format!("beyond the {} jobs", jobs.len()));
+        };
+        if r.job != *want {
+            return Err(format!(
+                "`{}` seed {} where the reproduction has `{}` seed {}",
+                swirl_host::text::clip(&r.job.label()),
+                r.job.seed,
+                want.label(),
+                want.seed
+            ));
+        }
+        if let Some(row) = r.rows.iter().position(|row| row.len() != r.columns.len()) {
+            return Err(format!(
+                "row {row} has {} values for {} columns",
+                r.rows[row].len(),
+                r.columns.len()
+            ));
+        }
+        if !swirl_host::shard::is_state_digest(&r.state_digest) {
+            return Err("no state digest of 16 hex digits".into());
+        }
+        Ok(())
     }
 }

@@ -52,6 +52,8 @@ pub struct Series {
     pub points: Vec<(f64, f64)>,
     /// Vertical half-widths per point (empty: none).
     pub errors: Vec<f64>,
+    /// Lower and upper end per point's error bar (empty: from `errors`).
+    pub bounds: Vec<(f64, f64)>,
     /// Colour (r, g, b) and opacity.
     pub colour: (u8, u8, u8, f64),
     /// Drawing style.
@@ -67,13 +69,20 @@ impl Series {
             name: (!name.is_empty()).then(|| name.to_owned()),
             points,
             errors: Vec::new(),
+            bounds: Vec::new(),
             colour: (colour.0, colour.1, colour.2, 1.0),
             style,
             positive: false,
         }
     }
 
-    /// With error bars.
+    /// With error bars from `lo` to `hi` per point (asymmetric).
+    pub fn with_bounds(mut self, bounds: Vec<(f64, f64)>) -> Self {
+        self.bounds = bounds;
+        self
+    }
+
+    /// With error bars of half-widths `errors`.
     pub fn with_errors(mut self, errors: Vec<f64>) -> Self {
         self.errors = errors;
         self
@@ -88,6 +97,13 @@ impl Series {
     /// Lower and upper end of point `i`'s error bar (the point itself
     /// without one).
     fn bar(&self, i: usize) -> (f64, f64) {
+        if let Some(&(lo, hi)) = self
+            .bounds
+            .get(i)
+            .filter(|(lo, hi)| lo.is_finite() && hi.is_finite())
+        {
+            return (lo, hi);
+        }
         let y = self.points[i].1;
         let e = self
             .errors

@@ -35,7 +35,7 @@ pub fn run_all<R: Send>(
     ) {
         bar.set_style(style.progress_chars("=> "));
     }
-    bar.set_message(format!("{} runs", sizes.len()));
+    bar.set_message(crate::text::count(sizes.len() as f64, "run"));
     let mut order: Vec<usize> = (0..sizes.len()).collect();
     order.sort_by_key(|&i| std::cmp::Reverse(sizes[i].cost));
     let tick = |n: u64| bar.inc(n);

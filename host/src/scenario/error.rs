@@ -2,8 +2,13 @@
 //! from the kernel's set-up errors to the key responsible.
 
 use super::Scenario;
+use crate::text::{clip, short};
 use std::fmt;
-use swirl_kernel::{Error, TimeStep};
+use swirl_kernel::{Error, Stiffness, TimeStep};
+
+/// `mu_k`'s default (1/time): a failing friction step with `mu_k` at or
+/// below it is the time step's fault, not the friction's.
+const DEFAULT_MU_K: f64 = 1.0e4;
 
 /// A scenario problem: the key (if one is to blame) and what is wrong.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -18,7 +23,7 @@ impl ScenarioError {
     /// An error blamed on `key`.
     pub fn at(key: impl Into<String>, message: impl Into<String>) -> Self {
         Self {
-            key: Some(key.into()),
+            key: Some(clip(&key.into())),
             message: message.into(),
         }
     }
@@ -57,6 +62,14 @@ impl Scenario {
             TimeStep::Direct(_) => "dt",
             TimeStep::PerContact(_) => "steps_per_contact",
         };
+        // What sets the time step: `dt` itself, else the stiffness (a soft
+        // `k` gives a long contact and so a long step).
+        let step_source = match (self.time_step, self.stiffness) {
+            (TimeStep::Direct(_), _) => "dt",
+            (_, Stiffness::Direct(_)) => "k",
+            (_, Stiffness::MaxOverlap(x)) if x != 0.01 => "max_overlap",
+            _ => "steps_per_contact",
+        };
         let key = match e {
             Error::NonFinite { name, .. }
             | Error::NonPositive { name, .. }
@@ -70,6 +83,9 @@ impl Scenario {
             },
             Error::RestitutionOutOfRange { .. } => "eps".to_owned(),
             Error::TimeStepTooLargeForContact { .. } => step_key.to_owned(),
+            Error::TimeStepTooLargeForFriction { .. } if self.mu_k <= DEFAULT_MU_K => {
+                step_source.to_owned()
+            }
             Error::TimeStepTooLargeForFriction { .. } => "mu_k".to_owned(),
             Error::TimeStepTooLargeForBottomFriction { .. } => "mu_b".to_owned(),
             Error::CapacityExceeded { .. } | Error::BeadsDoNotFit { .. } => "N".to_owned(),
@@ -79,6 +95,41 @@ impl Scenario {
             Error::Overlap { j, .. } => intruder(j, "r0"),
             _ => return ScenarioError::general(e.to_string()),
         };
-        ScenarioError::at(key, e.to_string())
+        ScenarioError::at(key, message(e))
+    }
+}
+
+/// The kernel error's message with its numbers to 4 significant digits.
+fn message(e: Error) -> String {
+    match e {
+        Error::NonFinite { name, value } => format!("{name} = {} is not finite", short(value)),
+        Error::NonPositive { name, value } => {
+            format!("{name} = {} must be positive", short(value))
+        }
+        Error::Negative { name, value } => {
+            format!("{name} = {} must not be negative", short(value))
+        }
+        Error::RestitutionOutOfRange { eps } => format!("eps = {} is outside (0, 1]", short(eps)),
+        Error::TimeStepTooLargeForContact { dt, limit } => format!(
+            "dt = {} exceeds t_c/10 = {}: the contact would be under-resolved",
+            short(dt),
+            short(limit)
+        ),
+        Error::TimeStepTooLargeForFriction { mu_k_dt } => format!(
+            "mu_k * dt = {} must be below 1 (the friction step would reverse v_t); raise k or steps_per_contact, or lower dt or mu_k",
+            short(mu_k_dt)
+        ),
+        Error::TimeStepTooLargeForBottomFriction { friction_dt } => format!(
+            "(mu_k + mu_b) * dt = {} must be below 1 (the wall and bottom friction would reverse v_t)",
+            short(friction_dt)
+        ),
+        Error::PlateTooLargeForScalar {
+            plate_radius,
+            scalar,
+        } => format!(
+            "R = {} is too large for the {scalar} scalar: (2 R / d)^2 overflows it",
+            short(plate_radius)
+        ),
+        other => other.to_string(),
     }
 }

@@ -141,6 +141,11 @@ pub const KEYS: &[KeyDoc] = &[
         "kernel scalar type: \"f32\", \"f64\" or \"fixed\" (I16F48)",
     ),
     key(
+        "units",
+        Text("cgs"),
+        "unit system the values are in, for labels and units files only: \"cgs\" (cm, g, s) or \"si\" (m, kg, s)",
+    ),
+    key(
         "intruder",
         Described("[]"),
         "array of [[intruder]] tables, keys below",

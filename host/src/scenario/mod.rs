@@ -31,6 +31,7 @@ pub use parse::closest;
 pub use parse::parse_table;
 pub use set::{Number, Override, apply_override};
 
+use crate::units::UnitSystem;
 use serde::Deserialize;
 use std::f64::consts::PI;
 use swirl_kernel::{IntruderAt, Params, Resolved, Stiffness, TimeStep};
@@ -186,6 +187,8 @@ pub struct Scenario {
     pub intruders: Vec<Intruder>,
     /// Run settings.
     pub run: RunSettings,
+    /// The unit system the values are in (labels only).
+    pub units: UnitSystem,
 }
 
 impl Scenario {

@@ -4,6 +4,8 @@
 
 use super::keys::{INTRUDER_KEYS, KEYS, KeyDefault, KeyDoc};
 use super::{Frequency, Intruder, MAX_BEADS, RunSettings, ScalarKind, Scenario, ScenarioError};
+use crate::text::short;
+use crate::units::UnitSystem;
 use serde::Deserialize;
 use swirl_kernel::params::contact_time;
 use swirl_kernel::scenes;
@@ -38,6 +40,7 @@ struct Raw {
     average_from: Option<f64>,
     seed: Option<u64>,
     scalar: Option<ScalarKind>,
+    units: Option<UnitSystem>,
     #[serde(default)]
     intruder: Vec<Table>,
 }
@@ -144,7 +147,10 @@ fn positive(key: &str, v: f64) -> Result<f64, ScenarioError> {
     if finite(key, v)? > 0.0 {
         Ok(v)
     } else {
-        Err(ScenarioError::at(key, format!("{v} must be positive")))
+        Err(ScenarioError::at(
+            key,
+            format!("{} must be positive", short(v)),
+        ))
     }
 }
 
@@ -152,7 +158,10 @@ fn non_negative(key: &str, v: f64) -> Result<f64, ScenarioError> {
     if finite(key, v)? >= 0.0 {
         Ok(v)
     } else {
-        Err(ScenarioError::at(key, format!("{v} must not be negative")))
+        Err(ScenarioError::at(
+            key,
+            format!("{} must not be negative", short(v)),
+        ))
     }
 }
 
@@ -188,6 +197,15 @@ fn check_layout(table: &Table) -> Result<(), ScenarioError> {
             "must be an array of tables ([[intruder]])",
         ));
     };
+    if items.len() > MAX_BEADS {
+        return Err(ScenarioError::at(
+            "intruder",
+            format!(
+                "{} [[intruder]] tables exceed the largest world ({MAX_BEADS} beads)",
+                items.len()
+            ),
+        ));
+    }
     for (i, item) in items.iter().enumerate() {
         let Value::Table(t) = item else {
             return Err(ScenarioError::at(
@@ -302,6 +320,7 @@ impl Scenario {
                 seed: raw.seed.unwrap_or(RunSettings::DEFAULT.seed),
                 scalar: raw.scalar.unwrap_or(RunSettings::DEFAULT.scalar),
             },
+            units: raw.units.unwrap_or_default(),
         };
         s.check()?;
         Ok(s)
@@ -317,8 +336,8 @@ impl Scenario {
                     format!("intruder[{i}].r0"),
                     format!(
                         "r0 + D = {} exceeds the plate radius R = {}",
-                        b.r0 + b.radius,
-                        self.plate_radius
+                        short(b.r0 + b.radius),
+                        short(self.plate_radius)
                     ),
                 ));
             }
@@ -328,8 +347,10 @@ impl Scenario {
                 return Err(ScenarioError::at(
                     format!("intruder[{i}].M"),
                     format!(
-                        "M = {} is so light that dt = {:e} exceeds a tenth of its contact time ({limit:e}); raise M or lower the time step",
-                        b.mass, r.dt
+                        "M = {} is so light that dt = {} exceeds a tenth of its contact time ({}); raise M or lower the time step",
+                        short(b.mass),
+                        short(r.dt),
+                        short(limit)
                     ),
                 ));
             }
@@ -338,7 +359,11 @@ impl Scenario {
         if let Some(t) = self.run.average_from.filter(|&t| t >= end) {
             return Err(ScenarioError::at(
                 "average_from",
-                format!("{t} is not before the end of the run ({end})"),
+                format!(
+                    "{} is not before the end of the run ({})",
+                    short(t),
+                    short(end)
+                ),
             ));
         }
         Ok(())

@@ -138,6 +138,7 @@ impl PresetInfo {
                 periods: self.periods,
                 ..RunSettings::DEFAULT
             },
+            units: crate::units::UnitSystem::Cgs,
         }
     }
 }

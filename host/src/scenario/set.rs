@@ -4,6 +4,7 @@
 use super::ScenarioError;
 use super::keys::ALTERNATIVES;
 use super::parse::one_line;
+use crate::text::clip;
 use serde::{Deserialize, Serialize};
 use toml::{Table, Value};
 
@@ -42,7 +43,11 @@ fn parse_value(path: &str, text: &str) -> Result<Value, ScenarioError> {
             } else {
                 Err(ScenarioError::at(
                     path,
-                    format!("`{text}` is not a TOML value: {}", one_line(e.message())),
+                    format!(
+                        "`{}` is not a TOML value: {}",
+                        clip(text),
+                        clip(&one_line(e.message()))
+                    ),
                 ))
             }
         }
@@ -130,9 +135,9 @@ fn segments(path: &str) -> Result<Vec<Segment<'_>>, ScenarioError> {
             let (index, tail) = r
                 .split_once(']')
                 .ok_or_else(|| ScenarioError::at(path, "unclosed `[` in --set key"))?;
-            let i = index
-                .parse()
-                .map_err(|_| ScenarioError::at(path, format!("`{index}` is not an index")))?;
+            let i = index.parse().map_err(|_| {
+                ScenarioError::at(path, format!("`{}` is not an index", clip(index)))
+            })?;
             out.push(Segment::Index(i));
             rest = tail;
         }
@@ -161,7 +166,7 @@ fn set_path(table: &mut Table, path: &str, value: Value) -> Result<(), ScenarioE
     }
     let mut slot = table
         .get_mut(*first)
-        .ok_or_else(|| ScenarioError::at(path, format!("the scenario has no `{first}`")))?;
+        .ok_or_else(|| ScenarioError::at(path, format!("the scenario has no `{}`", clip(first))))?;
     let (last, middle) = rest
         .split_last()
         .ok_or_else(|| ScenarioError::at(path, "malformed --set key"))?;
@@ -195,7 +200,7 @@ fn step_into<'a>(
         }
         (Segment::Key(k), Value::Table(t)) => t
             .get_mut(*k)
-            .ok_or_else(|| ScenarioError::at(path, format!("no key `{k}` there"))),
+            .ok_or_else(|| ScenarioError::at(path, format!("no key `{}` there", clip(k)))),
         _ => Err(ScenarioError::at(path, "no such key to set")),
     }
 }

@@ -48,6 +48,9 @@ impl Scenario {
         }
         top.push(("seed", Value::Integer(self.run.seed as i64)));
         top.push(("scalar", Value::String(self.run.scalar.name().to_owned())));
+        if self.units != crate::units::UnitSystem::Cgs {
+            top.push(("units", Value::String(self.units.name().to_owned())));
+        }
         let intruders = self
             .intruders
             .iter()

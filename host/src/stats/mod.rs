@@ -4,6 +4,7 @@
 //! The t distribution is statrs'; the rest is a few lines each that no
 //! crate does more simply (Welch's degrees of freedom, circular means).
 
+pub mod bounded;
 pub mod mean;
 
 use statrs::distribution::{ContinuousCDF, StudentsT};

@@ -8,7 +8,9 @@
 //! The grid is the cartesian product of the axes, the first axis varying
 //! slowest.
 
+use super::SweepError;
 use crate::run::output::number;
+use crate::text::clip;
 use serde::{Deserialize, Serialize};
 
 /// Values per axis, at most (a typo such as `N=1:1e9:1` is refused early).
@@ -25,19 +27,26 @@ pub struct Axis {
 
 impl Axis {
     /// Parses `KEY=START:STOP:STEP` or `KEY=V1,V2,...`.
-    pub fn parse(spec: &str) -> Result<Self, String> {
+    pub fn parse(spec: &str) -> Result<Self, SweepError> {
+        Self::parse_text(spec).map_err(SweepError::Axis)
+    }
+
+    fn parse_text(spec: &str) -> Result<Self, String> {
         let (key, values) = spec.split_once('=').ok_or_else(|| {
-            format!("--grid `{spec}`: expected KEY=START:STOP:STEP or KEY=V1,V2,...")
+            format!(
+                "--grid `{}`: expected KEY=START:STOP:STEP or KEY=V1,V2,...",
+                clip(spec)
+            )
         })?;
         let key = key.trim();
         if key.is_empty() {
-            return Err(format!("--grid `{spec}`: the key is empty"));
+            return Err(format!("--grid `{}`: the key is empty", clip(spec)));
         }
         let values = values.trim();
         let values = if values.contains(':') {
-            range(values).map_err(|e| format!("--grid {key}: {e}"))?
+            range(values).map_err(|e| format!("--grid {}: {e}", clip(key)))?
         } else {
-            list(values).map_err(|e| format!("--grid {key}: {e}"))?
+            list(values).map_err(|e| format!("--grid {}: {e}", clip(key)))?
         };
         Ok(Self {
             key: key.to_owned(),
@@ -64,17 +73,18 @@ impl Axis {
 /// numbers rounded to 12 significant digits (so `0.1:0.5:0.1` gives
 /// `0.3`, not `0.30000000000000004`).
 fn range(text: &str) -> Result<Vec<String>, String> {
+    let shown = clip(text);
     let parts: Vec<&str> = text.split(':').map(str::trim).collect();
     let [a, b, s] = parts[..] else {
-        return Err(format!("`{text}`: a range is START:STOP:STEP"));
+        return Err(format!("`{shown}`: a range is START:STOP:STEP"));
     };
     if let (Ok(a), Ok(b), Ok(s)) = (a.parse::<i64>(), b.parse::<i64>(), s.parse::<i64>()) {
         if s <= 0 || b < a {
-            return Err(format!("`{text}`: needs STEP > 0 and STOP >= START"));
+            return Err(format!("`{shown}`: needs STEP > 0 and STOP >= START"));
         }
         let n = (b - a) / s + 1;
         if n as u128 > MAX_VALUES as u128 {
-            return Err(format!("`{text}` has {n} values, more than {MAX_VALUES}"));
+            return Err(format!("`{shown}` has {n} values, more than {MAX_VALUES}"));
         }
         return Ok((0..n).map(|i| (a + i * s).to_string()).collect());
     }
@@ -82,16 +92,16 @@ fn range(text: &str) -> Result<Vec<String>, String> {
         x.parse::<f64>()
             .ok()
             .filter(|v| v.is_finite())
-            .ok_or_else(|| format!("`{x}` in `{text}` is not a number"))
+            .ok_or_else(|| format!("`{}` in `{shown}` is not a number", clip(x)))
     };
     let (a, b, s) = (num(a)?, num(b)?, num(s)?);
     if s <= 0.0 || b < a {
-        return Err(format!("`{text}`: needs STEP > 0 and STOP >= START"));
+        return Err(format!("`{shown}`: needs STEP > 0 and STOP >= START"));
     }
     // The last value may fall a rounding error short of STOP.
     let n = ((b - a) / s * (1.0 + 1e-12) + 1e-9).floor() + 1.0;
     if n > MAX_VALUES as f64 {
-        return Err(format!("`{text}` has {n} values, more than {MAX_VALUES}"));
+        return Err(format!("`{shown}` has {n} values, more than {MAX_VALUES}"));
     }
     Ok((0..n as usize)
         .map(|i| {
@@ -111,9 +121,10 @@ fn range(text: &str) -> Result<Vec<String>, String> {
 /// `V1,V2,...`: each a TOML value, or a bare word taken as a string (as
 /// `--set` does).
 fn list(text: &str) -> Result<Vec<String>, String> {
+    let shown = clip(text);
     let values: Vec<String> = text.split(',').map(|v| v.trim().to_owned()).collect();
     if values.iter().any(String::is_empty) {
-        return Err(format!("`{text}`: an empty value"));
+        return Err(format!("`{shown}`: an empty value"));
     }
     Ok(values)
 }
@@ -127,10 +138,10 @@ pub struct Grid {
 
 impl Grid {
     /// A grid of `axes`; a key may appear once.
-    pub fn new(axes: Vec<Axis>) -> Result<Self, String> {
+    pub fn new(axes: Vec<Axis>) -> Result<Self, SweepError> {
         for (i, a) in axes.iter().enumerate() {
             if axes[..i].iter().any(|b| b.key == a.key) {
-                return Err(format!("the axis `{}` is given twice", a.key));
+                return Err(SweepError::AxisTwice(clip(&a.key)));
             }
         }
         let mut total: usize = 1;
@@ -138,7 +149,7 @@ impl Grid {
             total = total
                 .checked_mul(a.values.len())
                 .filter(|t| *t <= MAX_VALUES)
-                .ok_or_else(|| format!("the grid has more than {MAX_VALUES} points"))?;
+                .ok_or(SweepError::TooManyPoints { limit: MAX_VALUES })?;
         }
         Ok(Self { axes })
     }

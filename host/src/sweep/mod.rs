@@ -2,9 +2,12 @@
 //! seeds ([`grid`]), every run reduced to time means and drifts
 //! ([`runs`]), tidy and aggregated tables ([`tables`]), default plots
 //! ([`plots`]), and shards for clusters that `swirl merge` combines into
-//! the same bytes (`crate::shard`). See `docs/sweep.md`.
+//! the same bytes ([`crate::shard`]). See `docs/sweep.md`.
 
+mod error;
 pub mod grid;
 pub mod plots;
 pub mod runs;
 pub mod tables;
+
+pub use error::SweepError;

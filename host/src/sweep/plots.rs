@@ -1,11 +1,18 @@
-//! The sweep's default plots: each observable's point means (with their
-//! 95 % intervals) against the first axis, one line per value of the
-//! second; with more axes, one chart per combination of the others. Drawn
-//! with the reproduction's charts ([`crate::chart`]).
+//! The sweep's default plots: each observable's point means with their
+//! 95 % intervals (the intervals of [`super::tables::range`]) against the
+//! first axis, one line per value of the second, every seed's value drawn
+//! faintly behind its mean; with more axes, one chart per combination of
+//! the others. Axes carry the scenario's units; the caption says what the
+//! error bars are. Drawn with the reproduction's charts
+//! ([`crate::chart`]).
 
+use super::SweepError;
 use super::runs::Definition;
-use super::tables::Point;
+use super::tables::{LEVEL, Point, observable, range};
 use crate::chart::{Chart, PALETTE, Series, Style, colour};
+use crate::stats::bounded::{Range, wrap_deg};
+use crate::text::count;
+use crate::units::UnitSystem;
 use std::path::Path;
 
 /// Line colours, in order (then repeated).
@@ -18,14 +25,33 @@ const COLOURS: [(u8, u8, u8); 6] = [
     colour::BLACK,
 ];
 
+/// Opacity of the single seeds' points behind the means.
+const FAINT: f64 = 0.25;
+
+/// The error bar of a point as drawn: `lo` to `hi`, an angle's ends
+/// unwrapped around its mean (the whole circle: ±180°).
+fn bar(r: Range, mean: f64, lo: f64, hi: f64) -> (f64, f64) {
+    if r != Range::AngleDeg || lo.is_nan() {
+        return (lo, hi);
+    }
+    if lo == hi {
+        return (mean - 180.0, mean + 180.0);
+    }
+    (
+        mean - wrap_deg(mean - lo).abs(),
+        mean + wrap_deg(hi - mean).abs(),
+    )
+}
+
 /// Writes `dir/NAME[_KEY=VALUE...].svg` (and `.png` where the system has a
 /// font) per observable; returns the file stems, or why there are none.
 pub fn draw(
     def: &Definition,
     points: &[Point],
     names: &[String],
+    system: UnitSystem,
     dir: &Path,
-) -> Result<Result<Vec<String>, String>, String> {
+) -> Result<Result<Vec<String>, String>, SweepError> {
     let axes = &def.grid.axes;
     let Some(first) = axes.first() else {
         return Ok(Err("no axis to plot against".into()));
@@ -36,7 +62,8 @@ pub fn draw(
             first.key
         )));
     };
-    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    std::fs::create_dir_all(dir)
+        .map_err(|e| SweepError::Output(format!("{}: {e}", dir.display())))?;
     // Points grouped by the values of the axes after the second.
     let rest = |p: &Point| p.indices.get(2..).unwrap_or(&[]).to_vec();
     let mut groups: Vec<Vec<usize>> = Vec::new();
@@ -45,8 +72,11 @@ pub fn draw(
             groups.push(rest(p));
         }
     }
+    let x_label = axis_label(&first.key, system);
     let mut stems = Vec::new();
     for (o, name) in names.iter().enumerate() {
+        let r = range(name);
+        let unit = system.unit(observable(name).0);
         for g in &groups {
             let fixed: Vec<String> = g
                 .iter()
@@ -57,45 +87,89 @@ pub fn draw(
             if !fixed.is_empty() {
                 title += &format!(" ({})", fixed.join(", "));
             }
-            title += &format!(", mean of {} seeds", def.seeds);
-            let mut chart = Chart::new(&title, &first.key, &format!("{name} ({})", unit(name)));
+            title += &format!(
+                "; bars: {} % {} over {}, faint: each seed",
+                LEVEL * 100.0,
+                if r == Range::AngleDeg {
+                    "circular t interval"
+                } else {
+                    "t interval"
+                },
+                count(def.seeds as f64, "seed")
+            );
+            let mut chart = Chart::new(&title, &x_label, &format!("{name} ({unit})"));
             let lines = axes.get(1).map_or(1, |a| a.values.len());
             for line in 0..lines {
                 let mine: Vec<&Point> = points
                     .iter()
                     .filter(|p| rest(p) == *g && p.indices.get(1).copied().unwrap_or(0) == line)
                     .collect();
+                let colour = COLOURS[line % COLOURS.len()];
+                let seeds: Vec<(f64, f64)> = mine
+                    .iter()
+                    .flat_map(|p| {
+                        let x = xs[p.indices[0]];
+                        let m = p.mean[o];
+                        p.values[o].iter().map(move |&v| {
+                            // An angle drawn on the mean's side of the cut.
+                            let v = if r == Range::AngleDeg {
+                                m + wrap_deg(v - m)
+                            } else {
+                                v
+                            };
+                            (x, v)
+                        })
+                    })
+                    .collect();
+                chart.add(Series::new("", seeds, colour, Style::Markers(2)).alpha(FAINT));
                 let pts: Vec<(f64, f64)> =
                     mine.iter().map(|p| (xs[p.indices[0]], p.mean[o])).collect();
-                let errs: Vec<f64> = mine.iter().map(|p| p.half_width[o]).collect();
-                let colour = COLOURS[line % COLOURS.len()];
+                let bars: Vec<(f64, f64)> = mine
+                    .iter()
+                    .map(|p| bar(r, p.mean[o], p.lo[o], p.hi[o]))
+                    .collect();
                 let label = axes
                     .get(1)
                     .map_or(String::new(), |a| format!("{}={}", a.key, a.label(line)));
                 chart.add(Series::new(&label, pts.clone(), colour, Style::Line(2)));
-                chart.add(Series::new("", pts, colour, Style::Markers(3)).with_errors(errs));
+                chart.add(Series::new("", pts, colour, Style::Markers(3)).with_bounds(bars));
             }
             let stem = std::iter::once(name.clone())
                 .chain(fixed.iter().map(|f| sanitize(f)))
                 .collect::<Vec<_>>()
                 .join("_");
-            chart.save(dir, &stem).map_err(|e| e.to_string())?;
+            chart
+                .save(dir, &stem)
+                .map_err(|e| SweepError::Output(e.to_string()))?;
             stems.push(stem);
         }
     }
     Ok(Ok(stems))
 }
 
-/// The unit of an observable, in the scenario's units.
-fn unit(name: &str) -> &'static str {
-    match name {
-        "theta_deg" => "degrees",
-        "theta_resultant" => "1",
-        "w_s" => "rad/time",
-        "e_cm" | "kinetic_energy" => "energy",
-        "v_r" => "length/time",
-        n if n.starts_with("drift_") => "length/time",
-        _ => "length",
+/// The x-axis label of a swept key: the key and its unit, when the key is
+/// a scenario key with one.
+fn axis_label(key: &str, system: UnitSystem) -> String {
+    use crate::units::Dim;
+    let leaf = key.rsplit('.').next().unwrap_or(key);
+    let dim = match leaf {
+        "d" | "R" | "A" | "D" | "r0" => Some(Dim::Length),
+        "m" | "M" => Some(Dim::Mass),
+        "dt" | "average_from" => Some(Dim::Time),
+        "w" => Some(Dim::AngularVelocity),
+        "angle_deg" => Some(Dim::Degrees),
+        _ => None,
+    };
+    let unit = match leaf {
+        "f" => Some("Hz"),
+        "mu_k" | "mu_b" => Some("1/s"),
+        "periods" | "sample_every" => Some("drive periods"),
+        "k" => Some(["N/m", "dyn/cm"][usize::from(system == UnitSystem::Cgs)]),
+        _ => dim.map(|d| system.unit(d)),
+    };
+    match unit {
+        Some(u) => format!("{key} ({u})"),
+        None => format!("{key} (1)"),
     }
 }
 

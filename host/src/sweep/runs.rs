@@ -7,15 +7,16 @@
 //! point, and a run's result depends only on its point and seed, never on
 //! which thread, shard or machine ran it.
 
+use super::SweepError;
 use super::grid::Grid;
 use crate::run::output::MeanSums;
 use crate::run::{Hooks, Plan, Sample, Schedule, Simulation, build, drive, pool};
-use crate::scenario::{Scenario, apply_override};
+use crate::scenario::{Scenario, apply_override, parse_table};
+use crate::shard;
 use crate::stats::LineSums;
 use crate::stats::mean::TimeMean;
 use serde::{Deserialize, Serialize};
 use std::sync::atomic::AtomicBool;
-use toml::Table;
 
 /// The observables every run reports, before the per-intruder ones:
 /// time means over the averaging window (`average_from` to the end).
@@ -60,12 +61,31 @@ pub struct RunResult {
     pub index: usize,
     /// Placement seed.
     pub seed: u64,
-    /// One value per observable ([`observables`]); empty if it failed.
+    /// One value per observable ([`observables`]; NaN, `null` in JSON,
+    /// where undefined); empty if it failed.
+    #[serde(with = "nan_as_null")]
     pub values: Vec<f64>,
+    /// The kernel's state digest at the end of the run (16 hex digits,
+    /// as in `swirl run`'s `summary.json`).
+    pub state_digest: String,
     /// Step error, if the run failed.
     pub failed: Option<String>,
     /// Beads times steps (for the rate printed at the end).
     pub bead_steps: f64,
+}
+
+/// `f64`s in JSON with NaN as `null` (JSON has no NaN).
+mod nan_as_null {
+    use serde::{Deserialize, Deserializer, Serializer};
+
+    pub fn serialize<S: Serializer>(v: &[f64], s: S) -> Result<S::Ok, S::Error> {
+        s.collect_seq(v.iter().map(|x| (!x.is_nan()).then_some(*x)))
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<f64>, D::Error> {
+        let v: Vec<Option<f64>> = Vec::deserialize(d)?;
+        Ok(v.into_iter().map(|x| x.unwrap_or(f64::NAN)).collect())
+    }
 }
 
 impl Definition {
@@ -74,44 +94,111 @@ impl Definition {
         self.grid.len() * self.seeds
     }
 
-    /// The scenario of run `i`: base, point overrides, seed.
-    pub fn scenario(&self, i: usize) -> Result<Scenario, String> {
-        let mut table: Table = self.scenario.parse().map_err(|e| format!("{e}"))?;
-        let point = i / self.seeds;
-        for s in self.grid.overrides(point) {
-            apply_override(&mut table, &s).map_err(|e| e.to_string())?;
+    /// Runs in the sweep, or why the definition (read from a file) is not
+    /// one [`SweepArgs`](crate::sweep) could make: at least one seed, a
+    /// valid grid, at most [`shard::MAX_ITEMS`] runs.
+    pub fn total(&self) -> Result<usize, SweepError> {
+        if self.seeds == 0 {
+            return Err(SweepError::NoSeeds);
         }
-        let at = |e: String| {
-            let what = self.grid.overrides(point).join(" ");
-            if what.is_empty() {
-                e
-            } else {
-                format!("{what}: {e}")
+        Grid::new(self.grid.axes.clone())?;
+        self.grid
+            .len()
+            .checked_mul(self.seeds)
+            .filter(|&n| n <= shard::MAX_ITEMS)
+            .ok_or(SweepError::TooManyRuns {
+                limit: shard::MAX_ITEMS,
+            })
+    }
+
+    /// Whether `r` can be run [`RunResult::index`] of this sweep: its seed
+    /// is that run's, it has a value per observable (none if it failed),
+    /// and its state digest is one.
+    pub fn check_result(&self, r: &RunResult) -> Result<(), SweepError> {
+        let s = self.scenario(r.index)?;
+        let bad = |why: String| Err(SweepError::Result(why));
+        if r.seed != s.run.seed {
+            return bad(format!(
+                "seed {} where the sweep gives {}",
+                r.seed, s.run.seed
+            ));
+        }
+        let want = observables(s.intruders.len()).len();
+        match &r.failed {
+            None if r.values.len() != want => {
+                return bad(format!("{} values for {want} observables", r.values.len()));
             }
-        };
-        let base = Scenario::from_table(table.clone()).map_err(|e| at(e.to_string()))?;
-        let seed = base.run.seed + (i % self.seeds) as u64;
-        apply_override(&mut table, &format!("seed={seed}")).map_err(|e| e.to_string())?;
-        Scenario::from_table(table).map_err(|e| at(e.to_string()))
+            Some(_) if !r.values.is_empty() => {
+                return bad(format!("a failed run with {} values", r.values.len()));
+            }
+            _ => {}
+        }
+        if !shard::is_state_digest(&r.state_digest) {
+            return bad(format!(
+                "state digest `{}` is not 16 hex digits",
+                crate::text::clip(&r.state_digest)
+            ));
+        }
+        if !(r.bead_steps.is_finite() && r.bead_steps >= 0.0) {
+            return bad(format!("bead_steps {} is not a count", r.bead_steps));
+        }
+        Ok(())
+    }
+
+    /// The scenario of run `i`: base, point overrides, seed.
+    pub fn scenario(&self, i: usize) -> Result<Scenario, SweepError> {
+        if self.seeds == 0 {
+            return Err(SweepError::NoSeeds);
+        }
+        let none: &[String] = &[];
+        let mut table = parse_table(&self.scenario).map_err(|e| SweepError::at(none, e))?;
+        let point = i / self.seeds;
+        let at = self.grid.overrides(point);
+        for s in &at {
+            apply_override(&mut table, s).map_err(|e| SweepError::at(&at, e))?;
+        }
+        let base = Scenario::from_table(table.clone()).map_err(|e| SweepError::at(&at, e))?;
+        let seed = base
+            .run
+            .seed
+            .checked_add((i % self.seeds) as u64)
+            .ok_or_else(|| SweepError::Run(format!("run {i}: the seed overflows")))?;
+        apply_override(&mut table, &format!("seed={seed}")).map_err(|e| SweepError::at(&at, e))?;
+        Scenario::from_table(table).map_err(|e| SweepError::at(&at, e))
     }
 
     /// Checks every point's scenario and that all have the same number of
     /// intruders; returns that number.
-    pub fn check(&self) -> Result<usize, String> {
+    pub fn check(&self) -> Result<usize, SweepError> {
         let mut intruders = None;
         for p in 0..self.grid.len() {
             let s = self.scenario(p * self.seeds + self.seeds - 1)?;
             s.resolved()
-                .map_err(|e| format!("{}: {e}", self.grid.overrides(p).join(" ")))?;
+                .map_err(|e| SweepError::at(&self.grid.overrides(p), e))?;
             match intruders {
                 None => intruders = Some(s.intruders.len()),
-                Some(k) if k != s.intruders.len() => {
-                    return Err("the sweep changes the number of intruders between points".into());
-                }
+                Some(k) if k != s.intruders.len() => return Err(SweepError::IntruderCount),
                 Some(_) => {}
             }
         }
         Ok(intruders.unwrap_or(0))
+    }
+}
+
+impl shard::Sharded for Definition {
+    type Result = RunResult;
+    const FORMAT: &'static str = "swirl-sweep-shard/2";
+    const WHOLE: &'static str = "sweep";
+    const ITEM: &'static str = "run";
+    const PARTS: &'static str = "scenario, axes or seeds";
+    fn total(&self) -> Result<usize, String> {
+        Definition::total(self).map_err(|e| e.to_string())
+    }
+    fn index(result: &RunResult) -> usize {
+        result.index
+    }
+    fn check(&self, result: &RunResult) -> Result<(), String> {
+        self.check_result(result).map_err(|e| e.to_string())
     }
 }
 
@@ -151,9 +238,10 @@ pub fn run_one(
     def: &Definition,
     i: usize,
     tick: &(dyn Fn(u64) + Sync),
-) -> Result<RunResult, String> {
+) -> Result<RunResult, SweepError> {
     let s = def.scenario(i)?;
-    let mut sim = build(&s, s.run.seed, s.run.scalar).map_err(|e| e.to_string())?;
+    let mut sim =
+        build(&s, s.run.seed, s.run.scalar).map_err(|e| SweepError::Run(e.to_string()))?;
     let plan = Plan::new(&s, sim.resolved().dt);
     let from = s.average_from();
     let mut r = Reduction {
@@ -171,12 +259,14 @@ pub fn run_one(
         &mut r,
     );
     let bead_steps = sim.steps() as f64 * sim.len() as f64;
+    let state_digest = format!("{:016x}", sim.state_digest());
     if let Err(e) = outcome {
         tick(plan.total_steps.saturating_sub(r.done));
         return Ok(RunResult {
             index: i,
             seed: s.run.seed,
             values: Vec::new(),
+            state_digest,
             failed: Some(e),
             bead_steps,
         });
@@ -184,7 +274,7 @@ pub fn run_one(
     let m = r
         .means
         .means()
-        .ok_or("the averaging window holds no sample")?;
+        .ok_or_else(|| SweepError::Run(format!("run {i}: the averaging window holds no sample")))?;
     let mut values = vec![
         m.r_cm,
         m.theta_deg,
@@ -206,6 +296,7 @@ pub fn run_one(
         index: i,
         seed: s.run.seed,
         values,
+        state_digest,
         failed: None,
         bead_steps,
     })
@@ -218,31 +309,19 @@ pub fn run_all(
     indices: &[usize],
     threads: usize,
     progress: bool,
-) -> Result<Vec<RunResult>, String> {
+) -> Result<Vec<RunResult>, SweepError> {
     let mut sizes = Vec::with_capacity(indices.len());
     for &i in indices {
         let s = def.scenario(i)?;
-        let steps = Plan::new(&s, s.resolved().map_err(|e| e.to_string())?.dt).total_steps;
+        let dt = s.resolved().map_err(|e| SweepError::at(&[], e))?.dt;
+        let steps = Plan::new(&s, dt).total_steps;
         sizes.push(pool::Size {
             steps,
             cost: steps.saturating_mul(s.total_beads() as u64),
         });
     }
     pool::run_all(&sizes, threads, progress, |j, tick| {
-        run_one(def, indices[j], tick)
+        run_one(def, indices[j], tick).map_err(|e| e.to_string())
     })
-}
-
-impl crate::shard::Sharded for Definition {
-    type Result = RunResult;
-    const FORMAT: &'static str = "swirl-sweep-shard/1";
-    const WHOLE: &'static str = "sweep";
-    const ITEM: &'static str = "run";
-    const PARTS: &'static str = "scenario, axes or seeds";
-    fn total(&self) -> usize {
-        self.runs()
-    }
-    fn index(result: &RunResult) -> usize {
-        result.index
-    }
+    .map_err(SweepError::Run)
 }
