@@ -46,7 +46,7 @@ struct Ledgered<S, const N: usize> {
     ledger: Box<EnergyLedger<N>>,
 }
 
-impl<S: Scalar, const N: usize> Simulation for Ledgered<S, N> {
+impl<S: Scalar + Send, const N: usize> Simulation for Ledgered<S, N> {
     fn run_steps(&mut self, steps: u64) -> Result<(), StepError> {
         for _ in 0..steps {
             self.world.step_with_ledger(&mut self.ledger)?;
@@ -99,7 +99,7 @@ struct PlaceLedgered<'a> {
 
 impl WorldSource for PlaceLedgered<'_> {
     type Error = ScenarioError;
-    fn make<S: Scalar + 'static, const CAP: usize>(
+    fn make<S: Scalar + Send + 'static, const CAP: usize>(
         self,
     ) -> Result<Box<dyn Simulation>, ScenarioError> {
         let world = super::world::build_world::<S, CAP>(self.scenario, self.seed)?;
