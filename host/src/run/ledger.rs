@@ -99,7 +99,7 @@ struct PlaceLedgered<'a> {
 
 impl WorldSource for PlaceLedgered<'_> {
     type Error = ScenarioError;
-    fn make<S: Scalar + Send + 'static, const CAP: usize>(
+    fn make<S: Scalar + Send + 'static, const CAP: usize, const P: usize>(
         self,
     ) -> Result<Box<dyn Simulation>, ScenarioError> {
         let world = super::world::build_world::<S, CAP>(self.scenario, self.seed)?;

@@ -2,11 +2,13 @@
 //! (one dispatch, for new worlds and restored ones alike), place the beads
 //! from a seeded RNG, and hide the concrete type behind [`Simulation`].
 
-use crate::scenario::{MAX_BEADS, ScalarKind, Scenario, ScenarioError};
+use crate::scenario::{MAX_BEADS, ScalarKind, Scenario, ScenarioError, WorldKind};
 use rand_core::SeedableRng;
 use rand_pcg::Pcg64Mcg;
 use swirl_kernel::snapshot::SnapshotError;
-use swirl_kernel::{BeadState, EnergyTotals, Observables, Resolved, Scalar, StepError, World};
+use swirl_kernel::{
+    BeadState, EnergyTotals, Observables, PairListWorld, Resolved, Scalar, StepError, World,
+};
 
 /// The const capacities the host instantiates; a scenario gets the
 /// smallest that holds its beads. The last is [`MAX_BEADS`].
@@ -109,6 +111,53 @@ impl<S: Scalar + Send, const N: usize> Simulation for World<S, N> {
     }
 }
 
+/// Reads go to the world inside; a full pair list is no failure: that step
+/// is complete and exact (its forces from the cell list alone).
+impl<S: Scalar + Send, const N: usize, const P: usize> Simulation for PairListWorld<S, N, P> {
+    fn run_steps(&mut self, steps: u64) -> Result<(), StepError> {
+        for _ in 0..steps {
+            match self.step() {
+                Ok(()) | Err(StepError::PairListFull { .. }) => {}
+                Err(e) => return Err(e),
+            }
+        }
+        Ok(())
+    }
+    fn observe(&self) -> Observables {
+        self.world().observe()
+    }
+    fn intruder_distances(&self, obs: &Observables) -> Vec<f64> {
+        Simulation::intruder_distances(self.world(), obs)
+    }
+    fn resolved(&self) -> Resolved {
+        *self.world().resolved()
+    }
+    fn steps(&self) -> u64 {
+        self.world().steps()
+    }
+    fn time(&self) -> f64 {
+        self.world().time()
+    }
+    fn len(&self) -> usize {
+        self.world().len()
+    }
+    fn capacity(&self) -> usize {
+        N
+    }
+    fn scalar_name(&self) -> &'static str {
+        S::NAME
+    }
+    fn state_digest(&self) -> u64 {
+        self.world().state_digest()
+    }
+    fn bead(&self, i: usize) -> Option<BeadState> {
+        self.world().bead(i)
+    }
+    fn write_state(&self) -> Result<Vec<u8>, String> {
+        Simulation::write_state(self.world())
+    }
+}
+
 /// The placement RNG of a seed: `Pcg64Mcg::seed_from_u64(seed)`.
 pub fn placement_rng(seed: u64) -> Pcg64Mcg {
     Pcg64Mcg::seed_from_u64(seed)
@@ -135,10 +184,11 @@ pub fn build_world<S: Scalar, const CAP: usize>(
 }
 
 /// Where a new world comes from (a placement or a snapshot): it builds the
-/// world once [`dispatch`] has picked its scalar and capacity.
+/// world once [`dispatch`] has picked its scalar and capacity (and `P`, a
+/// pair list's room: 4 pairs per bead).
 pub(super) trait WorldSource {
     type Error;
-    fn make<S: Scalar + Send + 'static, const CAP: usize>(
+    fn make<S: Scalar + Send + 'static, const CAP: usize, const P: usize>(
         self,
     ) -> Result<Box<dyn Simulation>, Self::Error>;
 }
@@ -156,12 +206,12 @@ pub(super) fn dispatch<M: WorldSource>(
     ) -> Result<Box<dyn Simulation>, M::Error> {
         const C: [usize; 6] = CAPACITIES;
         match cap {
-            c if c == C[0] => make.make::<S, { C[0] }>(),
-            c if c == C[1] => make.make::<S, { C[1] }>(),
-            c if c == C[2] => make.make::<S, { C[2] }>(),
-            c if c == C[3] => make.make::<S, { C[3] }>(),
-            c if c == C[4] => make.make::<S, { C[4] }>(),
-            _ => make.make::<S, { C[5] }>(),
+            c if c == C[0] => make.make::<S, { C[0] }, { 4 * C[0] }>(),
+            c if c == C[1] => make.make::<S, { C[1] }, { 4 * C[1] }>(),
+            c if c == C[2] => make.make::<S, { C[2] }, { 4 * C[2] }>(),
+            c if c == C[3] => make.make::<S, { C[3] }, { 4 * C[3] }>(),
+            c if c == C[4] => make.make::<S, { C[4] }, { 4 * C[4] }>(),
+            _ => make.make::<S, { C[5] }, { 4 * C[5] }>(),
         }
     }
     match kind {
@@ -193,27 +243,48 @@ struct Place<'a> {
 
 impl WorldSource for Place<'_> {
     type Error = ScenarioError;
-    fn make<S: Scalar + Send + 'static, const CAP: usize>(
+    fn make<S: Scalar + Send + 'static, const CAP: usize, const P: usize>(
         self,
     ) -> Result<Box<dyn Simulation>, ScenarioError> {
-        Ok(build_world::<S, CAP>(self.scenario, self.seed)?)
+        let s = self.scenario;
+        match s.run.world {
+            WorldKind::Plain => Ok(build_world::<S, CAP>(s, self.seed)?),
+            WorldKind::Pairs => {
+                // Set up in place: nothing the size of the world on the stack.
+                let mut w = Box::new(PairListWorld::<S, CAP, P>::empty());
+                let rng = &mut placement_rng(self.seed);
+                w.world_mut()
+                    .place_into(&s.params(), s.n_beads, &s.intruder_placements(), rng)
+                    .map_err(|e| s.kernel_error(e))?;
+                Ok(w)
+            }
+        }
     }
 }
 
-/// A world read back from its kernel state.
-struct Read<'a>(&'a [u8]);
+/// A world read back from its kernel state, stepped by the world `kind`
+/// (whichever wrote it: both write the same bytes).
+struct Read<'a>(&'a [u8], WorldKind);
 
 impl WorldSource for Read<'_> {
     type Error = SnapshotError;
-    fn make<S: Scalar + Send + 'static, const CAP: usize>(
+    fn make<S: Scalar + Send + 'static, const CAP: usize, const P: usize>(
         self,
     ) -> Result<Box<dyn Simulation>, SnapshotError> {
-        Ok(Box::new(World::<S, CAP>::read_state(self.0)?))
+        Ok(match self.1 {
+            WorldKind::Plain => Box::new(World::<S, CAP>::read_state(self.0)?),
+            WorldKind::Pairs => {
+                let mut w = Box::new(PairListWorld::<S, CAP, P>::empty());
+                w.world_mut().read_state_into(self.0)?;
+                w
+            }
+        })
     }
 }
 
 /// The scenario's world for `seed` in the chosen scalar, in the smallest
-/// capacity of [`CAPACITIES`] that holds it.
+/// capacity of [`CAPACITIES`] that holds it, stepped by the scenario's
+/// `world`.
 pub fn build(
     scenario: &Scenario,
     seed: u64,
@@ -227,7 +298,7 @@ pub fn build(
 /// state must belong to the scenario: same parameters, same bead count.
 pub fn restore(scenario: &Scenario, state: &[u8]) -> Result<Box<dyn Simulation>, String> {
     let cap = capacity_of(scenario).map_err(|e| e.to_string())?;
-    let sim = dispatch(scenario.run.scalar, cap, Read(state))
+    let sim = dispatch(scenario.run.scalar, cap, Read(state, scenario.run.world))
         .map_err(|e| format!("kernel state: {e}"))?;
     if sim.resolved().params != scenario.params() || sim.len() != scenario.total_beads() {
         return Err("the kernel state does not belong to the checkpoint's scenario".into());
@@ -259,6 +330,43 @@ mod tests {
             assert_eq!(a.scalar_name(), kernel_name);
             assert_eq!(a.state_digest(), b.state_digest());
             assert_ne!(a.state_digest(), c.state_digest());
+        }
+    }
+
+    /// `small()` with 150 beads (many contacts), in `scalar` and the world
+    /// `kind`.
+    fn busy(scalar: ScalarKind, kind: WorldKind) -> Scenario {
+        let mut s = small();
+        s.n_beads = 150;
+        (s.run.scalar, s.run.world) = (scalar, kind);
+        s
+    }
+
+    #[test]
+    fn pairs_and_plain_step_and_checkpoint_to_the_same_bits() {
+        for scalar in [ScalarKind::F32, ScalarKind::F64, ScalarKind::Fixed] {
+            let pairs = busy(scalar, WorldKind::Pairs);
+            let plain = busy(scalar, WorldKind::Plain);
+            let mut a = build(&pairs, 3, scalar).unwrap();
+            let mut b = build(&plain, 3, scalar).unwrap();
+            assert_eq!(a.state_digest(), b.state_digest());
+            a.run_steps(700).unwrap();
+            b.run_steps(700).unwrap();
+            assert_eq!(a.state_digest(), b.state_digest(), "{scalar:?}");
+            assert!(a.observe().kinetic_energy > 0.0);
+            let state = a.write_state().unwrap();
+            assert_eq!(state, b.write_state().unwrap(), "{scalar:?}");
+            // Each resumes with the other world, bit for bit.
+            let mut a2 = restore(&plain, &state).unwrap();
+            let mut b2 = restore(&pairs, &b.write_state().unwrap()).unwrap();
+            for sim in [&mut a, &mut b, &mut a2, &mut b2] {
+                sim.run_steps(300).unwrap();
+            }
+            let d = a.state_digest();
+            assert!(
+                [&b, &a2, &b2].iter().all(|s| s.state_digest() == d),
+                "{scalar:?}"
+            );
         }
     }
 

@@ -141,6 +141,11 @@ pub const KEYS: &[KeyDoc] = &[
         "kernel scalar type: \"f32\", \"f64\" or \"fixed\" (I16F48)",
     ),
     key(
+        "world",
+        Text(RunSettings::DEFAULT.world.name()),
+        "kernel world that steps the run: \"pairs\" (with a neighbour list, faster) or \"plain\" (cell list only); same bits and checkpoints either way",
+    ),
+    key(
         "units",
         Text("cgs"),
         "unit system the values are in, for labels and units files only: \"cgs\" (cm, g, s) or \"si\" (m, kg, s)",

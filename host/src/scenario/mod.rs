@@ -62,6 +62,29 @@ impl ScalarKind {
     }
 }
 
+/// Which kernel world steps a run. Both step to the same bits and write
+/// the same checkpoint bytes, so a run's outputs do not depend on it.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum WorldKind {
+    /// `PairListWorld` (a neighbour list with a skin, 16 B more per
+    /// bead): the faster one, the default.
+    #[default]
+    Pairs,
+    /// The plain `World` (the cell list alone).
+    Plain,
+}
+
+impl WorldKind {
+    /// `"pairs"` or `"plain"`.
+    pub fn name(self) -> &'static str {
+        match self {
+            WorldKind::Pairs => "pairs",
+            WorldKind::Plain => "plain",
+        }
+    }
+}
+
 /// The drive frequency as given.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Frequency {
@@ -137,6 +160,8 @@ pub struct RunSettings {
     pub seed: u64,
     /// Kernel scalar type.
     pub scalar: ScalarKind,
+    /// The world that steps it (same bits either way).
+    pub world: WorldKind,
 }
 
 impl RunSettings {
@@ -148,6 +173,7 @@ impl RunSettings {
         average_from: None,
         seed: 1,
         scalar: ScalarKind::F32,
+        world: WorldKind::Pairs,
     };
 }
 

@@ -3,7 +3,9 @@
 //! problem a [`ScenarioError`] naming the key.
 
 use super::keys::{INTRUDER_KEYS, KEYS, KeyDefault, KeyDoc};
-use super::{Frequency, Intruder, MAX_BEADS, RunSettings, ScalarKind, Scenario, ScenarioError};
+use super::{
+    Frequency, Intruder, MAX_BEADS, RunSettings, ScalarKind, Scenario, ScenarioError, WorldKind,
+};
 use crate::text::short;
 use crate::units::UnitSystem;
 use serde::Deserialize;
@@ -40,6 +42,7 @@ struct Raw {
     average_from: Option<f64>,
     seed: Option<u64>,
     scalar: Option<ScalarKind>,
+    world: Option<WorldKind>,
     units: Option<UnitSystem>,
     #[serde(default)]
     intruder: Vec<Table>,
@@ -319,6 +322,7 @@ impl Scenario {
                     .transpose()?,
                 seed: raw.seed.unwrap_or(RunSettings::DEFAULT.seed),
                 scalar: raw.scalar.unwrap_or(RunSettings::DEFAULT.scalar),
+                world: raw.world.unwrap_or(RunSettings::DEFAULT.world),
             },
             units: raw.units.unwrap_or_default(),
         };

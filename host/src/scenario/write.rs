@@ -1,7 +1,7 @@
 //! The scenario as a complete, commented TOML document.
 
 use super::keys::{INTRUDER_KEYS, KEYS};
-use super::{Frequency, Scenario};
+use super::{Frequency, RunSettings, Scenario};
 use swirl_kernel::{Stiffness, TimeStep};
 use toml::{Table, Value};
 
@@ -48,6 +48,11 @@ impl Scenario {
         }
         top.push(("seed", Value::Integer(self.run.seed as i64)));
         top.push(("scalar", Value::String(self.run.scalar.name().to_owned())));
+        // Only when not the default: the same outputs either way, so a
+        // scenario written before the key existed stays byte-identical.
+        if self.run.world != RunSettings::DEFAULT.world {
+            top.push(("world", Value::String(self.run.world.name().to_owned())));
+        }
         if self.units != crate::units::UnitSystem::Cgs {
             top.push(("units", Value::String(self.units.name().to_owned())));
         }
