@@ -77,7 +77,7 @@ pub enum WorldKind {
 
 impl WorldKind {
     /// `"pairs"` or `"plain"`.
-    pub fn name(self) -> &'static str {
+    pub const fn name(self) -> &'static str {
         match self {
             WorldKind::Pairs => "pairs",
             WorldKind::Plain => "plain",
