@@ -233,6 +233,7 @@ fn a_run_stopped_before_its_first_checkpoint_is_replaced_with_force() {
             "scenario.toml",
             "summary.json",
             "timeseries.csv",
+            "timeseries.units.json",
             "trajectory.xyz"
         ]
     );

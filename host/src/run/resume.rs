@@ -10,6 +10,7 @@ use super::dump::TRAJECTORY;
 use super::output::{SCENARIO, SUMMARY, TIMESERIES, csv_columns, record};
 use super::plan::Plan;
 use crate::scenario::{Scenario, parse_table};
+use crate::units::TIMESERIES_UNITS;
 use std::fs::File;
 use std::io::{self, BufRead, BufReader, Read};
 use std::path::{Path, PathBuf};
@@ -55,8 +56,9 @@ pub struct Verified {
 }
 
 /// `true` if `dir` is a run stopped before its first checkpoint: not
-/// empty, and holding nothing but `scenario.toml`, `timeseries.csv`,
-/// `trajectory.xyz` and temporaries ([`super::atomic::is_temporary`]).
+/// empty, and holding nothing but `scenario.toml`, `timeseries.csv`, its
+/// units sidecar, `trajectory.xyz` and temporaries
+/// ([`super::atomic::is_temporary`]).
 pub fn never_checkpointed(dir: &Path) -> bool {
     let Ok(entries) = std::fs::read_dir(dir) else {
         return false;
@@ -65,7 +67,7 @@ pub fn never_checkpointed(dir: &Path) -> bool {
     for e in entries {
         let Ok(e) = e else { return false };
         let name = e.file_name().to_string_lossy().into_owned();
-        let ours = [SCENARIO, TIMESERIES, TRAJECTORY].contains(&name.as_str())
+        let ours = [SCENARIO, TIMESERIES, TIMESERIES_UNITS, TRAJECTORY].contains(&name.as_str())
             || super::atomic::is_temporary(&name);
         if !ours || !e.file_type().is_ok_and(|t| t.is_file()) {
             return false;

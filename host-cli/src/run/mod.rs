@@ -14,26 +14,27 @@
 //! before changing a byte. A step error removes the directory a fresh run
 //! created; an I/O error (a full disk) keeps it with its checkpoint.
 
+mod dir;
+
 use crate::args::{Origin, RunArgs, resumed_origin, resumed_scenario, scenario_table};
 use crate::exit::{CliError, print};
 use crate::progress::Progress;
 use crate::report::{closing_report, invocation, json_report, longer_command, summary};
 use crate::signals::Signals;
+use dir::{default_dir, duration, io_failure, new_run_id};
 use std::fs;
 use std::io;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use swirl_host::run::checkpoint::{self, Checkpoint, LoadError};
 use swirl_host::run::dump::dump_steps;
 use swirl_host::run::ledger::{WithLedger, build_ledgered};
-use swirl_host::run::lock::DirLock;
 use swirl_host::run::output::{self, read_timeseries};
 use swirl_host::run::record::Recorder;
-use swirl_host::run::resume::{self, DamageError, Verified};
+use swirl_host::run::resume::{self, DamageError};
 use swirl_host::run::staging::check_target;
 use swirl_host::run::{Ended, Plan, Schedule, Simulation, atomic, build, drive, world};
 use swirl_host::scenario::Scenario;
 use swirl_host::text::{count, short};
-use swirl_host::units;
 use swirl_kernel::TimeStep;
 
 /// Refused: a run estimated to take longer than this (seconds, a year).
@@ -195,81 +196,6 @@ impl Job {
         })
     }
 
-    /// Takes the run directory: locks it, and either checks a resumed one
-    /// whole (then marks it unfinished) or creates a fresh one
-    /// exclusively (with `force`, empties a previous run's); writes
-    /// `scenario.toml`. Returns the lock, what the checks found, and the
-    /// outermost directory created, which a step error removes.
-    fn claim(&self, sim: &dyn Simulation, force: bool) -> Result<Claim, CliError> {
-        // A resumed directory keeps its checkpoint; a fresh one has none yet.
-        let failed = |e: io::Error| {
-            let message = format!("cannot write to {}: {e}", self.dir.display());
-            io_failure(&self.dir, message, self.resumed.is_some())
-        };
-        let locked =
-            |dir: &Path| DirLock::acquire(dir).map_err(|e| CliError::bad_input(e.to_string()));
-        let (lock, verified, created) = if let Some(c) = &self.resumed {
-            let lock = locked(&self.dir)?;
-            let checkpointed = c.scenario().map_err(CliError::bad_input)?;
-            let v = resume::verify(
-                &self.dir,
-                &self.resumed_from,
-                c,
-                &checkpointed,
-                sim.steps(),
-                sim.resolved().dt,
-            )
-            .map_err(|e| CliError::bad_input(e.to_string()))?;
-            atomic::sweep_stale(&self.dir).map_err(failed)?;
-            atomic::remove(&self.dir.join(output::SUMMARY)).map_err(failed)?;
-            (lock, Some(v), None)
-        } else {
-            let outermost = self
-                .dir
-                .ancestors()
-                .take_while(|a| !a.as_os_str().is_empty() && !a.exists())
-                .last()
-                .map(PathBuf::from);
-            if let Some(parent) = self.dir.parent().filter(|p| !p.as_os_str().is_empty()) {
-                fs::create_dir_all(parent).map_err(failed)?;
-            }
-            let made = match fs::create_dir(&self.dir) {
-                Ok(()) => true,
-                Err(e) if e.kind() == io::ErrorKind::AlreadyExists => false,
-                Err(e) => return Err(failed(e)),
-            };
-            let lock = locked(&self.dir)?;
-            // Under the lock: another process may have written it meanwhile.
-            check_target(&self.dir, force).map_err(CliError::bad_input)?;
-            if force {
-                empty(&self.dir).map_err(failed)?;
-            }
-            if let Some(taken) = &self.taken {
-                eprintln!(
-                    "swirl: note: {} holds an earlier run; this one goes to {} (--out DIR chooses the directory, --force replaces {})",
-                    taken.display(),
-                    self.dir.display(),
-                    taken.display()
-                );
-            }
-            (lock, None, if made { outermost } else { None })
-        };
-        atomic::write(
-            &self.dir.join(output::SCENARIO),
-            self.scenario.to_toml().as_bytes(),
-        )
-        .map_err(failed)?;
-        let columns = units::timeseries_columns(self.scenario.intruders.len());
-        let sidecar = units::sidecar(output::TIMESERIES, self.scenario.units, &columns, |_| None);
-        atomic::write(&self.dir.join(units::TIMESERIES_UNITS), sidecar.as_bytes())
-            .map_err(failed)?;
-        Ok(Claim {
-            _lock: lock,
-            verified,
-            created,
-        })
-    }
-
     /// The fixed fields of the run's checkpoints.
     fn template(&self, dump_every: Option<u64>, checkpoint_every: Option<u64>) -> Checkpoint {
         let (preset, file) = self.origin.preset_and_file();
@@ -300,79 +226,6 @@ impl Job {
             wall_time_s,
             state: Vec::new(),
         }
-    }
-}
-
-/// What [`Job::claim`] leaves the run: the directory's lock (held to the
-/// process's end), the checked prefixes of a resumed run, and the
-/// directory a fresh run created.
-struct Claim {
-    _lock: DirLock,
-    verified: Option<Verified>,
-    created: Option<PathBuf>,
-}
-
-/// The default directory of a run labelled `label`: `out/LABEL`, or, if an
-/// earlier run holds it and `force` is not given, the first free
-/// `out/LABEL-2`, `out/LABEL-3`, ... with the taken one.
-fn default_dir(label: &str, force: bool) -> (PathBuf, Option<PathBuf>) {
-    let first = PathBuf::from("out").join(label);
-    if force || check_target(&first, false).is_ok() {
-        return (first, None);
-    }
-    let free = (2..10_000)
-        .map(|k| PathBuf::from("out").join(format!("{label}-{k}")))
-        .find(|d| !d.exists());
-    match free {
-        Some(d) => (d, Some(first)),
-        None => (first, None),
-    }
-}
-
-/// Removes everything in `dir` (the locked directory itself stays).
-fn empty(dir: &Path) -> io::Result<()> {
-    for entry in fs::read_dir(dir)? {
-        let entry = entry?;
-        if entry.file_type()?.is_dir() {
-            fs::remove_dir_all(entry.path())?;
-        } else {
-            fs::remove_file(entry.path())?;
-        }
-    }
-    atomic::sync_dir(dir)
-}
-
-/// A fresh run id: 16 hex digits from the clock, the pid and the directory.
-fn new_run_id(dir: &Path) -> String {
-    let nanos = std::time::SystemTime::now()
-        .duration_since(std::time::UNIX_EPOCH)
-        .map_or(0, |d| d.as_nanos());
-    let seed = format!("{nanos}:{}:{}", std::process::id(), dir.display());
-    format!("{:016x}", swirl_kernel::snapshot::fnv1a(seed.as_bytes()))
-}
-
-/// A write of the run directory `dir` failed: the directory stays with its
-/// checkpoint (exit 1), and the message says how to go on.
-fn io_failure(dir: &Path, message: String, checkpointed: bool) -> CliError {
-    let shown = dir.display();
-    CliError::failure(if checkpointed {
-        format!(
-            "{message}; the run is kept: free space, then `{} run --resume {shown}`",
-            invocation()
-        )
-    } else {
-        format!("{message}; free space, then run again with --force")
-    })
-}
-
-/// `3.2 s`, `4.1 h`, `2.5e3 years`.
-fn duration(seconds: f64) -> String {
-    match seconds {
-        s if s < 120.0 => format!("{s:.1} s"),
-        s if s < 7200.0 => format!("{:.1} min", s / 60.0),
-        s if s < 172_800.0 => format!("{:.1} h", s / 3600.0),
-        s if s < 3.2e7 => format!("{:.1} days", s / 86_400.0),
-        s => format!("{:.2e} years", s / 3.156e7),
     }
 }
 
