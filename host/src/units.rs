@@ -40,6 +40,9 @@ pub enum Dim {
     Degrees,
     /// A pure number.
     One,
+    /// A unit written as is, whatever the system (derived units such as
+    /// `1/s` or `cm/period` of the paper's tables, which are CGS).
+    Named(&'static str),
 }
 
 impl UnitSystem {
@@ -69,6 +72,7 @@ impl UnitSystem {
             Dim::Energy => ["J", "erg"][usize::from(cgs)],
             Dim::Degrees => "deg",
             Dim::One => "1",
+            Dim::Named(u) => u,
         }
     }
 }

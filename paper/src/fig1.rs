@@ -5,7 +5,7 @@
 
 use super::ensemble::{Job, JobResult};
 use super::fit::line;
-use super::report::{pm, t95, write_csv};
+use super::report::{col, pm, t95, write_csv};
 use super::{JobKey, Sizes};
 use crate::PaperError;
 use std::fmt::Write as _;
@@ -53,14 +53,18 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
         dir,
         "fig1.csv",
         &[
-            "t",
-            "intruder_x",
-            "intruder_y",
-            "cm_x",
-            "cm_y",
-            "bead_x",
-            "bead_y",
-            "intruder_cm_distance",
+            col("t", "s", "simulated time"),
+            col("intruder_x", "cm", "intruder x, plate frame"),
+            col("intruder_y", "cm", "intruder y, plate frame"),
+            col("cm_x", "cm", "background centre of mass x, plate frame"),
+            col("cm_y", "cm", "background centre of mass y, plate frame"),
+            col("bead_x", "cm", "tracked background bead x, plate frame"),
+            col("bead_y", "cm", "tracked background bead y, plate frame"),
+            col(
+                "intruder_cm_distance",
+                "cm",
+                "distance of the intruder from the background centre of mass",
+            ),
         ],
         &rows,
     )?;

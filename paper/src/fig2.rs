@@ -5,7 +5,7 @@
 
 use super::ensemble::{Job, JobResult};
 use super::fit::trochoid;
-use super::report::{pm, table, window_mean, write_csv};
+use super::report::{col, pm, table, window_mean, write_csv};
 use super::{JobKey, Sizes};
 use crate::PaperError;
 use std::fmt::Write as _;
@@ -88,15 +88,27 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
         dir,
         "fig2_fits.csv",
         &[
-            "bead",
-            "w1",
-            "se_w1",
-            "w2",
-            "se_w2",
-            "R_minus_rho_eff",
-            "r_prime",
-            "relative_rms",
-            "same_sign",
+            col("bead", "1", "index of the fitted background bead"),
+            col("w1", "1/s", "first angular frequency of the trochoid fit"),
+            col("se_w1", "1/s", "standard error of w1"),
+            col("w2", "1/s", "second angular frequency of the trochoid fit"),
+            col("se_w2", "1/s", "standard error of w2"),
+            col(
+                "R_minus_rho_eff",
+                "cm",
+                "|a1|: radius of the first circle, R - rho_eff",
+            ),
+            col("r_prime", "cm", "|a2|: radius of the second circle, r'"),
+            col(
+                "relative_rms",
+                "1",
+                "RMS residual of the fit over the RMS path radius",
+            ),
+            col(
+                "same_sign",
+                "1",
+                "1 if w1 and w2 have the same sign, else 0",
+            ),
         ],
         &rows,
     )?;
@@ -140,7 +152,13 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
     write_csv(
         dir,
         "fig2_path.csv",
-        &["t", "x", "y", "fit_x", "fit_y"],
+        &[
+            col("t", "s", "simulated time"),
+            col("x", "cm", "bead x, plate frame"),
+            col("y", "cm", "bead y, plate frame"),
+            col("fit_x", "cm", "fitted trochoid x"),
+            col("fit_y", "cm", "fitted trochoid y"),
+        ],
         &path,
     )?;
     let mut c = Chart::new(

@@ -7,7 +7,7 @@
 
 use super::ensemble::{Job, JobResult};
 use super::fit::line;
-use super::report::{interval, pm, table, write_csv};
+use super::report::{col, interval, pm, table, write_csv};
 use super::{JobKey, Sizes};
 use crate::PaperError;
 use crate::claims::Verdict;
@@ -235,12 +235,16 @@ pub fn render(a: &Analysis, sizes: &Sizes, dir: &Path) -> Result<String, PaperEr
         dir,
         "fig6.csv",
         &[
-            "p",
-            "D_over_d",
-            "M_over_m",
-            "runs",
-            "drift_cm_per_s",
-            "ci95",
+            col("p", "1", "p = (1 + D/d) / (1 + M/m)"),
+            col("D_over_d", "1", "intruder diameter over bead diameter"),
+            col("M_over_m", "1", "intruder mass over bead mass"),
+            col("runs", "1", "runs in the ensemble"),
+            col(
+                "drift_cm_per_s",
+                "cm/s",
+                "mean radial drift velocity of the intruder relative to the centre of mass",
+            ),
+            col("ci95", "cm/s", "95 % interval half-width of the drift"),
         ],
         &rows,
     )?;

@@ -12,7 +12,7 @@
 
 use super::ensemble::{Job, JobResult};
 use super::fit::{InverseSqrt, inverse_sqrt, line};
-use super::report::{count, interval, pm, t95, write_csv};
+use super::report::{col, count, interval, pm, t95, write_csv};
 use super::{JobKey, Sizes};
 use crate::PaperError;
 use serde::{Deserialize, Serialize};
@@ -171,10 +171,23 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
             })
             .collect();
         rows.truncate(n);
-        let mut header = vec!["t".to_owned(), "mean_d".into(), "sem_d".into()];
-        header.extend((0..c.paths.len()).map(|k| format!("run_{k}")));
-        let h: Vec<&str> = header.iter().map(String::as_str).collect();
-        write_csv(dir, &format!("fig7_{name}.csv"), &h, &rows)?;
+        let mut header = vec![
+            col("t", "s", "simulated time"),
+            col(
+                "mean_d",
+                "d",
+                "mean intruder distance |r_i - r_cm| over runs, in bead diameters",
+            ),
+            col("sem_d", "d", "standard error of mean_d"),
+        ];
+        header.extend((0..c.paths.len()).map(|k| {
+            col(
+                format!("run_{k}"),
+                "d",
+                format!("|r_i - r_cm| of run {k}, in bead diameters"),
+            )
+        }));
+        write_csv(dir, &format!("fig7_{name}.csv"), &header, &rows)?;
         let from = 1.0;
         let keep: Vec<usize> = (0..n).filter(|&i| t[i] >= from).collect();
         let ft: Vec<f64> = keep.iter().map(|&i| t[i]).collect();

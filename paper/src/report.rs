@@ -6,29 +6,55 @@ use std::fmt::Write as _;
 use std::path::Path;
 use swirl_host::run::output::{csv_table, number};
 use swirl_host::stats::{mean_sem, t_quantile};
+use swirl_host::units::{Column, Dim, UnitSystem, sidecar, sidecar_name};
 
 /// Two-sided level of every interval in the reports.
 pub const LEVEL: f64 = 0.95;
 
-/// Writes `DIR/NAME` as CSV: `header`, then `rows` (shortest round-trip
-/// numbers).
+/// A table column: its CSV header, its unit (CGS, `1` for a pure number)
+/// and its meaning.
+pub fn col(name: impl Into<String>, unit: &'static str, meaning: impl Into<String>) -> Column {
+    Column::new(name, Dim::Named(unit), meaning)
+}
+
+/// Writes `DIR/NAME` as CSV (`columns`' names, then `rows` as shortest
+/// round-trip numbers) and its sidecar `NAME.units.json` (every column's
+/// unit and meaning, the host's format). A row of another length than
+/// `columns` is refused before anything is written.
 pub fn write_csv(
     dir: &Path,
     name: &str,
-    header: &[&str],
+    columns: &[Column],
     rows: &[Vec<f64>],
 ) -> Result<(), PaperError> {
-    let head: Vec<String> = header.iter().map(|h| (*h).to_owned()).collect();
-    let body = rows
-        .iter()
-        .map(|r| r.iter().map(|&v| number(v)).collect::<Vec<_>>());
     let path = dir.join(name);
     let fail = |message: String| PaperError::Table {
         path: path.clone(),
         message,
     };
+    if let Some((i, r)) = rows
+        .iter()
+        .enumerate()
+        .find(|(_, r)| r.len() != columns.len())
+    {
+        return Err(fail(format!(
+            "row {i} has {} values for {} columns",
+            r.len(),
+            columns.len()
+        )));
+    }
+    let head: Vec<String> = columns.iter().map(|c| c.name.clone()).collect();
+    let body = rows
+        .iter()
+        .map(|r| r.iter().map(|&v| number(v)).collect::<Vec<_>>());
     let t = csv_table(std::iter::once(head).chain(body)).map_err(fail)?;
-    std::fs::write(&path, t).map_err(|e| fail(e.to_string()))
+    let units = sidecar(name, UnitSystem::Cgs, columns, |_| None);
+    std::fs::write(&path, t).map_err(|e| fail(e.to_string()))?;
+    let side = dir.join(sidecar_name(name));
+    std::fs::write(&side, units).map_err(|e| PaperError::Table {
+        path: side.clone(),
+        message: e.to_string(),
+    })
 }
 
 /// Mean of `xs` with the half-width of its 95 % Student-t interval (0
@@ -139,6 +165,30 @@ pub fn window_circular(ts: &[f64], angles_deg: &[f64], from: f64) -> (f64, f64) 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn every_csv_gets_a_sidecar_and_rows_must_fit_the_columns() {
+        let dir = tempfile::tempdir().unwrap();
+        let cols = [col("t", "s", "time"), col("x", "cm", "position")];
+        write_csv(dir.path(), "a.csv", &cols, &[vec![0.5, 2.0]]).unwrap();
+        let csv = std::fs::read_to_string(dir.path().join("a.csv")).unwrap();
+        assert!(csv.starts_with("t,x\n"), "{csv}");
+        let side = std::fs::read_to_string(dir.path().join("a.units.json")).unwrap();
+        let doc: serde_json::Value = serde_json::from_str(&side).unwrap();
+        assert_eq!(doc["file"], "a.csv");
+        assert_eq!(doc["unit_system"], "cgs");
+        let c = doc["columns"].as_array().unwrap();
+        assert_eq!(c.len(), 2);
+        assert_eq!((&c[0]["name"], &c[0]["unit"]), (&"t".into(), &"s".into()));
+        assert_eq!(
+            (&c[1]["unit"], &c[1]["meaning"]),
+            (&"cm".into(), &"position".into())
+        );
+        let short = write_csv(dir.path(), "b.csv", &cols, &[vec![1.0, 2.0], vec![1.0]]);
+        assert!(matches!(short, Err(PaperError::Table { .. })), "{short:?}");
+        assert!(!dir.path().join("b.csv").exists());
+        assert!(!dir.path().join("b.units.json").exists());
+    }
 
     #[test]
     fn table_cells_escape_the_pipe() {

@@ -15,7 +15,7 @@ use super::rim::{self, Arrival, Summary};
 use crate::PaperError;
 use crate::ensemble::{Job, JobResult};
 use crate::fig6;
-use crate::report::{LEVEL, interval, pm, table, window_mean, write_csv};
+use crate::report::{LEVEL, col, interval, pm, table, window_mean, write_csv};
 use crate::{JobKey, Sizes};
 use serde::{Deserialize, Serialize};
 use std::fmt;
@@ -287,15 +287,19 @@ pub fn render(a: &Analysis, sizes: &Sizes, dir: &Path) -> Result<String, PaperEr
         dir,
         "wall.csv",
         &[
-            "p",
-            "D_over_d",
-            "M_over_m",
-            "friction_off",
-            "runs",
-            "drift_cm_per_s",
-            "drift_ci",
-            "w_s",
-            "w_s_ci",
+            col("p", "1", "p = (1 + D/d) / (1 + M/m)"),
+            col("D_over_d", "1", "intruder size over bead size"),
+            col("M_over_m", "1", "intruder mass over bead mass"),
+            col("friction_off", "1", "1 if wall friction is off, 0 if on"),
+            col("runs", "1", "runs in the ensemble"),
+            col(
+                "drift_cm_per_s",
+                "cm/s",
+                "mean radial drift velocity of the intruder relative to the centre of mass",
+            ),
+            col("drift_ci", "cm/s", "95 % interval half-width of the drift"),
+            col("w_s", "1/s", "mean cluster spin about the centre of mass"),
+            col("w_s_ci", "1/s", "95 % interval half-width of w_s"),
         ],
         &rows,
     )?;

@@ -7,7 +7,7 @@ use crate::PaperError;
 use crate::Sizes;
 use crate::ensemble::JobResult;
 use crate::fit::{Nonlinear, levenberg_marquardt};
-use crate::report::{pm, table, write_csv};
+use crate::report::{col, pm, table, write_csv};
 use std::fmt::Write as _;
 use std::path::Path;
 use swirl_host::chart::{Chart, PALETTE, Series, Style};
@@ -87,14 +87,26 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
         dir,
         "fig5.csv",
         &[
-            "A",
-            "N",
-            "theta_deg",
-            "theta_ci",
-            "theta_eq4_deg",
-            "w_s",
-            "w_s_ci",
-            "w_s_eq3_5_paper",
+            col("A", "cm", "drive amplitude"),
+            col("N", "1", "number of background beads"),
+            col(
+                "theta_deg",
+                "deg",
+                "mean phase lag of the centre of mass behind the drive",
+            ),
+            col("theta_ci", "deg", "95 % interval half-width of theta_deg"),
+            col(
+                "theta_eq4_deg",
+                "deg",
+                "phase lag of the paper's Eq. (4) (NaN below its threshold)",
+            ),
+            col("w_s", "1/s", "mean cluster spin about the centre of mass"),
+            col("w_s_ci", "1/s", "95 % interval half-width of w_s"),
+            col(
+                "w_s_eq3_5_paper",
+                "1/s",
+                "spin of the paper's Eqs. (3)-(5) with its constants",
+            ),
         ],
         &rows,
     )?;

@@ -4,7 +4,7 @@
 use super::{Analysis, Case, windows};
 use crate::PaperError;
 use crate::Sizes;
-use crate::report::{count, pm, table, write_csv};
+use crate::report::{col, count, pm, table, write_csv};
 use std::fmt::Write as _;
 use std::path::Path;
 use swirl_host::chart::{Chart, Series, Style, colour};
@@ -49,26 +49,78 @@ pub fn render(a: &Analysis, sizes: &Sizes, dir: &Path) -> Result<String, PaperEr
         dir,
         "large.csv",
         &[
-            "case",
-            "D_over_d",
-            "p",
-            "M_over_m",
-            "r0_cm",
-            "coverage",
-            "N",
-            "runs",
-            "drift_cm_per_period",
-            "drift_ci95",
-            "window1_drift",
-            "window1_ci95",
-            "window2_drift",
-            "window2_ci95",
-            "window3_drift",
-            "window3_ci95",
-            "start_dist_cm",
-            "start_ci95",
-            "end_dist_cm",
-            "end_ci95",
+            col("case", "1", "index of the case"),
+            col("D_over_d", "1", "intruder diameter over bead diameter"),
+            col("p", "1", "p = (1 + D/d) / (1 + M/m)"),
+            col("M_over_m", "1", "intruder mass over bead mass"),
+            col(
+                "r0_cm",
+                "cm",
+                "intruder's starting distance from the plate centre",
+            ),
+            col(
+                "coverage",
+                "1",
+                "area fraction of the plate covered by beads",
+            ),
+            col("N", "1", "number of background beads"),
+            col("runs", "1", "runs in the ensemble"),
+            col(
+                "drift_cm_per_period",
+                "cm/period",
+                "mean radial drift of the intruder relative to the centre of mass",
+            ),
+            col(
+                "drift_ci95",
+                "cm/period",
+                "95 % interval half-width of the drift",
+            ),
+            col(
+                "window1_drift",
+                "cm/period",
+                "drift over the first third of the run",
+            ),
+            col(
+                "window1_ci95",
+                "cm/period",
+                "95 % interval half-width of window1_drift",
+            ),
+            col(
+                "window2_drift",
+                "cm/period",
+                "drift over the second third of the run",
+            ),
+            col(
+                "window2_ci95",
+                "cm/period",
+                "95 % interval half-width of window2_drift",
+            ),
+            col(
+                "window3_drift",
+                "cm/period",
+                "drift over the third third of the run",
+            ),
+            col(
+                "window3_ci95",
+                "cm/period",
+                "95 % interval half-width of window3_drift",
+            ),
+            col(
+                "start_dist_cm",
+                "cm",
+                "intruder distance from the centre of mass at the first window edge",
+            ),
+            col(
+                "start_ci95",
+                "cm",
+                "95 % interval half-width of start_dist_cm",
+            ),
+            col(
+                "end_dist_cm",
+                "cm",
+                "intruder distance from the centre of mass at the end",
+            ),
+            col("end_ci95", "cm", "95 % interval half-width of end_dist_cm"),
         ],
         &rows,
     )?;

@@ -5,7 +5,7 @@ use super::{Analysis, D, mass_ratio};
 use crate::PaperError;
 use crate::Sizes;
 use crate::claims::Verdict;
-use crate::report::{count, pm, table, write_csv};
+use crate::report::{col, count, pm, table, write_csv};
 use std::fmt::Write as _;
 use std::path::Path;
 use swirl_host::chart::{Chart, Series, Style, colour};
@@ -40,19 +40,55 @@ pub fn render(a: &Analysis, sizes: &Sizes, dir: &Path) -> Result<String, PaperEr
         dir,
         "speed.csv",
         &[
-            "p",
-            "M_over_m",
-            "runs",
-            "r0_cm",
-            "speed_cm_per_period",
-            "speed_ci95",
-            "speed_d_per_period",
-            "end_mean_d",
-            "line_r2",
-            "beta_ls_per_period",
-            "beta_jackknife_per_period",
-            "beta_ci95",
-            "inverse_sqrt_r2",
+            col("p", "1", "p = (1 + D/d) / (1 + M/m)"),
+            col("M_over_m", "1", "intruder mass over bead mass"),
+            col("runs", "1", "runs in the ensemble"),
+            col(
+                "r0_cm",
+                "cm",
+                "intruder's starting distance from the centre of mass",
+            ),
+            col(
+                "speed_cm_per_period",
+                "cm/period",
+                "mean migration speed of the intruder",
+            ),
+            col(
+                "speed_ci95",
+                "cm/period",
+                "95 % interval half-width of the speed",
+            ),
+            col(
+                "speed_d_per_period",
+                "d/period",
+                "the speed in bead diameters d per period",
+            ),
+            col(
+                "end_mean_d",
+                "d",
+                "mean final distance from the centre of mass, in bead diameters",
+            ),
+            col(
+                "line_r2",
+                "1",
+                "R^2 of the straight-line fit to the mean path",
+            ),
+            col(
+                "beta_ls_per_period",
+                "1/period",
+                "beta of the inward law r0 / sqrt(1 - beta t), least squares",
+            ),
+            col(
+                "beta_jackknife_per_period",
+                "1/period",
+                "jackknife mean of beta over runs",
+            ),
+            col(
+                "beta_ci95",
+                "1/period",
+                "95 % interval half-width of beta (jackknife)",
+            ),
+            col("inverse_sqrt_r2", "1", "R^2 of the inward law"),
         ],
         &rows,
     )?;

@@ -5,7 +5,7 @@ use super::{Analysis, Bracket, SWIRL_N, changed, level};
 use crate::PaperError;
 use crate::Sizes;
 use crate::fig45::LOCKED;
-use crate::report::{LEVEL, count, interval, pm, table, write_csv};
+use crate::report::{LEVEL, col, count, interval, pm, table, write_csv};
 use std::fmt::Write as _;
 use std::path::Path;
 use swirl_host::chart::{Chart, Series, Style, colour};
@@ -43,18 +43,36 @@ pub fn render(a: &Analysis, sizes: &Sizes, dir: &Path) -> Result<String, PaperEr
         rows.push(row);
         cells.push(cell);
     }
-    let mut header = vec!["mu_b".to_owned()];
-    for (name, _, _) in base.quantities() {
-        for c in ["runs", "", "_ci", "_diff", "_diff_ci"] {
-            header.push(if c == "runs" {
-                format!("{name}_runs")
-            } else {
-                format!("{name}{c}")
-            });
-        }
+    let mut header = vec![col("mu_b", "1/s", "bottom drag coefficient")];
+    for (name, unit, _) in base.quantities() {
+        let unit = if unit == "°" { "deg" } else { unit };
+        header.push(col(
+            format!("{name}_runs"),
+            "1",
+            format!("runs measuring {name}"),
+        ));
+        header.push(col(name, unit, format!("mean {name}")));
+        header.push(col(
+            format!("{name}_ci"),
+            unit,
+            format!("95 % interval half-width of {name}"),
+        ));
+        header.push(col(
+            format!("{name}_diff"),
+            unit,
+            format!("{name} minus its value at mu_b = 0 (Welch)"),
+        ));
+        header.push(col(
+            format!("{name}_diff_ci"),
+            unit,
+            format!("interval half-width of {name}_diff (Bonferroni)"),
+        ));
     }
-    header.push("theta_resultant".into());
-    let header: Vec<&str> = header.iter().map(String::as_str).collect();
+    header.push(col(
+        "theta_resultant",
+        "1",
+        "resultant length of e^(i theta), 1 = phase-locked",
+    ));
     write_csv(dir, "bottom.csv", &header, &rows)?;
 
     let titles = [

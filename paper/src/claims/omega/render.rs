@@ -7,7 +7,7 @@ use crate::PaperError;
 use crate::Sizes;
 use crate::claims::Verdict;
 use crate::fig45::{LOCKED, Point, STILL, rho};
-use crate::report::{pm, table, write_csv};
+use crate::report::{col, pm, table, write_csv};
 use std::fmt::Write as _;
 use std::path::Path;
 use swirl_host::chart::{Chart, Series, Style, colour};
@@ -44,18 +44,42 @@ pub fn render(a: &Analysis, sizes: &Sizes, dir: &Path) -> Result<String, PaperEr
         dir,
         "omega.csv",
         &[
-            "w",
-            "N",
-            "runs",
-            "theta_resultant",
-            "theta_resultant_ci",
-            "v_cm_r_rms",
-            "v_cm_r_rms_ci",
-            "v_cm_r_rms_over_Aw",
-            "e_cm",
-            "e_cm_ci",
-            "e_cm_over_w2",
-            "e_disk",
+            col("w", "1/s", "drive angular frequency"),
+            col("N", "1", "number of background beads"),
+            col("runs", "1", "runs in the ensemble"),
+            col(
+                "theta_resultant",
+                "1",
+                "resultant length of e^(i theta), 1 = phase-locked",
+            ),
+            col(
+                "theta_resultant_ci",
+                "1",
+                "95 % interval half-width of theta_resultant",
+            ),
+            col(
+                "v_cm_r_rms",
+                "cm/s",
+                "RMS radial velocity of the centre of mass",
+            ),
+            col(
+                "v_cm_r_rms_ci",
+                "cm/s",
+                "95 % interval half-width of v_cm_r_rms",
+            ),
+            col(
+                "v_cm_r_rms_over_Aw",
+                "1",
+                "v_cm_r_rms over the drive speed A w",
+            ),
+            col("e_cm", "erg", "kinetic energy of the centre-of-mass motion"),
+            col("e_cm_ci", "erg", "95 % interval half-width of e_cm"),
+            col("e_cm_over_w2", "erg s^2", "e_cm over w^2"),
+            col(
+                "e_disk",
+                "erg",
+                "1/2 N m (R - rho)^2 w^2: a rigid disk circling at the rim",
+            ),
         ],
         &rows,
     )?;
@@ -71,13 +95,25 @@ pub fn render(a: &Analysis, sizes: &Sizes, dir: &Path) -> Result<String, PaperEr
             row
         })
         .collect();
-    let mut header = vec!["w".to_owned()];
+    let mut header = vec![col("w", "1/s", "drive angular frequency")];
     for name in std::iter::once("lock".to_owned()).chain(STILL.iter().map(|f| format!("cm{f}"))) {
-        for end in ["", "_lo", "_hi"] {
-            header.push(format!("nc_{name}{end}"));
+        let what = if name == "lock" {
+            "the phase lock".to_owned()
+        } else {
+            format!("the centre of mass at rest (threshold {})", &name[2..])
+        };
+        for (end, which) in [
+            ("", "from the means"),
+            ("_lo", "lower end of its interval"),
+            ("_hi", "upper end of its interval"),
+        ] {
+            header.push(col(
+                format!("nc_{name}{end}"),
+                "1",
+                format!("critical bead number N_c of {what}, {which} (NaN if none)"),
+            ));
         }
     }
-    let header: Vec<&str> = header.iter().map(String::as_str).collect();
     write_csv(dir, "omega_nc.csv", &header, &nc_rows)?;
     let e_rows: Vec<Vec<f64>> = exps
         .iter()
@@ -86,7 +122,16 @@ pub fn render(a: &Analysis, sizes: &Sizes, dir: &Path) -> Result<String, PaperEr
     write_csv(
         dir,
         "omega_energy.csv",
-        &["N", "exponent", "exponent_ci", "runs"],
+        &[
+            col("N", "1", "number of background beads"),
+            col("exponent", "1", "fitted exponent of e_cm against w"),
+            col(
+                "exponent_ci",
+                "1",
+                "95 % interval half-width of the exponent",
+            ),
+            col("runs", "1", "runs per drive frequency"),
+        ],
         &e_rows,
     )?;
 
