@@ -149,7 +149,11 @@ fn write_one(out: &Path, index: usize, r: &JobResult, force: bool) -> Result<(),
         StagingError::Held(held) => CliError::bad_input(held.to_string()),
         e => fail(e.to_string()),
     })?;
-    let header: Vec<&str> = r.columns.iter().map(String::as_str).collect();
+    let header: Vec<_> = r
+        .columns
+        .iter()
+        .map(|c| swirl_paper::ensemble::job_column(c))
+        .collect();
     swirl_paper::report::write_csv(&staging.path(""), "job.csv", &header, &r.rows)
         .map_err(|e| fail(e.to_string()))?;
     let meta = serde_json::json!({

@@ -164,6 +164,38 @@ impl JobResult {
     }
 }
 
+/// The unit and meaning of a job table's column `name` (`job.csv`).
+pub fn job_column(name: &str) -> swirl_host::units::Column {
+    let (unit, meaning) = match name {
+        "t" => ("s", "simulated time".to_owned()),
+        "cm_x" | "cm_y" => (
+            "cm",
+            format!("{name} of the background centre of mass, plate frame"),
+        ),
+        "r_cm" => (
+            "cm",
+            "distance of the centre of mass from the plate centre".into(),
+        ),
+        "theta_deg" => (
+            "deg",
+            "phase lag of the centre of mass behind the drive".into(),
+        ),
+        "w_s" => ("1/s", "cluster spin about the centre of mass".into()),
+        "e_cm" | "kinetic_energy" => ("erg", format!("{name}: kinetic energy")),
+        "v_cm_r" => ("cm/s", "radial velocity of the centre of mass".into()),
+        n if n.starts_with("v_") => ("cm/s", format!("{n}: bead-averaged velocity")),
+        n if n.starts_with("dist_") => (
+            "cm",
+            format!("{n}: intruder distance from the centre of mass"),
+        ),
+        n if n.starts_with("x_") || n.starts_with("y_") => {
+            ("cm", format!("{n}: tracked bead position, plate frame"))
+        }
+        n => ("1", n.to_owned()),
+    };
+    crate::report::col(name, unit, meaning)
+}
+
 /// A job's row of `sim` at sample `s`.
 fn row(sim: &dyn Simulation, s: &Sample, tracked: &[usize]) -> Vec<f64> {
     let o = &s.obs;
