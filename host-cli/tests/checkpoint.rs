@@ -185,6 +185,7 @@ fn stopped_by(signal: &str, code: i32) {
             "long",
             "scenario.toml",
             "timeseries.csv",
+            "timeseries.units.json",
             "trajectory.xyz"
         ],
         "no summary.json before the end, and no hidden file"

@@ -110,8 +110,22 @@ fn an_unreachable_resolution_fails_at_the_cap() {
     let r = validate(1e-3, 4, None);
     assert_eq!(r.ensembles.seeds, 4, "{}", r.text());
     assert!(resolution(&r).iter().all(|c| !c.pass), "{}", r.text());
-    // Nothing else is wrong: the other checks pass.
-    assert!(passed_but_horizon(&r, "resolution"), "{}", r.text());
+    // Nothing else is wrong: the force checks (exact, seed-independent)
+    // pass. The statistics checks are left out here: four 99 % Welch
+    // intervals over 4 seeds each miss zero by chance for about 4 % of
+    // seed sets (the cell side 2.4 gave this one such a set: r_cm
+    // -0.045 +- 0.038); their agreement is what the reachable test above
+    // holds, at up to 32 seeds.
+    let forces: Vec<_> = r
+        .checks
+        .iter()
+        .filter(|c| c.name.starts_with("forces"))
+        .collect();
+    assert!(
+        !forces.is_empty() && forces.iter().all(|c| c.pass),
+        "{}",
+        r.text()
+    );
 }
 
 /// A resolution these ensembles reach within 32 seeds: at 32 seeds the

@@ -3,11 +3,10 @@
 
 use super::crossing::{Direction, measured_down, model_crossings, n_full, threshold};
 use super::{AMPLITUDES, PAPER_C, Point, critical, curve, points, setup, theta_eq4, w_s_model};
-use crate::PaperError;
-use crate::Sizes;
 use crate::ensemble::JobResult;
 use crate::fit::{Nonlinear, levenberg_marquardt};
 use crate::report::{col, pm, table, write_csv};
+use crate::{PaperError, Sizes};
 use std::fmt::Write as _;
 use std::path::Path;
 use swirl_host::chart::{Chart, PALETTE, Series, Style};
@@ -92,21 +91,17 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
             col(
                 "theta_deg",
                 "deg",
-                "mean phase lag of the centre of mass behind the drive",
+                "mean phase lag of the CM behind the drive",
             ),
             col("theta_ci", "deg", "95 % interval half-width of theta_deg"),
             col(
                 "theta_eq4_deg",
                 "deg",
-                "phase lag of the paper's Eq. (4) (NaN below its threshold)",
+                "the paper's Eq. (4); NaN below its threshold",
             ),
             col("w_s", "1/s", "mean cluster spin about the centre of mass"),
             col("w_s_ci", "1/s", "95 % interval half-width of w_s"),
-            col(
-                "w_s_eq3_5_paper",
-                "1/s",
-                "spin of the paper's Eqs. (3)-(5) with its constants",
-            ),
+            col("w_s_eq3_5_paper", "1/s", "spin of the paper's Eqs. (3)-(5)"),
         ],
         &rows,
     )?;
