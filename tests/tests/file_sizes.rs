@@ -168,12 +168,12 @@ fn count(text: &str) -> (usize, Vec<String>) {
         while i < lines.len() {
             let line = &lines[i];
             let item = line.trim_start();
-            if !opened && depth == 0 {
-                if let Some(name) = item.strip_prefix("mod ").or(item.strip_prefix("pub mod ")) {
-                    if let Some(name) = name.trim_end().strip_suffix(';') {
-                        modules.push(name.trim().to_owned());
-                    }
-                }
+            if !opened
+                && depth == 0
+                && let Some(name) = item.strip_prefix("mod ").or(item.strip_prefix("pub mod "))
+                && let Some(name) = name.trim_end().strip_suffix(';')
+            {
+                modules.push(name.trim().to_owned());
             }
             let mut ended = false;
             for c in line.chars() {
