@@ -196,12 +196,14 @@ impl NativeScenario {
 
 /// The built-in presets: `(name, one-line description)`.
 #[pyfunction]
-pub fn presets() -> Vec<(&'static str, &'static str)> {
-    PRESETS.iter().map(|p| (p.name, p.summary)).collect()
+pub fn presets() -> Vec<(&'static str, String)> {
+    PRESETS.iter().map(|p| (p.name, p.summary())).collect()
 }
 
 /// Every scenario key: `(key, default, meaning with units)`.
 #[pyfunction]
-pub fn keys() -> Vec<(&'static str, &'static str, &'static str)> {
-    KEYS.iter().map(|k| (k.key, k.default, k.meaning)).collect()
+pub fn keys() -> Vec<(&'static str, String, &'static str)> {
+    KEYS.iter()
+        .map(|k| (k.key, k.default.to_string(), k.meaning))
+        .collect()
 }
