@@ -526,7 +526,8 @@ def sweep(
     keys, ``seed``, the time means over the averaging window (``r_cm`` cm,
     ``theta_deg``, ``theta_resultant``, ``w_s`` rad/s, ``e_cm`` erg, ``v_r``
     cm/s, ``kinetic_energy`` erg; per intruder ``r_intruder_k`` cm and
-    ``drift_k`` cm/s), and ``failed`` (the step error, empty if none). A
+    ``drift_k`` cm/s), ``failed`` (the step error, empty if none) and
+    ``state_digest`` (the kernel state's digest, 16 hex digits, as text). A
     DataFrame when pandas is installed, else a dict (see :func:`run`).
     """
     if isinstance(scenario, str):
@@ -542,7 +543,7 @@ def sweep(
             raise SwirlError(f"{name}: expected a non-negative integer, not {v!r}")
     axes = [(str(k), v if isinstance(v, str) else list(v)) for k, v in grid.items()]
     text = _swirl.sweep_runs(scenario._native, axes, int(seeds), int(jobs))
-    return _table(text, frame, texts=("failed",))
+    return _table(text, frame, texts=("failed", "state_digest"))
 
 
 @dataclass(frozen=True)

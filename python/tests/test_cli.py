@@ -72,7 +72,7 @@ def test_sweep_equals_cli_runs_csv(cli, tmp_path):
     assert list(ours) == rows[0]
     for j, name in enumerate(rows[0]):
         theirs = [r[j] for r in rows[1:]]
-        if name == "failed":
+        if name in ("failed", "state_digest"):
             assert list(ours[name]) == theirs
         else:
             assert np.array_equal(ours[name], np.array([float(x) for x in theirs])), name
