@@ -118,7 +118,7 @@ impl<S: Scalar, const N: usize> World<S, N> {
     /// use swirl_kernel::{Bead, Params, World};
     /// let mut w = World::<f64, 4>::new(&Params::default()).unwrap();
     /// w.add_bead(Bead::background(-2.0, 0.0)).unwrap();
-    /// w.add_bead(Bead::intruder(3.0, 0.0, 0.67, 10.04)).unwrap();
+    /// w.add_bead(Bead::intruder(3.0, 0.0, swirl_kernel::scenes::STEEL.radius, swirl_kernel::scenes::STEEL.mass)).unwrap();
     /// let obs = w.observe(); // the background beads' CM, at (-2, 0)
     /// let d: Vec<(usize, f64)> = w.intruder_distances(&obs).collect();
     /// assert_eq!(d, [(1, 5.0)]);

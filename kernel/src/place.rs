@@ -17,7 +17,7 @@ use rand_core::Rng;
 /// ```
 /// use swirl_kernel::{IntruderAt, Params, World, golden::SplitMix64};
 /// // The paper's steel disk, 5 cm from the centre along +y.
-/// let steel = IntruderAt { radius: 0.67, mass: 10.04, distance: 5.0, angle: core::f64::consts::FRAC_PI_2 };
+/// let steel = IntruderAt { distance: 5.0, angle: core::f64::consts::FRAC_PI_2, ..swirl_kernel::scenes::STEEL };
 /// let w = World::<f32, 101>::place(&Params::default(), 100, &[steel], &mut SplitMix64::new(7))?;
 /// let p = w.bead(0).unwrap().position;
 /// assert!(p[0].abs() < 1e-6 && (p[1] - 5.0).abs() < 1e-6);
@@ -128,7 +128,7 @@ impl<S: Scalar, const N: usize> World<S, N> {
     /// #         for b in dst { *b = self.try_next_u64()? as u8; } Ok(())
     /// #     }
     /// # }
-    /// let steel = IntruderAt { radius: 0.67, mass: 10.04, distance: 5.9, angle: 0.0 };
+    /// let steel = IntruderAt { distance: 5.9, angle: 0.0, ..swirl_kernel::scenes::STEEL };
     /// let w = World::<f32, 400>::place(&Params::default(), 375, &[steel], &mut Lcg(1))?;
     /// assert_eq!(w.len(), 376);
     /// assert!(w.bead(0).unwrap().intruder);
@@ -174,7 +174,7 @@ impl<S: Scalar, const N: usize> World<S, N> {
     /// #     }
     /// # }
     /// let mut w = World::<f32, 400>::empty();
-    /// let steel = IntruderAt { radius: 0.67, mass: 10.04, distance: 5.9, angle: 0.0 };
+    /// let steel = IntruderAt { distance: 5.9, angle: 0.0, ..swirl_kernel::scenes::STEEL };
     /// w.place_into(&Params::default(), 375, &[steel], &mut Lcg(1))?;
     /// assert_eq!(w.len(), 376);
     /// assert_eq!(

@@ -11,7 +11,7 @@ impl<S: Scalar, const N: usize> World<S, N> {
     /// ```
     /// use swirl_kernel::{Bead, Params, World};
     /// let mut w = World::<f64, 8>::new(&Params::default()).unwrap();
-    /// w.add_bead(Bead::intruder(1.5, 0.0, 0.67, 10.04).moving(0.0, 2.0)).unwrap();
+    /// w.add_bead(Bead::intruder(1.5, 0.0, swirl_kernel::scenes::STEEL.radius, swirl_kernel::scenes::STEEL.mass).moving(0.0, 2.0)).unwrap();
     /// let b = w.bead(0).unwrap();
     /// assert!(b.intruder && b.radius == 0.67);
     /// assert_eq!((b.position, b.velocity), ([1.5, 0.0], [0.0, 2.0]));
@@ -132,7 +132,7 @@ impl<S: Scalar, const N: usize> World<S, N> {
     /// use swirl_kernel::{Bead, Params, World};
     /// let mut w = World::<f32, 4>::new(&Params::default()).unwrap();
     /// w.add_bead(Bead::background(1.0, 0.0).moving(2.0, 0.0)).unwrap();
-    /// w.add_bead(Bead::intruder(-2.0, 0.0, 0.67, 10.04)).unwrap();
+    /// w.add_bead(Bead::intruder(-2.0, 0.0, swirl_kernel::scenes::STEEL.radius, swirl_kernel::scenes::STEEL.mass)).unwrap();
     /// assert!(w.velocities().next().unwrap().x > 0.0);
     /// assert_eq!(w.intruder_flags().collect::<Vec<_>>(), [false, true]);
     /// ```

@@ -20,7 +20,7 @@ pub enum Kind {
 ///
 /// ```
 /// use swirl_kernel::{Bead, Kind};
-/// let b = Bead::intruder(1.0, 0.0, 0.67, 10.04).moving(0.0, 2.0);
+/// let b = Bead::intruder(1.0, 0.0, swirl_kernel::scenes::STEEL.radius, swirl_kernel::scenes::STEEL.mass).moving(0.0, 2.0);
 /// assert_eq!(b.kind, Kind::Intruder { radius: 0.67, mass: 10.04 });
 /// assert_eq!(b.velocity, [0.0, 2.0]);
 /// ```

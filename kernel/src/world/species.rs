@@ -81,7 +81,7 @@ impl<S: Scalar, const N: usize> World<S, N> {
     /// ```
     /// use swirl_kernel::{Bead, Error, Params, World};
     /// let mut w = World::<f32, 2>::new(&Params::default())?;
-    /// assert_eq!(w.add_bead(Bead::intruder(0.0, 0.0, 0.67, 10.04))?, 0);
+    /// assert_eq!(w.add_bead(Bead::intruder(0.0, 0.0, swirl_kernel::scenes::STEEL.radius, swirl_kernel::scenes::STEEL.mass))?, 0);
     /// assert_eq!(w.add_bead(Bead::background(1.0, 0.0).moving(0.0, 5.0))?, 1);
     /// assert_eq!(
     ///     w.add_bead(Bead::background(-1.0, 0.0)),
