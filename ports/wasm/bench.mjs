@@ -17,10 +17,6 @@ const steps = Number(arg("steps", 20000));
 const warmup = Number(arg("warmup", 20000));
 const module = arg("module", "swirl.wasm");
 const scalars = arg("scalars", "f32").split(",");
-const CASES = {
-  fig1: { N: 375, intruders: [{ D: 0.67, M: 10.04, r0: 6.0 }] },
-  swirl375: { N: 375 },
-};
 
 /** CPU time (ns) of each thread named `name` in the processes below this one. */
 function threadNs(name) {
@@ -69,6 +65,8 @@ function report(where, name, scalar, beads, dt, cpuNs, wallNs) {
 
 // Node.js.
 const swirl = await load(fs.readFileSync(new URL(`pkg/${module}`, import.meta.url)));
+// The cases: the module's presets (the kernel's scenes), by name.
+const CASES = { fig1: swirl.presets.fig1, swirl375: swirl.presets.swirl375 };
 for (const [name, sc] of Object.entries(CASES)) {
   for (const scalar of scalars) {
     const cpu = [], wall = [];

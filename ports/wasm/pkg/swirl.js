@@ -38,14 +38,14 @@ export class SwirlError extends Error {
  * WebAssembly.Module. */
 export async function load(source = new URL("./swirl.wasm", import.meta.url)) {
   source = await source;
-  if (typeof source === "string") source = new URL(source, globalThis.location?.href);
+  if (typeof source === "string") {
+    // In a page, relative to the page; outside one (Node.js), a string that
+    // is not a URL is a file path, relative to the working directory.
+    if (globalThis.location) source = new URL(source, globalThis.location.href);
+    else source = asUrl(source) ?? (await readFile(source));
+  }
   if (source instanceof URL) {
-    if (source.protocol === "file:") {
-      // Node.js: fetch() has no file: URLs. The specifier is a variable
-      // so that bundlers for the browser leave it alone.
-      const fs = "node:fs/promises";
-      source = await (await import(/* @vite-ignore */ fs)).readFile(source);
-    } else source = await fetch(source);
+    source = source.protocol === "file:" ? await readFile(source) : await fetch(source);
   }
   let instance;
   if (source instanceof WebAssembly.Module) {
@@ -57,6 +57,28 @@ export async function load(source = new URL("./swirl.wasm", import.meta.url)) {
     ({ instance } = await WebAssembly.instantiate(source));
   }
   return new Swirl(instance.exports);
+}
+
+/** `text` as a URL if it is one of a scheme load() can read, else null
+ * (so that `C:\\swirl.wasm` stays a path). */
+function asUrl(text) {
+  try {
+    const url = new URL(text);
+    return ["file:", "http:", "https:", "data:", "blob:"].includes(url.protocol) ? url : null;
+  } catch {
+    return null;
+  }
+}
+
+/** Node.js: the bytes of a file (path or file: URL); fetch() has no file: URLs. */
+async function readFile(path) {
+  // The specifier is a variable so that bundlers for the browser leave it alone.
+  const fs = "node:fs/promises";
+  try {
+    return await (await import(/* @vite-ignore */ fs)).readFile(path);
+  } catch (e) {
+    throw new SwirlError(`reading ${path}: ${e.message}`, "usage");
+  }
 }
 
 /** A loaded module: makes worlds, lists defaults and presets, runs the golden scene. */

@@ -4,6 +4,8 @@
 // f32-only module refuses the other scalars. Exit status 0 only if all hold.
 // Usage: node test/api.mjs   (after build.sh)
 import fs from "node:fs";
+import path from "node:path";
+import { fileURLToPath } from "node:url";
 import { load, SwirlError, migrationParameter } from "../pkg/swirl.js";
 
 const bytes = (m) => fs.readFileSync(new URL(`../pkg/${m}`, import.meta.url));
@@ -102,5 +104,16 @@ for (const scalar of swirl.scalars) {
   a.free();
   b.free();
 }
+// load() in Node.js: a string path relative to the working directory, a
+// missing file is a SwirlError ("usage"), not a TypeError.
+const rel = path.relative(process.cwd(), fileURLToPath(new URL("../pkg/swirl.wasm", import.meta.url)));
+check((await load(rel)).create({}, { seed: 1 }).length === 375, `load("${rel}") reads the file relative to the working directory`);
+let missing = "no error";
+try {
+  await load("no/such/swirl.wasm");
+} catch (e) {
+  missing = e instanceof SwirlError && e.kind === "usage" && e.message.includes("no/such/swirl.wasm") ? "ok" : `wrong error: ${e}`;
+}
+check(missing === "ok", `load("no/such/swirl.wasm") throws SwirlError (usage): ${missing}`);
 console.log(failed ? `${failed} FAILED` : "all API checks passed");
 process.exit(failed ? 1 : 0);
