@@ -19,7 +19,8 @@ pub struct ReproduceArgs {
     /// fig1, fig2, fig4, fig5, fig6, fig7 (Figs. 7 and 8), omega (drive
     /// frequency: energy and N_c), wall (wall friction and migration),
     /// bottom (bottom friction), speed (migration speed against p), large
-    /// (Fig. 6's large intruders) or all.
+    /// (Fig. 6's large intruders), ring (the large intruder's ring against
+    /// p and coverage) or all.
     pub figure: String,
     /// Test sizes: a few short runs per figure (the report says so).
     #[arg(long)]

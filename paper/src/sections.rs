@@ -37,6 +37,8 @@ pub enum Group {
     Speed,
     /// Fig. 6's large intruders.
     Large,
+    /// Fig. 6's large intruder's ring against p and coverage.
+    Ring,
 }
 
 impl Group {
@@ -53,6 +55,7 @@ impl Group {
             Group::Bottom => "bottom",
             Group::Speed => "speed",
             Group::Large => "large",
+            Group::Ring => "ring",
         }
     }
 
@@ -69,6 +72,7 @@ impl Group {
             Group::Bottom => claims::bottom::jobs(sizes, seed),
             Group::Speed => speed::jobs(sizes, seed),
             Group::Large => large::jobs(sizes, seed),
+            Group::Ring => claims::ring::jobs(sizes, seed),
         }
     }
 }
@@ -96,6 +100,8 @@ pub enum JobKey {
     Speed(speed::Key),
     /// One large-intruder case.
     Large(large::Key),
+    /// One p, coverage and start of the ring scan.
+    Ring(claims::ring::Key),
 }
 
 impl JobKey {
@@ -112,6 +118,7 @@ impl JobKey {
             JobKey::Bottom(_) => Group::Bottom,
             JobKey::Speed(_) => Group::Speed,
             JobKey::Large(_) => Group::Large,
+            JobKey::Ring(_) => Group::Ring,
         }
     }
 }
@@ -130,6 +137,7 @@ impl fmt::Display for JobKey {
             JobKey::Bottom(k) => k.fmt(f),
             JobKey::Speed(k) => k.fmt(f),
             JobKey::Large(k) => k.fmt(f),
+            JobKey::Ring(k) => k.fmt(f),
         }
     }
 }
@@ -150,7 +158,7 @@ pub struct Section {
 }
 
 /// Every section, in report order.
-pub const SECTIONS: [Section; 11] = [
+pub const SECTIONS: [Section; 12] = [
     Section {
         name: "fig1",
         group: Group::Fig1,
@@ -205,6 +213,11 @@ pub const SECTIONS: [Section; 11] = [
         name: "large",
         group: Group::Large,
         report: large::report,
+    },
+    Section {
+        name: "ring",
+        group: Group::Ring,
+        report: claims::ring::report,
     },
 ];
 

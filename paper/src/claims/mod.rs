@@ -3,7 +3,8 @@
 //! changes the energy, not N_c), [`wall`] (wall friction does not move
 //! the intruder) and [`bottom`] (bottom friction up to a certain value
 //! changes nothing); [`rim`] measures an intruder's arrival at the rim
-//! (time to it, last distance) for the wall claim.
+//! (time to it, last distance) for the wall claim; [`ring`] places Fig.
+//! 6's large intruder's ring against p and coverage.
 //!
 //! Every verdict compares ensembles through intervals (95 %); where no
 //! difference is found the section says how large a difference the runs
@@ -12,6 +13,7 @@
 pub mod bottom;
 pub mod omega;
 pub mod rim;
+pub mod ring;
 pub mod wall;
 
 /// A verdict on one half of a claim, in words for the report.

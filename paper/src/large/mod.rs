@@ -56,6 +56,18 @@ impl Case {
         let radius = self.size * D;
         ((self.coverage * R * R - radius * radius) / (D * D)).round() as usize
     }
+
+    /// The `fig1` preset's overrides for the case: N, the intruder's
+    /// size, mass and start (angle 180°).
+    pub fn sets(&self) -> Vec<Override> {
+        vec![
+            Override::int("N", self.beads() as i64),
+            Override::float("intruder[0].D", self.size * D),
+            Override::float("intruder[0].M", self.mass_ratio() * M),
+            Override::float("intruder[0].r0", self.r0),
+            Override::float("intruder[0].angle_deg", 180.0),
+        ]
+    }
 }
 
 /// The base case and the one-change variants.
@@ -130,13 +142,7 @@ pub fn jobs(sizes: &Sizes, seed: u64) -> Vec<Job> {
                 key: JobKey::Large(Key { case, run: k }),
                 index,
                 preset: "fig1".into(),
-                sets: vec![
-                    Override::int("N", c.beads() as i64),
-                    Override::float("intruder[0].D", c.size * D),
-                    Override::float("intruder[0].M", c.mass_ratio() * M),
-                    Override::float("intruder[0].r0", c.r0),
-                    Override::float("intruder[0].angle_deg", 180.0),
-                ],
+                sets: c.sets(),
                 seed: seed + index as u64,
                 periods,
                 sample_every: 0.1,
@@ -204,6 +210,8 @@ pub struct Outcome {
     pub start: (f64, f64),
     /// At the end.
     pub end: (f64, f64),
+    /// Per run, the distance to the CM at the end (cm).
+    pub ends: Vec<f64>,
 }
 
 impl Outcome {
@@ -252,6 +260,11 @@ fn outcome(results: &[JobResult], case: Case) -> Result<Option<Outcome>, PaperEr
         .iter()
         .filter(|r| r.failed.is_none() && matches!(&r.job.key, JobKey::Large(k) if k.of(case)))
         .collect();
+    outcome_of(&runs, case)
+}
+
+/// `case`'s outcome over its finished `runs` (`None` without any).
+pub(crate) fn outcome_of(runs: &[&JobResult], case: Case) -> Result<Option<Outcome>, PaperError> {
     let Some(first) = runs.first() else {
         return Ok(None);
     };
@@ -260,7 +273,7 @@ fn outcome(results: &[JobResult], case: Case) -> Result<Option<Outcome>, PaperEr
     let mut whole = Vec::new();
     let mut parts: [Vec<f64>; 3] = Default::default();
     let (mut d0, mut d1) = (Vec::new(), Vec::new());
-    for r in &runs {
+    for r in runs {
         let (t, y) = (r.column_or_empty("t"), r.column_or_empty("dist_0"));
         if let Some(s) = slope(&t, &y, e[0], e[3], period) {
             whole.push(s);
@@ -291,6 +304,7 @@ fn outcome(results: &[JobResult], case: Case) -> Result<Option<Outcome>, PaperEr
         ],
         start: interval(&d0),
         end: interval(&d1),
+        ends: d1,
     }))
 }
 
@@ -300,6 +314,11 @@ fn mean_path(results: &[JobResult], case: Case) -> Vec<(f64, f64)> {
         .iter()
         .filter(|r| r.failed.is_none() && matches!(&r.job.key, JobKey::Large(k) if k.of(case)))
         .collect();
+    mean_path_of(&runs)
+}
+
+/// Mean distance to the CM (cm) over `runs`, per sample time (s).
+pub(crate) fn mean_path_of(runs: &[&JobResult]) -> Vec<(f64, f64)> {
     let Some(first) = runs.first() else {
         return Vec::new();
     };
