@@ -65,7 +65,7 @@ pub fn render(a: &Analysis, sizes: &Sizes, dir: &Path) -> Result<String, PaperEr
         header.push(col(
             format!("{name}_diff_ci"),
             unit,
-            format!("interval half-width of {name}_diff (Bonferroni)"),
+            format!("95 % interval half-width of {name}_diff (Welch; the changed verdict uses the Bonferroni level)"),
         ));
     }
     header.push(col(
