@@ -50,7 +50,7 @@ enum Command {
     Validate(validate::ValidateArgs),
     /// Reproduce the paper's figures: runs, fits, plots and report.md
     /// (fig1, fig2, fig4, fig5, fig6, fig7 = Figs. 7 and 8; the claims
-    /// omega, wall, bottom, speed, large, ring; all).
+    /// omega, wall, bottom, speed, large, ring, energy; all).
     Reproduce(reproduce::ReproduceArgs),
     /// Run a scenario over a grid of parameter values and seeds: tidy and
     /// aggregated tables, plots (--grid KEY=VALUES, --seeds K).

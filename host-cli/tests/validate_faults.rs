@@ -213,3 +213,18 @@ fn f64_kernel_without_bottom_friction_is_caught() {
 fn f32_kernel_without_bottom_friction_is_caught() {
     bottom_friction_is_checked::<f32>();
 }
+
+/// The energy ledgers (check `ledger`) agree on a clean kernel with every
+/// channel on, for every scalar (the clean runs above), and part when the
+/// kernel loses its wall friction or mis-scales its dashpots: the
+/// kernel's channel then does other work than the reference's.
+#[test]
+fn a_wrong_channel_fails_the_ledger_check() {
+    for fault in [Fault::NoWallFriction, Fault::DampingScale(1.1)] {
+        let r = fast_validate::<f64>(Some(fault));
+        assert!(!passed(&r, "ledger"), "{fault:?}\n{}", r.text());
+    }
+    let clean = fast_validate::<f64>(None);
+    assert!(passed(&clean, "ledger"), "{}", clean.text());
+    assert!(clean.ledger.steps == swirl_host::validate::ledger::WINDOW);
+}

@@ -16,6 +16,7 @@ use std::path::Path;
 use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 use swirl_host::run::dump::{dump_steps, write_state};
+use swirl_host::run::ledger::build_ledgered;
 use swirl_host::run::{Hooks, Plan, Sample, Schedule, Simulation, build, drive, pool};
 use swirl_host::scenario::{Override, Scenario};
 
@@ -183,6 +184,9 @@ pub fn job_column(name: &str) -> swirl_host::units::Column {
         "w_s" => ("1/s", "cluster spin about the centre of mass".into()),
         "e_cm" | "kinetic_energy" => ("erg", format!("{name}: kinetic energy")),
         "v_cm_r" => ("cm/s", "radial velocity of the centre of mass".into()),
+        "ke_plate" => ("erg", "kinetic energy in the plate frame (ledger)".into()),
+        "u_elastic" => ("erg", "elastic energy of every contact (ledger)".into()),
+        n if n.starts_with("w_") => ("erg", format!("{n}: work since the start (ledger)")),
         n if n.starts_with("v_") => ("cm/s", format!("{n}: bead-averaged velocity")),
         n if n.starts_with("dist_") => (
             "cm",
@@ -232,6 +236,10 @@ fn row(sim: &dyn Simulation, s: &Sample, tracked: &[usize]) -> Vec<f64> {
         let p = sim.bead(i).map_or([0.0, 0.0], |b| b.position);
         v.extend(p);
     }
+    if let Some(t) = sim.energy() {
+        v.extend(t.work);
+        v.extend([t.kinetic, t.elastic]);
+    }
     v
 }
 
@@ -275,8 +283,14 @@ pub fn run_job(
     tick: &(dyn Fn(u64) + Sync),
 ) -> Result<JobResult, PaperError> {
     let scenario = job.scenario()?;
-    let mut world = build(&scenario, job.seed, scenario.run.scalar)
-        .map_err(|e| PaperError::Run(e.to_string()))?;
+    // The energy section's jobs step with the ledger (the same steps).
+    let ledgered = job.key.group() == crate::Group::Energy;
+    let mut world = if ledgered {
+        build_ledgered(&scenario, job.seed, scenario.run.scalar)
+    } else {
+        build(&scenario, job.seed, scenario.run.scalar)
+    }
+    .map_err(|e| PaperError::Run(e.to_string()))?;
     let dt = world.resolved().dt;
     let plan = Plan::new(&scenario, dt);
     let mut columns: Vec<String> = COLUMNS.iter().map(|s| (*s).to_owned()).collect();
@@ -284,6 +298,9 @@ pub fn run_job(
     for i in &job.tracked {
         columns.push(format!("x_{i}"));
         columns.push(format!("y_{i}"));
+    }
+    if ledgered {
+        columns.extend(crate::energy::LEDGER_COLUMNS.map(str::to_owned));
     }
     let xyz = dump
         .map(|(_, path)| {

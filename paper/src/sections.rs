@@ -8,7 +8,7 @@
 
 use crate::PaperError;
 use crate::ensemble::{Job, JobResult};
-use crate::{Sizes, claims, fig1, fig2, fig6, fig7, fig45, large, speed};
+use crate::{Sizes, claims, energy, fig1, fig2, fig6, fig7, fig45, large, speed};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::path::Path;
@@ -39,6 +39,8 @@ pub enum Group {
     Large,
     /// Fig. 6's large intruder's ring against p and coverage.
     Ring,
+    /// Fig. 4's sweep with the energy ledger.
+    Energy,
 }
 
 impl Group {
@@ -56,6 +58,7 @@ impl Group {
             Group::Speed => "speed",
             Group::Large => "large",
             Group::Ring => "ring",
+            Group::Energy => "energy",
         }
     }
 
@@ -73,6 +76,7 @@ impl Group {
             Group::Speed => speed::jobs(sizes, seed),
             Group::Large => large::jobs(sizes, seed),
             Group::Ring => claims::ring::jobs(sizes, seed),
+            Group::Energy => energy::jobs(sizes, seed),
         }
     }
 }
@@ -102,6 +106,8 @@ pub enum JobKey {
     Large(large::Key),
     /// One p, coverage and start of the ring scan.
     Ring(claims::ring::Key),
+    /// One point of the energy sweep.
+    Energy(energy::Key),
 }
 
 impl JobKey {
@@ -119,6 +125,7 @@ impl JobKey {
             JobKey::Speed(_) => Group::Speed,
             JobKey::Large(_) => Group::Large,
             JobKey::Ring(_) => Group::Ring,
+            JobKey::Energy(_) => Group::Energy,
         }
     }
 }
@@ -138,6 +145,7 @@ impl fmt::Display for JobKey {
             JobKey::Speed(k) => k.fmt(f),
             JobKey::Large(k) => k.fmt(f),
             JobKey::Ring(k) => k.fmt(f),
+            JobKey::Energy(k) => k.fmt(f),
         }
     }
 }
@@ -158,7 +166,7 @@ pub struct Section {
 }
 
 /// Every section, in report order.
-pub const SECTIONS: [Section; 12] = [
+pub const SECTIONS: [Section; 13] = [
     Section {
         name: "fig1",
         group: Group::Fig1,
@@ -218,6 +226,11 @@ pub const SECTIONS: [Section; 12] = [
         name: "ring",
         group: Group::Ring,
         report: claims::ring::report,
+    },
+    Section {
+        name: "energy",
+        group: Group::Energy,
+        report: energy::report,
     },
 ];
 

@@ -269,7 +269,7 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
             if !job.ledger {
                 return drive(sim.as_mut(), &plan, schedule, signals.flag(), &mut recorder);
             }
-            let mut hooks = WithLedger::open(&mut recorder, &job.dir)?;
+            let mut hooks = WithLedger::open(&mut recorder, &job.dir, job.scenario.units)?;
             let ended = drive(sim.as_mut(), &plan, schedule, signals.flag(), &mut hooks)?;
             hooks.flush().map(|()| ended)
         })

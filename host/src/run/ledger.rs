@@ -10,6 +10,7 @@ use super::driver::{Hooks, Sample};
 use super::output::{csv_table, number};
 use super::world::{Simulation, WorldSource, capacity_of, dispatch};
 use crate::scenario::{ScalarKind, Scenario, ScenarioError};
+use crate::units::{Column, Dim, UnitSystem, sidecar};
 use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::Path;
@@ -20,25 +21,82 @@ use swirl_kernel::{
 /// The ledger file's name.
 pub const LEDGER: &str = "ledger.csv";
 
-/// The columns of `ledger.csv` and their units (energies in the scenario's
-/// mass, length and time units: erg in CGS).
-pub const COLUMNS: [(&str, &str); 15] = [
-    ("time", "s"),
-    ("steps", "1"),
-    ("w_drive", "erg"),
-    ("w_elastic", "erg"),
-    ("w_bead_dashpot", "erg"),
-    ("w_wall_dashpot", "erg"),
-    ("w_wall_friction", "erg"),
-    ("w_bottom_friction", "erg"),
-    ("ke_plate", "erg"),
-    ("ke_start", "erg"),
-    ("u_elastic", "erg"),
-    ("u_start", "erg"),
-    ("closing_error", "erg"),
-    ("closing_bound", "erg"),
-    ("integrator_error", "erg"),
+/// The sidecar of `ledger.csv`.
+pub const LEDGER_UNITS: &str = "ledger.units.json";
+
+/// The columns of `ledger.csv`: name, dimension (energies in the
+/// scenario's mass, length and time units: erg in CGS, J in SI) and
+/// meaning. Works and energies are totals since the run started.
+pub const COLUMNS: [(&str, Dim, &str); 15] = [
+    ("time", Dim::Time, "simulated time"),
+    ("steps", Dim::One, "steps accounted since the start"),
+    (
+        "w_drive",
+        Dim::Energy,
+        "work of the drive's body force m A w^2 u(t) in the plate frame: the injected work",
+    ),
+    (
+        "w_elastic",
+        Dim::Energy,
+        "work of the contact springs k xi, bead-bead and wall",
+    ),
+    (
+        "w_bead_dashpot",
+        Dim::Energy,
+        "work of the bead-bead dashpots (dissipated, <= 0)",
+    ),
+    (
+        "w_wall_dashpot",
+        Dim::Energy,
+        "work of the wall's dashpot (dissipated, <= 0)",
+    ),
+    (
+        "w_wall_friction",
+        Dim::Energy,
+        "work of the wall friction min(mu_k m |v_t|, mu_C |F_n|) (dissipated, <= 0)",
+    ),
+    (
+        "w_bottom_friction",
+        Dim::Energy,
+        "work of the bottom friction -mu_b m v (dissipated, <= 0)",
+    ),
+    (
+        "ke_plate",
+        Dim::Energy,
+        "kinetic energy sum m v^2 / 2 in the plate frame, now",
+    ),
+    ("ke_start", Dim::Energy, "that kinetic energy at the start"),
+    (
+        "u_elastic",
+        Dim::Energy,
+        "elastic energy sum k xi^2 / 2 of every contact, now",
+    ),
+    ("u_start", Dim::Energy, "that elastic energy at the start"),
+    (
+        "closing_error",
+        Dim::Energy,
+        "(ke_plate - ke_start) - sum of the works: zero in exact arithmetic",
+    ),
+    (
+        "closing_bound",
+        Dim::Energy,
+        "bound on |closing_error| from the rounding of every kick (docs/physics.md 4b)",
+    ),
+    (
+        "integrator_error",
+        Dim::Energy,
+        "w_elastic + (u_elastic - u_start): energy the integrator made in the springs, O(dt^2)",
+    ),
 ];
+
+/// The text of `ledger.units.json` for a scenario in `system`.
+pub fn units_sidecar(system: UnitSystem) -> String {
+    let columns: Vec<Column> = COLUMNS
+        .iter()
+        .map(|&(name, dim, meaning)| Column::new(name, dim, meaning))
+        .collect();
+    sidecar(LEDGER, system, &columns, |_| None)
+}
 
 /// A world stepped with its energy ledger.
 struct Ledgered<S, const N: usize> {
@@ -150,12 +208,16 @@ pub struct WithLedger<'a, H> {
 }
 
 impl<'a, H: Hooks> WithLedger<'a, H> {
-    /// `inner`, with `dir/ledger.csv` started (its header line).
-    pub fn open(inner: &'a mut H, dir: &Path) -> Result<Self, String> {
+    /// `inner`, with `dir/ledger.units.json` written (the units of a
+    /// scenario in `system`) and `dir/ledger.csv` started (its header line).
+    pub fn open(inner: &'a mut H, dir: &Path, system: UnitSystem) -> Result<Self, String> {
+        let units = dir.join(LEDGER_UNITS);
+        super::atomic::write(&units, units_sidecar(system).as_bytes())
+            .map_err(|e| format!("cannot write {}: {e}", units.display()))?;
         let path = dir.join(LEDGER);
         let failed = |e: std::io::Error| format!("cannot write {}: {e}", path.display());
         let mut out = BufWriter::new(File::create(&path).map_err(failed)?);
-        let header = csv_table([COLUMNS.map(|(name, _)| name)])?;
+        let header = csv_table([COLUMNS.map(|(name, _, _)| name)])?;
         out.write_all(header.as_bytes()).map_err(failed)?;
         Ok(Self { inner, out })
     }
@@ -216,6 +278,27 @@ mod tests {
             assert!(t.closing_error.abs() <= t.closing_bound, "{t:?}");
             assert!(t.work[Channel::Drive as usize] != 0.0);
             assert_eq!(row(0.5, &t).len(), COLUMNS.len());
+        }
+    }
+
+    /// The sidecar names every column in order, with the scenario's units:
+    /// erg for the works and energies in CGS, J in SI.
+    #[test]
+    fn the_sidecar_gives_every_column_its_unit_in_the_scenarios_system() {
+        for (system, energy) in [(UnitSystem::Cgs, "erg"), (UnitSystem::Si, "J")] {
+            let doc: serde_json::Value = serde_json::from_str(&units_sidecar(system)).unwrap();
+            assert_eq!(doc["file"], LEDGER);
+            assert_eq!(doc["unit_system"], system.name());
+            let cols = doc["columns"].as_array().unwrap();
+            let names: Vec<&str> = cols.iter().map(|c| c["name"].as_str().unwrap()).collect();
+            assert_eq!(names, COLUMNS.map(|(n, _, _)| n));
+            let units: Vec<&str> = cols.iter().map(|c| c["unit"].as_str().unwrap()).collect();
+            assert_eq!(&units[..2], ["s", "1"]);
+            assert!(units[2..].iter().all(|u| *u == energy), "{units:?}");
+            assert!(
+                cols.iter()
+                    .all(|c| !c["meaning"].as_str().unwrap().is_empty())
+            );
         }
     }
 }

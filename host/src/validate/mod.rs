@@ -5,12 +5,14 @@
 //! - [`forces`]: contact forces, accelerations and contact sets on random
 //!   configurations;
 //! - [`horizon`]: RMS divergence of the trajectories from a common state;
-//! - [`ensemble`]: long-time means of the two dynamics, Welch at 99 %.
+//! - [`ensemble`]: long-time means of the two dynamics, Welch at 99 %;
+//! - [`ledger`]: the two energy ledgers over a window from a common state.
 
 pub mod bridge;
 pub mod ensemble;
 pub mod forces;
 pub mod horizon;
+pub mod ledger;
 pub mod plot;
 pub mod power;
 pub mod report;
@@ -153,6 +155,8 @@ pub fn run<S: Scalar, const N: usize>(
     bar.set_message("horizon");
     let t0 = Instant::now();
     let h = horizon::check::<S, N>(scenario, warm, span, tamper, &tick)?;
+    bar.set_message("ledger");
+    let l = ledger::check::<S, N>(scenario, warm, tamper)?;
     let t_horizon = t0.elapsed().as_secs_f64();
 
     bar.set_message("ensembles");
@@ -176,7 +180,7 @@ pub fn run<S: Scalar, const N: usize>(
     let t_ens = t0.elapsed().as_secs_f64();
     bar.finish_and_clear();
 
-    let checks = verdicts::checks::<S>(scenario, opts, &f, &h, &e)?;
+    let checks = verdicts::checks::<S>(scenario, opts, &f, &h, &l, &e)?;
     Ok(Report {
         scenario: scenario.name.clone().unwrap_or_else(|| "scenario".into()),
         scalar: S::NAME,
@@ -184,6 +188,7 @@ pub fn run<S: Scalar, const N: usize>(
         checks,
         forces: f,
         horizon: h,
+        ledger: l,
         ensembles: e,
         wall_time_s: [t_forces, t_horizon, t_ens],
     })

@@ -1,6 +1,6 @@
 //! The verdicts of `swirl validate` and their text.
 
-use super::{ensemble, forces, horizon};
+use super::{ensemble, forces, horizon, ledger};
 
 /// One check's verdict.
 #[derive(Clone, Debug, serde::Serialize)]
@@ -30,6 +30,8 @@ pub struct Report {
     pub forces: forces::ForceStats,
     /// Short-horizon measurements.
     pub horizon: horizon::Divergence,
+    /// The two energy ledgers over a common window.
+    pub ledger: ledger::Comparison,
     /// Statistics measurements.
     pub ensembles: ensemble::Ensembles,
     /// Wall time per phase (s): forces, horizon, ensembles.
@@ -57,6 +59,17 @@ impl Report {
                 c.name,
                 c.measured,
                 c.tolerance
+            );
+        }
+        let l = &self.ledger;
+        s += &format!(
+            "  ledgers over {} steps from a common state, relative to the injected work:\n",
+            l.steps
+        );
+        for x in &l.entries {
+            s += &format!(
+                "    {:<18} kernel {:>13.6e} reference {:>13.6e} diff / W_drive {:.2e}\n",
+                x.name, x.kernel, x.reference, x.relative
             );
         }
         let e = &self.ensembles;

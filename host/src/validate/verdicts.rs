@@ -4,7 +4,7 @@
 
 use super::power::{POWER, detectable};
 use super::report::Check;
-use super::{Options, ensemble, force_tolerance, forces, horizon, unit_roundoff};
+use super::{Options, ensemble, force_tolerance, forces, horizon, ledger, unit_roundoff};
 use crate::scenario::Scenario;
 use swirl_kernel::{Error, Scalar};
 
@@ -21,6 +21,7 @@ pub fn checks<S: Scalar>(
     opts: &Options,
     f: &forces::ForceStats,
     h: &horizon::Divergence,
+    l: &ledger::Comparison,
     e: &ensemble::Ensembles,
 ) -> Result<Vec<Check>, Error> {
     let params = scenario.params();
@@ -114,6 +115,7 @@ pub fn checks<S: Scalar>(
         ),
         tolerance: format!("within {limit_name} for >= {} steps", horizon::CLOSE_STEPS),
     });
+    checks.push(ledger_check(l));
     for c in &e.compared {
         let mdd = detectable(&c.difference);
         checks.push(Check {
@@ -143,4 +145,27 @@ pub fn checks<S: Scalar>(
         }
     }
     Ok(checks)
+}
+
+/// The ledgers' verdict: every channel's work, `ΔKE` and `ΔU` of the
+/// kernel within the tolerance of the reference's, relative to the
+/// injected work.
+pub fn ledger_check(l: &ledger::Comparison) -> Check {
+    let worst = l
+        .entries
+        .iter()
+        .max_by(|a, b| a.relative.total_cmp(&b.relative))
+        .map_or("none", |e| e.name);
+    Check {
+        name: "ledger: energy channels".into(),
+        pass: l.pass(),
+        measured: format!(
+            "worst {:.2e} ({worst}) of the injected work {:.4e} over {} steps; closing error kernel {:.1e}, reference {:.1e}; RMS parted {:.1e} d",
+            l.worst, l.injected, l.steps, l.closing[0], l.closing[1], l.parted
+        ),
+        tolerance: format!(
+            "{:.1e} = (e_F + delta / x) G / W_drive, G = {:.3e}; delta <= {:.0e} d",
+            l.tolerance, l.gross, l.parted_limit
+        ),
+    }
 }

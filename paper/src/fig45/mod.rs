@@ -42,7 +42,8 @@ pub const LOCKED: f64 = 0.9;
 /// thresholds, to show how much N_c depends on the choice).
 pub const STILL: [f64; 2] = [0.05, 0.1];
 
-fn n_values(sizes: &Sizes) -> Vec<usize> {
+/// Fig. 4's N values (quick: three of them).
+pub(crate) fn n_values(sizes: &Sizes) -> Vec<usize> {
     if sizes.quick {
         vec![40, 100, 160]
     } else {
