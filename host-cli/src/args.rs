@@ -62,6 +62,12 @@ pub struct RunArgs {
     /// length.
     #[arg(long, value_name = "DIR", conflicts_with_all = ["file", "preset", "set", "scalar", "seed", "sample_every", "average_from", "out", "dump_every", "ledger"])]
     pub resume: Option<PathBuf>,
+    /// Start a new run directory from a bare checkpoint file (one saved by
+    /// Python's `World.save`, or any run's checkpoint.bin): its scenario
+    /// and state, bit for bit; timeseries.csv holds the samples from its
+    /// state on. With --periods, run to that length.
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["file", "preset", "set", "scalar", "seed", "sample_every", "average_from", "resume", "dump_every", "ledger"])]
+    pub from_checkpoint: Option<PathBuf>,
     /// Also keep the energy ledger (docs/physics.md 4b) and write
     /// ledger.csv: per sample the work of the drive, the springs, the
     /// dashpots and the frictions, the kinetic and elastic energy, and the

@@ -15,17 +15,34 @@ use swirl_host::scenario::Scenario;
 use swirl_host::text::{count, short};
 use swirl_host::units::Dim;
 
+/// What a run directory's checkpoints carry into its summary.
+pub(super) struct Record {
+    /// Seconds of stepping from step `timed_from_step` on.
+    pub(super) wall_s: f64,
+    /// The step the wall time counts from (0: the whole run).
+    pub(super) timed_from_step: u64,
+    /// The index of the directory's first sample.
+    pub(super) first_sample: u64,
+    /// The run's id.
+    pub(super) run_id: String,
+}
+
 /// `summary.json` of a run of `scenario` that ended in `sim` after
-/// the samples summed in `sums`, `wall` seconds of stepping, as run
-/// `run_id`.
+/// the samples summed in `sums`, with its `record`.
 pub(super) fn summary(
     scenario: &Scenario,
     origin: &Origin,
     sim: &dyn Simulation,
     sums: &MeanSums,
-    wall: f64,
-    run_id: String,
+    record: Record,
 ) -> Result<Summary, CliError> {
+    let Record {
+        wall_s: wall,
+        timed_from_step,
+        first_sample,
+        run_id,
+    } = record;
+    let timed = sim.steps().saturating_sub(timed_from_step);
     let from = scenario.average_from();
     let means = sums
         .means()
@@ -50,8 +67,10 @@ pub(super) fn summary(
         steps: sim.steps(),
         sim_time_s: sim.time(),
         wall_time_s: wall,
-        ns_per_bead_step: wall * 1e9 / (sim.steps() as f64 * sim.len() as f64),
+        ns_per_bead_step: wall * 1e9 / (timed as f64 * sim.len() as f64),
+        timed_from_step,
         samples: sums.samples,
+        first_sample,
         average_from_s: from,
         r_cm: means.r_cm,
         theta_deg: means.theta_deg,
@@ -155,9 +174,16 @@ pub(super) fn closing_report(
     longer: &str,
 ) -> String {
     let mut t = String::new();
+    let timed = match s.timed_from_step {
+        0 => String::new(),
+        from => format!(
+            " of steps {from} to {} only (the stepping before step {from} was not timed)",
+            s.steps
+        ),
+    };
     let _ = writeln!(
         t,
-        "{}: {} + {}, {}, {} = {} s in {}, {:.1} s wall ({:.0} ns/bead-step)",
+        "{}: {} + {}, {}, {} = {} s in {}, {:.1} s wall{timed} ({:.0} ns/bead-step)",
         s.scenario,
         count(s.n_beads as f64, "bead"),
         count(s.n_intruders as f64, "intruder"),

@@ -10,6 +10,7 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 use swirl_host::run::output::{SUMMARY, csv_table};
 use swirl_host::run::staging::{Staging, StagingError, check_target};
+use swirl_host::units::{Column, Dim, UnitSystem, sidecar, sidecar_name};
 use swirl_paper::ensemble::{JobResult, run_all};
 use swirl_paper::{Reproduction, Sizes, all_jobs, analyse, figure_names, figures_of};
 
@@ -180,7 +181,7 @@ fn write_one(out: &Path, index: usize, r: &JobResult, force: bool) -> Result<(),
 }
 
 /// Analyses complete results into `out` (staged): one directory per
-/// figure, `report.md`, `jobs.csv`, `summary.json`.
+/// figure, `report.md`, `jobs.csv` with `jobs.units.json`, `summary.json`.
 pub fn finish(
     def: &Reproduction,
     results: &[JobResult],
@@ -243,9 +244,7 @@ pub fn finish(
         report += &section;
         report.push('\n');
     }
-    let header = [
-        "index", "group", "label", "seed", "wall_s", "failed", "command",
-    ];
+    let columns = job_columns();
     let rows = results.iter().enumerate().map(|(i, r)| {
         vec![
             i.to_string(),
@@ -257,10 +256,14 @@ pub fn finish(
             r.job.command(),
         ]
     });
-    let head: Vec<String> = header.iter().map(|h| (*h).to_owned()).collect();
+    let head: Vec<String> = columns.iter().map(|c| c.name.clone()).collect();
     let jobs_csv = csv_table(std::iter::once(head).chain(rows)).map_err(fail)?;
     staging
-        .write("jobs.csv", jobs_csv.as_bytes())
+        .write(JOBS, jobs_csv.as_bytes())
+        .map_err(|e| fail(e.to_string()))?;
+    let units = sidecar(JOBS, UnitSystem::Cgs, &columns, |_| None);
+    staging
+        .write(&sidecar_name(JOBS), units.as_bytes())
         .map_err(|e| fail(e.to_string()))?;
     staging
         .write("report.md", report.as_bytes())
@@ -280,6 +283,22 @@ pub fn finish(
     let dir = staging.commit(force).map_err(|e| fail(e.to_string()))?;
     println!("report: {}", dir.join("report.md").display());
     Ok(())
+}
+
+/// The table of every job of a reproduction.
+const JOBS: &str = "jobs.csv";
+
+/// The columns of `jobs.csv`, with their units (`jobs.units.json`).
+fn job_columns() -> Vec<Column> {
+    vec![
+        Column::new("index", Dim::One, "the job's global index (--only-job I)"),
+        Column::new("group", Dim::One, "the job's group (fig1, fig45, omega, ...)"),
+        Column::new("label", Dim::One, "the job's set-up and run within its group"),
+        Column::new("seed", Dim::One, "placement seed"),
+        Column::new("wall_s", Dim::Time, "wall-clock time of the job's run"),
+        Column::new("failed", Dim::One, "true if a step error stopped the run"),
+        Column::new("command", Dim::One, "the `swirl run` command that runs the job alone"),
+    ]
 }
 
 /// `swirl merge DIR... [--out DIR]` for reproduce shards.

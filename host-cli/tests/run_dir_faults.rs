@@ -7,8 +7,8 @@
 //! - `kill -9` at random points, then `--resume`: the files equal one
 //!   uninterrupted run's, byte for byte, and no temporary is left;
 //! - two processes on one directory at once (two `--resume`, two fresh
-//!   runs with one `--out`): one runs, the other exits 2 naming it, and
-//!   the result equals one run's;
+//!   runs with one `--out`): one runs, the other exits 2 with one line
+//!   naming the holder's pid, and the result equals one run's;
 //! - a full disk (a small tmpfs; needs root, skipped with a message
 //!   otherwise): exit 1 with "free space, then `swirl run --resume DIR`",
 //!   the checkpoint and directory kept, and after space is freed the
@@ -184,6 +184,7 @@ fn two_processes_on_one_directory_never_both_write() {
         let out = format!("fresh{round}");
         let args = [&SCENE[..], &["--periods", "0.3", "--out", &out]].concat();
         let (a, b) = (spawn(&args), spawn(&args));
+        let pids = [a.id(), b.id()];
         let codes: Vec<(i32, String)> = [a, b]
             .into_iter()
             .map(|c| {
@@ -196,10 +197,13 @@ fn two_processes_on_one_directory_never_both_write() {
             .collect();
         let ok = codes.iter().filter(|(c, _)| *c == 0).count();
         assert_eq!(ok, 1, "round {round}: {codes:?}");
-        assert!(
-            codes.iter().any(|(c, _)| *c == 2),
-            "round {round}: {codes:?}"
-        );
+        // The loser says, on one line, which process holds the directory.
+        let (winner, loser) = if codes[0].0 == 0 { (0, 1) } else { (1, 0) };
+        let (code, err) = &codes[loser];
+        assert_eq!(*code, 2, "round {round}: {codes:?}");
+        let holder = format!("{out} is in use by process {}", pids[winner]);
+        assert!(err.contains(&holder), "round {round}: {err}");
+        assert_eq!(err.trim_end().lines().count(), 1, "round {round}: {err}");
         same_data(&base.join("whole"), &base.join(&out), "fresh");
         // Two resumes of one directory stopped early.
         let part = format!("part{round}");

@@ -41,14 +41,16 @@ fn f64_bytes<'py>(py: Python<'py>, values: impl Iterator<Item = f64>) -> Bound<'
     PyBytes::new(py, &bytes)
 }
 
-/// The index of the first sample at or after `steps` in `plan` (what the
-/// CLI's checkpoints hold as `next_sample`): the resumed run samples the
-/// state at `steps` again if a sample falls there.
+/// The index of the first sample at or after `steps` on the sampling grid
+/// of `plan`, `round(i * sample_interval) >= steps` (what the CLI's
+/// checkpoints hold as `next_sample`, not capped at the run's end, so that
+/// a world stepped past its scenario's length continues with more
+/// `--periods`): a run from it samples the state at `steps` if a sample
+/// falls there.
 fn next_sample(plan: &Plan, steps: u64) -> u64 {
+    let at = |i: u64| (i as f64 * plan.sample_interval).round();
     let guess = ((steps as f64 / plan.sample_interval).floor() as u64).saturating_sub(1);
-    (guess..)
-        .find(|&i| plan.sample_step(i) >= steps || plan.sample_step(i) == plan.total_steps)
-        .unwrap_or(guess)
+    (guess..).find(|&i| at(i) >= steps as f64).unwrap_or(guess)
 }
 
 impl NativeWorld {
@@ -213,7 +215,8 @@ impl NativeWorld {
     }
 
     /// The CLI's checkpoint file of this world, written atomically to
-    /// `path`: resumable with `swirl run --resume PATH`.
+    /// `path`: `swirl run --from-checkpoint PATH` continues it in a new run
+    /// directory.
     fn save(&self, py: Python<'_>, path: &str) -> PyResult<()> {
         let s = self.scenario()?;
         let sim = self.sim();
@@ -237,6 +240,10 @@ impl NativeWorld {
             timeseries_digest: None,
             trajectory_digest: None,
             wall_time_s: 0.0,
+            first_sample: 0,
+            // Python's stepping is not timed: a run from this file times
+            // its own steps only.
+            timed_from_step: Some(sim.steps()),
             state: sim.write_state().map_err(fail)?,
         };
         let p = Path::new(path);

@@ -280,10 +280,12 @@ class World:
 
     def save(self, path: PathLike) -> None:
         """Writes this world as a checkpoint in the CLI's ``checkpoint.bin``
-        format, atomically; :meth:`load` continues it bit for bit.
-        ``swirl run --resume`` needs a whole run directory (its
-        ``scenario.toml`` and ``timeseries.csv`` rows), which a World does
-        not keep, so it refuses a bare saved world."""
+        format, atomically; :meth:`load` continues it bit for bit, and so
+        does ``swirl run --from-checkpoint PATH [--out DIR] [--periods P]``,
+        in a new run directory whose ``timeseries.csv`` holds the samples
+        from this state on (the rows an uninterrupted run has there).
+        ``swirl run --resume`` needs a whole run directory, which a World
+        does not keep, so it refuses a bare saved world."""
         self._native.save(os.fspath(path))
 
     def step(self, n: int = 1) -> None:

@@ -16,12 +16,36 @@ use swirl_host::run::{Simulation, output};
 use swirl_host::units;
 
 /// What [`Job::claim`] leaves the run: the directory's lock (held to the
-/// process's end), the checked prefixes of a resumed run, and the
-/// directory a fresh run created.
+/// process's end), the checked prefixes of a resumed run, the directory a
+/// fresh run created, and the timing of the summary a run resumed from an
+/// untimed (version 2) checkpoint had.
 pub(super) struct Claim {
     pub(super) _lock: DirLock,
     pub(super) verified: Option<Verified>,
     pub(super) created: Option<PathBuf>,
+    pub(super) earlier: Option<Timing>,
+}
+
+/// The timing `summary.json` gives a finished run: its steps, and the
+/// seconds of stepping from step `timed_from_step` (0 before that field).
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Timing {
+    pub(super) steps: u64,
+    pub(super) wall_time_s: f64,
+    pub(super) timed_from_step: u64,
+}
+
+/// The timing of the finished run's `summary.json` in `dir`, if it has one
+/// (a version 2 checkpoint holds none; its run's summary does).
+fn earlier_timing(dir: &Path) -> Option<Timing> {
+    let text = fs::read_to_string(dir.join(output::SUMMARY)).ok()?;
+    let v: serde_json::Value = serde_json::from_str(&text).ok()?;
+    let wall_time_s = v.get("wall_time_s")?.as_f64()?;
+    (wall_time_s.is_finite() && wall_time_s >= 0.0).then_some(Timing {
+        steps: v.get("steps")?.as_u64()?,
+        wall_time_s,
+        timed_from_step: v.get("timed_from_step").map_or(Some(0), |t| t.as_u64())?,
+    })
 }
 
 /// The default directory of a run labelled `label`: `out/LABEL`, or, if an
@@ -102,6 +126,7 @@ impl Job {
         };
         let locked =
             |dir: &Path| DirLock::acquire(dir).map_err(|e| CliError::bad_input(e.to_string()));
+        let mut earlier = None;
         let (lock, verified, created) = if let Some(c) = &self.resumed {
             let lock = locked(&self.dir)?;
             let checkpointed = c.scenario().map_err(CliError::bad_input)?;
@@ -115,6 +140,9 @@ impl Job {
             )
             .map_err(|e| CliError::bad_input(e.to_string()))?;
             atomic::sweep_stale(&self.dir).map_err(failed)?;
+            if c.timed_from_step.is_none() {
+                earlier = earlier_timing(&self.dir);
+            }
             atomic::remove(&self.dir.join(output::SUMMARY)).map_err(failed)?;
             (lock, Some(v), None)
         } else {
@@ -161,6 +189,7 @@ impl Job {
             _lock: lock,
             verified,
             created,
+            earlier,
         })
     }
 }

@@ -19,7 +19,7 @@ mod dir;
 use crate::args::{Origin, RunArgs, resumed_origin, resumed_scenario, scenario_table};
 use crate::exit::{CliError, print};
 use crate::progress::Progress;
-use crate::report::{closing_report, invocation, json_report, longer_command, summary};
+use crate::report::{Record, closing_report, invocation, json_report, longer_command, summary};
 use crate::signals::Signals;
 use dir::{default_dir, duration, io_failure, new_run_id};
 use std::fs;
@@ -54,6 +54,9 @@ struct Job {
     /// The checkpoint resumed, and its file, if any.
     resumed: Option<Checkpoint>,
     resumed_from: PathBuf,
+    /// The bare checkpoint a fresh run starts from (`--from-checkpoint`;
+    /// its file in `resumed_from`).
+    started_from: Option<Checkpoint>,
     /// The run directory.
     dir: PathBuf,
     /// `--dump-every` of a fresh run (periods).
@@ -92,14 +95,23 @@ impl Job {
                 origin: resumed_origin(&c),
                 resumed: Some(c),
                 resumed_from: file,
+                started_from: None,
                 dir,
                 dump_every: None,
                 ledger: false,
                 taken: None,
             });
         }
-        let (table, origin) = scenario_table(args)?;
-        let scenario = Scenario::from_table(table)?;
+        let (scenario, origin, started_from) = match &args.from_checkpoint {
+            Some(file) => {
+                let c = Checkpoint::load(file).map_err(|e| CliError::bad_input(e.to_string()))?;
+                (resumed_scenario(&c, args.periods)?, resumed_origin(&c), Some(c))
+            }
+            None => {
+                let (table, origin) = scenario_table(args)?;
+                (Scenario::from_table(table)?, origin, None)
+            }
+        };
         crate::exit::positive("--dump-every", args.dump_every)?;
         let (dir, taken) = match &args.out {
             Some(out) => (out.clone(), None),
@@ -110,7 +122,8 @@ impl Job {
             scenario,
             origin,
             resumed: None,
-            resumed_from: PathBuf::new(),
+            resumed_from: args.from_checkpoint.clone().unwrap_or_default(),
+            started_from,
             dir,
             dump_every: args.dump_every,
             ledger: args.ledger,
@@ -118,13 +131,20 @@ impl Job {
         })
     }
 
-    /// The world: the checkpoint's state, or a new one from the seed.
+    /// The world: the checkpoint's state (its counts checked against the
+    /// state's step), or a new one from the seed.
     fn world(&self) -> Result<Box<dyn Simulation>, CliError> {
         let s = &self.scenario;
-        match &self.resumed {
-            Some(c) => world::restore(s, &c.state).map_err(|e| {
-                CliError::bad_input(format!("checkpoint {}: {e}", self.resumed_from.display()))
-            }),
+        match self.resumed.as_ref().or(self.started_from.as_ref()) {
+            Some(c) => {
+                let file = &self.resumed_from;
+                let sim = world::restore(s, &c.state).map_err(|e| {
+                    CliError::bad_input(format!("checkpoint {}: {e}", file.display()))
+                })?;
+                resume::check_checkpoint(file, c, s, sim.steps(), sim.resolved().dt)
+                    .map_err(|e| CliError::bad_input(e.to_string()))?;
+                Ok(sim)
+            }
             None if self.ledger => Ok(build_ledgered(s, s.run.seed, s.run.scalar)?),
             None => Ok(build(s, s.run.seed, s.run.scalar)?),
         }
@@ -196,19 +216,36 @@ impl Job {
         })
     }
 
-    /// The fixed fields of the run's checkpoints.
-    fn template(&self, dump_every: Option<u64>, checkpoint_every: Option<u64>) -> Checkpoint {
+    /// The fixed fields of the run's checkpoints; `at`: the state's step,
+    /// `earlier`: the timing of a version 2 run's summary ([`Claim`]).
+    fn template(
+        &self,
+        schedule: &Schedule,
+        at: u64,
+        earlier: Option<dir::Timing>,
+    ) -> Checkpoint {
         let (preset, file) = self.origin.preset_and_file();
         let (timeseries_len, trajectory_len) = self
             .resumed
             .as_ref()
             .map_or((0, 0), |c| (c.timeseries_len, c.trajectory_len));
-        let (run_id, wall_time_s) = match &self.resumed {
-            Some(c) if !c.run_id.is_empty() => (c.run_id.clone(), c.wall_time_s),
-            resumed => (
-                new_run_id(&self.dir),
-                resumed.as_ref().map_or(0.0, |c| c.wall_time_s),
-            ),
+        let run_id = match &self.resumed {
+            Some(c) if !c.run_id.is_empty() => c.run_id.clone(),
+            _ => new_run_id(&self.dir),
+        };
+        let (wall_time_s, timed_from_step) = match (&self.resumed, &self.started_from) {
+            (Some(c), _) => match (c.timed_from_step, earlier) {
+                (Some(from), _) => (c.wall_time_s, from),
+                (None, Some(t)) if t.steps == at => (t.wall_time_s, t.timed_from_step),
+                (None, _) => (0.0, at),
+            },
+            (None, Some(_)) => (0.0, at),
+            (None, None) => (0.0, 0),
+        };
+        let first_sample = match (&self.resumed, &self.started_from) {
+            (Some(c), _) => c.first_sample,
+            (None, Some(c)) => c.next_sample,
+            (None, None) => 0,
         };
         Checkpoint {
             label: self.origin.label(),
@@ -219,11 +256,13 @@ impl Job {
             next_sample: 0,
             timeseries_len,
             trajectory_len,
-            dump_every: dump_every.unwrap_or(0),
-            checkpoint_every: checkpoint_every.unwrap_or(0),
+            dump_every: schedule.dump_every.unwrap_or(0),
+            checkpoint_every: schedule.checkpoint_every.unwrap_or(0),
             timeseries_digest: None,
             trajectory_digest: None,
             wall_time_s,
+            first_sample,
+            timed_from_step: Some(timed_from_step),
             state: Vec::new(),
         }
     }
@@ -238,13 +277,14 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
     let plan = Plan::new(&job.scenario, dt);
     job.check_length(&plan, sim.as_ref(), args.quiet)?;
     let period = job.scenario.period();
-    let checkpoint_every = match (&args.checkpoint_every, &job.resumed) {
+    let from = job.resumed.as_ref().or(job.started_from.as_ref());
+    let checkpoint_every = match (&args.checkpoint_every, from) {
         (Some(i), _) => Some(i.steps(period, dt)),
         (None, Some(c)) => (c.checkpoint_every > 0).then_some(c.checkpoint_every),
         (None, None) => None,
     };
     let schedule = Schedule {
-        next_sample: job.resumed.as_ref().map_or(0, |c| c.next_sample),
+        next_sample: from.map_or(0, |c| c.next_sample),
         checkpoint_every,
         dump_every: job.dump_steps(sim.as_ref()),
     };
@@ -252,8 +292,19 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
     let fresh = job.resumed.is_none();
     let checkpointed = || job.dir.join(checkpoint::FILE).is_file();
     let mut progress = Progress::new(plan.total_steps, !args.quiet && !args.json);
-    let template = job.template(schedule.dump_every, schedule.checkpoint_every);
-    let run_id = template.run_id.clone();
+    let template = job.template(&schedule, sim.steps(), claim.earlier);
+    let record = Record {
+        wall_s: 0.0,
+        timed_from_step: template.timed_from_step.unwrap_or(0),
+        first_sample: template.first_sample,
+        run_id: template.run_id.clone(),
+    };
+    if record.timed_from_step > 0 && !args.quiet {
+        eprintln!(
+            "swirl: note: the stepping before step {} was not timed (a bare or version 2 checkpoint): wall_time_s and ns_per_bead_step will cover the steps from there (summary.json's timed_from_step)",
+            record.timed_from_step
+        );
+    }
     let intruders = job.scenario.intruders.len();
     let mut recorder = Recorder::open(&job.dir, template, claim.verified, intruders, |d| {
         progress.update(d)
@@ -274,7 +325,10 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
             hooks.flush().map(|()| ended)
         })
         .and_then(|ended| recorder.finish(sim.as_ref(), ended).map(|()| ended));
-    let wall = recorder.wall_time_s();
+    let record = Record {
+        wall_s: recorder.wall_time_s(),
+        ..record
+    };
     let io_failed = recorder.failure.is_some();
     drop(recorder);
     progress.finish();
@@ -289,7 +343,7 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
     })?;
     match ended {
         Ended::Interrupted { .. } => Err(interrupted(&job, sim.as_ref(), &signals)),
-        Ended::Finished { .. } => finish(&args, &job, sim.as_ref(), wall, run_id),
+        Ended::Finished { .. } => finish(&args, &job, sim.as_ref(), record),
     }
 }
 
@@ -310,19 +364,13 @@ fn interrupted(job: &Job, sim: &dyn Simulation, signals: &Signals) -> CliError {
     }
 }
 
-/// Writes `summary.json` of a finished run (`wall`: seconds of stepping
-/// over the whole run, resumed parts included) and prints the closing report.
-fn finish(
-    args: &RunArgs,
-    job: &Job,
-    sim: &dyn Simulation,
-    wall: f64,
-    run_id: String,
-) -> Result<(), CliError> {
+/// Writes `summary.json` of a finished run (`record.wall_s`: seconds of
+/// stepping, resumed parts included) and prints the closing report.
+fn finish(args: &RunArgs, job: &Job, sim: &dyn Simulation, record: Record) -> Result<(), CliError> {
     let s = &job.scenario;
     let sums = read_timeseries(&job.dir.join(output::TIMESERIES), s.average_from())
         .map_err(CliError::failure)?;
-    let summary = summary(s, &job.origin, sim, &sums, wall, run_id)?;
+    let summary = summary(s, &job.origin, sim, &sums, record)?;
     let json = serde_json::to_string_pretty(&summary)
         .map_err(|e| CliError::failure(format!("cannot encode the summary: {e}")))?;
     let path = job.dir.join(output::SUMMARY);

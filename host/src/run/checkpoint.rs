@@ -21,9 +21,12 @@
 //! file, scenario TOML and run id as length-prefixed (`u32`) UTF-8
 //! strings; the next sample index, the two file lengths, the dump and
 //! checkpoint intervals in steps (0: none), the FNV-1a 64 of the two file
-//! prefixes and the wall-clock seconds of stepping so far (`f64` bits) as
-//! `u64`; the kernel state (length-prefixed bytes). Version 2 (no run id,
-//! digests or wall time) is still read.
+//! prefixes, the wall-clock seconds of stepping so far (`f64` bits), the
+//! index of the directory's first sample and the step its wall time is
+//! counted from ([`UNTIMED`]: not known) as `u64`; the kernel state
+//! (length-prefixed bytes). Version 3 (no first sample: 0, timed from step
+//! 0) and version 2 (no run id, digests or wall time: not timed) are
+//! still read.
 //!
 //! The run id and the digests tie a checkpoint to its directory: a resumed
 //! run first checks that `timeseries.csv` and `trajectory.xyz` begin with
@@ -42,11 +45,14 @@ use swirl_kernel::snapshot::fnv1a;
 /// First eight bytes of every checkpoint file.
 pub const MAGIC: [u8; 8] = *b"SWIRLCKP";
 /// Layout version written (version 1 held every sample; it is not read).
-pub const VERSION: u32 = 3;
+pub const VERSION: u32 = 4;
 /// The oldest layout version read.
 pub const OLDEST: u32 = 2;
 /// The checkpoint's file name in a run directory.
 pub const FILE: &str = "checkpoint.bin";
+/// `timed_from_step` as written when the stepping before the state was
+/// not timed (`None`).
+pub const UNTIMED: u64 = u64::MAX;
 
 /// What is wrong with a checkpoint's bytes.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
@@ -139,8 +145,19 @@ pub struct Checkpoint {
     pub timeseries_digest: Option<u64>,
     /// FNV-1a 64 of the first `trajectory_len` bytes (`None` in version 2).
     pub trajectory_digest: Option<u64>,
-    /// Wall-clock seconds of stepping up to this state (0 in version 2).
+    /// Wall-clock seconds of stepping up to this state, counted from step
+    /// `timed_from_step` (0 in version 2).
     pub wall_time_s: f64,
+    /// Index of the first sample in the directory's `timeseries.csv`: 0,
+    /// or for a run started from a bare checkpoint (`swirl run
+    /// --from-checkpoint`) that checkpoint's next sample (0 before
+    /// version 4).
+    pub first_sample: u64,
+    /// The step from which `wall_time_s` counts: 0 for a run timed from
+    /// its start, the start of a run from a bare checkpoint, or the step
+    /// where a run resumed from a version 2 file (which holds no wall
+    /// time) began; `None` in version 2 itself (0 in version 3).
+    pub timed_from_step: Option<u64>,
     /// The kernel state ([`swirl_kernel::World::write_state`]).
     pub state: Vec<u8>,
 }
@@ -215,6 +232,8 @@ impl Checkpoint {
             self.timeseries_digest.unwrap_or(0),
             self.trajectory_digest.unwrap_or(0),
             self.wall_time_s.to_bits(),
+            self.first_sample,
+            self.timed_from_step.unwrap_or(UNTIMED),
         ] {
             body.extend_from_slice(&x.to_le_bytes());
         }
@@ -261,14 +280,18 @@ impl Checkpoint {
         let r = &mut Reader {
             bytes: &bytes[20..end],
         };
-        let v3 = version >= 3;
+        let (v3, v4) = (version >= 3, version >= 4);
         let label = r.string()?;
         let preset = r.optional()?;
         let file = r.optional()?;
         let scenario = r.string()?;
         let run_id = if v3 { r.string()? } else { String::new() };
-        let mut ints = [0u64; 8];
-        for x in ints.iter_mut().take(if v3 { 8 } else { 5 }) {
+        let mut ints = [0u64; 10];
+        for x in ints.iter_mut().take(match (v3, v4) {
+            (_, true) => 10,
+            (true, false) => 8,
+            _ => 5,
+        }) {
             *x = r.u64()?;
         }
         let state = r.bytes()?;
@@ -284,11 +307,20 @@ impl Checkpoint {
             ts,
             xyz,
             wall,
+            first_sample,
+            timed_from,
         ] = ints;
         let wall_time_s = f64::from_bits(wall);
         if !(wall_time_s.is_finite() && wall_time_s >= 0.0) {
             return Err(DecodeError::Malformed("wall time"));
         }
+        if first_sample > next_sample {
+            return Err(DecodeError::Malformed("first sample after the next one"));
+        }
+        let timed_from_step = match (v3, timed_from) {
+            (false, _) | (true, UNTIMED) => None,
+            (true, t) => Some(t),
+        };
         Ok(Self {
             label,
             preset,
@@ -303,6 +335,8 @@ impl Checkpoint {
             timeseries_digest: v3.then_some(ts),
             trajectory_digest: v3.then_some(xyz),
             wall_time_s,
+            first_sample,
+            timed_from_step,
             state,
         })
     }
@@ -350,6 +384,8 @@ mod tests {
             timeseries_digest: Some(7),
             trajectory_digest: Some(0),
             wall_time_s: 1.5,
+            first_sample: 2,
+            timed_from_step: Some(100),
             state: vec![1, 2, 3, 4, 5],
         }
     }
@@ -380,6 +416,41 @@ mod tests {
         assert_eq!(Checkpoint::decode(&b), Err(DecodeError::Checksum));
     }
 
+    /// A version 3 file (no first sample, timed from step 0) is still read.
+    #[test]
+    fn reads_version_3() {
+        let c = example();
+        let v4 = c.encode();
+        // Version 3: the same body without its last two integers.
+        let state_at = v4.len() - 8 - 4 - c.state.len();
+        let mut body = v4[20..state_at - 16].to_vec();
+        body.extend_from_slice(&v4[state_at..v4.len() - 8]);
+        let mut old = MAGIC.to_vec();
+        old.extend_from_slice(&3u32.to_le_bytes());
+        old.extend_from_slice(&(body.len() as u64).to_le_bytes());
+        old.extend_from_slice(&body);
+        old.extend_from_slice(&fnv1a(&old).to_le_bytes());
+        let read = Checkpoint::decode(&old).unwrap();
+        let want = Checkpoint {
+            first_sample: 0,
+            timed_from_step: Some(0),
+            ..c
+        };
+        assert_eq!(read, want);
+    }
+
+    #[test]
+    fn a_first_sample_after_the_next_is_refused() {
+        let c = Checkpoint {
+            first_sample: 5,
+            ..example()
+        };
+        assert!(matches!(
+            Checkpoint::decode(&c.encode()),
+            Err(DecodeError::Malformed(_))
+        ));
+    }
+
     /// A version 2 file (no run id, digests or wall time) is still read.
     #[test]
     fn reads_version_2() {
@@ -402,6 +473,7 @@ mod tests {
         assert_eq!(read.run_id, "");
         assert_eq!((read.timeseries_digest, read.wall_time_s), (None, 0.0));
         assert_eq!((read.next_sample, read.timeseries_len), (4, 1234));
+        assert_eq!((read.first_sample, read.timed_from_step), (0, None));
         let mut d = Digest::default();
         d.update(b"ab");
         d.update(b"c");

@@ -75,10 +75,39 @@ impl DirLock {
     }
 }
 
-/// The process holding the `flock` of `dir`, from `/proc/locks` (lines
-/// `1: FLOCK ADVISORY WRITE PID MAJ:MIN:INODE 0 EOF`).
+/// The refusal of `dir` when another live process holds its lock (read
+/// from `/proc/locks`, without locking it), `None` if none does (or this
+/// process does): a directory another run is still creating or writing is
+/// named with its holder.
+pub fn in_use(dir: &Path) -> Option<LockError> {
+    let me = std::process::id().to_string();
+    let holder = holder_pid(dir)
+        .filter(|pid| *pid != me)
+        .map(|pid| described(&pid))?;
+    Some(LockError::Held {
+        dir: dir.to_path_buf(),
+        holder,
+    })
+}
+
+/// The process holding the `flock` of `dir`, or `another process`.
 fn holder(dir: &Path) -> String {
-    let found = (|| {
+    holder_pid(dir).map_or_else(|| "another process".into(), |pid| described(&pid))
+}
+
+/// `process PID (NAME)`, its name from `/proc/PID/comm`.
+fn described(pid: &str) -> String {
+    let comm = fs::read_to_string(format!("/proc/{pid}/comm")).unwrap_or_default();
+    match comm.trim() {
+        "" => format!("process {pid}"),
+        name => format!("process {pid} ({name})"),
+    }
+}
+
+/// The pid holding the `flock` of `dir`, from `/proc/locks` (lines
+/// `1: FLOCK ADVISORY WRITE PID MAJ:MIN:INODE 0 EOF`).
+fn holder_pid(dir: &Path) -> Option<String> {
+    (|| {
         let ino = fs::metadata(dir).ok()?.ino();
         let locks = fs::read_to_string("/proc/locks").ok()?;
         locks.lines().find_map(|line| {
@@ -87,17 +116,7 @@ fn holder(dir: &Path) -> String {
             let inode: u64 = id.rsplit(':').next()?.parse().ok()?;
             (*kind == "FLOCK" && inode == ino).then(|| pid.to_string())
         })
-    })();
-    match found {
-        Some(pid) => {
-            let comm = fs::read_to_string(format!("/proc/{pid}/comm")).unwrap_or_default();
-            match comm.trim() {
-                "" => format!("process {pid}"),
-                name => format!("process {pid} ({name})"),
-            }
-        }
-        None => "another process".into(),
-    }
+    })()
 }
 
 #[cfg(test)]
@@ -111,10 +130,9 @@ mod tests {
         fs::create_dir_all(&dir).unwrap();
         let first = DirLock::acquire(&dir).unwrap();
         let e = DirLock::acquire(&dir).unwrap_err().to_string();
-        assert!(
-            e.contains(&format!("process {}", std::process::id())),
-            "{e}"
-        );
+        let me = format!("process {}", std::process::id());
+        assert!(e.contains(&me), "{e}");
+        assert!(in_use(&dir).is_none(), "its own lock is no refusal");
         drop(first);
         let again = DirLock::acquire(&dir).unwrap();
         drop(again);

@@ -305,12 +305,21 @@ pub struct Summary {
     pub steps: u64,
     /// Simulated time.
     pub sim_time_s: f64,
-    /// Wall-clock time of the stepping.
+    /// Wall-clock time of the stepping from step `timed_from_step` on.
     pub wall_time_s: f64,
-    /// Nanoseconds per bead-step.
+    /// Nanoseconds per bead-step over the steps timed.
     pub ns_per_bead_step: f64,
+    /// The step the wall time counts from: 0 when it covers the whole run;
+    /// else the step where a run from a bare checkpoint began, or where a
+    /// run resumed from a version 2 checkpoint (which holds no wall time)
+    /// did.
+    pub timed_from_step: u64,
     /// Samples in `timeseries.csv`.
     pub samples: usize,
+    /// Index of its first sample: 0, or the sample a run started from a
+    /// bare checkpoint (`--from-checkpoint`) began with; the means cover
+    /// the samples from there.
+    pub first_sample: u64,
     /// Start of the time means.
     pub average_from_s: f64,
     /// Mean `r_cm`.

@@ -173,10 +173,11 @@ impl<F: FnMut(u64)> Recorder<F> {
         saved.map_err(|e| self.failed(e))
     }
 
-    /// The checkpoint of a fresh run before its first step.
+    /// The checkpoint of a fresh run before its first step (its next
+    /// sample the template's first: 0, or a bare checkpoint's).
     pub fn start(&mut self, sim: &dyn Simulation) -> Result<(), String> {
         let at = prefix(self.csv.get_ref());
-        self.save(sim, 0, at)
+        self.save(sim, self.template.first_sample, at)
     }
 
     /// The checkpoint of a run that `ended` in `sim`: at its end, it holds

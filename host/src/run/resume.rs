@@ -138,12 +138,11 @@ pub fn verify(
         file: file.to_path_buf(),
         why,
     };
-    check_counts(c, &Plan::new(scenario, dt), steps)
-        .map_err(|why| damaged(checkpoint_file, why))?;
+    check_checkpoint(checkpoint_file, c, scenario, steps, dt)?;
     let scenario_file = dir.join(SCENARIO);
     check_scenario(&scenario_file, &c.scenario).map_err(|why| damaged(&scenario_file, why))?;
     let csv = dir.join(TIMESERIES);
-    let rows = c.next_sample;
+    let rows = c.next_sample - c.first_sample;
     let header = record(csv_columns(scenario.intruders.len())).unwrap_or_default();
     let header = String::from_utf8_lossy(&header).trim_end().to_owned();
     let timeseries = check_file(
@@ -193,9 +192,32 @@ pub fn verify(
     })
 }
 
+/// The checkpoint `c` (read from `file`) alone: its counts fit the step
+/// count `steps` of its restored state (time step `dt`) in `scenario`, so
+/// that a run may continue from it (what `swirl run --from-checkpoint`
+/// checks of a bare checkpoint file).
+pub fn check_checkpoint(
+    file: &Path,
+    c: &Checkpoint,
+    scenario: &Scenario,
+    steps: u64,
+    dt: f64,
+) -> Result<(), DamageError> {
+    check_counts(c, &Plan::new(scenario, dt), steps).map_err(|why| DamageError::Damaged {
+        file: file.to_path_buf(),
+        why,
+    })
+}
+
 /// `next_sample` against the step count: sample `n - 1` was taken at or
-/// before this step and sample `n` is not yet (`n = 0`: nothing run yet).
+/// before this step and sample `n` is not yet (`n = 0`: nothing run yet);
+/// the wall time counted from a step not after it.
 fn check_counts(c: &Checkpoint, plan: &Plan, steps: u64) -> Result<(), String> {
+    if let Some(from) = c.timed_from_step.filter(|&t| t > steps) {
+        return Err(format!(
+            "its wall time counts from step {from}, after its step count ({steps})"
+        ));
+    }
     let at = |i: u64| (i as f64 * plan.sample_interval).round();
     let n = c.next_sample;
     let fits = if n == 0 {
@@ -311,6 +333,8 @@ mod tests {
             timeseries_digest: None,
             trajectory_digest: None,
             wall_time_s: 0.0,
+            first_sample: 0,
+            timed_from_step: Some(0),
             state: Vec::new(),
         }
     }
@@ -331,6 +355,16 @@ mod tests {
         assert!(check_counts(&at(3), &p, 31).is_err());
         assert!(check_counts(&at(3), &p, 19).is_err());
         assert!(check_counts(&at(u64::MAX), &p, 25).is_err());
+        let late = Checkpoint {
+            timed_from_step: Some(26),
+            ..at(3)
+        };
+        assert!(check_counts(&late, &p, 25).is_err(), "timed from the future");
+        let untimed = Checkpoint {
+            timed_from_step: None,
+            ..at(3)
+        };
+        assert!(check_counts(&untimed, &p, 25).is_ok());
     }
 
     #[test]

@@ -102,8 +102,9 @@ impl Drop for Staging {
 /// `force` — a previous run's output directory (one holding
 /// `summary.json`, a checkpoint, or a `scenario.toml` of a run stopped
 /// before its first checkpoint). `--force` never deletes any other directory, and the
-/// target must have a name of its own (not `.`, `..` or `/`). The message
-/// says why not.
+/// target must have a name of its own (not `.`, `..` or `/`). A directory
+/// another process holds locked (a run still writing it) is refused naming
+/// that process. The message says why not.
 pub fn check_target(target: &Path, force: bool) -> Result<(), String> {
     let shown = target.display();
     if target.file_name().is_none() {
@@ -116,7 +117,10 @@ pub fn check_target(target: &Path, force: bool) -> Result<(), String> {
             let run = target.join(SUMMARY).is_file()
                 || target.join(CHECKPOINT).is_file()
                 || never_checkpointed(target);
-            if entries.next().is_none() || (force && run) {
+            let empty = entries.next().is_none();
+            if let Some(held) = super::lock::in_use(target) {
+                Err(held.to_string())
+            } else if empty || (force && run) {
                 Ok(())
             } else if force {
                 Err(format!(
