@@ -292,12 +292,24 @@ const JOBS: &str = "jobs.csv";
 fn job_columns() -> Vec<Column> {
     vec![
         Column::new("index", Dim::One, "the job's global index (--only-job I)"),
-        Column::new("group", Dim::One, "the job's group (fig1, fig45, omega, ...)"),
-        Column::new("label", Dim::One, "the job's set-up and run within its group"),
+        Column::new(
+            "group",
+            Dim::One,
+            "the job's group (fig1, fig45, omega, ...)",
+        ),
+        Column::new(
+            "label",
+            Dim::One,
+            "the job's set-up and run within its group",
+        ),
         Column::new("seed", Dim::One, "placement seed"),
         Column::new("wall_s", Dim::Time, "wall-clock time of the job's run"),
         Column::new("failed", Dim::One, "true if a step error stopped the run"),
-        Column::new("command", Dim::One, "the `swirl run` command that runs the job alone"),
+        Column::new(
+            "command",
+            Dim::One,
+            "the `swirl run` command that runs the job alone",
+        ),
     ]
 }
 

@@ -82,10 +82,16 @@ fn a_bare_checkpoint_continues_bit_for_bit_in_a_new_directory() {
     // A directory started from a checkpoint resumes like any other.
     let (code, err) = from("short", "0.12");
     assert_eq!(code, 0, "{err}");
-    let (code, err) = swirl(&base, &["run", "--resume", "short", "--periods", "0.2", "-q"]);
+    let (code, err) = swirl(
+        &base,
+        &["run", "--resume", "short", "--periods", "0.2", "-q"],
+    );
     assert_eq!(code, 0, "{err}");
     let short = base.join("short");
-    assert_eq!(std::fs::read(short.join("timeseries.csv")).unwrap(), std::fs::read(cont.join("timeseries.csv")).unwrap());
+    assert_eq!(
+        std::fs::read(short.join("timeseries.csv")).unwrap(),
+        std::fs::read(cont.join("timeseries.csv")).unwrap()
+    );
     assert_eq!(summary(&short)["state_digest"], s["state_digest"]);
     assert_eq!(summary(&short)["timed_from_step"], s["timed_from_step"]);
     // Damaged, forged, missing or conflicting: exit 2, one line, nothing made.
@@ -106,7 +112,10 @@ fn a_bare_checkpoint_continues_bit_for_bit_in_a_new_directory() {
             std::fs::write(base.join(&file), b).unwrap();
         }
         let out = format!("no-{name}");
-        let (code, err) = swirl(&base, &["run", "--from-checkpoint", &file, "--out", &out, "-q"]);
+        let (code, err) = swirl(
+            &base,
+            &["run", "--from-checkpoint", &file, "--out", &out, "-q"],
+        );
         assert_eq!(code, 2, "{name}: {err}");
         assert!(err.contains(&file) && err.contains(why), "{name}: {err}");
         assert_eq!(err.trim_end().lines().count(), 1, "{name}: {err}");
@@ -114,7 +123,15 @@ fn a_bare_checkpoint_continues_bit_for_bit_in_a_new_directory() {
     }
     let (code, err) = swirl(
         &base,
-        &["run", "--from-checkpoint", "bare.bin", "--dump-every", "0.1", "--out", "no-dump"],
+        &[
+            "run",
+            "--from-checkpoint",
+            "bare.bin",
+            "--dump-every",
+            "0.1",
+            "--out",
+            "no-dump",
+        ],
     );
     assert_eq!(code, 2, "{err}");
     assert!(!base.join("no-dump").exists());
@@ -178,7 +195,10 @@ fn a_version_2_resume_recovers_its_timing_or_says_what_it_covers() {
     let done = made(&base, "done", "0.1");
     let before = summary(&done)["wall_time_s"].as_f64().unwrap();
     downgrade(&done);
-    let (code, err) = swirl(&base, &["run", "--resume", "done", "--periods", "0.2", "-q"]);
+    let (code, err) = swirl(
+        &base,
+        &["run", "--resume", "done", "--periods", "0.2", "-q"],
+    );
     assert_eq!(code, 0, "{err}");
     let s = summary(&done);
     assert_eq!(s["state_digest"], summary(&whole)["state_digest"]);
@@ -204,9 +224,15 @@ fn a_version_2_resume_recovers_its_timing_or_says_what_it_covers() {
     let beads = s["n_beads"].as_f64().unwrap() + s["n_intruders"].as_f64().unwrap();
     let rate = s["wall_time_s"].as_f64().unwrap() * 1e9 / ((steps - at as f64) * beads);
     let reported = s["ns_per_bead_step"].as_f64().unwrap();
-    assert!((rate - reported).abs() <= 1e-9 * reported, "{rate} {reported}");
+    assert!(
+        (rate - reported).abs() <= 1e-9 * reported,
+        "{rate} {reported}"
+    );
     // Resumed once more, it keeps saying so.
-    let (code, err) = swirl(&base, &["run", "--resume", "stopped", "--periods", "0.25", "-q"]);
+    let (code, err) = swirl(
+        &base,
+        &["run", "--resume", "stopped", "--periods", "0.25", "-q"],
+    );
     assert_eq!(code, 0, "{err}");
     assert_eq!(summary(&stopped)["timed_from_step"], at);
     let _ = std::fs::remove_dir_all(&base);

@@ -104,7 +104,11 @@ fn check_tree(dir: &Path) -> usize {
                 .unwrap_or_else(|e| panic!("{}: not JSON ({e})", f.display()));
             let mut bad = Vec::new();
             numeric_strings(&v, "", "", &mut bad);
-            assert!(bad.is_empty(), "{}: numbers as strings: {bad:?}", f.display());
+            assert!(
+                bad.is_empty(),
+                "{}: numbers as strings: {bad:?}",
+                f.display()
+            );
         }
     }
     csvs
@@ -124,7 +128,11 @@ fn every_csv_of_every_command_has_its_units_and_json_numbers_are_numbers() {
         ]
         .concat(),
     );
-    assert_eq!(check_tree(&base.join("run")), 2, "timeseries.csv, ledger.csv");
+    assert_eq!(
+        check_tree(&base.join("run")),
+        2,
+        "timeseries.csv, ledger.csv"
+    );
     // The same in SI: the sidecars say so.
     swirl(
         &base,
@@ -146,13 +154,24 @@ fn every_csv_of_every_command_has_its_units_and_json_numbers_are_numbers() {
     let sweep = [
         &["sweep"][..],
         &small,
-        &["--grid", "N=30,40", "--seeds", "2", "--periods", "0.05", "-q"],
+        &[
+            "--grid",
+            "N=30,40",
+            "--seeds",
+            "2",
+            "--periods",
+            "0.05",
+            "-q",
+        ],
     ]
     .concat();
     swirl(&base, &[&sweep[..], &["--out", "sweep"]].concat());
     assert_eq!(check_tree(&base.join("sweep")), 2, "runs.csv, points.csv");
     for k in ["1/2", "2/2"] {
-        swirl(&base, &[&sweep[..], &["--shard", k, "--out", "shards"]].concat());
+        swirl(
+            &base,
+            &[&sweep[..], &["--shard", k, "--out", "shards"]].concat(),
+        );
     }
     check_tree(&base.join("shards"));
     swirl(&base, &["merge", "shards", "--out", "merged"]);
@@ -168,7 +187,11 @@ fn every_csv_of_every_command_has_its_units_and_json_numbers_are_numbers() {
     assert!(n >= 3, "jobs.csv and fig7's tables: {n}");
     swirl(
         &base,
-        &[&["reproduce", "fig7", "--only-job", "0", "--out", "job"][..], &repro].concat(),
+        &[
+            &["reproduce", "fig7", "--only-job", "0", "--out", "job"][..],
+            &repro,
+        ]
+        .concat(),
     );
     assert_eq!(check_tree(&base.join("job")), 1, "job.csv");
 

@@ -105,7 +105,11 @@ impl Job {
         let (scenario, origin, started_from) = match &args.from_checkpoint {
             Some(file) => {
                 let c = Checkpoint::load(file).map_err(|e| CliError::bad_input(e.to_string()))?;
-                (resumed_scenario(&c, args.periods)?, resumed_origin(&c), Some(c))
+                (
+                    resumed_scenario(&c, args.periods)?,
+                    resumed_origin(&c),
+                    Some(c),
+                )
             }
             None => {
                 let (table, origin) = scenario_table(args)?;
@@ -218,12 +222,7 @@ impl Job {
 
     /// The fixed fields of the run's checkpoints; `at`: the state's step,
     /// `earlier`: the timing of a version 2 run's summary ([`Claim`]).
-    fn template(
-        &self,
-        schedule: &Schedule,
-        at: u64,
-        earlier: Option<dir::Timing>,
-    ) -> Checkpoint {
+    fn template(&self, schedule: &Schedule, at: u64, earlier: Option<dir::Timing>) -> Checkpoint {
         let (preset, file) = self.origin.preset_and_file();
         let (timeseries_len, trajectory_len) = self
             .resumed

@@ -359,7 +359,10 @@ mod tests {
             timed_from_step: Some(26),
             ..at(3)
         };
-        assert!(check_counts(&late, &p, 25).is_err(), "timed from the future");
+        assert!(
+            check_counts(&late, &p, 25).is_err(),
+            "timed from the future"
+        );
         let untimed = Checkpoint {
             timed_from_step: None,
             ..at(3)
