@@ -92,8 +92,8 @@ struct Cli {
     #[arg(long)]
     markdown: Option<PathBuf>,
     /// Also write the comparison's numbers as `bench-speed.csv` and
-    /// `bench-ratios.csv` into this directory (the docs quote
-    /// `docs/data/`), when all is done.
+    /// `bench-ratios.csv` (and with `--scaling` `bench-scaling.csv`) into
+    /// this directory (the docs quote `docs/data/`), when all is done.
     #[arg(long)]
     data: Option<PathBuf>,
     /// Keep the scratch directory (LAMMPS input, data file, end-state dumps).
@@ -334,7 +334,12 @@ fn sections(
         compared = Some((lmp, report.measured));
     }
     if cli.scaling {
-        out.push(scaling::sizes(b, cli.runs, cli.bead_steps)?);
+        out.push(scaling::sizes(
+            b,
+            cli.runs,
+            cli.bead_steps,
+            cli.data.as_deref(),
+        )?);
         out.push(scaling::predictor(b, cli.runs, cli.bead_steps)?);
     }
     if cli.ensemble {

@@ -9,7 +9,13 @@ use crate::sample::Sample;
 use crate::table::{Table, median, sig};
 use crate::worker::{Precision, placed_positions};
 
-const PRECISIONS: [Precision; 2] = [Precision::F32, Precision::F64];
+/// The worlds of the size scaling: the default ones of `swirl run` (the
+/// pair list).
+const PRECISIONS: [Precision; 2] = [Precision::F32Pairs, Precision::F64Pairs];
+
+/// Header of `bench-scaling.csv`, written by [`sizes`] into `--data`.
+const SCALING_HEADER: &str = "beads,plate_radius_cm,timed_steps,runs,world,cpu_ns_per_bead_step,\
+                              relative_to_n185,contacts_per_bead";
 
 fn med(samples: &[Sample], f: fn(&Sample) -> f64) -> f64 {
     median(&samples.iter().map(f).collect::<Vec<_>>()).unwrap_or(f64::NAN)
@@ -21,9 +27,15 @@ pub fn steps_for(beads: usize, bead_steps: u64) -> u64 {
     (bead_steps / beads.max(1) as u64).max(100)
 }
 
-/// Cost per bead-step for every size of [`SCALING_BEADS`], both scalars,
-/// interleaved `runs` times on core 0.
-pub fn sizes(bench: &Bench, runs: usize, bead_steps: u64) -> Result<String, String> {
+/// Cost per bead-step for every size of [`SCALING_BEADS`], both scalars
+/// with the pair list, interleaved `runs` times on core 0; with `data`,
+/// also `DIR/bench-scaling.csv` (one row per size and world).
+pub fn sizes(
+    bench: &Bench,
+    runs: usize,
+    bead_steps: u64,
+    data: Option<&std::path::Path>,
+) -> Result<String, String> {
     let cases: Vec<Case> = SCALING_BEADS.iter().map(|&n| Case::scaled(n)).collect();
     let mut starts = Vec::with_capacity(cases.len());
     for case in &cases {
@@ -53,7 +65,7 @@ pub fn sizes(bench: &Bench, runs: usize, bead_steps: u64) -> Result<String, Stri
                     "scaling {}/{runs} N={} {}: {} CPU ns/bead-step, {:.2} contacts/bead",
                     rep + 1,
                     case.beads,
-                    p.name(),
+                    p.label(),
                     sig(s.cpu_ns_per_bead_step()),
                     s.contacts_per_bead
                 );
@@ -65,12 +77,13 @@ pub fn sizes(bench: &Bench, runs: usize, bead_steps: u64) -> Result<String, Stri
         "N",
         "R (cm)",
         "timed steps",
-        "f32 CPU ns/bead-step",
-        "f64 CPU ns/bead-step",
-        "f32 / f32(N=185)",
-        "f64 / f64(N=185)",
+        "f32-pairs CPU ns/bead-step",
+        "f64-pairs CPU ns/bead-step",
+        "f32-pairs / N=185",
+        "f64-pairs / N=185",
         "contacts/bead (end)",
     ]);
+    let mut csv = format!("{SCALING_HEADER}\n");
     let base: Vec<f64> = samples
         .first()
         .map(|per| {
@@ -89,6 +102,16 @@ pub fn sizes(bench: &Bench, runs: usize, bead_steps: u64) -> Result<String, Stri
         for (w, r) in worst.iter_mut().zip(&rel) {
             *w = w.max(*r).max(1.0 / r);
         }
+        for ((p, ns), (r, s)) in PRECISIONS.iter().zip(&ns).zip(rel.iter().zip(per)) {
+            let contacts = s.first().map_or(f64::NAN, |s| s.contacts_per_bead);
+            csv.push_str(&format!(
+                "{},{:.4},{},{runs},{},{ns:.4},{r:.4},{contacts:.4}\n",
+                case.beads,
+                case.params.plate_radius,
+                steps_for(case.beads, bead_steps),
+                p.label(),
+            ));
+        }
         t.row([
             case.beads.to_string(),
             format!("{:.2}", case.params.plate_radius),
@@ -105,20 +128,25 @@ pub fn sizes(bench: &Bench, runs: usize, bead_steps: u64) -> Result<String, Stri
             ),
         ]);
     }
-    Ok(format!(
+    let text = format!(
         "### Cost per bead-step against N (swirl, one core)\n\n\
          `swirl375` grown at its coverage `N d²/R² = {:.1} %`, started from the placed beads \
          with random velocities up to `A w` (so that every size has contacts everywhere; from \
          rest the bulk of a large plate moves in phase without contacts for many periods); \
          median of {runs} interleaved runs, {} warm-up steps, about {bead_steps} timed bead-steps per run, {}, \
-         time on the CPU. Largest/smallest cost over the sizes: f32 {:.2}×, f64 {:.2}×.\n\n{}",
+         time on the CPU, the pair-list worlds of `swirl run`. Largest/smallest cost over the \
+         sizes: f32-pairs {:.2}×, f64-pairs {:.2}×.\n\n{}",
         100.0 * Case::swirl375().coverage(),
         bench.warmup,
         bench.pinning.describe("0"),
         worst[0],
         worst[1],
         t.render()
-    ))
+    );
+    if let Some(dir) = data {
+        crate::write_atomically(&dir.join("bench-scaling.csv"), &csv)?;
+    }
+    Ok(text)
 }
 
 /// Beads stepped in turn on one thread by [`predictor`]: about the largest

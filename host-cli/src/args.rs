@@ -75,6 +75,10 @@ pub struct RunArgs {
     /// to the bit; fresh runs only.
     #[arg(long)]
     pub ledger: bool,
+    /// Threads that step a `world = "threads"` run (the `world` key)
+    /// [default: every core]. Any number gives the same bits.
+    #[arg(long, value_name = "N")]
+    pub threads: Option<usize>,
     /// Print the closing report as one JSON object (summary.json's fields,
     /// the directory, its files and the command that runs longer).
     #[arg(long)]

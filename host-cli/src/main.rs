@@ -70,6 +70,15 @@ fn main() -> ExitCode {
         Ok(args) => args,
         Err(code) => return code,
     };
+    // Every rayon thread gets a stack for the largest world; `swirl run`
+    // sizes the pool with --threads (default: every core).
+    let threads = match &args.command {
+        Command::Run(a) => a.threads,
+        _ => None,
+    };
+    if let Err(e) = swirl_host::run::threads::init_global(threads) {
+        return exit::exit(Err(exit::CliError::bad_input(e.to_string())));
+    }
     exit::exit(match args.command {
         Command::Run(a) => run::run(a),
         Command::Presets(a) => presets::presets(a),

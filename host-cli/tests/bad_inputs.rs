@@ -121,7 +121,7 @@ const CASES: &[Case] = &[
         name: "N over capacity",
         input: Input::Set("N", Some("100000")),
         args: &[],
-        message: "scenario key `N`: 100000 beads with the intruders exceed the largest world (8192)",
+        message: "scenario key `N`: 100000 beads with the intruders exceed the largest world (65535)",
     },
     Case {
         name: "beads do not fit",
@@ -547,7 +547,7 @@ fn echoed_input_is_bounded_and_huge_files_are_refused_early() {
     let (code, err) = run(&["many.toml"]);
     assert_eq!(code, 2, "{err}");
     assert!(
-        err.contains("scenario key `intruder`: 25000 [[intruder]] tables exceed the largest world"),
+        err.contains("scenario key `intruder`: 25000 [[intruder]] tables exceed the most a scenario may hold (8192)"),
         "{err}"
     );
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_swirl"))

@@ -103,8 +103,9 @@ pub use place::IntruderAt;
 pub use scalar::Scalar;
 pub use vec2::Vec2;
 pub use world::{
-    Bead, BeadState, CHANNELS, Channel, EnergyLedger, EnergyTotals, Kind, PairListWorld,
-    RUNAWAY_DISPLACEMENT, Units, World,
+    ArrayMemory, Bead, BeadState, CHANNELS, Channel, EnergyLedger, EnergyTotals, InOrder, Job,
+    Kind, ListMemory, ListParts, PairListWorld, RUNAWAY_DISPLACEMENT, Spread, SpreadWorld, Units,
+    World,
 };
 
 /// With feature `defmt`, the types a firmware logs implement

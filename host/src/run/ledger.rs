@@ -157,7 +157,8 @@ struct PlaceLedgered<'a> {
 
 impl WorldSource for PlaceLedgered<'_> {
     type Error = ScenarioError;
-    fn make<S: Scalar + Send + 'static, const CAP: usize, const P: usize>(
+    #[inline(never)]
+    fn make<S: Scalar + Send + Sync + 'static, const CAP: usize, const P: usize>(
         self,
     ) -> Result<Box<dyn Simulation>, ScenarioError> {
         let world = super::world::build_world::<S, CAP>(self.scenario, self.seed)?;

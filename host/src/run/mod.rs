@@ -23,6 +23,7 @@ pub mod pool;
 pub mod record;
 pub mod resume;
 pub mod staging;
+pub mod threads;
 pub mod world;
 
 pub use driver::{Ended, Hooks, RunFailure, Sample, Schedule, drive};

@@ -45,6 +45,7 @@ pub fn run_all<R: Send>(
     let mut done = if threads > 0 {
         rayon::ThreadPoolBuilder::new()
             .num_threads(threads)
+            .stack_size(super::threads::STACK_BYTES)
             .build()
             .map_err(|e| format!("cannot start {threads} threads: {e}"))?
             .install(run)

@@ -12,13 +12,14 @@ use swirl_kernel::{
 
 /// The const capacities the host instantiates; a scenario gets the
 /// smallest that holds its beads. The last is [`MAX_BEADS`].
-pub const CAPACITIES: [usize; 6] = [256, 512, 1024, 2048, 4096, MAX_BEADS];
+pub const CAPACITIES: [usize; 9] = [256, 512, 1024, 2048, 4096, 8192, 16_384, 32_768, MAX_BEADS];
 
 /// The smallest capacity in [`CAPACITIES`] that holds `beads`.
 ///
 /// ```
 /// assert_eq!(swirl_host::run::world::capacity_for(376), Some(512));
-/// assert_eq!(swirl_host::run::world::capacity_for(9000), None);
+/// assert_eq!(swirl_host::run::world::capacity_for(9000), Some(16_384));
+/// assert_eq!(swirl_host::run::world::capacity_for(65_536), None);
 /// ```
 pub fn capacity_for(beads: usize) -> Option<usize> {
     CAPACITIES.into_iter().find(|&c| c >= beads)
@@ -172,15 +173,18 @@ pub fn build_world<S: Scalar, const CAP: usize>(
     scenario: &Scenario,
     seed: u64,
 ) -> Result<Box<World<S, CAP>>, ScenarioError> {
-    let mut rng = placement_rng(seed);
-    World::<S, CAP>::place(
-        &scenario.params(),
-        scenario.n_beads,
-        &scenario.intruder_placements(),
-        &mut rng,
-    )
-    .map(Box::new)
-    .map_err(|e| scenario.kernel_error(e))
+    // Set up in place: nothing the size of the world on the stack.
+    let mut world = Box::new(World::<S, CAP>::empty());
+    let rng = &mut placement_rng(seed);
+    world
+        .place_into(
+            &scenario.params(),
+            scenario.n_beads,
+            &scenario.intruder_placements(),
+            rng,
+        )
+        .map_err(|e| scenario.kernel_error(e))?;
+    Ok(world)
 }
 
 /// Where a new world comes from (a placement or a snapshot): it builds the
@@ -188,7 +192,7 @@ pub fn build_world<S: Scalar, const CAP: usize>(
 /// pair list's room: 4 pairs per bead).
 pub(super) trait WorldSource {
     type Error;
-    fn make<S: Scalar + Send + 'static, const CAP: usize, const P: usize>(
+    fn make<S: Scalar + Send + Sync + 'static, const CAP: usize, const P: usize>(
         self,
     ) -> Result<Box<dyn Simulation>, Self::Error>;
 }
@@ -200,18 +204,21 @@ pub(super) fn dispatch<M: WorldSource>(
     cap: usize,
     make: M,
 ) -> Result<Box<dyn Simulation>, M::Error> {
-    fn in_capacity<S: Scalar + Send + 'static, M: WorldSource>(
+    fn in_capacity<S: Scalar + Send + Sync + 'static, M: WorldSource>(
         cap: usize,
         make: M,
     ) -> Result<Box<dyn Simulation>, M::Error> {
-        const C: [usize; 6] = CAPACITIES;
+        const C: [usize; 9] = CAPACITIES;
         match cap {
             c if c == C[0] => make.make::<S, { C[0] }, { 4 * C[0] }>(),
             c if c == C[1] => make.make::<S, { C[1] }, { 4 * C[1] }>(),
             c if c == C[2] => make.make::<S, { C[2] }, { 4 * C[2] }>(),
             c if c == C[3] => make.make::<S, { C[3] }, { 4 * C[3] }>(),
             c if c == C[4] => make.make::<S, { C[4] }, { 4 * C[4] }>(),
-            _ => make.make::<S, { C[5] }, { 4 * C[5] }>(),
+            c if c == C[5] => make.make::<S, { C[5] }, { 4 * C[5] }>(),
+            c if c == C[6] => make.make::<S, { C[6] }, { 4 * C[6] }>(),
+            c if c == C[7] => make.make::<S, { C[7] }, { 4 * C[7] }>(),
+            _ => make.make::<S, { C[8] }, { 4 * C[8] }>(),
         }
     }
     match kind {
@@ -243,12 +250,23 @@ struct Place<'a> {
 
 impl WorldSource for Place<'_> {
     type Error = ScenarioError;
-    fn make<S: Scalar + Send + 'static, const CAP: usize, const P: usize>(
+    // Out of line: inlined into `dispatch`, every capacity's world would
+    // take its room in one stack frame.
+    #[inline(never)]
+    fn make<S: Scalar + Send + Sync + 'static, const CAP: usize, const P: usize>(
         self,
     ) -> Result<Box<dyn Simulation>, ScenarioError> {
         let s = self.scenario;
         match s.run.world {
             WorldKind::Plain => Ok(build_world::<S, CAP>(s, self.seed)?),
+            WorldKind::Threads => {
+                let mut w = super::threads::empty::<S, CAP>();
+                let rng = &mut placement_rng(self.seed);
+                w.world_mut()
+                    .place_into(&s.params(), s.n_beads, &s.intruder_placements(), rng)
+                    .map_err(|e| s.kernel_error(e))?;
+                Ok(w)
+            }
             WorldKind::Pairs => {
                 // Set up in place: nothing the size of the world on the stack.
                 let mut w = Box::new(PairListWorld::<S, CAP, P>::empty());
@@ -263,16 +281,22 @@ impl WorldSource for Place<'_> {
 }
 
 /// A world read back from its kernel state, stepped by the world `kind`
-/// (whichever wrote it: both write the same bytes).
+/// (whichever wrote it: all write the same bytes).
 struct Read<'a>(&'a [u8], WorldKind);
 
 impl WorldSource for Read<'_> {
     type Error = SnapshotError;
-    fn make<S: Scalar + Send + 'static, const CAP: usize, const P: usize>(
+    #[inline(never)]
+    fn make<S: Scalar + Send + Sync + 'static, const CAP: usize, const P: usize>(
         self,
     ) -> Result<Box<dyn Simulation>, SnapshotError> {
         Ok(match self.1 {
-            WorldKind::Plain => Box::new(World::<S, CAP>::read_state(self.0)?),
+            WorldKind::Plain => {
+                let mut w = Box::new(World::<S, CAP>::empty());
+                w.read_state_into(self.0)?;
+                w
+            }
+            WorldKind::Threads => super::threads::read::<S, CAP>(self.0)?,
             WorldKind::Pairs => {
                 let mut w = Box::new(PairListWorld::<S, CAP, P>::empty());
                 w.world_mut().read_state_into(self.0)?;

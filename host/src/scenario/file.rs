@@ -1,6 +1,6 @@
 //! Reading a scenario file, refused before parsing when it is larger than
 //! [`MAX_FILE_BYTES`] (a scenario is a few hundred bytes; the largest world
-//! has 8192 beads), so that no input can make the parser take gigabytes.
+//! has 65 535 beads), so that no input can make the parser take gigabytes.
 
 use std::fs::File;
 use std::io::{self, Read};

@@ -143,7 +143,7 @@ pub const KEYS: &[KeyDoc] = &[
     key(
         "world",
         Text(RunSettings::DEFAULT.world.name()),
-        "kernel world that steps the run: \"pairs\" (with a neighbour list, faster) or \"plain\" (cell list only); same bits and checkpoints either way",
+        "kernel world that steps the run: \"pairs\" (with a neighbour list, faster), \"plain\" (cell list only) or \"threads\" (the pair list on every core, for large N; --threads); same bits and checkpoints whichever",
     ),
     key(
         "units",

@@ -37,7 +37,12 @@ use std::f64::consts::PI;
 use swirl_kernel::{IntruderAt, Params, Resolved, Stiffness, TimeStep};
 
 /// The largest world the host builds: `N` plus intruders may not exceed it.
-pub const MAX_BEADS: usize = 8192;
+/// The kernel's own bound: bead indices are `u16`.
+pub const MAX_BEADS: usize = 65_535;
+
+/// The most `[[intruder]]` tables a scenario may hold, counted before any
+/// is read (the paper's scenes have one or two).
+pub const MAX_INTRUDERS: usize = 8192;
 
 /// Kernel scalar type of a run.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
@@ -62,7 +67,7 @@ impl ScalarKind {
     }
 }
 
-/// Which kernel world steps a run. Both step to the same bits and write
+/// Which kernel world steps a run. All step to the same bits and write
 /// the same checkpoint bytes, so a run's outputs do not depend on it.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -73,6 +78,9 @@ pub enum WorldKind {
     Pairs,
     /// The plain `World` (the cell list alone).
     Plain,
+    /// `SpreadWorld`: the pair list's work cut into jobs for every core
+    /// (`run::threads`; 4 pairs per bead, about 110 B more per bead).
+    Threads,
 }
 
 impl WorldKind {
@@ -81,6 +89,7 @@ impl WorldKind {
         match self {
             WorldKind::Pairs => "pairs",
             WorldKind::Plain => "plain",
+            WorldKind::Threads => "threads",
         }
     }
 }

@@ -4,7 +4,8 @@
 
 use super::keys::{INTRUDER_KEYS, KEYS, KeyDefault, KeyDoc};
 use super::{
-    Frequency, Intruder, MAX_BEADS, RunSettings, ScalarKind, Scenario, ScenarioError, WorldKind,
+    Frequency, Intruder, MAX_BEADS, MAX_INTRUDERS, RunSettings, ScalarKind, Scenario,
+    ScenarioError, WorldKind,
 };
 use crate::text::short;
 use crate::units::UnitSystem;
@@ -200,11 +201,11 @@ fn check_layout(table: &Table) -> Result<(), ScenarioError> {
             "must be an array of tables ([[intruder]])",
         ));
     };
-    if items.len() > MAX_BEADS {
+    if items.len() > MAX_INTRUDERS {
         return Err(ScenarioError::at(
             "intruder",
             format!(
-                "{} [[intruder]] tables exceed the largest world ({MAX_BEADS} beads)",
+                "{} [[intruder]] tables exceed the most a scenario may hold ({MAX_INTRUDERS})",
                 items.len()
             ),
         ));

@@ -257,6 +257,38 @@ impl<S: Scalar, const N: usize> Contacts<'_, S, N> {
         through.map(|slot| self.grid.bead(slot)).or(wall_through)
     }
 
+    /// The force on bead `i` of each listed pair `[i, j]` of `pairs`
+    /// (slots, a stretch of a [`build_pairs`](Self::build_pairs) list whose
+    /// first `background` pairs are background pairs) into `out`: `Some`
+    /// where it touches, as [`for_each_listed`](Self::for_each_listed)
+    /// evaluates it (the same bits), `None` where not. Returns the slot `i`
+    /// of the first pair whose overlap exceeds the smaller radius.
+    pub(super) fn listed_forces(
+        &self,
+        pairs: &[[u16; 2]],
+        background: usize,
+        out: &mut [Option<Vec2<S>>],
+    ) -> Option<usize> {
+        let mut through = None;
+        let law = self.pair_of(BACKGROUND, BACKGROUND);
+        let bb_reach = law.1.sum;
+        for (k, (&[i, j], slot)) in pairs.iter().zip(out).enumerate() {
+            *slot = None;
+            let (i, j) = (i as usize, j as usize);
+            let pair = (k < background).then_some(&law);
+            if pair.is_some() {
+                let (Some(&pi), Some(&pj)) = (self.pos.get(i), self.pos.get(j)) else {
+                    continue;
+                };
+                if !S::may_touch(pi, pj, bb_reach) {
+                    continue;
+                }
+            }
+            self.touch((i, j), pair, &mut through, &mut |_, _, f| *slot = Some(f));
+        }
+        through
+    }
+
     /// Writes into `out`, in the order [`for_each`](Self::for_each) tests
     /// them, every candidate pair of slots closer than its contact distance
     /// plus `skin` (scaled units): first the background pairs, then those

@@ -30,6 +30,7 @@ mod kick;
 mod ledger;
 mod pair_list;
 mod species;
+mod spread;
 mod step;
 #[cfg(test)]
 mod tests;
@@ -37,6 +38,7 @@ mod tests;
 pub use bead::{Bead, BeadState, Kind, Units};
 pub use ledger::{CHANNELS, Channel, EnergyLedger, EnergyTotals};
 pub use pair_list::PairListWorld;
+pub use spread::{ArrayMemory, InOrder, Job, ListMemory, ListParts, Spread, SpreadWorld};
 
 /// A bead that moves more than this many `d` in one step is a runaway (the
 /// time step is too large for the forces).

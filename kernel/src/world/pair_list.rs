@@ -20,12 +20,12 @@ use core::ops::Deref;
 /// medians of 5 interleaved runs): 8.87 at 0.2 d, 7.70 at 0.03, 7.37 at
 /// 0.015, 7.54 at 0.008; a smaller skin lists fewer pairs but rebuilds
 /// more often.
-const LIST_DRIFT: f64 = 0.015;
+pub(super) const LIST_DRIFT: f64 = 0.015;
 
 /// Allowance (scaled units) in the listed distance for the rounding of the
 /// squared distances: far above `f32`'s (about `1e-6 d` at these
 /// distances).
-const SKIN_ROUNDING: f64 = 1e-3;
+pub(super) const SKIN_ROUNDING: f64 = 1e-3;
 
 /// A [`World`] with a pair list of room for `P` pairs of beads.
 ///

@@ -91,11 +91,23 @@ impl<S: Scalar, const N: usize> World<S, N> {
             self.drive.acceleration(),
             limit,
         );
+        self.verdict(through, all_bounded)
+    }
+
+    /// The result of a step whose forces found `through` (a bead that
+    /// crossed into its partner) and whose second kick left every velocity
+    /// component within the runaway bound if `all_bounded`.
+    pub(super) fn verdict(
+        &self,
+        through: Option<usize>,
+        all_bounded: bool,
+    ) -> Result<(), StepError> {
+        let limit = self.runaway;
         let bounded = |v: Vec2<S>| v.x.within(limit) & v.y.within(limit);
         let bad = if all_bounded {
             None
         } else {
-            (0..n).find(|&i| self.velocity(i).is_none_or(|v| !bounded(v)))
+            (0..self.len).find(|&i| self.velocity(i).is_none_or(|v| !bounded(v)))
         };
         match bad {
             None => through.map_or(Ok(()), |bead| Err(StepError::Overlap { bead })),

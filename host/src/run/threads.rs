@@ -1,0 +1,205 @@
+//! `world = "threads"`: one world on every core. The kernel's
+//! [`SpreadWorld`] cuts each step into jobs (a stretch of beads or of the
+//! pair list each, at most 32 per phase, the cut fixed by the bead count);
+//! here rayon runs them on the threads of the pool the world is stepped
+//! in. The state is that of the single-threaded worlds to the bit for any
+//! number of threads, so checkpoints move freely between `world` choices.
+//!
+//! Which pool: `swirl run --threads N` sizes rayon's global pool (default:
+//! every core); inside `sweep` or `reproduce` a world's jobs share the
+//! pool that runs the runs (`--jobs`), so the two never add threads.
+
+use super::world::Simulation;
+use rayon::prelude::*;
+use swirl_kernel::snapshot::SnapshotError;
+use swirl_kernel::{
+    BeadState, Job, ListMemory, ListParts, Observables, Resolved, Scalar, Spread, SpreadWorld,
+    StepError, Vec2, World,
+};
+
+/// Stack of each pool thread: a world of 65 535 beads is set up on the
+/// thread that builds it (about 4 MB in `f64`, twice that in a debug build).
+pub const STACK_BYTES: usize = 64 << 20;
+
+/// The pool could not be started.
+#[derive(Debug, thiserror::Error)]
+pub enum ThreadsError {
+    /// `--threads 0`.
+    #[error("--threads must be at least 1")]
+    Zero,
+    /// The operating system refused the threads, or the pool was set up
+    /// already.
+    #[error("cannot start {threads} threads: {source}")]
+    Start {
+        /// Threads asked for.
+        threads: usize,
+        /// rayon's reason.
+        source: rayon::ThreadPoolBuildError,
+    },
+}
+
+/// Sizes rayon's global pool to `threads` (`None`: every core), with
+/// stacks of [`STACK_BYTES`]. Call before anything runs on it.
+pub fn init_global(threads: Option<usize>) -> Result<(), ThreadsError> {
+    let mut builder = rayon::ThreadPoolBuilder::new().stack_size(STACK_BYTES);
+    if let Some(t) = threads {
+        if t == 0 {
+            return Err(ThreadsError::Zero);
+        }
+        builder = builder.num_threads(t);
+    }
+    builder
+        .build_global()
+        .map_err(|source| ThreadsError::Start {
+            threads: threads.unwrap_or(0),
+            source,
+        })
+}
+
+/// The jobs of a phase on the threads of the current rayon pool.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Pool;
+
+impl Spread for Pool {
+    fn run<J: Job>(&self, jobs: &mut [J]) {
+        jobs.par_iter_mut().for_each(|job| job.run());
+    }
+}
+
+/// A full pair list in vectors: 4 pairs per bead.
+#[derive(Clone, Debug)]
+pub struct VecMemory<S> {
+    pairs: Vec<[u16; 2]>,
+    forces: Vec<Option<Vec2<S>>>,
+    incidence: Vec<u32>,
+    ends: Vec<u32>,
+    rim: Vec<bool>,
+}
+
+impl<S: Scalar> VecMemory<S> {
+    /// Room for `capacity` beads and 4 pairs each.
+    pub fn new(capacity: usize) -> Self {
+        let pairs = 4 * capacity;
+        Self {
+            pairs: vec![[0; 2]; pairs],
+            forces: vec![None; pairs],
+            incidence: vec![0; 2 * pairs],
+            ends: vec![0; capacity],
+            rim: vec![false; capacity],
+        }
+    }
+}
+
+impl<S: Scalar> ListMemory<S> for VecMemory<S> {
+    fn parts(&mut self) -> ListParts<'_, S> {
+        ListParts {
+            pairs: &mut self.pairs,
+            forces: &mut self.forces,
+            incidence: &mut self.incidence,
+            ends: &mut self.ends,
+            rim: &mut self.rim,
+        }
+    }
+}
+
+/// The world of `world = "threads"`.
+pub type Threaded<S, const N: usize> = SpreadWorld<S, N, VecMemory<S>>;
+
+/// An empty threaded world of capacity `N`, boxed (set it up through
+/// `world_mut`).
+#[inline(never)]
+pub fn empty<S: Scalar + Send + Sync, const N: usize>() -> Box<Threaded<S, N>> {
+    Box::new(SpreadWorld::new(World::empty(), VecMemory::new(N)))
+}
+
+/// A threaded world read back from a kernel state.
+pub fn read<S: Scalar + Send + Sync + 'static, const N: usize>(
+    state: &[u8],
+) -> Result<Box<dyn Simulation>, SnapshotError> {
+    let mut w = empty::<S, N>();
+    w.world_mut().read_state_into(state)?;
+    Ok(w)
+}
+
+/// Steps on the current rayon pool (moving onto one of its threads if
+/// called from outside it, so that each phase is handed out cheaply).
+impl<S: Scalar + Send + Sync, const N: usize> Simulation for Threaded<S, N> {
+    fn run_steps(&mut self, steps: u64) -> Result<(), StepError> {
+        rayon::scope(|_| self.run(steps, &Pool))
+    }
+    fn observe(&self) -> Observables {
+        self.world().observe()
+    }
+    fn intruder_distances(&self, obs: &Observables) -> Vec<f64> {
+        Simulation::intruder_distances(self.world(), obs)
+    }
+    fn resolved(&self) -> Resolved {
+        *self.world().resolved()
+    }
+    fn steps(&self) -> u64 {
+        self.world().steps()
+    }
+    fn time(&self) -> f64 {
+        self.world().time()
+    }
+    fn len(&self) -> usize {
+        self.world().len()
+    }
+    fn capacity(&self) -> usize {
+        N
+    }
+    fn scalar_name(&self) -> &'static str {
+        S::NAME
+    }
+    fn state_digest(&self) -> u64 {
+        self.world().state_digest()
+    }
+    fn bead(&self, i: usize) -> Option<BeadState> {
+        self.world().bead(i)
+    }
+    fn write_state(&self) -> Result<Vec<u8>, String> {
+        Simulation::write_state(self.world())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::run::world::{build, restore};
+    use crate::scenario::{ScalarKind, Scenario, WorldKind};
+
+    fn busy(scalar: ScalarKind, world: WorldKind) -> Scenario {
+        let mut s = Scenario::from_toml_str(
+            "N = 150\nd = 0.3\nm = 0.39\nR = 4.5\nA = 1.5\nw = 7.54\nmu_b = 2\n",
+        )
+        .unwrap();
+        (s.run.scalar, s.run.world) = (scalar, world);
+        s
+    }
+
+    /// 700 steps on pools of 1, 2, 3, 4 and 7 threads give the pair-list
+    /// world's state; a checkpoint of either resumes in the other.
+    #[test]
+    fn any_thread_count_steps_and_checkpoints_to_the_pairs_bits() {
+        for scalar in [ScalarKind::F32, ScalarKind::F64, ScalarKind::Fixed] {
+            let pairs = busy(scalar, WorldKind::Pairs);
+            let threads = busy(scalar, WorldKind::Threads);
+            let mut expected = build(&pairs, 3, scalar).unwrap();
+            expected.run_steps(700).unwrap();
+            for t in [1, 2, 3, 4, 7] {
+                let pool = rayon::ThreadPoolBuilder::new()
+                    .num_threads(t)
+                    .build()
+                    .unwrap();
+                let mut w = build(&threads, 3, scalar).unwrap();
+                pool.install(|| w.run_steps(700)).unwrap();
+                assert_eq!(w.state_digest(), expected.state_digest(), "{scalar:?}, {t}");
+                assert_eq!(w.write_state(), expected.write_state());
+            }
+            let mut a = restore(&threads, &expected.write_state().unwrap()).unwrap();
+            let mut b = restore(&pairs, &expected.write_state().unwrap()).unwrap();
+            a.run_steps(300).unwrap();
+            b.run_steps(300).unwrap();
+            assert_eq!(a.state_digest(), b.state_digest(), "{scalar:?}");
+        }
+    }
+}

@@ -1,0 +1,211 @@
+//! The pieces of a spread step: each job reads shared state and writes
+//! only its own stretch of beads or pairs, so the jobs of one phase may
+//! run in any order, on any threads, with the same result.
+
+use super::super::Species;
+use super::super::bottom::BottomFriction;
+use super::super::contacts::Contacts;
+use super::super::kick::{self, InverseMasses};
+use crate::contact::bead_wall;
+use crate::grid::Grid;
+use crate::{Scalar, Vec2};
+
+/// Most jobs of one phase: a phase cuts its beads (or pairs) into at most
+/// this many stretches of equal length, whatever the threads.
+pub(super) const JOBS: usize = 32;
+
+/// A piece of work that [`Spread::run`] may run on any thread.
+pub trait Job: Send {
+    /// Does the work (once).
+    fn run(&mut self);
+}
+
+/// How the jobs of one phase are run: [`InOrder`] on the calling thread,
+/// or a host's thread pool. Every job must have run once when
+/// [`run`](Self::run) returns; the order does not matter.
+pub trait Spread {
+    /// Runs every job of `jobs` once.
+    fn run<J: Job>(&self, jobs: &mut [J]);
+}
+
+/// Every job on the calling thread, in order.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct InOrder;
+
+impl Spread for InOrder {
+    fn run<J: Job>(&self, jobs: &mut [J]) {
+        for job in jobs {
+            job.run();
+        }
+    }
+}
+
+/// The stretch length that cuts `len` items into at most [`JOBS`]
+/// stretches (at least 1).
+pub(super) fn stretch(len: usize) -> usize {
+    len.div_ceil(JOBS).max(1)
+}
+
+/// First half kick and drift of a stretch of beads; its largest velocity
+/// component afterwards (NaN dropped).
+pub(super) struct KickDrift<'a, S> {
+    pub(super) pos: &'a mut [Vec2<S>],
+    pub(super) vel: &'a mut [Vec2<S>],
+    pub(super) force: &'a [Vec2<S>],
+    pub(super) species: &'a [u8],
+    pub(super) inv_mass: &'a InverseMasses<S>,
+    pub(super) g: Vec2<S>,
+    pub(super) fastest: S,
+}
+
+impl<S: Scalar + Send + Sync> Job for KickDrift<'_, S> {
+    fn run(&mut self) {
+        self.fastest = kick::kick_and_drift(
+            self.pos,
+            self.vel,
+            self.force,
+            self.species,
+            self.inv_mass,
+            self.g,
+        );
+    }
+}
+
+/// The force of each pair of a stretch of the list on its first bead.
+pub(super) struct PairForces<'a, 'c, S, const N: usize> {
+    pub(super) contacts: &'c Contacts<'a, S, N>,
+    pub(super) pairs: &'c [[u16; 2]],
+    /// How many of `pairs` are background pairs (they come first).
+    pub(super) background: usize,
+    pub(super) out: &'c mut [Option<Vec2<S>>],
+    /// Slot of the first pair that overlaps by more than the smaller radius.
+    pub(super) through: Option<usize>,
+}
+
+impl<S: Scalar + Send + Sync, const N: usize> Job for PairForces<'_, '_, S, N> {
+    fn run(&mut self) {
+        self.through = self
+            .contacts
+            .listed_forces(self.pairs, self.background, self.out);
+    }
+}
+
+/// What every bead job reads: the pair forces and, per slot, where its
+/// pairs end in `incidence` and whether it is listed at the rim.
+pub(super) struct BeadShared<'a, S, const N: usize> {
+    pub(super) world: BeadLaws<'a, S, N>,
+    pub(super) forces: &'a [Option<Vec2<S>>],
+    /// `2 k` for bead `i` of pair `k`, `2 k + 1` for bead `j`; each slot's
+    /// entries in list order.
+    pub(super) incidence: &'a [u32],
+    pub(super) ends: &'a [u32],
+    pub(super) rim: &'a [bool],
+}
+
+/// The world's constants a bead job needs.
+pub(super) struct BeadLaws<'a, S, const N: usize> {
+    pub(super) pos: &'a [Vec2<S>],
+    pub(super) kinds: &'a [Species<S>],
+    pub(super) bottom: &'a BottomFriction<S>,
+    pub(super) inv_mass: &'a InverseMasses<S>,
+    pub(super) plate_radius: S,
+    pub(super) g: Vec2<S>,
+    pub(super) limit: S,
+    pub(super) grid: &'a Grid<S, N>,
+}
+
+/// The forces on a stretch of beads (their pairs in list order, the wall,
+/// the bottom friction: the order of [`World::step`]) and their second
+/// half kick.
+pub(super) struct BeadForces<'a, 'c, S, const N: usize> {
+    pub(super) shared: &'c BeadShared<'a, S, N>,
+    /// Slot of `vel[0]`.
+    pub(super) first: usize,
+    pub(super) vel: &'c mut [Vec2<S>],
+    pub(super) force: &'c mut [Vec2<S>],
+    pub(super) species: &'c [u8],
+    /// `false`: `force` holds the forces already; only the kick is left.
+    pub(super) gather: bool,
+    /// Lowest index (not slot) of a bead that overlaps the wall by more
+    /// than its radius.
+    pub(super) wall_through: Option<usize>,
+    /// Every velocity component within the runaway bound after the kick.
+    pub(super) bounded: bool,
+}
+
+impl<S: Scalar + Send + Sync, const N: usize> BeadForces<'_, '_, S, N> {
+    /// The pair and wall forces on the bead in slot `first + k`.
+    #[inline]
+    fn contact_force(&mut self, k: usize) -> Vec2<S> {
+        let shared = self.shared;
+        let i = self.first + k;
+        let start = i.checked_sub(1).and_then(|s| shared.ends.get(s));
+        let start = start.copied().unwrap_or(0) as usize;
+        let end = shared.ends.get(i).copied().unwrap_or(0) as usize;
+        let mut f = Vec2::ZERO;
+        for &e in shared.incidence.get(start..end).unwrap_or(&[]) {
+            let Some(Some(fk)) = shared.forces.get((e >> 1) as usize) else {
+                continue;
+            };
+            if e & 1 == 0 {
+                f += *fk;
+            } else {
+                f -= *fk;
+            }
+        }
+        if shared.rim.get(i).copied().unwrap_or(false) {
+            self.add_wall(i, k, &mut f);
+        }
+        f
+    }
+
+    /// The wall force on the bead in slot `i` (`vel[k]`), as the world's
+    /// wall search evaluates it.
+    #[inline]
+    fn add_wall(&mut self, i: usize, k: usize, f: &mut Vec2<S>) {
+        let laws = &self.shared.world;
+        let (Some(&p), Some(&v), Some(kind)) = (
+            laws.pos.get(i),
+            self.vel.get(k),
+            self.species
+                .get(k)
+                .and_then(|&s| laws.kinds.get(s as usize)),
+        ) else {
+            return;
+        };
+        if !S::may_touch_wall(p, kind.radius, laws.plate_radius) {
+            return;
+        }
+        if let Some(w) = bead_wall(p, v, kind.radius, laws.plate_radius, kind.wall) {
+            if w.overlap > kind.radius {
+                let bead = laws.grid.bead(i);
+                self.wall_through = Some(self.wall_through.map_or(bead, |t| t.min(bead)));
+            }
+            *f += w.total();
+        }
+    }
+}
+
+impl<S: Scalar + Send + Sync, const N: usize> Job for BeadForces<'_, '_, S, N> {
+    fn run(&mut self) {
+        if self.gather {
+            for k in 0..self.force.len() {
+                let f = self.contact_force(k);
+                if let Some(slot) = self.force.get_mut(k) {
+                    *slot = f;
+                }
+            }
+            let laws = &self.shared.world;
+            laws.bottom.add_to(self.force, self.vel, self.species);
+        }
+        let laws = &self.shared.world;
+        self.bounded = kick::kick_within(
+            self.vel,
+            self.force,
+            self.species,
+            laws.inv_mass,
+            laws.g,
+            laws.limit,
+        );
+    }
+}

@@ -1,0 +1,298 @@
+//! One world on every core: a world whose step cuts its work into jobs
+//! that a host may run on several threads ([`Spread`]), with the bits of
+//! [`World::step`] for any number of threads.
+//!
+//! How the bits stay the same: the pair list is the one
+//! [`PairListWorld`](super::PairListWorld) filters from the cell list's
+//! sweep, in the sweep's order. One phase evaluates the force of every
+//! listed pair once, each job a stretch of the list, into its own slot.
+//! Then each bead sums its own forces from a full (both-direction) index
+//! of that list, in list order, `+f` as bead `i` and `-f` as bead `j`
+//! exactly as the world's `add_contact` accumulates them, then its wall
+//! force, then its bottom friction, and takes its second half kick. The
+//! first half kick and drift is per bead too. Nothing is summed across
+//! beads except maxima, conjunctions and first/lowest indices, which do
+//! not depend on grouping. So the state, its digest and every checkpoint
+//! equal those of [`World::step`] to the bit, whichever [`Spread`] runs
+//! the jobs and in whatever order.
+//!
+//! Serial parts: the cell-list rebuild (when a bead may have left its
+//! cell's reach), the pair list and its index (rebuilt when a bead may
+//! have moved half the list's skin, about every 70 steps in the dense
+//! scenes), and the step's checks on failure.
+
+use super::World;
+use super::pair_list::{LIST_DRIFT, SKIN_ROUNDING};
+use super::step::{add_contact, clear};
+use crate::{Scalar, StepError};
+use core::ops::Deref;
+use jobs::{BeadForces, BeadLaws, BeadShared, JOBS, KickDrift, PairForces, stretch};
+
+mod jobs;
+mod memory;
+#[cfg(test)]
+mod tests;
+
+pub use jobs::{InOrder, Job, Spread};
+pub use memory::{ArrayMemory, ListMemory, ListParts};
+
+/// A [`World`] stepped in jobs that may run on several threads, with the
+/// memory `M` of its full pair list (see [`ListMemory`]; [`ArrayMemory`]
+/// states its bytes).
+///
+/// It steps exactly as the world inside it, to the bit, for any
+/// [`Spread`]. Read the world through [`Deref`]; change it only through
+/// [`world_mut`](Self::world_mut), which drops the list.
+///
+/// ```
+/// use swirl_kernel::{ArrayMemory, Bead, InOrder, Params, SpreadWorld, World};
+/// let mut w = World::<f64, 8>::new(&Params::default()).unwrap();
+/// w.add_bead(Bead::background(0.0, 0.0)).unwrap();
+/// w.add_bead(Bead::background(0.65, 0.0).moving(-10.0, 0.0)).unwrap();
+/// let mut plain = w.clone();
+/// let mut spread = SpreadWorld::new(w, ArrayMemory::<f64, 8, 32>::new());
+/// for _ in 0..400 {
+///     plain.step().unwrap();
+///     spread.step(&InOrder).unwrap();
+/// }
+/// assert_eq!(spread.state_digest(), plain.state_digest());
+/// ```
+#[derive(Clone, Debug)]
+pub struct SpreadWorld<S, const N: usize, M> {
+    world: World<S, N>,
+    memory: M,
+    /// Listed pairs: `background` background pairs, then `other`.
+    background: usize,
+    other: usize,
+    /// The world's drift bound when the list was built; `None` when the
+    /// list is stale (never built, the world changed, or no room).
+    built_at: Option<S>,
+}
+
+impl<S: Scalar + Send + Sync, const N: usize, M: ListMemory<S>> SpreadWorld<S, N, M> {
+    /// `world` stepped with the list in `memory` (built at the first step).
+    pub fn new(world: World<S, N>, memory: M) -> Self {
+        Self {
+            world,
+            memory,
+            background: 0,
+            other: 0,
+            built_at: None,
+        }
+    }
+
+    /// The world.
+    pub fn world(&self) -> &World<S, N> {
+        &self.world
+    }
+
+    /// The world, to change: drops the pair list (the next step rebuilds
+    /// it).
+    pub fn world_mut(&mut self) -> &mut World<S, N> {
+        self.built_at = None;
+        &mut self.world
+    }
+
+    /// The world without its list.
+    pub fn into_world(self) -> World<S, N> {
+        self.world
+    }
+
+    /// Pairs in the list (0 until the first step, or when it had no room).
+    pub fn pairs(&self) -> usize {
+        if self.built_at.is_some() {
+            self.background + self.other
+        } else {
+            0
+        }
+    }
+
+    /// Advances the world by one step, as [`World::step`] does, with the
+    /// same errors and the same bits, its jobs run by `spread`. When the
+    /// memory has no room for the list, the step takes its forces from
+    /// the cell list alone on this thread (still exact) and tries the list
+    /// again next step.
+    pub fn step(&mut self, spread: &impl Spread) -> Result<(), StepError> {
+        if !self.world.forces_current {
+            self.built_at = None;
+            let _ = self.world.compute_forces();
+        }
+        let n = self.world.len;
+        let fastest = {
+            let World {
+                pos,
+                vel,
+                force,
+                species,
+                inv_mass,
+                drive,
+                ..
+            } = &mut self.world;
+            let size = stretch(n);
+            let g = drive.acceleration();
+            let mut jobs = heapless::Vec::<_, JOBS>::new();
+            let beads = pos.get_mut(..n).unwrap_or(&mut []).chunks_mut(size);
+            let vels = vel.get_mut(..n).unwrap_or(&mut []).chunks_mut(size);
+            let forces = force.get(..n).unwrap_or(&[]).chunks(size);
+            let kinds = species.get(..n).unwrap_or(&[]).chunks(size);
+            for (((pos, vel), force), species) in beads.zip(vels).zip(forces).zip(kinds) {
+                let job = KickDrift {
+                    pos,
+                    vel,
+                    force,
+                    species,
+                    inv_mass,
+                    g,
+                    fastest: S::ZERO,
+                };
+                let _ = jobs.push(job);
+            }
+            spread.run(&mut jobs);
+            jobs.iter().fold(S::ZERO, |m, job| m.max(job.fastest))
+        };
+        #[cfg(feature = "fault-injection")]
+        self.world.fault_drift();
+        let world = &mut self.world;
+        world.drift += fastest + world.drift_rounding;
+        world.drive.advance();
+        world.steps += 1;
+        let (through, bounded) = self.forces_and_kick(spread);
+        self.world.verdict(through, bounded)
+    }
+
+    /// Runs `steps` steps, stopping at the first error.
+    pub fn run(&mut self, steps: u64, spread: &impl Spread) -> Result<(), StepError> {
+        for _ in 0..steps {
+            self.step(spread)?;
+        }
+        Ok(())
+    }
+
+    /// The forces at the drifted state and the second half kick; returns
+    /// the bead that crossed into its partner, if any, and whether every
+    /// velocity component ends within the runaway bound.
+    fn forces_and_kick(&mut self, spread: &impl Spread) -> (Option<usize>, bool) {
+        let Self {
+            world,
+            memory,
+            background,
+            other,
+            built_at,
+        } = self;
+        let mut parts = memory.parts();
+        let n = world.len;
+        let (contacts, force, rebuilt) = world.contacts_rebuilt();
+        let (drift, max_drift) = contacts.drift();
+        let limit = S::from_f64(0.95 * LIST_DRIFT).min(max_drift);
+        let fresh = !rebuilt && built_at.is_some_and(|at| drift <= at + limit);
+        let mut indexed = false;
+        if !fresh {
+            // As `PairListWorld`: beads move at most `limit` along each
+            // axis until the rebuild.
+            let reach = core::f64::consts::SQRT_2 * 2.0 * limit.to_f64() / 0.95;
+            let skin = S::from_f64(reach + SKIN_ROUNDING);
+            *built_at = None;
+            if parts.holds(n)
+                && let Some((b, o)) = contacts.build_pairs(skin, parts.pairs)
+            {
+                (*background, *other) = (b, o);
+                *built_at = Some(drift);
+                indexed = true;
+            }
+        }
+        let listed = *background + *other;
+        // The first through a pair (its slot), and the whole search's
+        // result (a bead) when the cell list found the contacts.
+        let (mut pair_through, mut found) = (None, None);
+        if built_at.is_none() {
+            clear(force);
+            found = contacts.for_each(|i, partner, f| add_contact(force, i, partner, f));
+        } else {
+            let pairs = parts.pairs.get(..listed).unwrap_or(&[]);
+            let out = parts.forces.get_mut(..listed).unwrap_or(&mut []);
+            let size = stretch(listed);
+            let mut jobs = heapless::Vec::<_, JOBS>::new();
+            for (k, (pairs, out)) in pairs.chunks(size).zip(out.chunks_mut(size)).enumerate() {
+                let job = PairForces {
+                    contacts: &contacts,
+                    pairs,
+                    background: background.saturating_sub(k * size),
+                    out,
+                    through: None,
+                };
+                let _ = jobs.push(job);
+            }
+            spread.run(&mut jobs);
+            pair_through = jobs.iter().find_map(|job| job.through);
+        }
+        if built_at.is_none() {
+            world.add_bottom_friction();
+        } else if indexed {
+            parts.index(listed, n, &world.grid);
+        }
+        let gather = built_at.is_some();
+        let World {
+            pos,
+            vel,
+            force,
+            species,
+            kinds,
+            bottom,
+            inv_mass,
+            plate_radius,
+            runaway,
+            drive,
+            grid,
+            forces_current,
+            ..
+        } = world;
+        let shared = BeadShared {
+            world: BeadLaws {
+                pos: pos.get(..n).unwrap_or(&[]),
+                kinds,
+                bottom,
+                inv_mass,
+                plate_radius: *plate_radius,
+                g: drive.acceleration(),
+                limit: *runaway,
+                grid,
+            },
+            forces: parts.forces,
+            incidence: parts.incidence,
+            ends: parts.ends,
+            rim: parts.rim,
+        };
+        let size = stretch(n);
+        let mut jobs = heapless::Vec::<_, JOBS>::new();
+        let vels = vel.get_mut(..n).unwrap_or(&mut []).chunks_mut(size);
+        let forces = force.get_mut(..n).unwrap_or(&mut []).chunks_mut(size);
+        let kinds = species.get(..n).unwrap_or(&[]).chunks(size);
+        for (k, ((vel, force), species)) in vels.zip(forces).zip(kinds).enumerate() {
+            let job = BeadForces {
+                shared: &shared,
+                first: k * size,
+                vel,
+                force,
+                species,
+                gather,
+                wall_through: None,
+                bounded: true,
+            };
+            let _ = jobs.push(job);
+        }
+        spread.run(&mut jobs);
+        let bounded = jobs.iter().all(|job| job.bounded);
+        let wall_through = jobs.iter().filter_map(|job| job.wall_through).min();
+        *forces_current = true;
+        let pair_through = pair_through.map(|slot| grid.bead(slot));
+        (found.or(pair_through).or(wall_through), bounded)
+    }
+}
+
+impl<S, const N: usize, M> Deref for SpreadWorld<S, N, M> {
+    type Target = World<S, N>;
+
+    fn deref(&self) -> &World<S, N> {
+        &self.world
+    }
+}
