@@ -44,20 +44,23 @@ impl<S: Scalar> InverseMasses<S> {
 }
 
 /// First half kick and drift of every bead: `v <- kicked(v, f, 1 / m, g)`,
-/// `p <- p + v`. Returns the largest `|v_x|` or `|v_y|` after the kick,
-/// NaN dropped (both running maxima start at zero and `max` keeps them
-/// against NaN, so splitting them changes nothing).
+/// `p <- p + v`, and `f <- 0`, ready for the next force evaluation to add
+/// into (the clearing pass folded into this one). Returns the largest
+/// `|v_x|` or `|v_y|` after the kick, NaN dropped (the running maxima
+/// start at zero and `max` keeps them against NaN, so splitting them into
+/// lanes changes nothing).
 #[inline]
 pub(super) fn kick_and_drift<S: Scalar>(
     pos: &mut [Vec2<S>],
     vel: &mut [Vec2<S>],
-    force: &[Vec2<S>],
+    force: &mut [Vec2<S>],
     species: &[u8],
     inv_mass: &InverseMasses<S>,
     g: Vec2<S>,
 ) -> S {
     let unit = inv_mass.all_unit(species);
     if let Some(fastest) = S::kick_and_drift_all(pos, vel, force, species, &inv_mass.0, g, unit) {
+        super::step::clear(force);
         return fastest;
     }
     if SPLIT_UNIT && unit {
@@ -68,23 +71,50 @@ pub(super) fn kick_and_drift<S: Scalar>(
 }
 
 /// [`kick_and_drift`] with the inverse mass of each species from `inv`.
+/// Two beads per iteration with a running maximum per component of each
+/// (four lanes): the same operation on four neighbouring scalars, which
+/// the compiler packs into one register where the target has vector
+/// registers. The maxima drop NaN, so taking them in lanes and combining
+/// them at the end gives the bits of one running maximum.
 #[inline(always)]
 fn drift_with<S: Scalar>(
     pos: &mut [Vec2<S>],
     vel: &mut [Vec2<S>],
-    force: &[Vec2<S>],
+    force: &mut [Vec2<S>],
     species: &[u8],
     g: Vec2<S>,
     inv: impl Fn(u8) -> S,
 ) -> S {
-    let (mut fastest_x, mut fastest_y) = (S::ZERO, S::ZERO);
-    for (((p, v), f), &s) in pos.iter_mut().zip(vel).zip(force).zip(species) {
+    let mut lanes = [S::ZERO; 4];
+    let bead = |p: &mut Vec2<S>, v: &mut Vec2<S>, f: &mut Vec2<S>, s: u8| {
         *v = S::kicked(*v, *f, inv(s), g);
         *p += *v;
-        fastest_x = fastest_x.max(v.x.abs());
-        fastest_y = fastest_y.max(v.y.abs());
+        *f = Vec2::ZERO;
+        (v.x.abs(), v.y.abs())
+    };
+    let (pos2, pos1) = pos.as_chunks_mut::<2>();
+    let (vel2, vel1) = vel.as_chunks_mut::<2>();
+    let (force2, force1) = force.as_chunks_mut::<2>();
+    let (species2, species1) = species.as_chunks::<2>();
+    let pairs = pos2.iter_mut().zip(vel2).zip(force2).zip(species2);
+    for (((p, v), f), s) in pairs {
+        let [p0, p1] = p;
+        let [v0, v1] = v;
+        let [f0, f1] = f;
+        let (x0, y0) = bead(p0, v0, f0, s[0]);
+        let (x1, y1) = bead(p1, v1, f1, s[1]);
+        for (lane, c) in lanes.iter_mut().zip([x0, y0, x1, y1]) {
+            *lane = lane.max(c);
+        }
     }
-    fastest_x.max(fastest_y)
+    let rest = pos1.iter_mut().zip(vel1).zip(force1).zip(species1);
+    for (((p, v), f), &s) in rest {
+        let (x, y) = bead(p, v, f, s);
+        lanes[0] = lanes[0].max(x);
+        lanes[1] = lanes[1].max(y);
+    }
+    let [a, b, c, d] = lanes;
+    a.max(b).max(c.max(d))
 }
 
 /// Second half kick of every bead: `v <- kicked(v, f, 1 / m, g)`. Returns
@@ -184,16 +214,18 @@ mod tests {
         for n in [0, 1, 3, 4, 5, 8, 11] {
             let (mut p, mut v, f, s) = state(n, n as u32 + 7);
             let (mut pr, mut vr) = (p, v);
+            let mut f_cleared = f;
             let fastest = kick_and_drift(
                 &mut p[..n],
                 &mut v[..n],
-                &f[..n],
+                &mut f_cleared[..n],
                 &s[..n],
                 &InverseMasses(inv),
                 g,
             );
             let expected = reference(&mut pr[..n], &mut vr[..n], &f[..n], &s[..n], &inv, g);
             assert_eq!(fastest.to_bits(), expected.to_bits(), "n = {n}");
+            assert!(f_cleared.iter().take(n).all(|f| *f == Vec2::ZERO));
             for k in 0..n {
                 assert_eq!(p[k].x.to_bits(), pr[k].x.to_bits(), "n = {n}, bead {k}");
                 assert_eq!(p[k].y.to_bits(), pr[k].y.to_bits(), "n = {n}, bead {k}");
@@ -215,7 +247,7 @@ mod tests {
         let fastest = kick_and_drift(
             &mut p[..9],
             &mut v[..9],
-            &f[..9],
+            &mut f[..9],
             &s[..9],
             &InverseMasses(inv),
             g,

@@ -10,7 +10,7 @@
 
 use super::World;
 use super::contacts::PairSlots;
-use super::step::{add_contact, clear};
+use super::step::add_contact;
 use crate::{Scalar, StepError};
 use core::ops::Deref;
 
@@ -130,8 +130,8 @@ impl<S: Scalar, const N: usize, const P: usize> PairListWorld<S, N, P> {
         } = self;
         let mut full = false;
         let stepped = world.step_with(|w| {
+            // `force` is zero here (`step_with` leaves it so).
             let (contacts, force, rebuilt) = w.contacts_rebuilt();
-            clear(force);
             let (drift, max_drift) = contacts.drift();
             let limit = S::from_f64(0.95 * LIST_DRIFT).min(max_drift);
             let fresh = !rebuilt && built_at.is_some_and(|at| drift <= at + limit);

@@ -10,8 +10,14 @@ impl<S: Scalar, const N: usize> World<S, N> {
     /// skipped when `mu_b = 0`). Returns a bead of a contact that overlaps
     /// by more than the smaller radius, if any.
     pub(super) fn compute_forces(&mut self) -> Option<usize> {
+        clear(self.force.get_mut(..self.len).unwrap_or(&mut []));
+        self.add_forces()
+    }
+
+    /// [`compute_forces`](Self::compute_forces) into a `force` already
+    /// zero (as the first half kick leaves it).
+    fn add_forces(&mut self) -> Option<usize> {
         let (contacts, force) = self.contacts();
-        clear(force);
         let through = contacts.for_each(|i, partner, f| add_contact(force, i, partner, f));
         self.add_bottom_friction();
         self.forces_current = true;
@@ -51,25 +57,28 @@ impl<S: Scalar, const N: usize> World<S, N> {
     /// assert_eq!(w.step(), Err(StepError::Runaway { bead: 0 }));
     /// ```
     pub fn step(&mut self) -> Result<(), StepError> {
-        self.step_with(Self::compute_forces)
+        self.step_with(Self::add_forces)
     }
 
     /// [`step`](Self::step) with the forces evaluated by `forces`, which
-    /// must leave in `force` what [`compute_forces`](Self::compute_forces)
-    /// would, to the bit, and return the same bead.
+    /// must add to a `force` of zeros what
+    /// [`compute_forces`](Self::compute_forces) leaves there, to the bit,
+    /// and return the same bead.
     #[inline]
     pub(super) fn step_with(
         &mut self,
         mut forces: impl FnMut(&mut Self) -> Option<usize>,
     ) -> Result<(), StepError> {
+        let n = self.len;
         if !self.forces_current {
+            clear(self.force.get_mut(..n).unwrap_or(&mut []));
             let _ = forces(self);
         }
-        let n = self.len;
+        // Leaves every force zero for `forces` to add into.
         let fastest = kick::kick_and_drift(
             self.pos.get_mut(..n).unwrap_or(&mut []),
             self.vel.get_mut(..n).unwrap_or(&mut []),
-            self.force.get(..n).unwrap_or(&[]),
+            self.force.get_mut(..n).unwrap_or(&mut []),
             self.species.get(..n).unwrap_or(&[]),
             &self.inv_mass,
             self.drive.acceleration(),

@@ -51,7 +51,8 @@ pub(super) fn stretch(len: usize) -> usize {
 pub(super) struct KickDrift<'a, S> {
     pub(super) pos: &'a mut [Vec2<S>],
     pub(super) vel: &'a mut [Vec2<S>],
-    pub(super) force: &'a [Vec2<S>],
+    /// Left zero by the kick.
+    pub(super) force: &'a mut [Vec2<S>],
     pub(super) species: &'a [u8],
     pub(super) inv_mass: &'a InverseMasses<S>,
     pub(super) g: Vec2<S>,

@@ -133,7 +133,7 @@ impl<S: Scalar + Send + Sync, const N: usize, M: ListMemory<S>> SpreadWorld<S, N
             let mut jobs = heapless::Vec::<_, JOBS>::new();
             let beads = pos.get_mut(..n).unwrap_or(&mut []).chunks_mut(size);
             let vels = vel.get_mut(..n).unwrap_or(&mut []).chunks_mut(size);
-            let forces = force.get(..n).unwrap_or(&[]).chunks(size);
+            let forces = force.get_mut(..n).unwrap_or(&mut []).chunks_mut(size);
             let kinds = species.get(..n).unwrap_or(&[]).chunks(size);
             for (((pos, vel), force), species) in beads.zip(vels).zip(forces).zip(kinds) {
                 let job = KickDrift {
