@@ -71,10 +71,10 @@ pub(super) fn kick_and_drift<S: Scalar>(
 }
 
 /// [`kick_and_drift`] with the inverse mass of each species from `inv`.
-/// Two beads per iteration with a running maximum per component of each
-/// (four lanes): the same operation on four neighbouring scalars, which
-/// the compiler packs into one register where the target has vector
-/// registers. The maxima drop NaN, so taking them in lanes and combining
+/// Where the target has vector registers, two beads per iteration with a
+/// running maximum per component of each (four lanes): the same operation
+/// on four neighbouring scalars, which the compiler packs into one
+/// register. The maxima drop NaN, so taking them in lanes and combining
 /// them at the end gives the bits of one running maximum.
 #[inline(always)]
 fn drift_with<S: Scalar>(
@@ -92,6 +92,17 @@ fn drift_with<S: Scalar>(
         *f = Vec2::ZERO;
         (v.x.abs(), v.y.abs())
     };
+    if !SPLIT_UNIT {
+        // No vector registers: one bead per iteration keeps the loop in
+        // registers (Cortex-M4F).
+        let beads = pos.iter_mut().zip(vel).zip(force).zip(species);
+        for (((p, v), f), &s) in beads {
+            let (x, y) = bead(p, v, f, s);
+            lanes[0] = lanes[0].max(x);
+            lanes[1] = lanes[1].max(y);
+        }
+        return lanes[0].max(lanes[1]);
+    }
     let (pos2, pos1) = pos.as_chunks_mut::<2>();
     let (vel2, vel1) = vel.as_chunks_mut::<2>();
     let (force2, force1) = force.as_chunks_mut::<2>();
