@@ -104,22 +104,29 @@ impl Interval {
     }
 }
 
+/// An interval flag's value that is neither.
+#[derive(Debug, thiserror::Error)]
+enum IntervalError {
+    /// `NNNsteps` with no positive whole number.
+    #[error("`{0}`: give a positive whole number of steps, e.g. 5000steps")]
+    Steps(String),
+    /// No positive number of periods.
+    #[error("`{0}`: give positive drive periods (0.5) or steps (5000steps)")]
+    Periods(String),
+}
+
 /// `0.5` (periods) or `5000steps`: positive.
-fn parse_interval(text: &str) -> Result<Interval, String> {
+fn parse_interval(text: &str) -> Result<Interval, IntervalError> {
     let t = text.trim();
     if let Some(k) = t.strip_suffix("steps") {
         return match k.trim().parse::<u64>() {
             Ok(k) if k > 0 => Ok(Interval::Steps(k)),
-            _ => Err(format!(
-                "`{text}`: give a positive whole number of steps, e.g. 5000steps"
-            )),
+            _ => Err(IntervalError::Steps(text.to_owned())),
         };
     }
     match t.parse::<f64>() {
         Ok(p) if p.is_finite() && p > 0.0 => Ok(Interval::Periods(p)),
-        _ => Err(format!(
-            "`{text}`: give positive drive periods (0.5) or steps (5000steps)"
-        )),
+        _ => Err(IntervalError::Periods(text.to_owned())),
     }
 }
 

@@ -24,19 +24,19 @@ pub struct CliError {
 }
 
 impl CliError {
-    /// Bad input (exit 2).
-    pub fn bad_input(message: impl Into<String>) -> Self {
+    /// Bad input (exit 2): `message` is a text or a typed error.
+    pub fn bad_input(message: impl std::fmt::Display) -> Self {
         Self {
             code: EXIT_BAD_INPUT,
-            message: message.into(),
+            message: message.to_string(),
         }
     }
 
-    /// Runtime failure (exit 1).
-    pub fn failure(message: impl Into<String>) -> Self {
+    /// Runtime failure (exit 1): `message` is a text or a typed error.
+    pub fn failure(message: impl std::fmt::Display) -> Self {
         Self {
             code: EXIT_FAILURE,
-            message: message.into(),
+            message: message.to_string(),
         }
     }
 }

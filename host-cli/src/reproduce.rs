@@ -257,7 +257,7 @@ pub fn finish(
         ]
     });
     let head: Vec<String> = columns.iter().map(|c| c.name.clone()).collect();
-    let jobs_csv = csv_table(std::iter::once(head).chain(rows)).map_err(fail)?;
+    let jobs_csv = csv_table(std::iter::once(head).chain(rows)).map_err(|e| fail(e.to_string()))?;
     staging
         .write(JOBS, jobs_csv.as_bytes())
         .map_err(|e| fail(e.to_string()))?;

@@ -127,7 +127,7 @@ fn definition(args: &SweepArgs) -> Result<(Definition, String), CliError> {
 
 /// A `[sweep]` table: `grid = ["KEY=VALUES", ...]`, `seeds = K`.
 fn sweep_table(t: &toml::Table) -> Result<(Vec<Axis>, Option<usize>), SweepError> {
-    let bad = |why: String| SweepError::Axis(why);
+    let bad = SweepError::Table;
     let mut axes = Vec::new();
     let mut seeds = None;
     for (k, v) in t {
@@ -135,20 +135,20 @@ fn sweep_table(t: &toml::Table) -> Result<(Vec<Axis>, Option<usize>), SweepError
             ("grid", Value::Array(items)) => {
                 for item in items {
                     let Value::String(spec) = item else {
-                        return Err(bad(
-                            "[sweep] grid: each entry is a string \"KEY=VALUES\"".into()
-                        ));
+                        return Err(bad("grid: each entry is a string \"KEY=VALUES\"".into()));
                     };
-                    axes.push(Axis::parse(spec).map_err(|e| bad(format!("[sweep] {e}")))?);
+                    axes.push(Axis::parse(spec).map_err(|e| match e {
+                        SweepError::Axis(e) => SweepError::TableAxis(e),
+                        other => other,
+                    })?);
                 }
             }
             ("seeds", Value::Integer(n)) if *n >= 1 => {
-                seeds =
-                    Some(usize::try_from(*n).map_err(|_| bad("[sweep] seeds: too large".into()))?);
+                seeds = Some(usize::try_from(*n).map_err(|_| bad("seeds: too large".into()))?);
             }
             ("grid" | "seeds", _) => {
                 return Err(bad(format!(
-                    "[sweep] {k}: expected {}",
+                    "{k}: expected {}",
                     if k == "grid" {
                         "an array of \"KEY=VALUES\" strings"
                     } else {
@@ -158,7 +158,7 @@ fn sweep_table(t: &toml::Table) -> Result<(Vec<Axis>, Option<usize>), SweepError
             }
             _ => {
                 return Err(bad(format!(
-                    "[sweep] {}: unknown key (known keys: grid, seeds)",
+                    "{}: unknown key (known keys: grid, seeds)",
                     swirl_host::text::clip(k)
                 )));
             }

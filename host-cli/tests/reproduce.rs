@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::atomic::AtomicBool;
 use swirl_host::run::dump::{parse, write_state};
-use swirl_host::run::{Hooks, Plan, Sample, Schedule, Simulation, build, drive};
+use swirl_host::run::{Hooks, Plan, RunError, Sample, Schedule, Simulation, build, drive};
 use swirl_host::scenario::{ScalarKind, Scenario};
 use swirl_paper::fit::{Roulette, inverse_sqrt, line, trochoid};
 
@@ -117,11 +117,14 @@ fn trochoid_fit_recovers_both_angular_velocities_and_names_the_curve() {
 struct Frames(Vec<u8>);
 
 impl Hooks for Frames {
-    fn sample(&mut self, _: &dyn Simulation, _: Sample) -> Result<(), String> {
+    fn sample(&mut self, _: &dyn Simulation, _: Sample) -> Result<(), RunError> {
         Ok(())
     }
-    fn frame(&mut self, sim: &dyn Simulation) -> Result<(), String> {
-        write_state(&mut self.0, sim).map_err(|e| e.to_string())
+    fn frame(&mut self, sim: &dyn Simulation) -> Result<(), RunError> {
+        write_state(&mut self.0, sim).map_err(|source| RunError::Write {
+            path: "buffer".into(),
+            source,
+        })
     }
 }
 

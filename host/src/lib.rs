@@ -23,9 +23,13 @@
 //! - [`run::plan`]: a run's step count and sampling steps.
 //! - [`run::driver`]: the one run loop; samples, frames, checkpoints,
 //!   progress are its hooks, a stop flag (SIGINT/SIGTERM) ends it.
+//! - [`run::error`]: the run layer's errors ([`run::RunError`],
+//!   [`run::StateError`]); it wraps the errors of `record` and `ledger`
+//!   below, which return it from their hooks (the one cycle in this list).
 //! - [`run::pool`]: many runs on a rayon pool under one progress bar.
 //! - [`run::record`]: a run directory written as the run goes.
 //! - [`run::checkpoint`]: the checkpoint file (encode, decode, atomic save).
+//! - [`run::damage`]: why `--resume` refuses a file of a run directory.
 //! - [`run::dump`]: extended XYZ trajectory frames (OVITO, ParaView).
 //! - [`run::output`]: `timeseries.csv`, `summary.json`, the time means.
 //! - [`run::staging`]: output directories that appear whole or not at all.

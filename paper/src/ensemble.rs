@@ -17,7 +17,7 @@ use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 use swirl_host::run::dump::{dump_steps, write_state};
 use swirl_host::run::ledger::build_ledgered;
-use swirl_host::run::{Hooks, Plan, Sample, Schedule, Simulation, build, drive, pool};
+use swirl_host::run::{Hooks, Plan, RunError, Sample, Schedule, Simulation, build, drive, pool};
 use swirl_host::scenario::{Override, Scenario};
 
 /// The fixed columns of every job's table (then `dist_k` per intruder and
@@ -249,25 +249,24 @@ struct Table<'a> {
     tracked: &'a [usize],
     rows: Vec<Vec<f64>>,
     xyz: Option<(BufWriter<File>, &'a Path)>,
-    /// The dump's write error: the command's failure, not the job's.
-    dump_error: Option<String>,
     tick: &'a (dyn Fn(u64) + Sync),
     done: u64,
 }
 
 impl Hooks for Table<'_> {
-    fn sample(&mut self, sim: &dyn Simulation, sample: Sample) -> Result<(), String> {
+    fn sample(&mut self, sim: &dyn Simulation, sample: Sample) -> Result<(), RunError> {
         self.rows.push(row(sim, &sample, self.tracked));
         Ok(())
     }
-    fn frame(&mut self, sim: &dyn Simulation) -> Result<(), String> {
+    /// A dump that cannot be written is [`RunError::Write`]: the command's
+    /// failure, not the job's.
+    fn frame(&mut self, sim: &dyn Simulation) -> Result<(), RunError> {
         let Some((out, path)) = &mut self.xyz else {
             return Ok(());
         };
-        write_state(out, sim).map_err(|e| {
-            let message = format!("cannot write {}: {e}", path.display());
-            self.dump_error = Some(message.clone());
-            message
+        write_state(out, sim).map_err(|source| RunError::Write {
+            path: path.to_path_buf(),
+            source,
         })
     }
     fn progress(&mut self, done: u64) {
@@ -317,7 +316,6 @@ pub fn run_job(
         tracked: &job.tracked,
         rows: Vec::new(),
         xyz,
-        dump_error: None,
         tick,
         done: 0,
     };
@@ -329,14 +327,14 @@ pub fn run_job(
         &AtomicBool::new(false),
         &mut table,
     );
-    if let Some(e) = table.dump_error {
-        return Err(PaperError::Run(e));
+    if let Err(e @ RunError::Write { .. }) = &outcome {
+        return Err(PaperError::Run(e.to_string()));
     }
     if let Some((out, path)) = &mut table.xyz {
         out.flush()
             .map_err(|e| PaperError::Run(format!("cannot write {}: {e}", path.display())))?;
     }
-    let failed = outcome.err();
+    let failed = outcome.err().map(|e| e.to_string());
     if failed.is_some() {
         tick(plan.total_steps.saturating_sub(table.done));
     }
@@ -373,7 +371,8 @@ pub fn run_all(
         let j = &jobs[i];
         let path =
             dump.map(|(every, dir)| (every, dir.join(format!("{}-{:04}.xyz", j.group(), j.index))));
-        run_job(j, path.as_ref().map(|(e, p)| (*e, p.as_path())), tick).map_err(|e| e.to_string())
+        // Every failure of a job is the command's runtime failure.
+        run_job(j, path.as_ref().map(|(e, p)| (*e, p.as_path())), tick)
+            .map_err(|e| PaperError::Run(e.to_string()))
     })
-    .map_err(PaperError::Run)
 }

@@ -2,6 +2,7 @@
 
 use std::path::PathBuf;
 use swirl_host::chart::ChartError;
+use swirl_host::run::pool::ThreadsError;
 use swirl_host::scenario::ScenarioError;
 
 /// Why a reproduction could not be built, run or written.
@@ -39,4 +40,50 @@ pub enum PaperError {
         /// Why.
         message: String,
     },
+}
+
+impl From<ThreadsError> for PaperError {
+    fn from(e: ThreadsError) -> Self {
+        Self::Run(e.to_string())
+    }
+}
+
+/// Why a reproduction's definition or a job's result read from a shard is
+/// not a valid one.
+#[derive(Debug, thiserror::Error)]
+pub enum InvalidShard {
+    /// More sections than there are.
+    #[error("{0} figures")]
+    Figures(usize),
+    /// More jobs than a shard list holds.
+    #[error("{0} jobs, more than {max}", max = swirl_host::shard::MAX_ITEMS)]
+    Jobs(usize),
+    /// An index past the list.
+    #[error("beyond the {0} jobs")]
+    Beyond(usize),
+    /// Another job (or seed) than the list's at that index.
+    #[error("`{found}` seed {found_seed} where the reproduction has `{want}` seed {want_seed}")]
+    OtherJob {
+        /// The file's job label, clipped.
+        found: String,
+        /// Its seed.
+        found_seed: u64,
+        /// The list's job label.
+        want: String,
+        /// Its seed.
+        want_seed: u64,
+    },
+    /// A row of another length than the columns.
+    #[error("row {row} has {values} values for {columns} columns")]
+    Row {
+        /// The row.
+        row: usize,
+        /// Its values.
+        values: usize,
+        /// The columns.
+        columns: usize,
+    },
+    /// The job has no kernel state digest.
+    #[error("no state digest of 16 hex digits")]
+    NoDigest,
 }

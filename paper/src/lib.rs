@@ -26,7 +26,7 @@ pub mod sections;
 mod speed;
 
 use ensemble::{Job, JobResult};
-pub use error::PaperError;
+pub use error::{InvalidShard, PaperError};
 pub use sections::{
     Group, JobKey, SECTIONS, Section, all_jobs, analyse, figure_names, figures_of, groups,
 };
@@ -100,16 +100,14 @@ impl swirl_host::shard::Sharded for Reproduction {
     const WHOLE: &'static str = "reproduction";
     const ITEM: &'static str = "job";
     const PARTS: &'static str = "figures, sizes or seed";
-    fn total(&self) -> Result<usize, String> {
+    type Invalid = InvalidShard;
+    fn total(&self) -> Result<usize, InvalidShard> {
         if self.figures.len() > 64 {
-            return Err(format!("{} figures", self.figures.len()));
+            return Err(InvalidShard::Figures(self.figures.len()));
         }
         let n = self.jobs().len();
         if n > swirl_host::shard::MAX_ITEMS {
-            return Err(format!(
-                "{n} jobs, more than {}",
-                swirl_host::shard::MAX_ITEMS
-            ));
+            return Err(InvalidShard::Jobs(n));
         }
         Ok(n)
     }
@@ -118,29 +116,28 @@ impl swirl_host::shard::Sharded for Reproduction {
     }
     /// The job must be this reproduction's job at its index (so its seed),
     /// every row as long as the columns, with a state digest.
-    fn check(&self, (i, r): &(usize, JobResult)) -> Result<(), String> {
+    fn check(&self, (i, r): &(usize, JobResult)) -> Result<(), InvalidShard> {
         let jobs = self.jobs();
         let Some(want) = jobs.get(*i) else {
-            return Err(format!("beyond the {} jobs", jobs.len()));
+            return Err(InvalidShard::Beyond(jobs.len()));
         };
         if r.job != *want {
-            return Err(format!(
-                "`{}` seed {} where the reproduction has `{}` seed {}",
-                swirl_host::text::clip(&r.job.label()),
-                r.job.seed,
-                want.label(),
-                want.seed
-            ));
+            return Err(InvalidShard::OtherJob {
+                found: swirl_host::text::clip(&r.job.label()),
+                found_seed: r.job.seed,
+                want: want.label(),
+                want_seed: want.seed,
+            });
         }
         if let Some(row) = r.rows.iter().position(|row| row.len() != r.columns.len()) {
-            return Err(format!(
-                "row {row} has {} values for {} columns",
-                r.rows[row].len(),
-                r.columns.len()
-            ));
+            return Err(InvalidShard::Row {
+                row,
+                values: r.rows[row].len(),
+                columns: r.columns.len(),
+            });
         }
         if !swirl_host::shard::is_state_digest(&r.state_digest) {
-            return Err("no state digest of 16 hex digits".into());
+            return Err(InvalidShard::NoDigest);
         }
         Ok(())
     }

@@ -47,7 +47,7 @@ pub fn write_csv(
     let body = rows
         .iter()
         .map(|r| r.iter().map(|&v| number(v)).collect::<Vec<_>>());
-    let t = csv_table(std::iter::once(head).chain(body)).map_err(fail)?;
+    let t = csv_table(std::iter::once(head).chain(body)).map_err(|e| fail(e.to_string()))?;
     let units = sidecar(name, UnitSystem::Cgs, columns, |_| None);
     std::fs::write(&path, t).map_err(|e| fail(e.to_string()))?;
     let side = dir.join(sidecar_name(name));

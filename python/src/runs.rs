@@ -8,7 +8,7 @@ use crate::scenario::{NativeScenario, assignment};
 use pyo3::prelude::*;
 use std::sync::atomic::AtomicBool;
 use swirl_host::run::output::write_timeseries;
-use swirl_host::run::{Hooks, Plan, Sample, Schedule, Simulation, build, drive, dump};
+use swirl_host::run::{Hooks, Plan, RunError, Sample, Schedule, Simulation, build, drive, dump};
 use swirl_host::sweep::grid::{Axis, Grid};
 use swirl_host::sweep::runs::{Definition, observables, run_all};
 use swirl_host::sweep::tables::runs_csv;
@@ -17,7 +17,7 @@ use swirl_host::sweep::tables::runs_csv;
 struct Collect(Vec<Sample>);
 
 impl Hooks for Collect {
-    fn sample(&mut self, _sim: &dyn Simulation, sample: Sample) -> Result<(), String> {
+    fn sample(&mut self, _sim: &dyn Simulation, sample: Sample) -> Result<(), RunError> {
         self.0.push(sample);
         Ok(())
     }
@@ -40,7 +40,8 @@ pub fn run_timeseries(py: Python<'_>, scenario: &NativeScenario) -> PyResult<(St
             Schedule::default(),
             &AtomicBool::new(false),
             &mut hooks,
-        )?;
+        )
+        .map_err(|e| e.to_string())?;
         let mut out = Vec::new();
         write_timeseries(&mut out, &hooks.0, intruders).map_err(|e| e.to_string())?;
         let text = String::from_utf8(out).map_err(|e| e.to_string())?;

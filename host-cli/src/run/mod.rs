@@ -32,7 +32,7 @@ use swirl_host::run::output::{self, read_timeseries};
 use swirl_host::run::record::Recorder;
 use swirl_host::run::resume::{self, DamageError};
 use swirl_host::run::staging::check_target;
-use swirl_host::run::{Ended, Plan, Schedule, Simulation, atomic, build, drive, world};
+use swirl_host::run::{Ended, Plan, RunError, Schedule, Simulation, atomic, build, drive, world};
 use swirl_host::scenario::Scenario;
 use swirl_host::text::{count, short};
 use swirl_kernel::TimeStep;
@@ -315,6 +315,7 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
         Ok(())
     };
     let ended = started
+        .map_err(RunError::from)
         .and_then(|()| {
             if !job.ledger {
                 return drive(sim.as_mut(), &plan, schedule, signals.flag(), &mut recorder);
@@ -323,22 +324,25 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
             let ended = drive(sim.as_mut(), &plan, schedule, signals.flag(), &mut hooks)?;
             hooks.flush().map(|()| ended)
         })
-        .and_then(|ended| recorder.finish(sim.as_ref(), ended).map(|()| ended));
+        .and_then(|ended| {
+            recorder.finish(sim.as_ref(), ended)?;
+            Ok(ended)
+        });
     let record = Record {
         wall_s: recorder.wall_time_s(),
         ..record
     };
-    let io_failed = recorder.failure.is_some();
     drop(recorder);
     progress.finish();
-    let ended = ended.map_err(|message| {
-        if io_failed {
-            return io_failure(&job.dir, message, checkpointed());
+    let ended = ended.map_err(|e| {
+        // The run directory could not be written: what is kept, and how to go on.
+        if let RunError::Record(e) = &e {
+            return io_failure(&job.dir, e.to_string(), checkpointed());
         }
         if let Some(dir) = &claim.created {
             let _ = fs::remove_dir_all(dir);
         }
-        CliError::failure(message)
+        CliError::failure(e)
     })?;
     match ended {
         Ended::Interrupted { .. } => Err(interrupted(&job, sim.as_ref(), &signals)),

@@ -36,7 +36,7 @@
 //! previous checkpoint or the new one, never half of one.
 
 use super::atomic;
-use crate::scenario::Scenario;
+use crate::scenario::{Scenario, ScenarioError};
 use std::fs;
 use std::io;
 use std::path::{Path, PathBuf};
@@ -97,6 +97,11 @@ pub enum LoadError {
         error: DecodeError,
     },
 }
+
+/// A checkpoint whose scenario is not valid (any more).
+#[derive(Debug, thiserror::Error)]
+#[error("the checkpoint's scenario is invalid: {0}")]
+pub struct InvalidScenario(pub ScenarioError);
 
 /// FNV-1a 64 of a byte stream, fed a piece at a time (the same value as
 /// [`fnv1a`] of the whole).
@@ -359,9 +364,8 @@ impl Checkpoint {
     }
 
     /// The scenario, parsed and validated again.
-    pub fn scenario(&self) -> Result<Scenario, String> {
-        Scenario::from_toml_str(&self.scenario)
-            .map_err(|e| format!("the checkpoint's scenario is invalid: {e}"))
+    pub fn scenario(&self) -> Result<Scenario, InvalidScenario> {
+        Scenario::from_toml_str(&self.scenario).map_err(InvalidScenario)
     }
 }
 

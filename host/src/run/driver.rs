@@ -3,6 +3,7 @@
 //! checkpoint steps and progress. Every run goes through [`drive`]: fresh
 //! or resumed, with or without checkpoints.
 
+use super::error::RunError;
 use super::plan::Plan;
 use super::world::Simulation;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -54,16 +55,16 @@ impl std::error::Error for RunFailure {}
 /// returned by [`drive`] as they are.
 pub trait Hooks {
     /// A sample of `sim`, in step order.
-    fn sample(&mut self, sim: &dyn Simulation, sample: Sample) -> Result<(), String>;
+    fn sample(&mut self, sim: &dyn Simulation, sample: Sample) -> Result<(), RunError>;
     /// A trajectory frame is due (every [`Schedule::dump_every`] steps,
     /// from step 0), before that step's sample.
-    fn frame(&mut self, _sim: &dyn Simulation) -> Result<(), String> {
+    fn frame(&mut self, _sim: &dyn Simulation) -> Result<(), RunError> {
         Ok(())
     }
     /// At every multiple of the checkpoint interval before the last step,
     /// after that step's sample; `next_sample` is the index of the next
     /// sample ([`Plan::sample_step`]).
-    fn checkpoint(&mut self, _sim: &dyn Simulation, _next_sample: u64) -> Result<(), String> {
+    fn checkpoint(&mut self, _sim: &dyn Simulation, _next_sample: u64) -> Result<(), RunError> {
         Ok(())
     }
     /// `done` steps taken, at least every 8192 steps.
@@ -109,7 +110,7 @@ pub fn drive(
     schedule: Schedule,
     stop: &AtomicBool,
     hooks: &mut impl Hooks,
-) -> Result<Ended, String> {
+) -> Result<Ended, RunError> {
     let Schedule {
         next_sample: mut index,
         checkpoint_every,
@@ -127,9 +128,11 @@ pub fn drive(
     let mut done = sim.steps();
     let mut next = plan.sample_step(index);
     if next < done.min(plan.total_steps) {
-        return Err(format!(
-            "sample {index} is due at step {next}, before the state's step {done}"
-        ));
+        return Err(RunError::Schedule {
+            index,
+            due: next,
+            done,
+        });
     }
     while done < plan.total_steps {
         if stop.load(Ordering::Relaxed) {
@@ -140,12 +143,9 @@ pub fn drive(
             .min(every(checkpoint_every, done))
             .min(every(dump_every, done))
             .min(plan.total_steps);
-        sim.run_steps(stop - done).map_err(|error| {
-            RunFailure {
-                time: sim.time(),
-                error,
-            }
-            .to_string()
+        sim.run_steps(stop - done).map_err(|error| RunFailure {
+            time: sim.time(),
+            error,
         })?;
         done = stop;
         if dump_every.is_some_and(|k| done.is_multiple_of(k)) {
@@ -181,7 +181,7 @@ mod tests {
     struct Collect(Vec<Sample>);
 
     impl Hooks for Collect {
-        fn sample(&mut self, _sim: &dyn Simulation, sample: Sample) -> Result<(), String> {
+        fn sample(&mut self, _sim: &dyn Simulation, sample: Sample) -> Result<(), RunError> {
             self.0.push(sample);
             Ok(())
         }

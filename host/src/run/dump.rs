@@ -54,9 +54,61 @@ pub struct Frame {
     pub beads: Vec<(char, f64, f64, f64, f64, f64)>,
 }
 
-/// Parses an extended XYZ file written by [`write_frame`]; the message
+/// Why a trajectory file could not be parsed; `line` counts from 1.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum ParseError {
+    /// A frame's first line is not a bead count.
+    #[error("line {line}: expected a bead count")]
+    Count {
+        /// The line.
+        line: usize,
+    },
+    /// The file ends after a bead count.
+    #[error("line {line}: missing comment line")]
+    NoComment {
+        /// The line.
+        line: usize,
+    },
+    /// The comment line has other columns.
+    #[error("line {line}: unexpected Properties")]
+    Properties {
+        /// The line.
+        line: usize,
+    },
+    /// The comment line has no time.
+    #[error("line {line}: no Time=")]
+    NoTime {
+        /// The line.
+        line: usize,
+    },
+    /// Fewer bead lines than the count.
+    #[error("file ends inside a frame")]
+    Truncated,
+    /// A bead line is blank.
+    #[error("line {line}: empty")]
+    Empty {
+        /// The line.
+        line: usize,
+    },
+    /// A bead line has another number of columns.
+    #[error("line {line}: expected 8 columns")]
+    Columns {
+        /// The line.
+        line: usize,
+    },
+    /// A column is not a number.
+    #[error("line {line}: column {column} is not a number")]
+    Number {
+        /// The line.
+        line: usize,
+        /// The column, from 1.
+        column: usize,
+    },
+}
+
+/// Parses an extended XYZ file written by [`write_frame`]; the error
 /// names the line at fault.
-pub fn parse(text: &str) -> Result<Vec<Frame>, String> {
+pub fn parse(text: &str) -> Result<Vec<Frame>, ParseError> {
     let mut lines = text.lines().enumerate();
     let mut frames = Vec::new();
     while let Some((i, count)) = lines.next() {
@@ -66,35 +118,34 @@ pub fn parse(text: &str) -> Result<Vec<Frame>, String> {
         let n: usize = count
             .trim()
             .parse()
-            .map_err(|_| format!("line {}: expected a bead count", i + 1))?;
-        let (j, comment) = lines
-            .next()
-            .ok_or_else(|| format!("line {}: missing comment line", i + 2))?;
+            .map_err(|_| ParseError::Count { line: i + 1 })?;
+        let (j, comment) = lines.next().ok_or(ParseError::NoComment { line: i + 2 })?;
         if !comment.contains(&format!("Properties={PROPERTIES}")) {
-            return Err(format!("line {}: unexpected Properties", j + 1));
+            return Err(ParseError::Properties { line: j + 1 });
         }
         let time = comment
             .split_whitespace()
             .find_map(|w| w.strip_prefix("Time="))
             .and_then(|t| t.parse().ok())
-            .ok_or_else(|| format!("line {}: no Time=", j + 1))?;
+            .ok_or(ParseError::NoTime { line: j + 1 })?;
         let mut beads = Vec::with_capacity(n);
         for _ in 0..n {
-            let (k, line) = lines
-                .next()
-                .ok_or_else(|| "file ends inside a frame".to_owned())?;
+            let (k, line) = lines.next().ok_or(ParseError::Truncated)?;
             let f: Vec<&str> = line.split_whitespace().collect();
-            let num = |c: usize| -> Result<f64, String> {
+            let num = |c: usize| -> Result<f64, ParseError> {
                 f.get(c)
                     .and_then(|s| s.parse().ok())
-                    .ok_or_else(|| format!("line {}: column {} is not a number", k + 1, c + 1))
+                    .ok_or(ParseError::Number {
+                        line: k + 1,
+                        column: c + 1,
+                    })
             };
             let species = f
                 .first()
                 .and_then(|s| s.chars().next())
-                .ok_or_else(|| format!("line {}: empty", k + 1))?;
+                .ok_or(ParseError::Empty { line: k + 1 })?;
             if f.len() != 8 {
-                return Err(format!("line {}: expected 8 columns", k + 1));
+                return Err(ParseError::Columns { line: k + 1 });
             }
             beads.push((species, num(1)?, num(2)?, num(4)?, num(5)?, num(6)?));
         }

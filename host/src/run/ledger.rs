@@ -7,13 +7,14 @@
 //! the checkpoint): `--ledger` is for fresh runs.
 
 use super::driver::{Hooks, Sample};
-use super::output::{csv_table, number};
+use super::error::{RunError, StateError};
+use super::output::{TableError, csv_table, number};
 use super::world::{Simulation, WorldSource, capacity_of, dispatch};
 use crate::scenario::{ScalarKind, Scenario, ScenarioError};
 use crate::units::{Column, Dim, UnitSystem, sidecar};
 use std::fs::File;
 use std::io::{BufWriter, Write};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use swirl_kernel::{
     BeadState, EnergyLedger, EnergyTotals, Observables, Resolved, Scalar, StepError, World,
 };
@@ -144,7 +145,7 @@ impl<S: Scalar + Send, const N: usize> Simulation for Ledgered<S, N> {
     fn bead(&self, i: usize) -> Option<BeadState> {
         self.world.bead(i)
     }
-    fn write_state(&self) -> Result<Vec<u8>, String> {
+    fn write_state(&self) -> Result<Vec<u8>, StateError> {
         Simulation::write_state(&*self.world)
     }
 }
@@ -208,15 +209,47 @@ pub struct WithLedger<'a, H> {
     out: BufWriter<File>,
 }
 
+/// `ledger.csv` could not be started.
+#[derive(Debug, thiserror::Error)]
+pub enum LedgerError {
+    /// The file could not be created or written.
+    #[error("cannot write {}: {source}", path.display())]
+    Write {
+        /// The file.
+        path: PathBuf,
+        /// The system's error.
+        source: std::io::Error,
+    },
+    /// The header could not be formatted.
+    #[error(transparent)]
+    Table(#[from] TableError),
+}
+
+/// A write of `ledger.csv` during the run failed (named as the file, as
+/// the run directory holds it).
+fn write_failed(source: std::io::Error) -> RunError {
+    RunError::Write {
+        path: PathBuf::from(LEDGER),
+        source,
+    }
+}
+
 impl<'a, H: Hooks> WithLedger<'a, H> {
     /// `inner`, with `dir/ledger.units.json` written (the units of a
     /// scenario in `system`) and `dir/ledger.csv` started (its header line).
-    pub fn open(inner: &'a mut H, dir: &Path, system: UnitSystem) -> Result<Self, String> {
+    pub fn open(inner: &'a mut H, dir: &Path, system: UnitSystem) -> Result<Self, LedgerError> {
         let units = dir.join(LEDGER_UNITS);
-        super::atomic::write(&units, units_sidecar(system).as_bytes())
-            .map_err(|e| format!("cannot write {}: {e}", units.display()))?;
+        super::atomic::write(&units, units_sidecar(system).as_bytes()).map_err(|source| {
+            LedgerError::Write {
+                path: units.clone(),
+                source,
+            }
+        })?;
         let path = dir.join(LEDGER);
-        let failed = |e: std::io::Error| format!("cannot write {}: {e}", path.display());
+        let failed = |source| LedgerError::Write {
+            path: path.clone(),
+            source,
+        };
         let mut out = BufWriter::new(File::create(&path).map_err(failed)?);
         let header = csv_table([COLUMNS.map(|(name, _, _)| name)])?;
         out.write_all(header.as_bytes()).map_err(failed)?;
@@ -224,30 +257,25 @@ impl<'a, H: Hooks> WithLedger<'a, H> {
     }
 
     /// Flushes `ledger.csv`.
-    pub fn flush(&mut self) -> Result<(), String> {
-        self.out
-            .flush()
-            .map_err(|e| format!("cannot write {LEDGER}: {e}"))
+    pub fn flush(&mut self) -> Result<(), RunError> {
+        self.out.flush().map_err(write_failed)
     }
 }
 
 impl<H: Hooks> Hooks for WithLedger<'_, H> {
-    fn sample(&mut self, sim: &dyn Simulation, sample: Sample) -> Result<(), String> {
+    fn sample(&mut self, sim: &dyn Simulation, sample: Sample) -> Result<(), RunError> {
         if let Some(t) = sim.energy() {
-            let line = csv_table([row(sample.obs.time, &t)])?;
-            self.out
-                .write_all(line.as_bytes())
-                .map_err(|e| format!("cannot write {LEDGER}: {e}"))?;
+            let line = csv_table([row(sample.obs.time, &t)])
+                .map_err(|e| write_failed(std::io::Error::other(e)))?;
+            self.out.write_all(line.as_bytes()).map_err(write_failed)?;
         }
         self.inner.sample(sim, sample)
     }
-    fn frame(&mut self, sim: &dyn Simulation) -> Result<(), String> {
+    fn frame(&mut self, sim: &dyn Simulation) -> Result<(), RunError> {
         self.inner.frame(sim)
     }
-    fn checkpoint(&mut self, sim: &dyn Simulation, next_sample: u64) -> Result<(), String> {
-        self.out
-            .flush()
-            .map_err(|e| format!("cannot write {LEDGER}: {e}"))?;
+    fn checkpoint(&mut self, sim: &dyn Simulation, next_sample: u64) -> Result<(), RunError> {
+        self.out.flush().map_err(write_failed)?;
         self.inner.checkpoint(sim, next_sample)
     }
     fn progress(&mut self, done: u64) {

@@ -13,8 +13,10 @@
 
 pub mod atomic;
 pub mod checkpoint;
+pub mod damage;
 pub mod driver;
 pub mod dump;
+pub mod error;
 pub mod ledger;
 pub mod lock;
 pub mod output;
@@ -27,5 +29,6 @@ pub mod threads;
 pub mod world;
 
 pub use driver::{Ended, Hooks, RunFailure, Sample, Schedule, drive};
+pub use error::{RunError, StateError};
 pub use plan::Plan;
 pub use world::{Simulation, build};

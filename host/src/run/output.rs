@@ -6,7 +6,7 @@ use super::driver::Sample;
 use crate::stats::mean::{CircularSum, Weights};
 use serde::Serialize;
 use std::io::{self, Write};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use swirl_kernel::Observables;
 
 /// The time-series file name.
@@ -103,7 +103,7 @@ pub(crate) fn record<I: AsRef<[u8]>>(fields: impl IntoIterator<Item = I>) -> io:
 /// let t = swirl_host::run::output::csv_table([vec!["a", "b"], vec!["1", "x,y"]]).unwrap();
 /// assert_eq!(t, "a,b\n1,\"x,y\"\n");
 /// ```
-pub fn csv_table<R, I>(rows: R) -> Result<String, String>
+pub fn csv_table<R, I>(rows: R) -> Result<String, TableError>
 where
     R: IntoIterator<Item = I>,
     I: IntoIterator,
@@ -113,10 +113,45 @@ where
         .has_headers(false)
         .from_writer(Vec::new());
     for r in rows {
-        w.write_record(r).map_err(|e| e.to_string())?;
+        w.write_record(r)?;
     }
-    let bytes = w.into_inner().map_err(|e| e.into_error().to_string())?;
-    String::from_utf8(bytes).map_err(|e| e.to_string())
+    let bytes = w.into_inner().map_err(|e| e.into_error())?;
+    Ok(String::from_utf8(bytes)?)
+}
+
+/// A CSV table that could not be formatted ([`csv_table`]).
+#[derive(Debug, thiserror::Error)]
+pub enum TableError {
+    /// A record was refused.
+    #[error(transparent)]
+    Csv(#[from] csv::Error),
+    /// The buffer could not be flushed.
+    #[error(transparent)]
+    Io(#[from] io::Error),
+    /// A field was not UTF-8.
+    #[error(transparent)]
+    Utf8(#[from] std::string::FromUtf8Error),
+}
+
+/// A `timeseries.csv` that could not be read back ([`read_timeseries`]).
+#[derive(Debug, thiserror::Error)]
+pub enum ReadError {
+    /// The file could not be opened.
+    #[error("cannot read {}: {source}", path.display())]
+    Open {
+        /// The file.
+        path: PathBuf,
+        /// The reader's error.
+        source: csv::Error,
+    },
+    /// A row is not a row of numbers.
+    #[error("{}: {source}", path.display())]
+    Row {
+        /// The file.
+        path: PathBuf,
+        /// The reader's error.
+        source: csv::Error,
+    },
 }
 
 /// `timeseries.csv` written as the run goes, a record at a time straight
@@ -261,12 +296,18 @@ impl MeanSums {
 /// The sums of a `timeseries.csv` read back row by row (memory does not
 /// grow with its length; the rows' shortest round-trip numbers parse to
 /// the very bits that were written).
-pub fn read_timeseries(path: &Path, from: f64) -> Result<MeanSums, String> {
-    let shown = path.display();
-    let mut csv = csv::Reader::from_path(path).map_err(|e| format!("cannot read {shown}: {e}"))?;
+pub fn read_timeseries(path: &Path, from: f64) -> Result<MeanSums, ReadError> {
+    let path_buf = || path.to_path_buf();
+    let mut csv = csv::Reader::from_path(path).map_err(|source| ReadError::Open {
+        path: path_buf(),
+        source,
+    })?;
     let mut sums = MeanSums::new(from);
     for row in csv.deserialize::<Vec<f64>>() {
-        sums.add_row(&row.map_err(|e| format!("{shown}: {e}"))?);
+        sums.add_row(&row.map_err(|source| ReadError::Row {
+            path: path_buf(),
+            source,
+        })?);
     }
     Ok(sums)
 }

@@ -14,16 +14,26 @@ pub struct Size {
     pub cost: u64,
 }
 
+/// The thread pool could not be started.
+#[derive(Debug, thiserror::Error)]
+#[error("cannot start {threads} threads: {source}")]
+pub struct ThreadsError {
+    /// Threads asked for.
+    pub threads: usize,
+    /// rayon's error.
+    pub source: rayon::ThreadPoolBuildError,
+}
+
 /// Runs `work(i, tick)` for every `i < sizes.len()` on `threads` threads
 /// (0: all cores), the costliest first so that the last to finish are
 /// short; `tick(n)` advances the bar by `n` steps (hidden unless
 /// `progress`). Results in index order; the first error, if any.
-pub fn run_all<R: Send>(
+pub fn run_all<R: Send, E: Send + From<ThreadsError>>(
     sizes: &[Size],
     threads: usize,
     progress: bool,
-    work: impl Fn(usize, &(dyn Fn(u64) + Sync)) -> Result<R, String> + Sync,
-) -> Result<Vec<R>, String> {
+    work: impl Fn(usize, &(dyn Fn(u64) + Sync)) -> Result<R, E> + Sync,
+) -> Result<Vec<R>, E> {
     let total = sizes.iter().map(|s| s.steps).sum();
     let bar = if progress {
         ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::stderr())
@@ -39,7 +49,7 @@ pub fn run_all<R: Send>(
     let mut order: Vec<usize> = (0..sizes.len()).collect();
     order.sort_by_key(|&i| std::cmp::Reverse(sizes[i].cost));
     let tick = |n: u64| bar.inc(n);
-    let run = || -> Vec<(usize, Result<R, String>)> {
+    let run = || -> Vec<(usize, Result<R, E>)> {
         order.par_iter().map(|&i| (i, work(i, &tick))).collect()
     };
     let mut done = if threads > 0 {
@@ -47,7 +57,7 @@ pub fn run_all<R: Send>(
             .num_threads(threads)
             .stack_size(super::threads::STACK_BYTES)
             .build()
-            .map_err(|e| format!("cannot start {threads} threads: {e}"))?
+            .map_err(|source| ThreadsError { threads, source })?
             .install(run)
     } else {
         run()

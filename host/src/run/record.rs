@@ -8,6 +8,7 @@
 use super::checkpoint::{self, Checkpoint, Digest};
 use super::driver::{Ended, Hooks, Sample};
 use super::dump::{TRAJECTORY, write_state};
+use super::error::{RunError, StateError};
 use super::output::{TIMESERIES, Timeseries};
 use super::resume::{Prefix, Verified};
 use super::world::Simulation;
@@ -29,7 +30,7 @@ pub enum RecordError {
     },
     /// The kernel state could not be encoded.
     #[error("cannot save the kernel state: {0}")]
-    State(String),
+    State(#[from] StateError),
 }
 
 /// A buffered file that counts and digests the bytes it is given.
@@ -80,8 +81,6 @@ pub struct Recorder<F: FnMut(u64)> {
     template: Checkpoint,
     started: Instant,
     progress: F,
-    /// The first write that failed, typed (the hooks hand on its message).
-    pub failure: Option<RecordError>,
 }
 
 impl<F: FnMut(u64)> Recorder<F> {
@@ -121,20 +120,12 @@ impl<F: FnMut(u64)> Recorder<F> {
             template,
             started: Instant::now(),
             progress,
-            failure: None,
         })
     }
 
     /// Wall-clock seconds of stepping over the whole run so far.
     pub fn wall_time_s(&self) -> f64 {
         self.template.wall_time_s + self.started.elapsed().as_secs_f64()
-    }
-
-    /// Keeps `e` as the failure and returns its message.
-    fn failed(&mut self, e: RecordError) -> String {
-        let message = e.to_string();
-        self.failure.get_or_insert(e);
-        message
     }
 
     /// Flushes the files and saves the checkpoint of `sim` with
@@ -145,37 +136,35 @@ impl<F: FnMut(u64)> Recorder<F> {
         sim: &dyn Simulation,
         next_sample: u64,
         timeseries: Prefix,
-    ) -> Result<(), String> {
-        let saved = (|| {
-            let fail = |file: &str| {
-                let path = self.dir.join(file);
-                move |source| RecordError::Write { path, source }
-            };
-            self.csv.flush().map_err(fail(TIMESERIES))?;
-            if let Some(x) = &mut self.xyz {
-                x.flush().map_err(fail(TRAJECTORY))?;
-            }
-            let state = sim.write_state().map_err(RecordError::State)?;
-            let xyz = self.xyz.as_ref().map(prefix);
-            Checkpoint {
-                next_sample,
-                timeseries_len: timeseries.len,
-                timeseries_digest: Some(timeseries.digest),
-                trajectory_len: xyz.map_or(0, |p| p.len),
-                trajectory_digest: Some(xyz.map_or(Digest::default().0, |p| p.digest)),
-                wall_time_s: self.wall_time_s(),
-                state,
-                ..self.template.clone()
-            }
-            .save(&self.dir.join(checkpoint::FILE))
-            .map_err(fail(checkpoint::FILE))
-        })();
-        saved.map_err(|e| self.failed(e))
+    ) -> Result<(), RecordError> {
+        let dir = self.dir.clone();
+        let fail = |file: &str| {
+            let path = dir.join(file);
+            move |source| RecordError::Write { path, source }
+        };
+        self.csv.flush().map_err(fail(TIMESERIES))?;
+        if let Some(x) = &mut self.xyz {
+            x.flush().map_err(fail(TRAJECTORY))?;
+        }
+        let state = sim.write_state()?;
+        let xyz = self.xyz.as_ref().map(prefix);
+        Checkpoint {
+            next_sample,
+            timeseries_len: timeseries.len,
+            timeseries_digest: Some(timeseries.digest),
+            trajectory_len: xyz.map_or(0, |p| p.len),
+            trajectory_digest: Some(xyz.map_or(Digest::default().0, |p| p.digest)),
+            wall_time_s: self.wall_time_s(),
+            state,
+            ..self.template.clone()
+        }
+        .save(&self.dir.join(checkpoint::FILE))
+        .map_err(fail(checkpoint::FILE))
     }
 
     /// The checkpoint of a fresh run before its first step (its next
     /// sample the template's first: 0, or a bare checkpoint's).
-    pub fn start(&mut self, sim: &dyn Simulation) -> Result<(), String> {
+    pub fn start(&mut self, sim: &dyn Simulation) -> Result<(), RecordError> {
         let at = prefix(self.csv.get_ref());
         self.save(sim, self.template.first_sample, at)
     }
@@ -183,7 +172,7 @@ impl<F: FnMut(u64)> Recorder<F> {
     /// The checkpoint of a run that `ended` in `sim`: at its end, it holds
     /// the state before the last sample's row, so that `--resume` with more
     /// `--periods` goes on exactly like one longer run.
-    pub fn finish(&mut self, sim: &dyn Simulation, ended: Ended) -> Result<(), String> {
+    pub fn finish(&mut self, sim: &dyn Simulation, ended: Ended) -> Result<(), RecordError> {
         match ended {
             Ended::Finished { last_sample } => self.save(sim, last_sample, self.before_last),
             Ended::Interrupted { next_sample } => {
@@ -203,33 +192,27 @@ fn prefix(c: &Counting) -> Prefix {
 }
 
 impl<F: FnMut(u64)> Hooks for Recorder<F> {
-    fn sample(&mut self, _sim: &dyn Simulation, sample: Sample) -> Result<(), String> {
+    fn sample(&mut self, _sim: &dyn Simulation, sample: Sample) -> Result<(), RunError> {
         self.before_last = prefix(self.csv.get_ref());
-        match self.csv.row(&sample) {
-            Ok(()) => Ok(()),
-            Err(source) => {
-                let path = self.dir.join(TIMESERIES);
-                Err(self.failed(RecordError::Write { path, source }))
-            }
-        }
+        self.csv.row(&sample).map_err(|source| {
+            let path = self.dir.join(TIMESERIES);
+            RecordError::Write { path, source }.into()
+        })
     }
 
-    fn frame(&mut self, sim: &dyn Simulation) -> Result<(), String> {
+    fn frame(&mut self, sim: &dyn Simulation) -> Result<(), RunError> {
         let Some(out) = &mut self.xyz else {
             return Ok(());
         };
-        match write_state(out, sim) {
-            Ok(()) => Ok(()),
-            Err(source) => {
-                let path = self.dir.join(TRAJECTORY);
-                Err(self.failed(RecordError::Write { path, source }))
-            }
-        }
+        write_state(out, sim).map_err(|source| {
+            let path = self.dir.join(TRAJECTORY);
+            RecordError::Write { path, source }.into()
+        })
     }
 
-    fn checkpoint(&mut self, sim: &dyn Simulation, next_sample: u64) -> Result<(), String> {
+    fn checkpoint(&mut self, sim: &dyn Simulation, next_sample: u64) -> Result<(), RunError> {
         let at = prefix(self.csv.get_ref());
-        self.save(sim, next_sample, at)
+        Ok(self.save(sim, next_sample, at)?)
     }
 
     fn progress(&mut self, done: u64) {

@@ -6,6 +6,7 @@
 //! here: a directory that fails is left byte for byte as it was.
 
 use super::checkpoint::{Checkpoint, Digest};
+use super::damage::Damage;
 use super::dump::TRAJECTORY;
 use super::output::{SCENARIO, SUMMARY, TIMESERIES, csv_columns, record};
 use super::plan::Plan;
@@ -24,7 +25,7 @@ pub enum DamageError {
         /// The file at fault.
         file: PathBuf,
         /// What is wrong with it.
-        why: String,
+        why: Damage,
     },
     /// The run was stopped before its first checkpoint.
     #[error(
@@ -86,19 +87,20 @@ struct Scan {
 }
 
 /// Reads the first `len` bytes of `path` (the file may be longer).
-fn scan(path: &Path, len: u64) -> io::Result<Scan> {
-    let file = File::open(path)?;
-    let size = file.metadata()?.len();
+fn scan(path: &Path, len: u64) -> Result<Scan, Damage> {
+    let file = File::open(path).map_err(|e| match e.kind() {
+        io::ErrorKind::NotFound => Damage::Missing,
+        _ => Damage::Io(e),
+    })?;
+    let size = file.metadata().map_err(Damage::Io)?.len();
     if size < len {
-        return Err(io::Error::other(format!(
-            "{size} bytes, shorter than the {len} its checkpoint continues"
-        )));
+        return Err(Damage::Short { size, len });
     }
     let mut r = BufReader::with_capacity(1 << 16, file.take(len));
     let mut digest = Digest::default();
     let (mut lines, mut last, mut first_line) = (0u64, b'\n', Vec::new());
     loop {
-        let buf = r.fill_buf()?;
+        let buf = r.fill_buf().map_err(Damage::Io)?;
         if buf.is_empty() {
             break;
         }
@@ -134,7 +136,7 @@ pub fn verify(
     steps: u64,
     dt: f64,
 ) -> Result<Verified, DamageError> {
-    let damaged = |file: &Path, why: String| DamageError::Damaged {
+    let damaged = |file: &Path, why: Damage| DamageError::Damaged {
         file: file.to_path_buf(),
         why,
     };
@@ -150,11 +152,7 @@ pub fn verify(
         c.timeseries_len,
         c.timeseries_digest,
         rows.saturating_add(1),
-        |s| {
-            (s.first_line == header)
-                .then_some(())
-                .ok_or_else(|| "its header is not this run's columns".to_owned())
-        },
+        |s| (s.first_line == header).then_some(()).ok_or(Damage::Header),
     )
     .map_err(|why| damaged(&csv, why))?;
     let xyz = dir.join(TRAJECTORY);
@@ -177,10 +175,7 @@ pub fn verify(
             }
         }
         None if c.trajectory_len != 0 => {
-            return Err(damaged(
-                checkpoint_file,
-                "it has trajectory bytes but no dump interval".into(),
-            ));
+            return Err(damaged(checkpoint_file, Damage::TrajectoryWithoutDump));
         }
         None => None,
     };
@@ -212,11 +207,9 @@ pub fn check_checkpoint(
 /// `next_sample` against the step count: sample `n - 1` was taken at or
 /// before this step and sample `n` is not yet (`n = 0`: nothing run yet);
 /// the wall time counted from a step not after it.
-fn check_counts(c: &Checkpoint, plan: &Plan, steps: u64) -> Result<(), String> {
+fn check_counts(c: &Checkpoint, plan: &Plan, steps: u64) -> Result<(), Damage> {
     if let Some(from) = c.timed_from_step.filter(|&t| t > steps) {
-        return Err(format!(
-            "its wall time counts from step {from}, after its step count ({steps})"
-        ));
+        return Err(Damage::TimedFrom { from, steps });
     }
     let at = |i: u64| (i as f64 * plan.sample_interval).round();
     let n = c.next_sample;
@@ -228,37 +221,29 @@ fn check_counts(c: &Checkpoint, plan: &Plan, steps: u64) -> Result<(), String> {
     if fits {
         Ok(())
     } else {
-        Err(format!(
-            "its next sample ({n}) does not fit its step count ({steps})"
-        ))
+        Err(Damage::Counts { next: n, steps })
     }
 }
 
 /// `scenario.toml` is the checkpoint's scenario, but for `periods` (which
 /// `--resume --periods` changes).
-fn check_scenario(path: &Path, checkpointed: &str) -> Result<(), String> {
+fn check_scenario(path: &Path, checkpointed: &str) -> Result<(), Damage> {
     let text = read_small(path)?;
-    let mut here = parse_table(&text).map_err(|e| format!("not a scenario: {e}"))?;
-    let mut there = parse_table(checkpointed).map_err(|e| format!("checkpoint's scenario: {e}"))?;
+    let mut here = parse_table(&text).map_err(Damage::NotScenario)?;
+    let mut there = parse_table(checkpointed).map_err(Damage::CheckpointScenario)?;
     here.remove("periods");
     there.remove("periods");
-    (here == there)
-        .then_some(())
-        .ok_or_else(|| "it is not the scenario of the checkpoint".into())
+    (here == there).then_some(()).ok_or(Damage::OtherScenario)
 }
 
 /// Reads a small text file (at most 1 MiB).
-fn read_small(path: &Path) -> Result<String, String> {
-    let missing = |e: io::Error| match e.kind() {
-        io::ErrorKind::NotFound => "missing".to_owned(),
-        _ => format!("cannot read it: {e}"),
-    };
+fn read_small(path: &Path) -> Result<String, Damage> {
     let mut text = String::new();
     File::open(path)
-        .map_err(missing)?
+        .map_err(Damage::open)?
         .take(1 << 20)
         .read_to_string(&mut text)
-        .map_err(|e| format!("cannot read it: {e}"))?;
+        .map_err(Damage::Unreadable)?;
     Ok(text)
 }
 
@@ -269,40 +254,36 @@ fn check_file(
     len: u64,
     digest: Option<u64>,
     lines: u64,
-    more: impl Fn(&Scan) -> Result<(), String>,
-) -> Result<Prefix, String> {
-    let s = scan(path, len).map_err(|e| match e.kind() {
-        io::ErrorKind::NotFound => "missing".to_owned(),
-        _ => e.to_string(),
-    })?;
+    more: impl Fn(&Scan) -> Result<(), Damage>,
+) -> Result<Prefix, Damage> {
+    let s = scan(path, len)?;
     if digest.is_some_and(|d| d != s.prefix.digest) {
-        return Err(format!(
-            "its first {len} bytes are not the ones its checkpoint continues (edited, or another run's)"
-        ));
+        return Err(Damage::Digest { len });
     }
     if s.lines != lines || !s.whole_lines {
-        return Err(format!(
-            "its first {len} bytes hold {} lines, the checkpoint's step count needs {lines}",
-            s.lines
-        ));
+        return Err(Damage::Lines {
+            len,
+            found: s.lines,
+            needed: lines,
+        });
     }
     more(&s)?;
     Ok(s.prefix)
 }
 
 /// A `summary.json`, if present, is whole JSON of the checkpoint's run.
-fn check_summary(path: &Path, run_id: &str) -> Result<(), String> {
+fn check_summary(path: &Path, run_id: &str) -> Result<(), Damage> {
     if !path.exists() {
         return Ok(());
     }
     let text = read_small(path)?;
-    let v: serde_json::Value =
-        serde_json::from_str(&text).map_err(|e| format!("not a whole summary ({e})"))?;
+    let v: serde_json::Value = serde_json::from_str(&text).map_err(Damage::NotSummary)?;
     match v.get("run_id").and_then(|x| x.as_str()) {
-        Some(id) if id != run_id => Err(format!(
-            "it belongs to run {id}, the checkpoint to run {run_id}"
-        )),
-        None if !run_id.is_empty() => Err("it has no run_id".into()),
+        Some(id) if id != run_id => Err(Damage::OtherRun {
+            found: id.to_owned(),
+            run_id: run_id.to_owned(),
+        }),
+        None if !run_id.is_empty() => Err(Damage::NoRunId),
         _ => Ok(()),
     }
 }

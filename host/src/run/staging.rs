@@ -20,7 +20,7 @@ use std::path::{Path, PathBuf};
 /// ancestor is a directory that takes a new entry (probed with an empty
 /// file, removed at once), so that an unwritable `--out` is bad input
 /// before the run rather than a failure after it.
-fn creatable(target: &Path) -> Result<(), String> {
+fn creatable(target: &Path) -> Result<(), TargetError> {
     let mut ancestor = target.parent();
     while let Some(a) = ancestor {
         if a.as_os_str().is_empty() || a.exists() {
@@ -32,12 +32,10 @@ fn creatable(target: &Path) -> Result<(), String> {
         Some(a) if !a.as_os_str().is_empty() => a,
         _ => Path::new("."),
     };
-    let why = |reason: String| {
-        format!(
-            "cannot create output directory {}: {} {reason}",
-            target.display(),
-            dir.display()
-        )
+    let why = |reason: String| TargetError::Uncreatable {
+        target: target.to_path_buf(),
+        dir: dir.to_path_buf(),
+        reason,
     };
     if !dir.is_dir() {
         return Err(why("is not a directory".into()));
@@ -50,6 +48,47 @@ fn creatable(target: &Path) -> Result<(), String> {
         }
         Err(e) => Err(why(format!("is not writable ({e})"))),
     }
+}
+
+/// Why a command may not write its output directory (bad input: exit 2).
+#[derive(Debug, thiserror::Error)]
+pub enum TargetError {
+    /// Another process holds the directory's lock.
+    #[error(transparent)]
+    Held(LockError),
+    /// `.`, `..` or `/`.
+    #[error("output directory {} has no name of its own; give --out a new directory", .0.display())]
+    Nameless(PathBuf),
+    /// `--force` on a directory no run wrote.
+    #[error("output directory {} is not a swirl output (no {SUMMARY}); --force replaces only those", .0.display())]
+    NotOutput(PathBuf),
+    /// A run's directory, without `--force`.
+    #[error("output directory {p} holds a run (continue it with --resume {p}, replace it with --force, or --out elsewhere)", p = .0.display())]
+    HoldsRun(PathBuf),
+    /// Another non-empty directory.
+    #[error("output directory {} exists and is not empty (use --force to replace it, or --out elsewhere)", .0.display())]
+    NotEmpty(PathBuf),
+    /// A file, or a directory that cannot be listed.
+    #[error("output path {} exists and is not a readable directory", .0.display())]
+    Unreadable(PathBuf),
+    /// Listing the directory failed otherwise.
+    #[error("cannot use output directory {}: {source}", target.display())]
+    Unusable {
+        /// The target.
+        target: PathBuf,
+        /// The system's error.
+        source: io::Error,
+    },
+    /// The absent target's nearest existing ancestor takes no new entry.
+    #[error("cannot create output directory {}: {} {reason}", target.display(), dir.display())]
+    Uncreatable {
+        /// The target.
+        target: PathBuf,
+        /// Its nearest existing ancestor.
+        dir: PathBuf,
+        /// Why not: not a directory, or not writable.
+        reason: String,
+    },
 }
 
 /// Why a staging directory could not be made.
@@ -104,13 +143,11 @@ impl Drop for Staging {
 /// before its first checkpoint). `--force` never deletes any other directory, and the
 /// target must have a name of its own (not `.`, `..` or `/`). A directory
 /// another process holds locked (a run still writing it) is refused naming
-/// that process. The message says why not.
-pub fn check_target(target: &Path, force: bool) -> Result<(), String> {
-    let shown = target.display();
+/// that process. The error says why not.
+pub fn check_target(target: &Path, force: bool) -> Result<(), TargetError> {
+    let t = || target.to_path_buf();
     if target.file_name().is_none() {
-        return Err(format!(
-            "output directory {shown} has no name of its own; give --out a new directory"
-        ));
+        return Err(TargetError::Nameless(t()));
     }
     match fs::read_dir(target) {
         Ok(mut entries) => {
@@ -119,28 +156,23 @@ pub fn check_target(target: &Path, force: bool) -> Result<(), String> {
                 || never_checkpointed(target);
             let empty = entries.next().is_none();
             if let Some(held) = super::lock::in_use(target) {
-                Err(held.to_string())
+                Err(TargetError::Held(held))
             } else if empty || (force && run) {
                 Ok(())
             } else if force {
-                Err(format!(
-                    "output directory {shown} is not a swirl output (no {SUMMARY}); --force replaces only those"
-                ))
+                Err(TargetError::NotOutput(t()))
             } else if target.join(CHECKPOINT).is_file() {
-                Err(format!(
-                    "output directory {shown} holds a run (continue it with --resume {shown}, replace it with --force, or --out elsewhere)"
-                ))
+                Err(TargetError::HoldsRun(t()))
             } else {
-                Err(format!(
-                    "output directory {shown} exists and is not empty (use --force to replace it, or --out elsewhere)"
-                ))
+                Err(TargetError::NotEmpty(t()))
             }
         }
         Err(e) if e.kind() == io::ErrorKind::NotFound => creatable(target),
-        Err(_) if target.exists() => Err(format!(
-            "output path {shown} exists and is not a readable directory"
-        )),
-        Err(e) => Err(format!("cannot use output directory {shown}: {e}")),
+        Err(_) if target.exists() => Err(TargetError::Unreadable(t())),
+        Err(source) => Err(TargetError::Unusable {
+            target: t(),
+            source,
+        }),
     }
 }
 

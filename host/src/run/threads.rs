@@ -157,7 +157,7 @@ impl<S: Scalar + Send + Sync, const N: usize> Simulation for Threaded<S, N> {
     fn bead(&self, i: usize) -> Option<BeadState> {
         self.world().bead(i)
     }
-    fn write_state(&self) -> Result<Vec<u8>, String> {
+    fn write_state(&self) -> Result<Vec<u8>, super::error::StateError> {
         Simulation::write_state(self.world())
     }
 }

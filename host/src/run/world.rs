@@ -2,6 +2,7 @@
 //! (one dispatch, for new worlds and restored ones alike), place the beads
 //! from a seeded RNG, and hide the concrete type behind [`Simulation`].
 
+use super::error::StateError;
 use crate::scenario::{MAX_BEADS, ScalarKind, Scenario, ScenarioError, WorldKind};
 use rand_core::SeedableRng;
 use rand_pcg::Pcg64Mcg;
@@ -58,8 +59,8 @@ pub trait Simulation: Send {
     fn bead(&self, i: usize) -> Option<BeadState>;
     /// The kernel state as bytes ([`World::write_state`]), for checkpoints
     /// (by default: not supported).
-    fn write_state(&self) -> Result<Vec<u8>, String> {
-        Err("this simulation cannot be checkpointed".into())
+    fn write_state(&self) -> Result<Vec<u8>, StateError> {
+        Err(StateError::Unsupported)
     }
     /// The energy ledger's totals, if the world is stepped with one
     /// (`run::ledger`).
@@ -104,9 +105,9 @@ impl<S: Scalar + Send, const N: usize> Simulation for World<S, N> {
     fn bead(&self, i: usize) -> Option<BeadState> {
         World::bead(self, i)
     }
-    fn write_state(&self) -> Result<Vec<u8>, String> {
+    fn write_state(&self) -> Result<Vec<u8>, StateError> {
         let mut buf = vec![0u8; self.state_len()];
-        let n = World::write_state(self, &mut buf).map_err(|e| e.to_string())?;
+        let n = World::write_state(self, &mut buf).map_err(StateError::Encode)?;
         buf.truncate(n);
         Ok(buf)
     }
@@ -154,7 +155,7 @@ impl<S: Scalar + Send, const N: usize, const P: usize> Simulation for PairListWo
     fn bead(&self, i: usize) -> Option<BeadState> {
         self.world().bead(i)
     }
-    fn write_state(&self) -> Result<Vec<u8>, String> {
+    fn write_state(&self) -> Result<Vec<u8>, StateError> {
         Simulation::write_state(self.world())
     }
 }
@@ -320,12 +321,12 @@ pub fn build(
 /// The world of a kernel state (a checkpoint's), in the scenario's scalar
 /// and the capacity its run used (the smallest that holds its beads). The
 /// state must belong to the scenario: same parameters, same bead count.
-pub fn restore(scenario: &Scenario, state: &[u8]) -> Result<Box<dyn Simulation>, String> {
-    let cap = capacity_of(scenario).map_err(|e| e.to_string())?;
+pub fn restore(scenario: &Scenario, state: &[u8]) -> Result<Box<dyn Simulation>, StateError> {
+    let cap = capacity_of(scenario)?;
     let sim = dispatch(scenario.run.scalar, cap, Read(state, scenario.run.world))
-        .map_err(|e| format!("kernel state: {e}"))?;
+        .map_err(StateError::Decode)?;
     if sim.resolved().params != scenario.params() || sim.len() != scenario.total_beads() {
-        return Err("the kernel state does not belong to the checkpoint's scenario".into());
+        return Err(StateError::Foreign);
     }
     Ok(sim)
 }

@@ -209,7 +209,9 @@ pub fn decode<D: Sharded>(path: &Path, bytes: &[u8]) -> Result<ShardFile<D>, Sha
                 ));
             }
         }
-        file.definition.check(r).map_err(|why| item(i, why))?;
+        file.definition
+            .check(r)
+            .map_err(|why| item(i, why.to_string()))?;
     }
     if let Some(want) = expected(file.results.len()) {
         return Err(item(

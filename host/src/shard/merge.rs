@@ -45,7 +45,7 @@ pub fn combine<D: Sharded>(
         (first_path.clone(), first.definition.clone(), first.shard);
     let total = definition.total().map_err(|why| ShardError::Damaged {
         path: first_path.clone(),
-        why,
+        why: why.to_string(),
     })?;
     // The file holding each K seen, sorted by K.
     let mut by_k: std::collections::BTreeMap<usize, (PathBuf, Vec<D::Result>)> =

@@ -48,14 +48,16 @@ pub trait Sharded: Clone + PartialEq + Serialize + DeserializeOwned {
     const ITEM: &'static str;
     /// What two definitions may differ in, in messages.
     const PARTS: &'static str;
+    /// Why a definition or a result is not a valid one (one line).
+    type Invalid: std::error::Error;
     /// Items in the whole list, or why the definition is not a valid one
     /// (at most [`MAX_ITEMS`]).
-    fn total(&self) -> Result<usize, String>;
+    fn total(&self) -> Result<usize, Self::Invalid>;
     /// The global index of a result.
     fn index(result: &Self::Result) -> usize;
     /// Whether `result` can be item [`Sharded::index`] of this list: its
     /// seed, its value count, its state digest; one line if not.
-    fn check(&self, result: &Self::Result) -> Result<(), String>;
+    fn check(&self, result: &Self::Result) -> Result<(), Self::Invalid>;
 }
 
 /// The file name of shard `k` of `n`.
@@ -63,14 +65,14 @@ pub fn name(k: usize, n: usize) -> String {
     format!("shard-{k}-of-{n}.json")
 }
 
+/// `--shard` text that is not `K/N` with `1 <= K <= N` (bad input).
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("--shard `{0}`: expected K/N with 1 <= K <= N")]
+pub struct ShardFlagError(pub String);
+
 /// Parses `--shard K/N` (`1 <= K <= N`).
-pub fn parse(s: &str) -> Result<(usize, usize), String> {
-    let bad = || {
-        format!(
-            "--shard `{}`: expected K/N with 1 <= K <= N",
-            crate::text::clip(s)
-        )
-    };
+pub fn parse(s: &str) -> Result<(usize, usize), ShardFlagError> {
+    let bad = || ShardFlagError(crate::text::clip(s));
     let (k, n) = s.split_once('/').ok_or_else(bad)?;
     let k: usize = k.trim().parse().map_err(|_| bad())?;
     let n: usize = n.trim().parse().map_err(|_| bad())?;

@@ -12,22 +12,32 @@ impl Sharded for List {
     const WHOLE: &'static str = "list";
     const ITEM: &'static str = "item";
     const PARTS: &'static str = "lengths";
-    fn total(&self) -> Result<usize, String> {
+    type Invalid = Invalid;
+    fn total(&self) -> Result<usize, Invalid> {
         if self.0 > MAX_ITEMS {
-            return Err(format!("{} items, more than {MAX_ITEMS}", self.0));
+            return Err(Invalid::Total(self.0));
         }
         Ok(self.0)
     }
     fn index(r: &(usize, f64)) -> usize {
         r.0
     }
-    fn check(&self, r: &(usize, f64)) -> Result<(), String> {
+    fn check(&self, r: &(usize, f64)) -> Result<(), Invalid> {
         if r.1 == 10.0 * r.0 as f64 {
             Ok(())
         } else {
-            Err(format!("value {} is not 10 x {}", r.1, r.0))
+            Err(Invalid::Value(r.1, r.0))
         }
     }
+}
+
+/// Why a [`List`] or its result is not valid.
+#[derive(Debug, thiserror::Error)]
+enum Invalid {
+    #[error("{0} items, more than {MAX_ITEMS}")]
+    Total(usize),
+    #[error("value {0} is not 10 x {1}")]
+    Value(f64, usize),
 }
 
 fn file(total: usize, k: usize, n: usize) -> ShardFile<List> {

@@ -1,14 +1,22 @@
 //! [`SweepError`]: what can be wrong with a sweep's definition, one of its
 //! runs, or a run's result read back from a shard.
 
+use super::grid::AxisError;
+use crate::run::pool::ThreadsError;
 use crate::scenario::ScenarioError;
 
 /// A sweep problem, one line.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum SweepError {
     /// An axis spec (`--grid KEY=VALUES` or a `[sweep]` entry).
-    #[error("{0}")]
-    Axis(String),
+    #[error(transparent)]
+    Axis(#[from] AxisError),
+    /// A `[sweep]` table entry that is not an axis list or a seed count.
+    #[error("[sweep] {0}")]
+    Table(String),
+    /// An axis of a `[sweep]` table.
+    #[error("[sweep] {0}")]
+    TableAxis(AxisError),
     /// The same key on two axes.
     #[error("the axis `{0}` is given twice")]
     AxisTwice(String),
@@ -58,5 +66,11 @@ impl SweepError {
             format!("{}: ", at.join(" "))
         };
         Self::Scenario { at, source }
+    }
+}
+
+impl From<ThreadsError> for SweepError {
+    fn from(e: ThreadsError) -> Self {
+        Self::Run(e.to_string())
     }
 }

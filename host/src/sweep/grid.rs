@@ -16,6 +16,64 @@ use serde::{Deserialize, Serialize};
 /// Values per axis, at most (a typo such as `N=1:1e9:1` is refused early).
 pub const MAX_VALUES: usize = 100_000;
 
+/// An axis spec that cannot be read (bad input).
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum AxisError {
+    /// No `=`.
+    #[error("--grid `{0}`: expected KEY=START:STOP:STEP or KEY=V1,V2,...")]
+    Spec(String),
+    /// Nothing before the `=`.
+    #[error("--grid `{0}`: the key is empty")]
+    EmptyKey(String),
+    /// The values of `key` cannot be read.
+    #[error("--grid {key}: {why}")]
+    Values {
+        /// The key, clipped.
+        key: String,
+        /// What is wrong with its values.
+        why: ValuesError,
+    },
+}
+
+/// Why an axis's values cannot be read; `shown` is the values' text,
+/// clipped.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum ValuesError {
+    /// A range of other than three parts.
+    #[error("`{0}`: a range is START:STOP:STEP")]
+    NotRange(String),
+    /// `STEP <= 0` or `STOP < START`.
+    #[error("`{0}`: needs STEP > 0 and STOP >= START")]
+    Order(String),
+    /// More than [`MAX_VALUES`] integers.
+    #[error("`{shown}` has {n} values, more than {MAX_VALUES}")]
+    TooManyIntegers {
+        /// The range.
+        shown: String,
+        /// Its values.
+        n: i64,
+    },
+    /// More than [`MAX_VALUES`] numbers.
+    #[error("`{shown}` has {n} values, more than {MAX_VALUES}")]
+    TooMany {
+        /// The range.
+        shown: String,
+        /// Its values.
+        n: f64,
+    },
+    /// A bound or step that is no finite number.
+    #[error("`{value}` in `{shown}` is not a number")]
+    NotNumber {
+        /// The part, clipped.
+        value: String,
+        /// The range.
+        shown: String,
+    },
+    /// `V1,,V3`.
+    #[error("`{0}`: an empty value")]
+    Empty(String),
+}
+
 /// One swept key and its values.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Axis {
@@ -28,26 +86,27 @@ pub struct Axis {
 impl Axis {
     /// Parses `KEY=START:STOP:STEP` or `KEY=V1,V2,...`.
     pub fn parse(spec: &str) -> Result<Self, SweepError> {
-        Self::parse_text(spec).map_err(SweepError::Axis)
+        Ok(Self::parse_spec(spec)?)
     }
 
-    fn parse_text(spec: &str) -> Result<Self, String> {
-        let (key, values) = spec.split_once('=').ok_or_else(|| {
-            format!(
-                "--grid `{}`: expected KEY=START:STOP:STEP or KEY=V1,V2,...",
-                clip(spec)
-            )
-        })?;
+    fn parse_spec(spec: &str) -> Result<Self, AxisError> {
+        let (key, values) = spec
+            .split_once('=')
+            .ok_or_else(|| AxisError::Spec(clip(spec)))?;
         let key = key.trim();
         if key.is_empty() {
-            return Err(format!("--grid `{}`: the key is empty", clip(spec)));
+            return Err(AxisError::EmptyKey(clip(spec)));
         }
         let values = values.trim();
         let values = if values.contains(':') {
-            range(values).map_err(|e| format!("--grid {}: {e}", clip(key)))?
+            range(values)
         } else {
-            list(values).map_err(|e| format!("--grid {}: {e}", clip(key)))?
-        };
+            list(values)
+        }
+        .map_err(|why| AxisError::Values {
+            key: clip(key),
+            why,
+        })?;
         Ok(Self {
             key: key.to_owned(),
             values,
@@ -72,19 +131,19 @@ impl Axis {
 /// `START:STOP:STEP`, inclusive: integers if all three are integers, else
 /// numbers rounded to 12 significant digits (so `0.1:0.5:0.1` gives
 /// `0.3`, not `0.30000000000000004`).
-fn range(text: &str) -> Result<Vec<String>, String> {
+fn range(text: &str) -> Result<Vec<String>, ValuesError> {
     let shown = clip(text);
     let parts: Vec<&str> = text.split(':').map(str::trim).collect();
     let [a, b, s] = parts[..] else {
-        return Err(format!("`{shown}`: a range is START:STOP:STEP"));
+        return Err(ValuesError::NotRange(shown));
     };
     if let (Ok(a), Ok(b), Ok(s)) = (a.parse::<i64>(), b.parse::<i64>(), s.parse::<i64>()) {
         if s <= 0 || b < a {
-            return Err(format!("`{shown}`: needs STEP > 0 and STOP >= START"));
+            return Err(ValuesError::Order(shown));
         }
         let n = (b - a) / s + 1;
         if n as u128 > MAX_VALUES as u128 {
-            return Err(format!("`{shown}` has {n} values, more than {MAX_VALUES}"));
+            return Err(ValuesError::TooManyIntegers { shown, n });
         }
         return Ok((0..n).map(|i| (a + i * s).to_string()).collect());
     }
@@ -92,16 +151,19 @@ fn range(text: &str) -> Result<Vec<String>, String> {
         x.parse::<f64>()
             .ok()
             .filter(|v| v.is_finite())
-            .ok_or_else(|| format!("`{}` in `{shown}` is not a number", clip(x)))
+            .ok_or_else(|| ValuesError::NotNumber {
+                value: clip(x),
+                shown: shown.clone(),
+            })
     };
     let (a, b, s) = (num(a)?, num(b)?, num(s)?);
     if s <= 0.0 || b < a {
-        return Err(format!("`{shown}`: needs STEP > 0 and STOP >= START"));
+        return Err(ValuesError::Order(shown));
     }
     // The last value may fall a rounding error short of STOP.
     let n = ((b - a) / s * (1.0 + 1e-12) + 1e-9).floor() + 1.0;
     if n > MAX_VALUES as f64 {
-        return Err(format!("`{shown}` has {n} values, more than {MAX_VALUES}"));
+        return Err(ValuesError::TooMany { shown, n });
     }
     Ok((0..n as usize)
         .map(|i| {
@@ -120,11 +182,10 @@ fn range(text: &str) -> Result<Vec<String>, String> {
 
 /// `V1,V2,...`: each a TOML value, or a bare word taken as a string (as
 /// `--set` does).
-fn list(text: &str) -> Result<Vec<String>, String> {
-    let shown = clip(text);
+fn list(text: &str) -> Result<Vec<String>, ValuesError> {
     let values: Vec<String> = text.split(',').map(|v| v.trim().to_owned()).collect();
     if values.iter().any(String::is_empty) {
-        return Err(format!("`{shown}`: an empty value"));
+        return Err(ValuesError::Empty(clip(text)));
     }
     Ok(values)
 }

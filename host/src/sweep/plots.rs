@@ -43,6 +43,17 @@ fn bar(r: Range, mean: f64, lo: f64, hi: f64) -> (f64, f64) {
     )
 }
 
+/// Why a sweep has no plots (a note, not an error of the sweep).
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum NoPlots {
+    /// The grid has no axis.
+    #[error("no axis to plot against")]
+    NoAxis,
+    /// The first axis's values are not all numbers.
+    #[error("the first axis, {0}, is not numeric")]
+    NotNumeric(String),
+}
+
 /// Writes `dir/NAME[_KEY=VALUE...].svg` (and `.png` where the system has a
 /// font) per observable; returns the file stems, or why there are none.
 pub fn draw(
@@ -51,16 +62,13 @@ pub fn draw(
     names: &[String],
     system: UnitSystem,
     dir: &Path,
-) -> Result<Result<Vec<String>, String>, SweepError> {
+) -> Result<Result<Vec<String>, NoPlots>, SweepError> {
     let axes = &def.grid.axes;
     let Some(first) = axes.first() else {
-        return Ok(Err("no axis to plot against".into()));
+        return Ok(Err(NoPlots::NoAxis));
     };
     let Some(xs) = first.numbers() else {
-        return Ok(Err(format!(
-            "the first axis, {}, is not numeric",
-            first.key
-        )));
+        return Ok(Err(NoPlots::NotNumeric(first.key.clone())));
     };
     std::fs::create_dir_all(dir)
         .map_err(|e| SweepError::Output(format!("{}: {e}", dir.display())))?;

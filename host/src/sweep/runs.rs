@@ -10,7 +10,7 @@
 use super::SweepError;
 use super::grid::Grid;
 use crate::run::output::MeanSums;
-use crate::run::{Hooks, Plan, Sample, Schedule, Simulation, build, drive, pool};
+use crate::run::{Hooks, Plan, RunError, Sample, Schedule, Simulation, build, drive, pool};
 use crate::scenario::{Scenario, apply_override, parse_table};
 use crate::shard;
 use crate::stats::LineSums;
@@ -191,14 +191,15 @@ impl shard::Sharded for Definition {
     const WHOLE: &'static str = "sweep";
     const ITEM: &'static str = "run";
     const PARTS: &'static str = "scenario, axes or seeds";
-    fn total(&self) -> Result<usize, String> {
-        Definition::total(self).map_err(|e| e.to_string())
+    type Invalid = SweepError;
+    fn total(&self) -> Result<usize, SweepError> {
+        Definition::total(self)
     }
     fn index(result: &RunResult) -> usize {
         result.index
     }
-    fn check(&self, result: &RunResult) -> Result<(), String> {
-        self.check_result(result).map_err(|e| e.to_string())
+    fn check(&self, result: &RunResult) -> Result<(), SweepError> {
+        self.check_result(result)
     }
 }
 
@@ -215,7 +216,7 @@ struct Reduction<'a> {
 }
 
 impl Hooks for Reduction<'_> {
-    fn sample(&mut self, _sim: &dyn Simulation, s: Sample) -> Result<(), String> {
+    fn sample(&mut self, _sim: &dyn Simulation, s: Sample) -> Result<(), RunError> {
         self.means.add(&s);
         let t = s.obs.time;
         for (k, (mean, line)) in self.intruders.iter_mut().enumerate() {
@@ -267,7 +268,7 @@ pub fn run_one(
             seed: s.run.seed,
             values: Vec::new(),
             state_digest,
-            failed: Some(e),
+            failed: Some(e.to_string()),
             bead_steps,
         });
     }
@@ -321,7 +322,7 @@ pub fn run_all(
         });
     }
     pool::run_all(&sizes, threads, progress, |j, tick| {
-        run_one(def, indices[j], tick).map_err(|e| e.to_string())
+        // Every failure of a run is the command's runtime failure.
+        run_one(def, indices[j], tick).map_err(|e| SweepError::Run(e.to_string()))
     })
-    .map_err(SweepError::Run)
 }

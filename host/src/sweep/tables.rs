@@ -162,7 +162,7 @@ pub fn runs_csv(
         row.push(r.failed.clone().unwrap_or_default());
         t.push(row);
     }
-    csv_table(t).map_err(SweepError::Output)
+    csv_table(t).map_err(|e| SweepError::Output(e.to_string()))
 }
 
 /// `points.csv`: the swept keys, `runs`, `failed`, then per observable
@@ -193,7 +193,7 @@ pub fn points_csv(
         }
         t.push(row);
     }
-    csv_table(t).map_err(SweepError::Output)
+    csv_table(t).map_err(|e| SweepError::Output(e.to_string()))
 }
 
 /// A JSON number, or null for NaN and infinities.
