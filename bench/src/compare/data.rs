@@ -21,20 +21,44 @@ const RATIO_HEADER: &str = "case,beads,ratio,lammps_deck,cpu,wall";
 const SPEED_COLUMNS: [(&str, &str, &str); 8] = [
     ("case", "1", "the benchmark case (scene)"),
     ("beads", "1", "bodies in the scene, intruders included"),
-    ("side", "1", "the stepper measured: a swirl scalar or a LAMMPS deck"),
+    (
+        "side",
+        "1",
+        "the stepper measured: a swirl scalar or a LAMMPS deck",
+    ),
     ("timed_steps", "1", "steps timed per run"),
     ("runs", "1", "timed runs of the side"),
-    ("cpu_ns_per_bead_step", "ns", "median CPU time per bead and step"),
-    ("wall_ns_per_bead_step", "ns", "median wall-clock time per bead and step"),
-    ("check_max_dr_d", "d", "largest position difference from swirl f64 after the check steps, in bead diameters"),
+    (
+        "cpu_ns_per_bead_step",
+        "ns",
+        "median CPU time per bead and step",
+    ),
+    (
+        "wall_ns_per_bead_step",
+        "ns",
+        "median wall-clock time per bead and step",
+    ),
+    (
+        "check_max_dr_d",
+        "d",
+        "largest position difference from swirl f64 after the check steps, in bead diameters",
+    ),
 ];
 
 /// The columns of `bench-ratios.csv`: name, unit, meaning.
 const RATIO_COLUMNS: [(&str, &str, &str); 6] = [
     ("case", "1", "the benchmark case (scene)"),
     ("beads", "1", "bodies in the scene, intruders included"),
-    ("ratio", "1", "which sides are compared: the faster over the slower one's steps per second"),
-    ("lammps_deck", "1", "the LAMMPS deck of a ratio against LAMMPS"),
+    (
+        "ratio",
+        "1",
+        "which sides are compared: the faster over the slower one's steps per second",
+    ),
+    (
+        "lammps_deck",
+        "1",
+        "the LAMMPS deck of a ratio against LAMMPS",
+    ),
     ("cpu", "1", "the ratio of the median CPU times"),
     ("wall", "1", "the ratio of the median wall-clock times"),
 ];
@@ -140,8 +164,16 @@ pub fn ratios_csv(plan: &Plan<'_>, measured: &[Measured]) -> String {
 /// renamed over it).
 pub fn write(dir: &Path, plan: &Plan<'_>, measured: &[Measured]) -> Result<(), String> {
     for (name, text, columns) in [
-        ("bench-speed.csv", speed_csv(plan, measured), &SPEED_COLUMNS[..]),
-        ("bench-ratios.csv", ratios_csv(plan, measured), &RATIO_COLUMNS[..]),
+        (
+            "bench-speed.csv",
+            speed_csv(plan, measured),
+            &SPEED_COLUMNS[..],
+        ),
+        (
+            "bench-ratios.csv",
+            ratios_csv(plan, measured),
+            &RATIO_COLUMNS[..],
+        ),
     ] {
         crate::write_atomically(&dir.join(name), &text)?;
         crate::write_atomically(&dir.join(sidecar_name(name)), &units(name, columns))?;
