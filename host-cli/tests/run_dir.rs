@@ -367,3 +367,31 @@ fn the_run_longer_hint_is_the_command_as_typed() {
     );
     let _ = std::fs::remove_dir_all(&base);
 }
+
+/// A finished run whose end falls on a frame, extended with `--periods`:
+/// the frame at its end is written once (it was written twice), and the
+/// summary's wall time never exceeds the extended run's.
+#[test]
+fn a_run_ending_on_a_frame_extends_bit_for_bit() {
+    let base = common::scratch("rundir", "frame-end");
+    let scene = ["--dump-every", "0.05", "--checkpoint-every", "1"];
+    let whole = made(&base, "whole", "0.2", &scene);
+    let part = made(&base, "part", "0.1", &scene);
+    let wall = |d: &Path| {
+        let v: serde_json::Value =
+            serde_json::from_slice(&std::fs::read(d.join("summary.json")).unwrap()).unwrap();
+        v["wall_time_s"].as_f64().unwrap()
+    };
+    let before = wall(&part);
+    let (code, err) = swirl(
+        &base,
+        &["run", "--resume", "part", "--periods", "0.2", "-q"],
+    );
+    assert_eq!(code, 0, "{err}");
+    for f in ["trajectory.xyz", "timeseries.csv"] {
+        let read = |d: &Path| std::fs::read(d.join(f)).unwrap();
+        assert!(read(&whole) == read(&part), "{f} differs");
+    }
+    assert!(wall(&part) >= before, "{} < {before}", wall(&part));
+    let _ = std::fs::remove_dir_all(&base);
+}

@@ -329,7 +329,7 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
             Ok(ended)
         });
     let record = Record {
-        wall_s: recorder.wall_time_s(),
+        wall_s: recorder.saved_wall_time_s(),
         ..record
     };
     drop(recorder);

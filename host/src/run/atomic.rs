@@ -75,6 +75,35 @@ pub fn is_temporary(name: &str) -> bool {
             .is_some_and(|(_, pid)| !pid.is_empty() && pid.bytes().all(|b| b.is_ascii_digit()))
 }
 
+/// Removes what a killed writer of `path` alone left beside it: its
+/// temporaries `.NAME.tmp-PID` (any pid but this process's) and a
+/// `NAME.partial` of older versions; returns how many. For a file one
+/// process at a time writes (a sweep's shard `K` of `N`) in a directory
+/// others write too, where [`sweep_stale`] would take their files.
+pub fn sweep_stale_of(path: &Path) -> io::Result<usize> {
+    let name = path
+        .file_name()
+        .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
+    let ours = temp_path(path);
+    let prefix = format!(".{name}{TMP_MARK}");
+    let partial = format!("{name}.partial");
+    let mut removed = 0;
+    for entry in fs::read_dir(parent(path))? {
+        let entry = entry?;
+        let n = entry.file_name().to_string_lossy().into_owned();
+        let stale =
+            (n.starts_with(&prefix) && is_temporary(&n) && entry.path() != ours) || n == partial;
+        if stale && entry.file_type()?.is_file() {
+            fs::remove_file(entry.path())?;
+            removed += 1;
+        }
+    }
+    if removed > 0 {
+        sync_dir(parent(path))?;
+    }
+    Ok(removed)
+}
+
 /// Removes every temporary file in `dir` ([`is_temporary`]); returns how
 /// many. Only the holder of `dir`'s lock ([`super::lock::DirLock`]) may
 /// call it: every writer of `dir` holds that lock, so any temporary left
@@ -116,6 +145,12 @@ mod tests {
         assert!(is_temporary(".summary.json.tmp-12"));
         assert!(!is_temporary("summary.json.tmp-12"));
         assert!(!is_temporary(".a.tmp-"));
+        // One file's leftovers go, another file's temporaries stay.
+        fs::write(dir.join(".shard-1-of-2.json.tmp-99"), b"").unwrap();
+        fs::write(dir.join("shard-1-of-2.partial"), b"").unwrap();
+        fs::write(dir.join(".shard-2-of-2.json.tmp-98"), b"").unwrap();
+        assert_eq!(sweep_stale_of(&dir.join("shard-1-of-2.json")).unwrap(), 2);
+        assert!(dir.join(".shard-2-of-2.json.tmp-98").exists());
         // A write into a missing directory fails and leaves nothing.
         assert!(write(&dir.join("gone/x"), b"x").is_err());
         remove(&target).unwrap();

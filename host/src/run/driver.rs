@@ -143,12 +143,15 @@ pub fn drive(
             .min(every(checkpoint_every, done))
             .min(every(dump_every, done))
             .min(plan.total_steps);
+        // A resumed run at its last sample's step re-takes that sample, but
+        // its frame there is already in the trajectory the run continues.
+        let moved = stop > done;
         sim.run_steps(stop - done).map_err(|error| RunFailure {
             time: sim.time(),
             error,
         })?;
         done = stop;
-        if dump_every.is_some_and(|k| done.is_multiple_of(k)) {
+        if moved && dump_every.is_some_and(|k| done.is_multiple_of(k)) {
             hooks.frame(sim)?;
         }
         if done == next {

@@ -80,6 +80,8 @@ pub struct Recorder<F: FnMut(u64)> {
     /// this process of every checkpoint written.
     template: Checkpoint,
     started: Instant,
+    /// The wall time the last checkpoint saved holds.
+    saved_wall_s: f64,
     progress: F,
 }
 
@@ -119,6 +121,7 @@ impl<F: FnMut(u64)> Recorder<F> {
             xyz,
             template,
             started: Instant::now(),
+            saved_wall_s: 0.0,
             progress,
         })
     }
@@ -126,6 +129,14 @@ impl<F: FnMut(u64)> Recorder<F> {
     /// Wall-clock seconds of stepping over the whole run so far.
     pub fn wall_time_s(&self) -> f64 {
         self.template.wall_time_s + self.started.elapsed().as_secs_f64()
+    }
+
+    /// Wall-clock seconds of stepping up to the last checkpoint saved (the
+    /// end of a finished run, its own write not counted): what a resumed
+    /// run goes on counting from, so a summary's wall time never exceeds
+    /// the resumed run's.
+    pub fn saved_wall_time_s(&self) -> f64 {
+        self.saved_wall_s
     }
 
     /// Flushes the files and saves the checkpoint of `sim` with
@@ -148,13 +159,14 @@ impl<F: FnMut(u64)> Recorder<F> {
         }
         let state = sim.write_state()?;
         let xyz = self.xyz.as_ref().map(prefix);
+        self.saved_wall_s = self.wall_time_s();
         Checkpoint {
             next_sample,
             timeseries_len: timeseries.len,
             timeseries_digest: Some(timeseries.digest),
             trajectory_len: xyz.map_or(0, |p| p.len),
             trajectory_digest: Some(xyz.map_or(Digest::default().0, |p| p.digest)),
-            wall_time_s: self.wall_time_s(),
+            wall_time_s: self.saved_wall_s,
             state,
             ..self.template.clone()
         }

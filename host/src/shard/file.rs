@@ -53,8 +53,8 @@ pub fn encode<D: Sharded>(file: &ShardFile<D>) -> Result<String, serde_json::Err
 }
 
 /// Writes shard `(k, n)` of `definition` into `dir` atomically
-/// ([`crate::run::atomic::write`]): the file is whole or absent. Returns
-/// its path.
+/// ([`crate::run::atomic::write`]): the file is whole or absent; a killed
+/// earlier writer's temporary of it is removed first. Returns its path.
 pub fn write<D: Sharded>(
     dir: &Path,
     definition: D,
@@ -73,6 +73,9 @@ pub fn write<D: Sharded>(
     };
     let text = encode(&file).map_err(|e| fail(format!("cannot encode the shard: {e}")))?;
     std::fs::create_dir_all(dir).map_err(|e| fail(e.to_string()))?;
+    // A killed writer of this shard left its temporary (or, before, a
+    // `.partial`); the other shards' writers may be running beside it.
+    crate::run::atomic::sweep_stale_of(&path).map_err(|e| fail(e.to_string()))?;
     crate::run::atomic::write(&path, text.as_bytes()).map_err(|e| fail(e.to_string()))?;
     Ok(path)
 }
