@@ -374,9 +374,27 @@ fn the_run_longer_hint_is_the_command_as_typed() {
 #[test]
 fn a_run_ending_on_a_frame_extends_bit_for_bit() {
     let base = common::scratch("rundir", "frame-end");
-    let scene = ["--dump-every", "0.05", "--checkpoint-every", "1"];
-    let whole = made(&base, "whole", "0.2", &scene);
-    let part = made(&base, "part", "0.1", &scene);
+    let run = |name: &str, periods: &str| {
+        let args = [
+            "run",
+            "--preset",
+            "fig45",
+            "--set",
+            "N=40",
+            "--dump-every",
+            "0.05",
+            "--periods",
+            periods,
+            "--out",
+            name,
+            "-q",
+        ];
+        let (code, err) = swirl(&base, &args);
+        assert_eq!(code, 0, "{err}");
+        base.join(name)
+    };
+    let whole = run("whole", "0.2");
+    let part = run("part", "0.1");
     let wall = |d: &Path| {
         let v: serde_json::Value =
             serde_json::from_slice(&std::fs::read(d.join("summary.json")).unwrap()).unwrap();

@@ -77,7 +77,7 @@ pub fn is_temporary(name: &str) -> bool {
 
 /// Removes what a killed writer of `path` alone left beside it: its
 /// temporaries `.NAME.tmp-PID` (any pid but this process's) and a
-/// `NAME.partial` of older versions; returns how many. For a file one
+/// `STEM.partial` of older versions; returns how many. For a file one
 /// process at a time writes (a sweep's shard `K` of `N`) in a directory
 /// others write too, where [`sweep_stale`] would take their files.
 pub fn sweep_stale_of(path: &Path) -> io::Result<usize> {
@@ -86,7 +86,11 @@ pub fn sweep_stale_of(path: &Path) -> io::Result<usize> {
         .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
     let ours = temp_path(path);
     let prefix = format!(".{name}{TMP_MARK}");
-    let partial = format!("{name}.partial");
+    // Older versions wrote `shard-K-of-N.partial` beside `shard-K-of-N.json`.
+    let partial = path
+        .with_extension("partial")
+        .file_name()
+        .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
     let mut removed = 0;
     for entry in fs::read_dir(parent(path))? {
         let entry = entry?;
