@@ -193,7 +193,7 @@ mod tests {
                 let mut w = build(&threads, 3, scalar).unwrap();
                 pool.install(|| w.run_steps(700)).unwrap();
                 assert_eq!(w.state_digest(), expected.state_digest(), "{scalar:?}, {t}");
-                assert_eq!(w.write_state(), expected.write_state());
+                assert_eq!(w.write_state().unwrap(), expected.write_state().unwrap());
             }
             let mut a = restore(&threads, &expected.write_state().unwrap()).unwrap();
             let mut b = restore(&pairs, &expected.write_state().unwrap()).unwrap();
