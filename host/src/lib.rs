@@ -35,6 +35,8 @@
 //! - [`run::staging`]: output directories that appear whole or not at all.
 //! - [`reference`]: the independent f64 reference integrator.
 //! - [`chart`]: the one chart type (plotters SVG; PNG with feature `png`).
+//! - [`fields`]: coarse-grained fields (Lucy kernel): radial profiles about
+//!   the plate centre and the CM, a map of the plate (`--fields-every`).
 //! - [`shard`]: shard files of a job list (`--shard K/N`, `swirl merge`):
 //!   their format, digest and checks, and the merge.
 //! - [`validate`]: the kernel against the reference (`swirl validate`).
@@ -42,6 +44,7 @@
 //!   plots (`swirl sweep`).
 
 pub mod chart;
+pub mod fields;
 pub mod reference;
 pub mod run;
 pub mod scenario;
