@@ -60,7 +60,7 @@ pub struct RunArgs {
     /// Continue the run in DIR (or from its checkpoint file), bit for bit
     /// as if never stopped; with --periods, extend or continue it to that
     /// length.
-    #[arg(long, value_name = "DIR", conflicts_with_all = ["file", "preset", "set", "scalar", "seed", "sample_every", "average_from", "out", "dump_every", "ledger"])]
+    #[arg(long, value_name = "DIR", conflicts_with_all = ["file", "preset", "set", "scalar", "seed", "sample_every", "average_from", "out", "dump_every", "ledger", "fields_every"])]
     pub resume: Option<PathBuf>,
     /// Start a new run directory from a bare checkpoint file (one saved by
     /// Python's `World.save`, or any run's checkpoint.bin): its scenario
@@ -79,13 +79,29 @@ pub struct RunArgs {
     /// [default: every core]. Any number gives the same bits.
     #[arg(long, value_name = "N")]
     pub threads: Option<usize>,
+    /// Also write coarse-grained fields (docs/fields.md) to <out>/fields/:
+    /// radial profiles about the plate centre and the CM, a map of the
+    /// plate (CSV, PNG), time-averaged over the averaging window from a
+    /// sample every P drive periods, or every K steps written `Ksteps`.
+    /// Fresh runs only.
+    #[arg(long, value_name = "P", value_parser = parse_interval)]
+    pub fields_every: Option<Interval>,
+    /// The fields' kernel width: the cutoff c of Lucy's kernel, in the
+    /// scenario's length unit [default: 4 d, two bead diameters].
+    #[arg(
+        long,
+        value_name = "C",
+        requires = "fields_every",
+        allow_negative_numbers = true
+    )]
+    pub fields_width: Option<f64>,
     /// Print the closing report as one JSON object (summary.json's fields,
     /// the directory, its files and the command that runs longer).
     #[arg(long)]
     pub json: bool,
 }
 
-/// A checkpoint interval as given: drive periods, or steps.
+/// A checkpoint or field-sample interval as given: drive periods, or steps.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Interval {
     /// Every this many drive periods.

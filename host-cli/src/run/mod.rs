@@ -15,6 +15,7 @@
 //! created; an I/O error (a full disk) keeps it with its checkpoint.
 
 mod dir;
+mod fields;
 
 use crate::args::{Origin, RunArgs, resumed_origin, resumed_scenario, scenario_table};
 use crate::exit::{CliError, print};
@@ -25,6 +26,7 @@ use dir::{default_dir, duration, io_failure, new_run_id};
 use std::fs;
 use std::io;
 use std::path::PathBuf;
+use swirl_host::fields::sampled::Sampled;
 use swirl_host::run::checkpoint::{self, Checkpoint, LoadError};
 use swirl_host::run::dump::dump_steps;
 use swirl_host::run::ledger::{WithLedger, build_ledgered};
@@ -275,6 +277,7 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
     let dt = sim.resolved().dt;
     let plan = Plan::new(&job.scenario, dt);
     job.check_length(&plan, sim.as_ref(), args.quiet)?;
+    let fields = fields::plan(&args, &job.scenario, dt, &plan)?;
     let period = job.scenario.period();
     let from = job.resumed.as_ref().or(job.started_from.as_ref());
     let checkpoint_every = match (&args.checkpoint_every, from) {
@@ -314,19 +317,26 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
     } else {
         Ok(())
     };
+    let mut step = |sim: &mut dyn Simulation| {
+        if !job.ledger {
+            return drive(sim, &plan, schedule, signals.flag(), &mut recorder);
+        }
+        let mut hooks = WithLedger::open(&mut recorder, &job.dir, job.scenario.units)?;
+        let ended = drive(sim, &plan, schedule, signals.flag(), &mut hooks)?;
+        hooks.flush().map(|()| ended)
+    };
     let ended = started
         .map_err(RunError::from)
-        .and_then(|()| {
-            if !job.ledger {
-                return drive(sim.as_mut(), &plan, schedule, signals.flag(), &mut recorder);
+        .and_then(|()| match &fields {
+            None => step(sim.as_mut()).map(|e| (e, None)),
+            Some(f) => {
+                let mut sampled = Sampled::new(sim.as_mut(), f.empty.clone(), f.every, f.from);
+                step(&mut sampled).map(|e| (e, Some(sampled.fields)))
             }
-            let mut hooks = WithLedger::open(&mut recorder, &job.dir, job.scenario.units)?;
-            let ended = drive(sim.as_mut(), &plan, schedule, signals.flag(), &mut hooks)?;
-            hooks.flush().map(|()| ended)
         })
-        .and_then(|ended| {
+        .and_then(|(ended, taken)| {
             recorder.finish(sim.as_ref(), ended)?;
-            Ok(ended)
+            Ok((ended, taken))
         });
     let record = Record {
         wall_s: recorder.saved_wall_time_s(),
@@ -345,8 +355,14 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
         CliError::failure(e)
     })?;
     match ended {
-        Ended::Interrupted { .. } => Err(interrupted(&job, sim.as_ref(), &signals)),
-        Ended::Finished { .. } => finish(&args, &job, sim.as_ref(), record),
+        (Ended::Interrupted { .. }, _) => Err(interrupted(&job, sim.as_ref(), &signals)),
+        (Ended::Finished { .. }, taken) => {
+            if let (Some(f), Some(taken)) = (&fields, taken) {
+                f.write(&job.dir, &taken, &job.scenario)
+                    .map_err(|e| io_failure(&job.dir, e, checkpointed()))?;
+            }
+            finish(&args, &job, sim.as_ref(), record)
+        }
     }
 }
 

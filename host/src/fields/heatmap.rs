@@ -99,14 +99,16 @@ impl Map<'_> {
         let mut legend = ChartBuilder::on(&bar)
             .margin_top(40)
             .margin_bottom(46)
-            .margin_right(44)
+            .margin_right(30)
             .y_label_area_size(0)
-            .right_y_label_area_size(40)
+            .right_y_label_area_size(60)
             .build_cartesian_2d(0.0..1.0, 0.0..scale)?
             .set_secondary_coord(0.0..1.0, 0.0..scale);
         let ticks = crate::chart::tick_format(0.0, scale);
         legend
             .configure_secondary_axes()
+            .label_style(("sans-serif", 12))
+            .axis_desc_style(("sans-serif", 14))
             .y_desc(self.label)
             .y_label_formatter(&|v| ticks(*v))
             .draw()?;
