@@ -90,16 +90,16 @@ impl Grid {
     }
 
     /// The cells within `c` of `x` (relative to the centre) along one axis.
-    fn span(&self, x: f64, c: f64) -> std::ops::RangeInclusive<usize> {
+    fn span(&self, x: f64, c: f64) -> std::ops::Range<usize> {
         let half = 0.5 * self.cells as f64 * self.spacing;
         let lo = ((x - c + half) / self.spacing - 0.5).ceil().max(0.0);
         let hi = ((x + c + half) / self.spacing - 0.5)
             .floor()
             .min(self.cells as f64 - 1.0);
         if hi < lo {
-            1..=0
+            0..0
         } else {
-            lo as usize..=hi as usize
+            lo as usize..hi as usize + 1
         }
     }
 
@@ -164,7 +164,7 @@ fn local_linear(m: &Moments) -> ([f64; 2], f64) {
     let inverse = pseudo_inverse([cxx, cxy, cyy]);
     let mut velocity = [0.0; 2];
     let mut residual = m.vv;
-    for a in 0..2 {
+    for (a, va) in velocity.iter_mut().enumerate() {
         let vbar = m.v[a] / m.m;
         let cov = [
             m.vx[a][0] / m.m - vbar * mean[0],
@@ -174,7 +174,7 @@ fn local_linear(m: &Moments) -> ([f64; 2], f64) {
             inverse[0] * cov[0] + inverse[1] * cov[1],
             inverse[1] * cov[0] + inverse[2] * cov[1],
         ];
-        velocity[a] = vbar - g[0] * mean[0] - g[1] * mean[1];
+        *va = vbar - g[0] * mean[0] - g[1] * mean[1];
         // sum w (v - vbar)^2 minus what the gradient explains.
         residual -= m.m * (vbar * vbar + g[0] * cov[0] + g[1] * cov[1]);
     }

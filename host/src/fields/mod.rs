@@ -97,7 +97,7 @@ impl Fields {
             return Err(FieldsError::Width(c));
         }
         let cells = (2.0 * spec.reach() / c * CELLS_PER_CUTOFF).ceil();
-        if !(cells <= MAX_CELLS as f64) {
+        if cells.is_nan() || cells > MAX_CELLS as f64 {
             return Err(FieldsError::TooFine {
                 width: c,
                 cells: cells as usize,
