@@ -6,10 +6,10 @@
 use crate::args::RunArgs;
 use crate::exit::CliError;
 use std::path::Path;
-use swirl_host::fields::sampled::samples_between;
-use swirl_host::fields::write::{Sampling, write};
-use swirl_host::fields::{Fields, Spec};
-use swirl_host::run::Plan;
+use swirl_host::fields::sampled::{Sampled, samples_between};
+use swirl_host::fields::write::{Sampling, WriteError};
+use swirl_host::fields::{self, Fields, Spec};
+use swirl_host::run::{Plan, Simulation};
 use swirl_host::scenario::Scenario;
 use swirl_host::text::short;
 
@@ -65,14 +65,29 @@ pub(super) fn plan(
     }))
 }
 
-impl FieldsPlan {
-    /// Writes `dir/fields/` from `fields`; the files written.
-    pub(super) fn write(
-        &self,
-        dir: &Path,
-        fields: &Fields,
-        s: &Scenario,
-    ) -> Result<Vec<String>, String> {
-        write(dir, fields, s.units, self.sampling).map_err(|e| e.to_string())
+/// `step(sim)`, with `sim` sampled into the fields of `plan` if any; what
+/// `step` returns and the fields taken.
+pub(super) fn stepped<T, E>(
+    sim: &mut dyn Simulation,
+    plan: Option<&FieldsPlan>,
+    step: impl FnOnce(&mut dyn Simulation) -> Result<T, E>,
+) -> Result<(T, Option<Fields>), E> {
+    let Some(f) = plan else {
+        return step(sim).map(|e| (e, None));
+    };
+    let mut sampled = Sampled::new(sim, f.empty.clone(), f.every, f.from);
+    step(&mut sampled).map(|e| (e, Some(sampled.fields)))
+}
+
+/// Writes `dir/fields/` from the fields `taken` under `plan`, if any.
+pub(super) fn write(
+    plan: Option<&FieldsPlan>,
+    taken: Option<Fields>,
+    dir: &Path,
+    s: &Scenario,
+) -> Result<(), WriteError> {
+    match (plan, taken) {
+        (Some(p), Some(f)) => fields::write::write(dir, &f, s.units, p.sampling).map(|_| ()),
+        _ => Ok(()),
     }
 }

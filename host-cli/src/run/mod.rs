@@ -26,7 +26,6 @@ use dir::{default_dir, duration, io_failure, new_run_id};
 use std::fs;
 use std::io;
 use std::path::PathBuf;
-use swirl_host::fields::sampled::Sampled;
 use swirl_host::run::checkpoint::{self, Checkpoint, LoadError};
 use swirl_host::run::dump::dump_steps;
 use swirl_host::run::ledger::{WithLedger, build_ledgered};
@@ -317,7 +316,7 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
     } else {
         Ok(())
     };
-    let mut step = |sim: &mut dyn Simulation| {
+    let step = |sim: &mut dyn Simulation| {
         if !job.ledger {
             return drive(sim, &plan, schedule, signals.flag(), &mut recorder);
         }
@@ -327,16 +326,10 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
     };
     let ended = started
         .map_err(RunError::from)
-        .and_then(|()| match &fields {
-            None => step(sim.as_mut()).map(|e| (e, None)),
-            Some(f) => {
-                let mut sampled = Sampled::new(sim.as_mut(), f.empty.clone(), f.every, f.from);
-                step(&mut sampled).map(|e| (e, Some(sampled.fields)))
-            }
-        })
-        .and_then(|(ended, taken)| {
-            recorder.finish(sim.as_ref(), ended)?;
-            Ok((ended, taken))
+        .and_then(|()| fields::stepped(sim.as_mut(), fields.as_ref(), step))
+        .and_then(|(e, t)| {
+            recorder.finish(sim.as_ref(), e)?;
+            Ok((e, t))
         });
     let record = Record {
         wall_s: recorder.saved_wall_time_s(),
@@ -357,10 +350,8 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
     match ended {
         (Ended::Interrupted { .. }, _) => Err(interrupted(&job, sim.as_ref(), &signals)),
         (Ended::Finished { .. }, taken) => {
-            if let (Some(f), Some(taken)) = (&fields, taken) {
-                f.write(&job.dir, &taken, &job.scenario)
-                    .map_err(|e| io_failure(&job.dir, e, checkpointed()))?;
-            }
+            fields::write(fields.as_ref(), taken, &job.dir, &job.scenario)
+                .map_err(|e| io_failure(&job.dir, e.to_string(), checkpointed()))?;
             finish(&args, &job, sim.as_ref(), record)
         }
     }
