@@ -30,6 +30,11 @@ pub fn viridis(t: f64) -> RGBColor {
     RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
 }
 
+/// plotters could not draw a map (its message).
+#[derive(Debug, thiserror::Error)]
+#[error("{0}")]
+pub struct DrawError(pub String);
+
 /// One map to draw.
 pub struct Map<'a> {
     /// Caption.
@@ -50,14 +55,14 @@ pub struct Map<'a> {
 
 impl Map<'_> {
     /// The map as SVG text.
-    pub fn svg(&self) -> Result<String, String> {
+    pub fn svg(&self) -> Result<String, DrawError> {
         let mut text = String::new();
-        self.draw(&mut text).map_err(|e| e.to_string())?;
+        self.draw(&mut text).map_err(|e| DrawError(e.to_string()))?;
         Ok(text)
     }
 
     /// The map as PNG bytes; `None` without the `png` feature or fonts.
-    pub fn png(&self) -> Result<Option<Vec<u8>>, String> {
+    pub fn png(&self) -> Result<Option<Vec<u8>>, DrawError> {
         Ok(crate::chart::png(&self.svg()?))
     }
 

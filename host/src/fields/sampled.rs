@@ -5,7 +5,7 @@
 //! the inner world through it.
 
 use super::Fields;
-use crate::run::Simulation;
+use crate::run::{Simulation, StateError};
 use swirl_kernel::{BeadState, EnergyTotals, Observables, Resolved, StepError};
 
 /// `inner`, sampled into `fields`.
@@ -95,7 +95,7 @@ impl Simulation for Sampled<'_> {
     fn bead(&self, i: usize) -> Option<BeadState> {
         self.inner.bead(i)
     }
-    fn write_state(&self) -> Result<Vec<u8>, String> {
+    fn write_state(&self) -> Result<Vec<u8>, StateError> {
         self.inner.write_state()
     }
     fn energy(&self) -> Option<EnergyTotals> {
