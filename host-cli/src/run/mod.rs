@@ -324,13 +324,9 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
         let ended = drive(sim, &plan, schedule, signals.flag(), &mut hooks)?;
         hooks.flush().map(|()| ended)
     };
-    let ended = started
-        .map_err(RunError::from)
-        .and_then(|()| fields::stepped(sim.as_mut(), fields.as_ref(), step))
-        .and_then(|(e, t)| {
-            recorder.finish(sim.as_ref(), e)?;
-            Ok((e, t))
-        });
+    let ended = started.map_err(RunError::from);
+    let ended = ended.and_then(|()| fields::stepped(sim.as_mut(), fields.as_ref(), step));
+    let ended = ended.and_then(|(e, t)| Ok(recorder.finish(sim.as_ref(), e).map(|()| (e, t))?));
     let record = Record {
         wall_s: recorder.saved_wall_time_s(),
         ..record
