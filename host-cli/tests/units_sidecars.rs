@@ -1,6 +1,6 @@
 //! Units on every number (issue 26 item 6), over what the commands really
-//! write: the output directories of `run` (with `--ledger` and a
-//! trajectory), `sweep`, its shards and `merge`, `reproduce --quick` (one
+//! write: the output directories of `run` (with `--ledger`, a trajectory
+//! and `--fields-every`), `sweep`, its shards and `merge`, `reproduce --quick` (one
 //! cheap section with its top level, and `--only-job`), and `validate
 //! --quick --json` are walked, and
 //!
@@ -124,14 +124,14 @@ fn every_csv_of_every_command_has_its_units_and_json_numbers_are_numbers() {
             &["run"][..],
             &small,
             &["--periods", "0.05", "--dump-every", "0.02", "--ledger"],
-            &["--out", "run", "-q"],
+            &["--fields-every", "0.01", "--out", "run", "-q"],
         ]
         .concat(),
     );
     assert_eq!(
         check_tree(&base.join("run")),
-        2,
-        "timeseries.csv, ledger.csv"
+        5,
+        "timeseries.csv, ledger.csv, fields/: radial_plate.csv, radial_cm.csv, map.csv"
     );
     // The same in SI: the sidecars say so.
     swirl(
