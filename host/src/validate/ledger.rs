@@ -28,9 +28,9 @@
 //! over these steps (1e-9 d for f64 and I16F48, 1e-3 d for f32): beyond it
 //! the trajectories are no longer one and the check fails.
 
-use super::bridge::{Tamper, bodies, placed, rms_difference, world_of};
+use super::bridge::{Tamper, placed, reference_of, rms_difference};
 use super::force_tolerance;
-use crate::reference::{CHANNEL_NAMES, Reference};
+use crate::reference::CHANNEL_NAMES;
 use crate::scenario::Scenario;
 use swirl_kernel::{EnergyLedger, Error, Scalar, Stiffness};
 
@@ -153,14 +153,24 @@ pub fn check<S: Scalar, const N: usize>(
     if warm.run(warmup_steps).is_err() {
         return Ok(Comparison::default());
     }
-    let start = bodies(&warm);
-    let mut world = world_of::<S, N>(&params, &start)?;
-    tamper(&mut world);
-    let mut reference = Reference::new(&params, start);
+    // The warmed world itself goes on, as in the horizon check (rebuilding
+    // it from its bodies would refuse the overlaps of touching contacts);
+    // its stored forces saw the half-step velocities, so both evaluate the
+    // common start afresh.
+    let mut world = warm;
+    world.reevaluate_forces();
+    let mut reference = reference_of(&world);
     let mut kernel_ledger = Box::new(EnergyLedger::<N>::new());
     let mut reference_ledger = reference.start_ledger();
+    // On a world whose forces are current, the kernel's ledger starts after
+    // its first step: the reference's totals after that step are its start.
+    if world.step_with_ledger(&mut kernel_ledger).is_err() {
+        return Ok(Comparison::default());
+    }
+    reference.step_with_ledger(&mut reference_ledger);
+    let first = reference_ledger.totals();
     let mut steps = 0;
-    for _ in 0..WINDOW {
+    for _ in 1..WINDOW {
         if world.step_with_ledger(&mut kernel_ledger).is_err() {
             break;
         }
@@ -173,9 +183,11 @@ pub fn check<S: Scalar, const N: usize>(
     kernel[6] = k.kinetic - k.kinetic_start;
     kernel[7] = k.elastic - k.elastic_start;
     let mut refr = [0.0; 8];
-    refr[..6].copy_from_slice(&r.work);
-    refr[6] = r.kinetic - r.kinetic_start;
-    refr[7] = r.elastic - r.elastic_start;
+    for (c, (end, start)) in refr.iter_mut().zip(r.work.iter().zip(&first.work)) {
+        *c = end - start;
+    }
+    refr[6] = r.kinetic - first.kinetic;
+    refr[7] = r.elastic - first.elastic;
     let p = &resolved.params;
     let typical = (resolved.stiffness * p.bead_mass).sqrt() * p.amplitude * p.omega;
     let max_overlap = match p.stiffness {
@@ -197,7 +209,11 @@ pub fn check<S: Scalar, const N: usize>(
         (parted, limit),
         max_overlap,
     );
-    c.steps = if k.steps == r.steps { steps } else { 0 };
+    c.steps = if k.steps == r.steps - first.steps {
+        steps
+    } else {
+        0
+    };
     let scale = c.injected.abs().max(f64::MIN_POSITIVE);
     c.closing = [k.closing_error / scale, r.closing_error() / scale];
     Ok(c)
