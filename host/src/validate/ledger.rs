@@ -170,7 +170,7 @@ pub fn check<S: Scalar, const N: usize>(
     reference.step_with_ledger(&mut reference_ledger);
     let first = reference_ledger.totals();
     let mut steps = 0;
-    for _ in 1..WINDOW {
+    for _ in 0..WINDOW {
         if world.step_with_ledger(&mut kernel_ledger).is_err() {
             break;
         }
