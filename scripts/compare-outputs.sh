@@ -40,11 +40,12 @@ sections=("${@:-all}")
 repo=$(git rev-parse --show-toplevel)
 target=${TARGET_DIR:-$repo/target/compare-outputs}
 jobs=${JOBS:-2}
-work=$(mktemp -d "${TMPDIR:-/tmp}/compare-outputs.XXXXXX")
+work=${KEEP:-$(mktemp -d "${TMPDIR:-/tmp}/compare-outputs.XXXXXX")}
+mkdir -p "$work"
 trees=()
 cleanup() {
   for t in "${trees[@]}"; do git -C "$repo" worktree remove --force "$t" >/dev/null 2>&1 || true; done
-  rm -rf "$work"
+  [ -n "${KEEP:-}" ] || rm -rf "$work"
 }
 trap cleanup EXIT
 
