@@ -4,7 +4,7 @@
 //! cut to a bounded length.
 
 /// Characters of user text echoed in a message, at most.
-pub const CLIP: usize = 60;
+pub(crate) const CLIP: usize = 60;
 
 /// Characters of a whole one-line error message, at most.
 pub const MESSAGE: usize = 600;
@@ -74,7 +74,7 @@ pub fn count(n: f64, word: &str) -> String {
     }
 }
 
-/// `text` as echoed in a message: at most [`CLIP`] characters, longer
+/// `text` as echoed in a message: at most `CLIP` characters, longer
 /// text cut with its length noted.
 ///
 /// ```

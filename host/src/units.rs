@@ -83,9 +83,9 @@ pub struct Column {
     /// The CSV header.
     pub name: String,
     /// What it measures.
-    pub dim: Dim,
+    pub(crate) dim: Dim,
     /// One line.
-    pub meaning: String,
+    pub(crate) meaning: String,
 }
 
 impl Column {

@@ -12,7 +12,7 @@ mod png;
 use legend::{LEGEND_WIDTH, legend_entry};
 
 use plotters::prelude::*;
-pub use png::png;
+pub(crate) use png::png;
 use std::path::{Path, PathBuf};
 
 /// Why a chart could not be made.
@@ -47,19 +47,19 @@ pub enum Style {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Series {
     /// Legend entry (`None`: not in the legend).
-    pub name: Option<String>,
+    pub(crate) name: Option<String>,
     /// Points.
-    pub points: Vec<(f64, f64)>,
+    pub(crate) points: Vec<(f64, f64)>,
     /// Vertical half-widths per point (empty: none).
-    pub errors: Vec<f64>,
+    pub(crate) errors: Vec<f64>,
     /// Lower and upper end per point's error bar (empty: from `errors`).
-    pub bounds: Vec<(f64, f64)>,
+    pub(crate) bounds: Vec<(f64, f64)>,
     /// Colour (r, g, b) and opacity.
-    pub colour: (u8, u8, u8, f64),
+    pub(crate) colour: (u8, u8, u8, f64),
     /// Drawing style.
-    pub style: Style,
+    pub(crate) style: Style,
     /// A quantity that cannot be negative: error bars stop at zero.
-    pub positive: bool,
+    pub(crate) positive: bool,
 }
 
 impl Series {
@@ -77,7 +77,7 @@ impl Series {
     }
 
     /// With error bars from `lo` to `hi` per point (asymmetric).
-    pub fn with_bounds(mut self, bounds: Vec<(f64, f64)>) -> Self {
+    pub(crate) fn with_bounds(mut self, bounds: Vec<(f64, f64)>) -> Self {
         self.bounds = bounds;
         self
     }
@@ -149,20 +149,20 @@ pub const PALETTE: [(u8, u8, u8); 3] = [colour::BLUE, colour::ORANGE, colour::GR
 #[derive(Clone, Debug, PartialEq)]
 pub struct Chart {
     /// Caption.
-    pub title: String,
+    pub(crate) title: String,
     /// x-axis label.
-    pub x_label: String,
+    pub(crate) x_label: String,
     /// y-axis label.
-    pub y_label: String,
+    pub(crate) y_label: String,
     /// Series in drawing order.
-    pub series: Vec<Series>,
+    pub(crate) series: Vec<Series>,
     /// Same scale on both axes (trajectories).
     pub equal_aspect: bool,
     /// Fixed y range (curves leaving it are cut at the frame).
-    pub y_limits: Option<(f64, f64)>,
+    pub(crate) y_limits: Option<(f64, f64)>,
     /// Logarithmic y axis: values at or below 0, and error bars, are not
     /// drawn; `y_limits` are then in the values' own unit.
-    pub log_y: bool,
+    pub(crate) log_y: bool,
 }
 
 impl Chart {
@@ -260,7 +260,7 @@ impl Chart {
     }
 
     /// The chart as SVG text of `size` pixels.
-    pub fn svg(&self, size: (u32, u32)) -> Result<String, ChartError> {
+    pub(crate) fn svg(&self, size: (u32, u32)) -> Result<String, ChartError> {
         let mut text = String::new();
         {
             let root = SVGBackend::with_string(&mut text, size).into_drawing_area();
@@ -373,7 +373,7 @@ impl Chart {
 /// Tick labels for an axis spanning `lo..hi`: as many decimals as a tenth
 /// of the span needs, no more (`20`, not `20.0`; `0.25`, not
 /// `0.2500`), trailing zeros removed.
-pub fn tick_format(lo: f64, hi: f64) -> impl Fn(f64) -> String {
+pub(crate) fn tick_format(lo: f64, hi: f64) -> impl Fn(f64) -> String {
     let step = ((hi - lo).abs() / 10.0).max(1e-300);
     let decimals = (-step.log10().floor()).clamp(0.0, 12.0) as usize;
     move |v: f64| {

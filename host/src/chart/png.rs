@@ -28,7 +28,7 @@ fn fonts() -> Option<Arc<resvg::usvg::fontdb::Database>> {
 
 /// Rasterises SVG text to PNG bytes; `None` without fonts or on failure.
 #[cfg(feature = "png")]
-pub fn png(svg: &str) -> Option<Vec<u8>> {
+pub(crate) fn png(svg: &str) -> Option<Vec<u8>> {
     let opt = resvg::usvg::Options {
         fontdb: fonts()?,
         ..resvg::usvg::Options::default()
@@ -46,6 +46,6 @@ pub fn png(svg: &str) -> Option<Vec<u8>> {
 
 /// Without the `png` feature there is no rasteriser: never PNG bytes.
 #[cfg(not(feature = "png"))]
-pub fn png(_svg: &str) -> Option<Vec<u8>> {
+pub(crate) fn png(_svg: &str) -> Option<Vec<u8>> {
     None
 }

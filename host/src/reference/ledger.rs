@@ -15,11 +15,11 @@
 use super::{Partner, Reference, dot, scale};
 
 /// Number of channels.
-pub const CHANNELS: usize = 6;
+pub(crate) const CHANNELS: usize = 6;
 
 /// The channels, in the kernel's order (`swirl_kernel::Channel`), as
 /// `ledger.csv` names them.
-pub const CHANNEL_NAMES: [&str; CHANNELS] = [
+pub(crate) const CHANNEL_NAMES: [&str; CHANNELS] = [
     "w_drive",
     "w_elastic",
     "w_bead_dashpot",
@@ -33,43 +33,38 @@ type Split = Vec<[[f64; 2]; CHANNELS]>;
 
 /// The totals since the ledger started (physical units).
 #[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize)]
-pub struct LedgerTotals {
+pub(crate) struct LedgerTotals {
     /// Steps accounted.
-    pub steps: u64,
+    pub(crate) steps: u64,
     /// Work of each channel, in the order of [`CHANNEL_NAMES`].
-    pub work: [f64; CHANNELS],
+    pub(crate) work: [f64; CHANNELS],
     /// Kinetic energy `sum m v² / 2` in the plate frame, now.
-    pub kinetic: f64,
+    pub(crate) kinetic: f64,
     /// The kinetic energy when the ledger started.
-    pub kinetic_start: f64,
+    pub(crate) kinetic_start: f64,
     /// Elastic energy `sum k xi² / 2` of every contact, now.
-    pub elastic: f64,
+    pub(crate) elastic: f64,
     /// The elastic energy when the ledger started.
-    pub elastic_start: f64,
+    pub(crate) elastic_start: f64,
 }
 
 impl LedgerTotals {
     /// `ΔKE - sum(work)`: zero in exact arithmetic.
-    pub fn closing_error(&self) -> f64 {
+    pub(crate) fn closing_error(&self) -> f64 {
         (self.kinetic - self.kinetic_start) - self.work.iter().sum::<f64>()
-    }
-
-    /// `work[elastic] + ΔU`: the energy the integrator made in the springs.
-    pub fn integrator_error(&self) -> f64 {
-        self.work[1] + self.elastic - self.elastic_start
     }
 }
 
 /// A ledger following one [`Reference`] from [`Reference::start_ledger`].
 #[derive(Clone, Debug)]
-pub struct Ledger {
+pub(crate) struct Ledger {
     split: Split,
     totals: LedgerTotals,
 }
 
 impl Ledger {
     /// The totals so far.
-    pub fn totals(&self) -> LedgerTotals {
+    pub(crate) fn totals(&self) -> LedgerTotals {
         self.totals
     }
 }
@@ -78,7 +73,7 @@ impl Reference {
     /// Starts a ledger at the current state. The forces are evaluated
     /// afresh at it (as [`at_step`](Self::at_step) does): after a plain
     /// [`step`](Self::step) they saw the half-step velocities.
-    pub fn start_ledger(&mut self) -> Ledger {
+    pub(crate) fn start_ledger(&mut self) -> Ledger {
         self.acc = self.accelerations();
         let (split, elastic) = self.split();
         let kinetic = self.kinetic_energy();
@@ -95,7 +90,7 @@ impl Reference {
     }
 
     /// One [`step`](Self::step) (the same step) with `ledger` kept.
-    pub fn step_with_ledger(&mut self, ledger: &mut Ledger) {
+    pub(crate) fn step_with_ledger(&mut self, ledger: &mut Ledger) {
         let before: Vec<[f64; 2]> = self.beads.iter().map(|b| b.vel).collect();
         let mut after = (Vec::new(), 0.0);
         self.step_then(|r| after = r.split());
@@ -121,7 +116,7 @@ impl Reference {
     }
 
     /// Kinetic energy `sum m v² / 2` in the plate frame.
-    pub fn kinetic_energy(&self) -> f64 {
+    pub(crate) fn kinetic_energy(&self) -> f64 {
         self.beads
             .iter()
             .map(|b| 0.5 * b.mass * dot(b.vel, b.vel))

@@ -21,56 +21,56 @@
 //! energy ledger ([`ledger`]) accounts the same channels as the kernel's,
 //! from these forces.
 
-pub mod ledger;
+pub(crate) mod ledger;
 
-pub use ledger::{CHANNEL_NAMES, Ledger, LedgerTotals};
+pub(crate) use ledger::CHANNEL_NAMES;
 use std::f64::consts::PI;
 use swirl_kernel::{Params, Stiffness, TimeStep};
 
 /// One bead of the reference: physical units, plate frame.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Body {
+pub(crate) struct Body {
     /// Position.
-    pub pos: [f64; 2],
+    pub(crate) pos: [f64; 2],
     /// Velocity.
-    pub vel: [f64; 2],
+    pub(crate) vel: [f64; 2],
     /// Radius.
-    pub radius: f64,
+    pub(crate) radius: f64,
     /// Mass.
-    pub mass: f64,
+    pub(crate) mass: f64,
     /// `true` for intruders (excluded from the cluster observables).
-    pub intruder: bool,
+    pub(crate) intruder: bool,
 }
 
 /// The constants of the model, resolved from [`Params`] by the formulas of
 /// docs/physics.md §1 (not by the kernel's `Params::validate`).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Constants {
+pub(crate) struct Constants {
     /// Normal stiffness `k`.
-    pub k: f64,
+    pub(crate) k: f64,
     /// Time step `dt`.
-    pub dt: f64,
+    pub(crate) dt: f64,
     /// `-2 ln(eps) / sqrt(pi² + ln² eps)`: `gamma = this * sqrt(m_eff k)`.
-    pub damping: f64,
+    pub(crate) damping: f64,
     /// Viscous wall friction `mu_k` (1/time).
-    pub mu_k: f64,
+    pub(crate) mu_k: f64,
     /// Coulomb wall friction `mu_C`.
-    pub mu_c: f64,
+    pub(crate) mu_c: f64,
     /// Bottom friction `mu_b` (1/time).
-    pub mu_b: f64,
+    pub(crate) mu_b: f64,
     /// Plate radius `R`.
-    pub plate_radius: f64,
+    pub(crate) plate_radius: f64,
     /// Drive amplitude `A`.
-    pub amplitude: f64,
+    pub(crate) amplitude: f64,
     /// Drive angular frequency `w`.
-    pub omega: f64,
+    pub(crate) omega: f64,
 }
 
 impl Constants {
     /// `k` from the stiffness choice (`k = m (A w / (frac d))²` for a
     /// maximum overlap), `dt` from the time-step choice (`t_c / n` with the
     /// contact time of two background beads, `m_eff = m / 2`).
-    pub fn new(p: &Params) -> Self {
+    pub(crate) fn new(p: &Params) -> Self {
         let k = match p.stiffness {
             Stiffness::Direct(k) => k,
             Stiffness::MaxOverlap(frac) => {
@@ -98,14 +98,14 @@ impl Constants {
     }
 
     /// Dashpot coefficient for reduced mass `m_eff`.
-    pub fn gamma(&self, m_eff: f64) -> f64 {
+    pub(crate) fn gamma(&self, m_eff: f64) -> f64 {
         self.damping * (m_eff * self.k).sqrt()
     }
 }
 
 /// What a contact is with.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub enum Partner {
+pub(crate) enum Partner {
     /// Another bead.
     Bead(usize),
     /// The plate wall.
@@ -114,15 +114,15 @@ pub enum Partner {
 
 /// One contact: the force on bead `i` (physical units) and the overlap.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Contact {
+pub(crate) struct Contact {
     /// The bead the force acts on.
-    pub i: usize,
+    pub(crate) i: usize,
     /// The other body (the force on a partner bead is the negation).
-    pub partner: Partner,
+    pub(crate) partner: Partner,
     /// Overlap `xi > 0`.
-    pub overlap: f64,
+    pub(crate) overlap: f64,
     /// Force on `i`.
-    pub force: [f64; 2],
+    pub(crate) force: [f64; 2],
 }
 
 fn dot(a: [f64; 2], b: [f64; 2]) -> f64 {
@@ -136,24 +136,24 @@ fn scale(a: [f64; 2], s: f64) -> [f64; 2] {
 /// The collective quantities of docs/physics.md §4 (plate frame, physical units;
 /// background beads only).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Snapshot {
+pub(crate) struct Snapshot {
     /// Distance of the CM from the plate centre.
-    pub r_cm: f64,
+    pub(crate) r_cm: f64,
     /// Phase lag `w t - atan2(y_cm, x_cm)`, radians, in (-pi, pi].
-    pub theta: f64,
+    pub(crate) theta: f64,
     /// Spin `L / I` about the CM relative to the CM motion.
-    pub spin: f64,
+    pub(crate) spin: f64,
     /// `½ (sum m) |v_cm|²`.
-    pub e_cm: f64,
+    pub(crate) e_cm: f64,
 }
 
 /// The reference system: beads, constants, time.
 #[derive(Clone, Debug)]
-pub struct Reference {
+pub(crate) struct Reference {
     /// Model constants.
-    pub constants: Constants,
+    pub(crate) constants: Constants,
     /// The beads.
-    pub beads: Vec<Body>,
+    pub(crate) beads: Vec<Body>,
     /// Accelerations at the current state.
     acc: Vec<[f64; 2]>,
     /// Steps taken.
@@ -162,7 +162,7 @@ pub struct Reference {
 
 impl Reference {
     /// The reference at time zero with the given beads.
-    pub fn new(params: &Params, beads: Vec<Body>) -> Self {
+    pub(crate) fn new(params: &Params, beads: Vec<Body>) -> Self {
         let mut r = Self {
             constants: Constants::new(params),
             beads,
@@ -175,24 +175,24 @@ impl Reference {
 
     /// The same system with its clock at `steps` time steps (drive phase
     /// `w steps dt`), e.g. to continue from a kernel state.
-    pub fn at_step(mut self, steps: u64) -> Self {
+    pub(crate) fn at_step(mut self, steps: u64) -> Self {
         self.steps = steps;
         self.acc = self.accelerations();
         self
     }
 
     /// Simulated time `steps * dt`.
-    pub fn time(&self) -> f64 {
+    pub(crate) fn time(&self) -> f64 {
         self.steps as f64 * self.constants.dt
     }
 
     /// Steps taken.
-    pub fn steps(&self) -> u64 {
+    pub(crate) fn steps(&self) -> u64 {
         self.steps
     }
 
     /// Every contact at the current state, brute force over all pairs.
-    pub fn contacts(&self) -> Vec<Contact> {
+    pub(crate) fn contacts(&self) -> Vec<Contact> {
         let c = &self.constants;
         let mut out = Vec::new();
         for (i, a) in self.beads.iter().enumerate() {
@@ -247,7 +247,7 @@ impl Reference {
     }
 
     /// Body acceleration `A w² (cos w t, sin w t)` at the current time.
-    pub fn drive(&self) -> [f64; 2] {
+    pub(crate) fn drive(&self) -> [f64; 2] {
         let c = &self.constants;
         let phase = c.omega * self.time();
         let g = c.amplitude * c.omega * c.omega;
@@ -256,7 +256,7 @@ impl Reference {
 
     /// Velocity of the plate centre, `d/dt A (cos w t, sin w t)`, at the
     /// current time.
-    pub fn plate_velocity(&self) -> [f64; 2] {
+    pub(crate) fn plate_velocity(&self) -> [f64; 2] {
         let c = &self.constants;
         let phase = c.omega * self.time();
         let speed = c.amplitude * c.omega;
@@ -267,7 +267,7 @@ impl Reference {
     /// the bead's lab-frame velocity is its plate-frame one plus the
     /// plate's, so the slip on the bottom is what is left after taking the
     /// plate's off again.
-    pub fn bottom_friction(&self) -> Vec<[f64; 2]> {
+    pub(crate) fn bottom_friction(&self) -> Vec<[f64; 2]> {
         let mu_b = self.constants.mu_b;
         let plate = self.plate_velocity();
         self.beads
@@ -282,7 +282,7 @@ impl Reference {
 
     /// Accelerations (contact forces and bottom friction over mass, plus
     /// the drive) of every bead.
-    pub fn accelerations(&self) -> Vec<[f64; 2]> {
+    pub(crate) fn accelerations(&self) -> Vec<[f64; 2]> {
         let mut force = if self.constants.mu_b > 0.0 {
             self.bottom_friction()
         } else {
@@ -306,7 +306,7 @@ impl Reference {
 
     /// One velocity-Verlet step: half kick, drift, forces at the new
     /// positions with the half-step velocities, half kick.
-    pub fn step(&mut self) {
+    pub(crate) fn step(&mut self) {
         self.step_then(|_| {});
     }
 
@@ -327,7 +327,7 @@ impl Reference {
     }
 
     /// The §4 observables of the background beads.
-    pub fn observe(&self) -> Snapshot {
+    pub(crate) fn observe(&self) -> Snapshot {
         let bg: Vec<&Body> = self.beads.iter().filter(|b| !b.intruder).collect();
         if bg.is_empty() {
             return Snapshot::default();

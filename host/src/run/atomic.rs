@@ -12,7 +12,7 @@ use std::io::{self, Write};
 use std::path::{Path, PathBuf};
 
 /// What every temporary name holds between the target's name and the pid.
-pub const TMP_MARK: &str = ".tmp-";
+pub(crate) const TMP_MARK: &str = ".tmp-";
 
 /// The directory holding `path` (`.` for a bare file name).
 fn parent(path: &Path) -> &Path {
@@ -23,7 +23,7 @@ fn parent(path: &Path) -> &Path {
 }
 
 /// The temporary file of this process for `path`: `.NAME.tmp-PID` beside it.
-pub fn temp_path(path: &Path) -> PathBuf {
+pub(crate) fn temp_path(path: &Path) -> PathBuf {
     let name = path
         .file_name()
         .map_or_else(|| "file".into(), |n| n.to_string_lossy().into_owned());
@@ -68,7 +68,7 @@ pub fn remove(path: &Path) -> io::Result<()> {
 }
 
 /// `true` for a temporary name this module makes (`.NAME.tmp-PID`).
-pub fn is_temporary(name: &str) -> bool {
+pub(crate) fn is_temporary(name: &str) -> bool {
     name.starts_with('.')
         && name
             .rsplit_once(TMP_MARK)
@@ -80,7 +80,7 @@ pub fn is_temporary(name: &str) -> bool {
 /// `STEM.partial` of older versions; returns how many. For a file one
 /// process at a time writes (a sweep's shard `K` of `N`) in a directory
 /// others write too, where [`sweep_stale`] would take their files.
-pub fn sweep_stale_of(path: &Path) -> io::Result<usize> {
+pub(crate) fn sweep_stale_of(path: &Path) -> io::Result<usize> {
     let name = path
         .file_name()
         .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
@@ -108,7 +108,7 @@ pub fn sweep_stale_of(path: &Path) -> io::Result<usize> {
     Ok(removed)
 }
 
-/// Removes every temporary file in `dir` ([`is_temporary`]); returns how
+/// Removes every temporary file in `dir` (`is_temporary`); returns how
 /// many. Only the holder of `dir`'s lock ([`super::lock::DirLock`]) may
 /// call it: every writer of `dir` holds that lock, so any temporary left
 /// is a dead process's.

@@ -15,7 +15,7 @@
 //! [`super::world::restore`] rebuilds the world from the state,
 //! [`super::driver::drive`] goes on from there.
 //!
-//! File layout, version [`VERSION`], integers little-endian:
+//! File layout, version `VERSION`, integers little-endian:
 //! magic [`MAGIC`] (8 bytes), version `u32`, body length `u64`, the body,
 //! then the FNV-1a 64 of everything before it. The body: label, preset,
 //! file, scenario TOML and run id as length-prefixed (`u32`) UTF-8
@@ -23,7 +23,7 @@
 //! checkpoint intervals in steps (0: none), the FNV-1a 64 of the two file
 //! prefixes, the wall-clock seconds of stepping so far (`f64` bits), the
 //! index of the directory's first sample and the step its wall time is
-//! counted from ([`UNTIMED`]: not known) as `u64`; the kernel state
+//! counted from (`UNTIMED`: not known) as `u64`; the kernel state
 //! (length-prefixed bytes). Version 3 (no first sample: 0, timed from step
 //! 0) and version 2 (no run id, digests or wall time: not timed) are
 //! still read.
@@ -45,14 +45,14 @@ use swirl_kernel::snapshot::fnv1a;
 /// First eight bytes of every checkpoint file.
 pub const MAGIC: [u8; 8] = *b"SWIRLCKP";
 /// Layout version written (version 1 held every sample; it is not read).
-pub const VERSION: u32 = 4;
+pub(crate) const VERSION: u32 = 4;
 /// The oldest layout version read.
-pub const OLDEST: u32 = 2;
+pub(crate) const OLDEST: u32 = 2;
 /// The checkpoint's file name in a run directory.
 pub const FILE: &str = "checkpoint.bin";
 /// `timed_from_step` as written when the stepping before the state was
 /// not timed (`None`).
-pub const UNTIMED: u64 = u64::MAX;
+pub(crate) const UNTIMED: u64 = u64::MAX;
 
 /// What is wrong with a checkpoint's bytes.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
@@ -106,7 +106,7 @@ pub struct InvalidScenario(pub ScenarioError);
 /// FNV-1a 64 of a byte stream, fed a piece at a time (the same value as
 /// [`fnv1a`] of the whole).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Digest(pub u64);
+pub(crate) struct Digest(pub u64);
 
 impl Default for Digest {
     fn default() -> Self {
@@ -116,7 +116,7 @@ impl Default for Digest {
 
 impl Digest {
     /// Feeds `bytes`.
-    pub fn update(&mut self, bytes: &[u8]) {
+    pub(crate) fn update(&mut self, bytes: &[u8]) {
         for &b in bytes {
             self.0 = (self.0 ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3);
         }
@@ -136,7 +136,7 @@ pub struct Checkpoint {
     pub scenario: String,
     /// The run's id (also in `summary.json`; empty in version 2).
     pub run_id: String,
-    /// Index of the next sample ([`super::Plan::sample_step`]).
+    /// Index of the next sample (`super::Plan::sample_step`).
     pub next_sample: u64,
     /// Bytes of `timeseries.csv` written before that sample.
     pub timeseries_len: u64,
@@ -220,7 +220,7 @@ impl Reader<'_> {
 }
 
 impl Checkpoint {
-    /// The file's bytes (layout [`VERSION`]).
+    /// The file's bytes (layout `VERSION`).
     pub fn encode(&self) -> Vec<u8> {
         let mut body = Vec::new();
         put_str(&mut body, &self.label);
@@ -254,7 +254,7 @@ impl Checkpoint {
         out
     }
 
-    /// A checkpoint from a file's bytes (layout [`OLDEST`] to [`VERSION`]).
+    /// A checkpoint from a file's bytes (layout `OLDEST` to `VERSION`).
     pub fn decode(bytes: &[u8]) -> Result<Self, DecodeError> {
         let magic = bytes.get(..8).unwrap_or(bytes);
         if magic != MAGIC {

@@ -63,7 +63,7 @@ pub trait Hooks {
     }
     /// At every multiple of the checkpoint interval before the last step,
     /// after that step's sample; `next_sample` is the index of the next
-    /// sample ([`Plan::sample_step`]).
+    /// sample (`Plan::sample_step`).
     fn checkpoint(&mut self, _sim: &dyn Simulation, _next_sample: u64) -> Result<(), RunError> {
         Ok(())
     }

@@ -14,10 +14,10 @@ use std::io::{self, Write};
 use swirl_kernel::BeadState;
 
 /// The `Properties` value of every frame.
-pub const PROPERTIES: &str = "species:S:1:pos:R:3:radius:R:1:velo:R:3";
+pub(crate) const PROPERTIES: &str = "species:S:1:pos:R:3:radius:R:1:velo:R:3";
 
 /// Writes one frame of `beads` at `time` in a plate of radius `plate_radius`.
-pub fn write_frame(
+pub(crate) fn write_frame(
     out: &mut impl Write,
     time: f64,
     plate_radius: f64,
@@ -106,7 +106,7 @@ pub enum ParseError {
     },
 }
 
-/// Parses an extended XYZ file written by [`write_frame`]; the error
+/// Parses an extended XYZ file written by `write_frame`; the error
 /// names the line at fault.
 pub fn parse(text: &str) -> Result<Vec<Frame>, ParseError> {
     let mut lines = text.lines().enumerate();

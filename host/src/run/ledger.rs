@@ -20,15 +20,15 @@ use swirl_kernel::{
 };
 
 /// The ledger file's name.
-pub const LEDGER: &str = "ledger.csv";
+pub(crate) const LEDGER: &str = "ledger.csv";
 
 /// The sidecar of `ledger.csv`.
-pub const LEDGER_UNITS: &str = "ledger.units.json";
+pub(crate) const LEDGER_UNITS: &str = "ledger.units.json";
 
 /// The columns of `ledger.csv`: name, dimension (energies in the
 /// scenario's mass, length and time units: erg in CGS, J in SI) and
 /// meaning. Works and energies are totals since the run started.
-pub const COLUMNS: [(&str, Dim, &str); 15] = [
+pub(crate) const COLUMNS: [(&str, Dim, &str); 15] = [
     ("time", Dim::Time, "simulated time"),
     ("steps", Dim::One, "steps accounted since the start"),
     (
@@ -91,7 +91,7 @@ pub const COLUMNS: [(&str, Dim, &str); 15] = [
 ];
 
 /// The text of `ledger.units.json` for a scenario in `system`.
-pub fn units_sidecar(system: UnitSystem) -> String {
+pub(crate) fn units_sidecar(system: UnitSystem) -> String {
     let columns: Vec<Column> = COLUMNS
         .iter()
         .map(|&(name, dim, meaning)| Column::new(name, dim, meaning))
@@ -185,7 +185,7 @@ pub fn build_ledgered(
 }
 
 /// One `ledger.csv` row of the totals `t` at time `time`.
-pub fn row(time: f64, t: &EnergyTotals) -> Vec<String> {
+pub(crate) fn row(time: f64, t: &EnergyTotals) -> Vec<String> {
     let mut r = vec![number(time), t.steps.to_string()];
     r.extend(t.work.iter().copied().map(number));
     r.extend(

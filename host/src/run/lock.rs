@@ -79,7 +79,7 @@ impl DirLock {
 /// from `/proc/locks`, without locking it), `None` if none does (or this
 /// process does): a directory another run is still creating or writing is
 /// named with its holder.
-pub fn in_use(dir: &Path) -> Option<LockError> {
+pub(crate) fn in_use(dir: &Path) -> Option<LockError> {
     let me = std::process::id().to_string();
     let holder = holder_pid(dir)
         .filter(|pid| *pid != me)

@@ -13,14 +13,14 @@
 
 pub mod atomic;
 pub mod checkpoint;
-pub mod damage;
-pub mod driver;
+pub(crate) mod damage;
+pub(crate) mod driver;
 pub mod dump;
-pub mod error;
+pub(crate) mod error;
 pub mod ledger;
 pub mod lock;
 pub mod output;
-pub mod plan;
+pub(crate) mod plan;
 pub mod pool;
 pub mod record;
 pub mod resume;

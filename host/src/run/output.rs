@@ -16,14 +16,9 @@ pub const SUMMARY: &str = "summary.json";
 /// The scenario file name (the scenario as run, overrides applied).
 pub const SCENARIO: &str = "scenario.toml";
 
-/// The columns of `timeseries.csv` for `intruders` intruders.
-///
-/// ```
-/// let h = swirl_host::run::output::csv_columns(1);
-/// assert_eq!(h.first().map(String::as_str), Some("time"));
-/// assert_eq!(h.last().map(String::as_str), Some("r_intruder_0"));
-/// ```
-pub fn csv_columns(intruders: usize) -> Vec<String> {
+/// The columns of `timeseries.csv` for `intruders` intruders: `time`
+/// first, `r_intruder_K` last.
+pub(crate) fn csv_columns(intruders: usize) -> Vec<String> {
     let fixed = [
         "time",
         "cm_x",
@@ -60,7 +55,7 @@ pub fn number(v: f64) -> String {
     }
 }
 
-/// The observables every table starts with, in [`csv_columns`]' order:
+/// The observables every table starts with, in `csv_columns`' order:
 /// time, CM position, `r_cm`, `theta`, `w_s`, `E_CM`, `<v_r>`.
 pub fn observable_row(o: &Observables) -> [f64; 8] {
     [
@@ -77,7 +72,7 @@ pub fn observable_row(o: &Observables) -> [f64; 8] {
 
 /// A sample's `timeseries.csv` row, in [`csv_columns`]' order (full `f64`
 /// precision, shortest round-trip form, see [`number`]).
-pub fn sample_row(s: &Sample) -> Vec<String> {
+pub(crate) fn sample_row(s: &Sample) -> Vec<String> {
     let mut row = observable_row(&s.obs).map(number).to_vec();
     row.push(number(s.obs.kinetic_energy));
     row.extend(s.intruders.iter().copied().map(number));
@@ -156,13 +151,13 @@ pub enum ReadError {
 
 /// `timeseries.csv` written as the run goes, a record at a time straight
 /// to the underlying writer (so a counting writer knows each row's end).
-pub struct Timeseries<W: Write> {
+pub(crate) struct Timeseries<W: Write> {
     out: W,
 }
 
 impl<W: Write> Timeseries<W> {
     /// Rows into `out`, after the header line if `header`.
-    pub fn new(mut out: W, intruders: usize, header: bool) -> io::Result<Self> {
+    pub(crate) fn new(mut out: W, intruders: usize, header: bool) -> io::Result<Self> {
         if header {
             out.write_all(&record(csv_columns(intruders))?)?;
         }
@@ -170,17 +165,17 @@ impl<W: Write> Timeseries<W> {
     }
 
     /// Writes the row of `s`.
-    pub fn row(&mut self, s: &Sample) -> io::Result<()> {
+    pub(crate) fn row(&mut self, s: &Sample) -> io::Result<()> {
         self.out.write_all(&record(sample_row(s))?)
     }
 
     /// Flushes the underlying writer.
-    pub fn flush(&mut self) -> io::Result<()> {
+    pub(crate) fn flush(&mut self) -> io::Result<()> {
         self.out.flush()
     }
 
     /// The underlying writer.
-    pub fn get_ref(&self) -> &W {
+    pub(crate) fn get_ref(&self) -> &W {
         &self.out
     }
 }
@@ -236,7 +231,7 @@ pub struct MeanSums {
 
 impl MeanSums {
     /// Means over `(from, end]`.
-    pub fn new(from: f64) -> Self {
+    pub(crate) fn new(from: f64) -> Self {
         Self {
             weights: Weights::new(from),
             total: 0.0,
@@ -249,7 +244,7 @@ impl MeanSums {
     }
 
     /// Adds a row in [`csv_columns`]' order.
-    pub fn add_row(&mut self, row: &[f64]) {
+    pub(crate) fn add_row(&mut self, row: &[f64]) {
         let at = |k: usize| row.get(k).copied().unwrap_or(f64::NAN);
         let w = self.weights.next(at(0));
         for (sum, k) in self.sums.iter_mut().zip([3, 5, 6, 7, 8]) {
@@ -267,7 +262,7 @@ impl MeanSums {
     }
 
     /// Adds a sample.
-    pub fn add(&mut self, s: &Sample) {
+    pub(crate) fn add(&mut self, s: &Sample) {
         let mut row = observable_row(&s.obs).to_vec();
         row.push(s.obs.kinetic_energy);
         row.extend_from_slice(&s.intruders);
@@ -392,6 +387,13 @@ pub struct Summary {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn columns_start_with_time_and_end_with_the_intruders() {
+        let h = csv_columns(1);
+        assert_eq!(h.first().map(String::as_str), Some("time"));
+        assert_eq!(h.last().map(String::as_str), Some("r_intruder_0"));
+    }
     use swirl_kernel::Observables;
 
     fn sample(time: f64, theta: f64) -> Sample {

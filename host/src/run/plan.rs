@@ -25,7 +25,7 @@ impl Plan {
 
     /// The step of sample `i`: `round(i * sample_interval)`, capped at the
     /// last step.
-    pub fn sample_step(&self, i: u64) -> u64 {
+    pub(crate) fn sample_step(&self, i: u64) -> u64 {
         ((i as f64 * self.sample_interval).round() as u64).min(self.total_steps)
     }
 }

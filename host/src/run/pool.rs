@@ -19,9 +19,9 @@ pub struct Size {
 #[error("cannot start {threads} threads: {source}")]
 pub struct ThreadsError {
     /// Threads asked for.
-    pub threads: usize,
+    pub(crate) threads: usize,
     /// rayon's error.
-    pub source: rayon::ThreadPoolBuildError,
+    pub(crate) source: rayon::ThreadPoolBuildError,
 }
 
 /// Runs `work(i, tick)` for every `i < sizes.len()` on `threads` threads

@@ -127,7 +127,7 @@ impl<F: FnMut(u64)> Recorder<F> {
     }
 
     /// Wall-clock seconds of stepping over the whole run so far.
-    pub fn wall_time_s(&self) -> f64 {
+    pub(crate) fn wall_time_s(&self) -> f64 {
         self.template.wall_time_s + self.started.elapsed().as_secs_f64()
     }
 

@@ -40,26 +40,26 @@ pub enum DamageError {
 
 /// The part of a file a resumed run keeps: its length and FNV-1a digest.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Prefix {
+pub(crate) struct Prefix {
     /// Bytes kept.
-    pub len: u64,
+    pub(crate) len: u64,
     /// FNV-1a 64 of them.
-    pub digest: u64,
+    pub(crate) digest: u64,
 }
 
 /// What [`verify`] found: the prefixes the resumed run appends to.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Verified {
     /// Of `timeseries.csv`.
-    pub timeseries: Prefix,
+    pub(crate) timeseries: Prefix,
     /// Of `trajectory.xyz`, if the run dumps frames.
-    pub trajectory: Option<Prefix>,
+    pub(crate) trajectory: Option<Prefix>,
 }
 
 /// `true` if `dir` is a run stopped before its first checkpoint: not
 /// empty, and holding nothing but `scenario.toml`, `timeseries.csv`, its
 /// units sidecar, `trajectory.xyz` and temporaries
-/// ([`super::atomic::is_temporary`]).
+/// (`super::atomic::is_temporary`).
 pub fn never_checkpointed(dir: &Path) -> bool {
     let Ok(entries) = std::fs::read_dir(dir) else {
         return false;

@@ -19,7 +19,7 @@ use swirl_kernel::{
 
 /// Stack of each pool thread: a world of 65 535 beads is set up on the
 /// thread that builds it (about 4 MB in `f64`, twice that in a debug build).
-pub const STACK_BYTES: usize = 64 << 20;
+pub(crate) const STACK_BYTES: usize = 64 << 20;
 
 /// The pool could not be started.
 #[derive(Debug, thiserror::Error)]
@@ -39,7 +39,7 @@ pub enum ThreadsError {
 }
 
 /// Sizes rayon's global pool to `threads` (`None`: every core), with
-/// stacks of [`STACK_BYTES`]. Call before anything runs on it.
+/// stacks of `STACK_BYTES`. Call before anything runs on it.
 pub fn init_global(threads: Option<usize>) -> Result<(), ThreadsError> {
     let mut builder = rayon::ThreadPoolBuilder::new().stack_size(STACK_BYTES);
     if let Some(t) = threads {
@@ -58,7 +58,7 @@ pub fn init_global(threads: Option<usize>) -> Result<(), ThreadsError> {
 
 /// The jobs of a phase on the threads of the current rayon pool.
 #[derive(Clone, Copy, Debug, Default)]
-pub struct Pool;
+pub(crate) struct Pool;
 
 impl Spread for Pool {
     fn run<J: Job>(&self, jobs: &mut [J]) {
@@ -68,7 +68,7 @@ impl Spread for Pool {
 
 /// A full pair list in vectors: 4 pairs per bead.
 #[derive(Clone, Debug)]
-pub struct VecMemory<S> {
+pub(crate) struct VecMemory<S> {
     pairs: Vec<[u16; 2]>,
     forces: Vec<Option<Vec2<S>>>,
     incidence: Vec<u32>,
@@ -78,7 +78,7 @@ pub struct VecMemory<S> {
 
 impl<S: Scalar> VecMemory<S> {
     /// Room for `capacity` beads and 4 pairs each.
-    pub fn new(capacity: usize) -> Self {
+    pub(crate) fn new(capacity: usize) -> Self {
         let pairs = 4 * capacity;
         Self {
             pairs: vec![[0; 2]; pairs],
@@ -103,17 +103,17 @@ impl<S: Scalar> ListMemory<S> for VecMemory<S> {
 }
 
 /// The world of `world = "threads"`.
-pub type Threaded<S, const N: usize> = SpreadWorld<S, N, VecMemory<S>>;
+pub(crate) type Threaded<S, const N: usize> = SpreadWorld<S, N, VecMemory<S>>;
 
 /// An empty threaded world of capacity `N`, boxed (set it up through
 /// `world_mut`).
 #[inline(never)]
-pub fn empty<S: Scalar + Send + Sync, const N: usize>() -> Box<Threaded<S, N>> {
+pub(crate) fn empty<S: Scalar + Send + Sync, const N: usize>() -> Box<Threaded<S, N>> {
     Box::new(SpreadWorld::new(World::empty(), VecMemory::new(N)))
 }
 
 /// A threaded world read back from a kernel state.
-pub fn read<S: Scalar + Send + Sync + 'static, const N: usize>(
+pub(crate) fn read<S: Scalar + Send + Sync + 'static, const N: usize>(
     state: &[u8],
 ) -> Result<Box<dyn Simulation>, SnapshotError> {
     let mut w = empty::<S, N>();

@@ -13,16 +13,12 @@ use swirl_kernel::{
 
 /// The const capacities the host instantiates; a scenario gets the
 /// smallest that holds its beads. The last is [`MAX_BEADS`].
-pub const CAPACITIES: [usize; 9] = [256, 512, 1024, 2048, 4096, 8192, 16_384, 32_768, MAX_BEADS];
+pub(crate) const CAPACITIES: [usize; 9] =
+    [256, 512, 1024, 2048, 4096, 8192, 16_384, 32_768, MAX_BEADS];
 
-/// The smallest capacity in [`CAPACITIES`] that holds `beads`.
-///
-/// ```
-/// assert_eq!(swirl_host::run::world::capacity_for(376), Some(512));
-/// assert_eq!(swirl_host::run::world::capacity_for(9000), Some(16_384));
-/// assert_eq!(swirl_host::run::world::capacity_for(65_536), None);
-/// ```
-pub fn capacity_for(beads: usize) -> Option<usize> {
+/// The smallest capacity in [`CAPACITIES`] that holds `beads` (376 beads:
+/// 512; more than [`MAX_BEADS`]: `None`).
+pub(crate) fn capacity_for(beads: usize) -> Option<usize> {
     CAPACITIES.into_iter().find(|&c| c >= beads)
 }
 
@@ -161,7 +157,7 @@ impl<S: Scalar + Send, const N: usize, const P: usize> Simulation for PairListWo
 }
 
 /// The placement RNG of a seed: `Pcg64Mcg::seed_from_u64(seed)`.
-pub fn placement_rng(seed: u64) -> Pcg64Mcg {
+pub(crate) fn placement_rng(seed: u64) -> Pcg64Mcg {
     Pcg64Mcg::seed_from_u64(seed)
 }
 
@@ -170,7 +166,7 @@ pub fn placement_rng(seed: u64) -> Pcg64Mcg {
 ///
 /// Errors: any kernel set-up error, mapped to the scenario key (e.g. `N`
 /// when the beads do not fit or exceed `CAP`).
-pub fn build_world<S: Scalar, const CAP: usize>(
+pub(crate) fn build_world<S: Scalar, const CAP: usize>(
     scenario: &Scenario,
     seed: u64,
 ) -> Result<Box<World<S, CAP>>, ScenarioError> {
@@ -308,7 +304,7 @@ impl WorldSource for Read<'_> {
 }
 
 /// The scenario's world for `seed` in the chosen scalar, in the smallest
-/// capacity of [`CAPACITIES`] that holds it, stepped by the scenario's
+/// capacity of `CAPACITIES` that holds it, stepped by the scenario's
 /// `world`.
 pub fn build(
     scenario: &Scenario,
@@ -334,6 +330,13 @@ pub fn restore(scenario: &Scenario, state: &[u8]) -> Result<Box<dyn Simulation>,
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_smallest_capacity_that_holds_the_beads() {
+        assert_eq!(capacity_for(376), Some(512));
+        assert_eq!(capacity_for(9000), Some(16_384));
+        assert_eq!(capacity_for(65_536), None);
+    }
 
     fn small() -> Scenario {
         Scenario::from_toml_str("N = 40\nd = 0.3\nm = 0.39\nR = 4.5\nA = 1.5\nw = 7.54\n").unwrap()

@@ -14,9 +14,9 @@ const DEFAULT_MU_K: f64 = 1.0e4;
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct ScenarioError {
     /// The key as it would be given to `--set` (`eps`, `intruder[0].M`).
-    pub key: Option<String>,
+    pub(crate) key: Option<String>,
     /// What is wrong, one line.
-    pub message: String,
+    pub(crate) message: String,
 }
 
 impl ScenarioError {
@@ -50,7 +50,7 @@ impl std::error::Error for ScenarioError {}
 impl Scenario {
     /// Maps a kernel set-up error (from validation or placement) to the
     /// scenario key responsible.
-    pub fn kernel_error(&self, e: Error) -> ScenarioError {
+    pub(crate) fn kernel_error(&self, e: Error) -> ScenarioError {
         let intruder = |bead: usize, k: &str| {
             if bead < self.intruders.len() {
                 format!("intruder[{bead}].{k}")

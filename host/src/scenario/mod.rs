@@ -27,8 +27,7 @@ mod write;
 pub use error::ScenarioError;
 pub use file::{FileError, MAX_FILE_BYTES, read_file};
 pub use keys::{INTRUDER_KEYS, KEYS, KeyDefault, KeyDoc};
-pub use parse::closest;
-pub use parse::parse_table;
+pub use parse::{closest, parse_table};
 pub use set::{Number, Override, apply_override};
 
 use crate::units::UnitSystem;
@@ -38,11 +37,11 @@ use swirl_kernel::{IntruderAt, Params, Resolved, Stiffness, TimeStep};
 
 /// The largest world the host builds: `N` plus intruders may not exceed it.
 /// The kernel's own bound: bead indices are `u16`.
-pub const MAX_BEADS: usize = 65_535;
+pub(crate) const MAX_BEADS: usize = 65_535;
 
 /// The most `[[intruder]]` tables a scenario may hold, counted before any
 /// is read (the paper's scenes have one or two).
-pub const MAX_INTRUDERS: usize = 8192;
+pub(crate) const MAX_INTRUDERS: usize = 8192;
 
 /// Kernel scalar type of a run.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
@@ -71,7 +70,7 @@ impl ScalarKind {
 /// the same checkpoint bytes, so a run's outputs do not depend on it.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
 #[serde(rename_all = "lowercase")]
-pub enum WorldKind {
+pub(crate) enum WorldKind {
     /// `PairListWorld` (a neighbour list with a skin, 16 B more per
     /// bead): the faster one, the default.
     #[default]
@@ -85,7 +84,7 @@ pub enum WorldKind {
 
 impl WorldKind {
     /// `"pairs"` or `"plain"`.
-    pub const fn name(self) -> &'static str {
+    pub(crate) const fn name(self) -> &'static str {
         match self {
             WorldKind::Pairs => "pairs",
             WorldKind::Plain => "plain",
@@ -146,7 +145,7 @@ pub struct Intruder {
 impl Intruder {
     /// The direction an intruder starts in when `angle_deg` is left out:
     /// the drive direction at `t = 0` (degrees).
-    pub const DEFAULT_ANGLE_DEG: f64 = 0.0;
+    pub(crate) const DEFAULT_ANGLE_DEG: f64 = 0.0;
 
     /// The migration parameter `p = (1 + D/d) / (1 + M/m)` of the paper:
     /// `p < 1` migrates towards the CM, `p > 1` away from it.
@@ -164,19 +163,19 @@ pub struct RunSettings {
     pub sample_every: f64,
     /// Start of the time means (time units, `>= 0`, before the end);
     /// `None`: half the run.
-    pub average_from: Option<f64>,
+    pub(crate) average_from: Option<f64>,
     /// Placement seed (at most `i64::MAX`, the TOML integer range).
     pub seed: u64,
     /// Kernel scalar type.
     pub scalar: ScalarKind,
     /// The world that steps it (same bits either way).
-    pub world: WorldKind,
+    pub(crate) world: WorldKind,
 }
 
 impl RunSettings {
     /// The run settings a scenario may leave out: 10 periods, a sample
     /// every 0.05 periods, means over the second half, seed 1, `f32`.
-    pub const DEFAULT: RunSettings = RunSettings {
+    pub(crate) const DEFAULT: RunSettings = RunSettings {
         periods: 10.0,
         sample_every: 0.05,
         average_from: None,
@@ -193,7 +192,7 @@ pub struct Scenario {
     /// Label (`name` key), if given.
     pub name: Option<String>,
     /// One-line description, if given.
-    pub description: Option<String>,
+    pub(crate) description: Option<String>,
     /// Background beads `N` (`>= 1`).
     pub n_beads: usize,
     /// Background bead radius `d`.
@@ -211,7 +210,7 @@ pub struct Scenario {
     /// Viscous wall friction `mu_k` (1/time).
     pub mu_k: f64,
     /// Coulomb wall friction `mu_c`.
-    pub mu_c: f64,
+    pub(crate) mu_c: f64,
     /// Bottom friction `mu_b` (1/time): viscous drag relative to the plate.
     pub mu_b: f64,
     /// `k` or `max_overlap`.
@@ -251,7 +250,7 @@ impl Scenario {
     }
 
     /// The intruders as the kernel's placement wants them (angle in rad).
-    pub fn intruder_placements(&self) -> Vec<IntruderAt> {
+    pub(crate) fn intruder_placements(&self) -> Vec<IntruderAt> {
         self.intruders
             .iter()
             .map(|b| IntruderAt {
@@ -274,7 +273,7 @@ impl Scenario {
     }
 
     /// Run length `periods * 2 pi / w` (time units).
-    pub fn duration(&self) -> f64 {
+    pub(crate) fn duration(&self) -> f64 {
         self.run.periods * self.period()
     }
 

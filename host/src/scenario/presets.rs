@@ -16,9 +16,9 @@ pub struct PresetInfo {
     /// Name for `--preset` (the scene's).
     pub name: &'static str,
     /// The set-up.
-    pub scene: &'static Scene,
+    pub(crate) scene: &'static Scene,
     /// Run length in drive periods.
-    pub periods: f64,
+    pub(crate) periods: f64,
     /// Its one-line description from the scene's numbers.
     describe: fn(&Scene) -> String,
 }
@@ -107,7 +107,7 @@ impl PresetInfo {
     }
 
     /// The preset as a scenario.
-    pub fn scenario(&self) -> Scenario {
+    pub(crate) fn scenario(&self) -> Scenario {
         let (s, q) = (self.scene, &self.scene.params);
         Scenario {
             name: Some(self.name.to_owned()),

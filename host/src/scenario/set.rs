@@ -60,9 +60,9 @@ fn parse_value(path: &str, text: &str) -> Result<Value, ScenarioError> {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Override {
     /// Key path, as for `--set`.
-    pub key: String,
+    pub(crate) key: String,
     /// The value.
-    pub value: Number,
+    pub(crate) value: Number,
 }
 
 /// The value of an [`Override`].

@@ -61,7 +61,7 @@ pub trait Sharded: Clone + PartialEq + Serialize + DeserializeOwned {
 }
 
 /// The file name of shard `k` of `n`.
-pub fn name(k: usize, n: usize) -> String {
+pub(crate) fn name(k: usize, n: usize) -> String {
     format!("shard-{k}-of-{n}.json")
 }
 

@@ -29,17 +29,17 @@ pub enum Range {
 /// hi` is an interval across ±180°, `lo == hi` the whole circle (the
 /// deviations are too wide to tell a direction).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-pub struct Interval {
+pub(crate) struct Interval {
     /// The mean (circular for angles); NaN without values.
-    pub mean: f64,
+    pub(crate) mean: f64,
     /// Lower end; NaN with fewer than 2 values.
-    pub lo: f64,
+    pub(crate) lo: f64,
     /// Upper end; NaN with fewer than 2 values.
-    pub hi: f64,
+    pub(crate) hi: f64,
 }
 
 /// Wraps an angle in degrees into (-180, 180].
-pub fn wrap_deg(a: f64) -> f64 {
+pub(crate) fn wrap_deg(a: f64) -> f64 {
     let r = a.rem_euclid(360.0);
     if r > 180.0 { r - 360.0 } else { r }
 }
@@ -55,7 +55,7 @@ fn t_interval(xs: &[f64], level: f64) -> (f64, f64) {
 
 impl Range {
     /// The mean of `xs` and its two-sided `level` interval in this range.
-    pub fn interval(self, xs: &[f64], level: f64) -> Interval {
+    pub(crate) fn interval(self, xs: &[f64], level: f64) -> Interval {
         let none = Interval {
             mean: f64::NAN,
             lo: f64::NAN,
@@ -102,7 +102,7 @@ impl Range {
     }
 
     /// Which interval [`Range::interval`] gives, for file headers.
-    pub fn describe(self, level: f64) -> String {
+    pub(crate) fn describe(self, level: f64) -> String {
         let pct = level * 100.0;
         match self {
             Self::Real => format!("{pct} % Student-t interval of the mean over the seeds"),

@@ -9,19 +9,19 @@
 /// over `(from, last time]`: the part of `(t_{i-1}, t_i]` after `from`
 /// (the first sample closes no interval: weight 0).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Weights {
+pub(crate) struct Weights {
     from: f64,
     prev: Option<f64>,
 }
 
 impl Weights {
     /// Weights of a mean over `(from, ...]`.
-    pub fn new(from: f64) -> Self {
+    pub(crate) fn new(from: f64) -> Self {
         Self { from, prev: None }
     }
 
     /// The weight of the sample at `t`.
-    pub fn next(&mut self, t: f64) -> f64 {
+    pub(crate) fn next(&mut self, t: f64) -> f64 {
         let prev = self.prev.unwrap_or(t);
         self.prev = Some(t);
         (t - prev.max(self.from)).max(0.0)
@@ -52,7 +52,7 @@ pub fn time_mean(times: &[f64], values: &[f64], from: f64) -> Option<f64> {
 /// [`time_mean`] accumulated one sample at a time (the same sums in the
 /// same order, so the same bits).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct TimeMean {
+pub(crate) struct TimeMean {
     weights: Weights,
     sum: f64,
     total: f64,
@@ -60,7 +60,7 @@ pub struct TimeMean {
 
 impl TimeMean {
     /// A mean over `(from, ...]`.
-    pub fn new(from: f64) -> Self {
+    pub(crate) fn new(from: f64) -> Self {
         Self {
             weights: Weights::new(from),
             sum: 0.0,
@@ -69,14 +69,14 @@ impl TimeMean {
     }
 
     /// Adds the sample `v` at time `t` (times increasing).
-    pub fn add(&mut self, t: f64, v: f64) {
+    pub(crate) fn add(&mut self, t: f64, v: f64) {
         let w = self.weights.next(t);
         self.sum += w * v;
         self.total += w;
     }
 
     /// The mean; `None` if the window holds no time yet.
-    pub fn mean(&self) -> Option<f64> {
+    pub(crate) fn mean(&self) -> Option<f64> {
         (self.total > 0.0).then(|| self.sum / self.total)
     }
 }
@@ -91,14 +91,8 @@ pub fn circular_time_mean_deg(times: &[f64], angles_deg: &[f64], from: f64) -> O
 }
 
 /// Unweighted circular mean of angles in degrees, in (-180, 180]; `None`
-/// for no angles or a vanishing mean vector.
-///
-/// ```
-/// use swirl_host::stats::mean::circular_mean_deg;
-/// let m = circular_mean_deg(&[170.0, -170.0]).unwrap();
-/// assert!((m - 180.0).abs() < 1e-9);
-/// ```
-pub fn circular_mean_deg(angles_deg: &[f64]) -> Option<f64> {
+/// for no angles or a vanishing mean vector (170° and -170°: 180°).
+pub(crate) fn circular_mean_deg(angles_deg: &[f64]) -> Option<f64> {
     circular(angles_deg.iter().map(|&a| (1.0, a))).map(|(m, _)| m)
 }
 
@@ -114,7 +108,7 @@ fn circular(pairs: impl Iterator<Item = (f64, f64)>) -> Option<(f64, f64)> {
 
 /// The weighted sum of `e^{i theta}`, one angle at a time.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct CircularSum {
+pub(crate) struct CircularSum {
     c: f64,
     s: f64,
     total: f64,
@@ -122,7 +116,7 @@ pub struct CircularSum {
 
 impl CircularSum {
     /// Adds angle `deg` (degrees) with weight `w`.
-    pub fn add(&mut self, w: f64, deg: f64) {
+    pub(crate) fn add(&mut self, w: f64, deg: f64) {
         let r = deg.to_radians();
         self.c += w * r.cos();
         self.s += w * r.sin();
@@ -131,7 +125,7 @@ impl CircularSum {
 
     /// Direction (degrees, (-180, 180]) and length of the weighted mean;
     /// `None` without weight or for a vanishing mean vector.
-    pub fn mean(&self) -> Option<(f64, f64)> {
+    pub(crate) fn mean(&self) -> Option<(f64, f64)> {
         let (c, s, total) = (self.c, self.s, self.total);
         if total <= 0.0 || (c == 0.0 && s == 0.0) {
             return None;
@@ -147,6 +141,12 @@ impl CircularSum {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_circular_mean_crosses_180() {
+        let m = circular_mean_deg(&[170.0, -170.0]).unwrap();
+        assert!((m - 180.0).abs() < 1e-9);
+    }
 
     #[test]
     fn circular_mean_wraps_where_the_plain_mean_fails() {

@@ -4,18 +4,13 @@
 //! The t distribution is statrs'; the rest is a few lines each that no
 //! crate does more simply (Welch's degrees of freedom, circular means).
 
-pub mod bounded;
+pub(crate) mod bounded;
 pub mod mean;
 
 use statrs::distribution::{ContinuousCDF, StudentsT};
 use std::f64::consts::PI;
 
-/// Student-t CDF with `df` degrees of freedom (statrs).
-pub fn t_cdf(t: f64, df: f64) -> f64 {
-    student(df).cdf(t)
-}
-
-/// Student-t quantile: `t` with `t_cdf(t, df) = p`, `0 < p < 1` (statrs).
+/// Student-t quantile: `t` whose CDF with `df` degrees of freedom is `p`, `0 < p < 1` (statrs).
 pub fn t_quantile(p: f64, df: f64) -> f64 {
     student(df).inverse_cdf(p)
 }
@@ -67,7 +62,7 @@ pub struct Difference {
     /// Half-width of the two-sided interval at the chosen level.
     pub half_width: f64,
     /// Welch-Satterthwaite degrees of freedom.
-    pub df: f64,
+    pub(crate) df: f64,
 }
 
 impl Difference {
@@ -107,7 +102,7 @@ pub fn wrap(angle: f64) -> f64 {
 }
 
 /// Circular mean `arg(mean(e^{i a}))` of angles in radians.
-pub fn circular_mean(angles: &[f64]) -> f64 {
+pub(crate) fn circular_mean(angles: &[f64]) -> f64 {
     let (s, c) = angles
         .iter()
         .fold((0.0, 0.0), |(s, c), a| (s + a.sin(), c + a.cos()));
@@ -130,7 +125,7 @@ pub fn line_fit(xs: &[f64], ys: &[f64]) -> (f64, f64) {
 /// couple of bits for points spread from the first on); equal to the
 /// two-pass sums to rounding, not bit for bit.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct LineSums {
+pub(crate) struct LineSums {
     origin: Option<(f64, f64)>,
     n: f64,
     sx: f64,
@@ -141,7 +136,7 @@ pub struct LineSums {
 
 impl LineSums {
     /// Adds the point `(x, y)`.
-    pub fn add(&mut self, x: f64, y: f64) {
+    pub(crate) fn add(&mut self, x: f64, y: f64) {
         let (x0, y0) = *self.origin.get_or_insert((x, y));
         let (dx, dy) = (x - x0, y - y0);
         self.n += 1.0;
@@ -152,17 +147,12 @@ impl LineSums {
     }
 
     /// Points added.
-    pub fn len(&self) -> usize {
+    pub(crate) fn len(&self) -> usize {
         self.n as usize
     }
 
-    /// Whether no point was added.
-    pub fn is_empty(&self) -> bool {
-        self.n == 0.0
-    }
-
     /// The least-squares slope (0 if all `x` are equal, as [`line_fit`]).
-    pub fn slope(&self) -> f64 {
+    pub(crate) fn slope(&self) -> f64 {
         let sxx = self.sxx - self.sx * self.sx / self.n;
         let sxy = self.sxy - self.sx * self.sy / self.n;
         if sxx > 0.0 { sxy / sxx } else { 0.0 }
@@ -207,8 +197,6 @@ mod tests {
             let t = t_quantile(0.995, df);
             assert!((t - want).abs() < 1e-3 * want, "df {df}: {t}");
         }
-        assert!((t_cdf(0.0, 5.0) - 0.5).abs() < 1e-15);
-        assert!((t_cdf(2.015, 5.0) - 0.95).abs() < 1e-4);
     }
 
     #[test]

@@ -9,14 +9,14 @@ use swirl_kernel::{Bead, Error, Params, Scalar, World};
 
 /// A test-only change applied to every kernel world right after it is
 /// built (e.g. a fault injection); the CLI passes [`no_tamper`].
-pub type Tamper<'a, S, const N: usize> = &'a (dyn Fn(&mut World<S, N>) + Sync);
+pub(crate) type Tamper<'a, S, const N: usize> = &'a (dyn Fn(&mut World<S, N>) + Sync);
 
 /// Leaves the world alone.
-pub fn no_tamper<S: Scalar, const N: usize>(_: &mut World<S, N>) {}
+pub(crate) fn no_tamper<S: Scalar, const N: usize>(_: &mut World<S, N>) {}
 
 /// The kernel's state as reference bodies (physical units, read back
 /// through [`World::bead`]).
-pub fn bodies<S: Scalar, const N: usize>(world: &World<S, N>) -> Vec<Body> {
+pub(crate) fn bodies<S: Scalar, const N: usize>(world: &World<S, N>) -> Vec<Body> {
     (0..world.len())
         .filter_map(|i| world.bead(i))
         .map(|b| Body {
@@ -30,12 +30,12 @@ pub fn bodies<S: Scalar, const N: usize>(world: &World<S, N>) -> Vec<Body> {
 }
 
 /// The reference continuing from the kernel's current state and clock.
-pub fn reference_of<S: Scalar, const N: usize>(world: &World<S, N>) -> Reference {
+pub(crate) fn reference_of<S: Scalar, const N: usize>(world: &World<S, N>) -> Reference {
     Reference::new(world.params(), bodies(world)).at_step(world.steps())
 }
 
 /// The kernel bead of a reference body.
-pub fn bead_of(params: &Params, b: &Body) -> Bead {
+pub(crate) fn bead_of(params: &Params, b: &Body) -> Bead {
     let bead = if !b.intruder && b.radius == params.bead_radius && b.mass == params.bead_mass {
         Bead::background(b.pos[0], b.pos[1])
     } else {
@@ -44,8 +44,10 @@ pub fn bead_of(params: &Params, b: &Body) -> Bead {
     bead.moving(b.vel[0], b.vel[1])
 }
 
-/// A kernel world holding `bodies` (which must not overlap).
-pub fn world_of<S: Scalar, const N: usize>(
+/// A kernel world holding `bodies` (which must not overlap); the tests'
+/// check of [`super::forces`]' configurations.
+#[cfg(test)]
+pub(crate) fn world_of<S: Scalar, const N: usize>(
     params: &Params,
     bodies: &[Body],
 ) -> Result<World<S, N>, Error> {
@@ -57,7 +59,7 @@ pub fn world_of<S: Scalar, const N: usize>(
 }
 
 /// The scenario's initial placement for `seed`, in scalar `S`.
-pub fn placed<S: Scalar, const N: usize>(
+pub(crate) fn placed<S: Scalar, const N: usize>(
     scenario: &Scenario,
     seed: u64,
 ) -> Result<World<S, N>, Error> {
@@ -70,7 +72,7 @@ pub fn placed<S: Scalar, const N: usize>(
 }
 
 /// RMS over beads of the position difference, in units of `d`.
-pub fn rms_difference<S: Scalar, const N: usize>(world: &World<S, N>, r: &Reference) -> f64 {
+pub(crate) fn rms_difference<S: Scalar, const N: usize>(world: &World<S, N>, r: &Reference) -> f64 {
     let d = world.params().bead_radius;
     let n = world.len().max(1) as f64;
     let sum: f64 = (0..world.len())

@@ -13,10 +13,10 @@ use swirl_kernel::{Error, Scalar};
 
 /// Reference seeds are the kernel seeds shifted by this, so the two
 /// ensembles are independent samples.
-pub const REFERENCE_SEED_OFFSET: u64 = 1000;
+pub(crate) const REFERENCE_SEED_OFFSET: u64 = 1000;
 
 /// Samples per drive period.
-pub const SAMPLES_PER_PERIOD: f64 = 50.0;
+pub(crate) const SAMPLES_PER_PERIOD: f64 = 50.0;
 
 /// Run length and averaging window, in drive periods.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
@@ -29,15 +29,15 @@ pub struct Window {
 
 /// One run's time means.
 #[derive(Clone, Copy, Debug, Default, serde::Serialize)]
-pub struct RunMeans {
+pub(crate) struct RunMeans {
     /// `<r_cm>`.
-    pub r_cm: f64,
+    pub(crate) r_cm: f64,
     /// Circular mean of `theta`, radians.
-    pub theta: f64,
+    pub(crate) theta: f64,
     /// `<w_s>`.
-    pub spin: f64,
+    pub(crate) spin: f64,
     /// `<E_CM>`.
-    pub e_cm: f64,
+    pub(crate) e_cm: f64,
 }
 
 /// One observable compared.
@@ -46,7 +46,7 @@ pub struct Compared {
     /// Name and unit.
     pub name: &'static str,
     /// Kernel ensemble mean with its 99 % interval.
-    pub kernel: Estimate,
+    pub(crate) kernel: Estimate,
     /// Reference ensemble mean with its 99 % interval.
     pub reference: Estimate,
     /// Welch interval of kernel minus reference.
@@ -57,15 +57,15 @@ pub struct Compared {
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct Ensembles {
     /// Window used.
-    pub window: Window,
+    pub(crate) window: Window,
     /// Seeds per ensemble.
     pub seeds: usize,
     /// Per-run means, kernel.
-    pub kernel_runs: Vec<RunMeans>,
+    pub(crate) kernel_runs: Vec<RunMeans>,
     /// Per-run means, reference.
-    pub reference_runs: Vec<RunMeans>,
+    pub(crate) reference_runs: Vec<RunMeans>,
     /// Kernel runs that stopped with a step error.
-    pub kernel_failures: usize,
+    pub(crate) kernel_failures: usize,
     /// The four comparisons.
     pub compared: Vec<Compared>,
 }
@@ -159,13 +159,13 @@ fn reference_run<const N: usize>(
 }
 
 /// Total steps the check will take (kernel plus reference), for progress.
-pub fn total_steps(scenario: &Scenario, dt: f64, seeds: usize, w: Window) -> u64 {
+pub(crate) fn total_steps(scenario: &Scenario, dt: f64, seeds: usize, w: Window) -> u64 {
     let last = sample_steps(scenario, dt, w).last().copied().unwrap_or(0);
     2 * seeds as u64 * last
 }
 
 /// Runs both ensembles in parallel (rayon) and compares them at 99 %.
-pub fn check<S: Scalar, const N: usize>(
+pub(crate) fn check<S: Scalar, const N: usize>(
     scenario: &Scenario,
     seeds: usize,
     w: Window,

@@ -46,55 +46,55 @@ use swirl_kernel::{Params, Scalar, World};
 #[derive(Clone, Debug, Default, serde::Serialize)]
 pub struct ForceStats {
     /// Configurations compared.
-    pub configurations: usize,
+    pub(crate) configurations: usize,
     /// Configurations skipped because the kernel stopped (runaway) while
     /// preparing them.
-    pub skipped: usize,
+    pub(crate) skipped: usize,
     /// Generated beads the kernel refused as overlapping or outside the
     /// plate after rounding (exactly touching ones); left out.
-    pub refused_beads: usize,
+    pub(crate) refused_beads: usize,
     /// Contacts present on both sides and compared.
-    pub contacts: usize,
+    pub(crate) contacts: usize,
     /// Of those, background bead-bead contacts.
-    pub bead_contacts: usize,
+    pub(crate) bead_contacts: usize,
     /// Of those, bead-wall contacts.
-    pub wall_contacts: usize,
+    pub(crate) wall_contacts: usize,
     /// Of those, contacts involving an intruder.
-    pub intruder_contacts: usize,
+    pub(crate) intruder_contacts: usize,
     /// Contacts at or above `F_typ`.
-    pub strong_contacts: usize,
+    pub(crate) strong_contacts: usize,
     /// Contacts on one side only, within the rounding band.
-    pub touching: usize,
+    pub(crate) touching: usize,
     /// Beads left out of the acceleration comparison because one of their
     /// contacts is within the rounding band of touching.
-    pub borderline_beads: usize,
+    pub(crate) borderline_beads: usize,
     /// Contacts the kernel missed beyond rounding.
     pub missed: usize,
     /// Contacts only the kernel has, beyond rounding.
-    pub phantom: usize,
+    pub(crate) phantom: usize,
     /// Max contact force error (see the module docs).
     pub max_force_error: f64,
     /// Max contact force error, background bead-bead contacts.
-    pub max_bead_error: f64,
+    pub(crate) max_bead_error: f64,
     /// Max contact force error, bead-wall contacts.
-    pub max_wall_error: f64,
+    pub(crate) max_wall_error: f64,
     /// Max contact force error, contacts involving an intruder.
-    pub max_intruder_error: f64,
+    pub(crate) max_intruder_error: f64,
     /// Max contact force error among contacts at or above `F_typ`.
-    pub max_strong_error: f64,
+    pub(crate) max_strong_error: f64,
     /// Max bead acceleration error.
-    pub max_accel_error: f64,
+    pub(crate) max_accel_error: f64,
     /// Beads without a contact whose bottom friction was compared (0 when
     /// `mu_b = 0`).
     pub bottom_beads: usize,
     /// Max bottom friction error (see the module docs).
-    pub max_bottom_error: f64,
+    pub(crate) max_bottom_error: f64,
     /// `F_b = mu_b m A w` of a background bead (0 when `mu_b = 0`).
-    pub typical_bottom_force: f64,
+    pub(crate) typical_bottom_force: f64,
     /// `F_typ`.
-    pub typical_force: f64,
+    pub(crate) typical_force: f64,
     /// The rounding band of the contact sets (length units).
-    pub touching_band: f64,
+    pub(crate) touching_band: f64,
 }
 
 /// Uniform in `[0, 1)`.

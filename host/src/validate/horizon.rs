@@ -14,38 +14,38 @@ use crate::stats::line_fit;
 use swirl_kernel::{Error, Scalar};
 
 /// RMS threshold that counts as "the trajectories have parted", in `d`.
-pub const PARTED: f64 = 1e-3;
+pub(crate) const PARTED: f64 = 1e-3;
 /// The f64 kernel must stay within this many `d` ...
-pub const CLOSE: f64 = 1e-9;
+pub(crate) const CLOSE: f64 = 1e-9;
 /// ... for at least this many steps.
-pub const CLOSE_STEPS: u64 = 1000;
+pub(crate) const CLOSE_STEPS: u64 = 1000;
 
 /// The divergence curve and what is read off it.
 #[derive(Clone, Debug, Default, serde::Serialize)]
 pub struct Divergence {
     /// Kernel scalar.
-    pub scalar: &'static str,
+    pub(crate) scalar: &'static str,
     /// Time step (scenario time units).
-    pub dt: f64,
+    pub(crate) dt: f64,
     /// Warm-up steps before the common start.
-    pub warmup_steps: u64,
+    pub(crate) warmup_steps: u64,
     /// `(steps since the start, RMS difference in d)`, every few steps.
-    pub curve: Vec<(u64, f64)>,
+    pub(crate) curve: Vec<(u64, f64)>,
     /// First step with RMS above [`CLOSE`], if any.
-    pub first_above_close: Option<u64>,
+    pub(crate) first_above_close: Option<u64>,
     /// First step with RMS above [`PARTED`], if any.
-    pub first_above_parted: Option<u64>,
+    pub(crate) first_above_parted: Option<u64>,
     /// Fitted growth rate of `ln RMS` (1 / time unit), over RMS between
     /// `100 u` (`u` the scalar's unit roundoff) and [`PARTED`].
-    pub lyapunov: Option<f64>,
+    pub(crate) lyapunov: Option<f64>,
     /// Steps stepped side by side.
-    pub steps: u64,
+    pub(crate) steps: u64,
 }
 
 /// Runs the two side by side for at most `max_steps`, stopping soon after
 /// the RMS passes [`PARTED`] (at 10 × [`PARTED`]) or the kernel stops.
 /// `on_steps` is told how many steps were taken, for progress.
-pub fn check<S: Scalar, const N: usize>(
+pub(crate) fn check<S: Scalar, const N: usize>(
     scenario: &Scenario,
     warmup_steps: u64,
     max_steps: u64,

@@ -1,6 +1,6 @@
 //! Check (d): the energy ledgers. The kernel's
 //! ([`swirl_kernel::EnergyLedger`]) and the reference's own
-//! ([`crate::reference::ledger`]) account the same window from the same
+//! (`crate::reference::ledger`) account the same window from the same
 //! state, and every channel's work, `ΔKE` and `ΔU` are compared relative
 //! to the injected work (the reference's drive work).
 //!
@@ -20,7 +20,7 @@
 //! its magnitude, and a channel's work by that much of the gross work `G`
 //! (the sum of the magnitudes of every channel's work and of `ΔKE`, `ΔU`):
 //! `|W_kernel - W_ref| <= (e_F + delta / x) G`, and the check holds the
-//! kernel to that bound ([`MARGIN`] = 1: it adds every term's error at its
+//! kernel to that bound (`MARGIN` = 1: it adds every term's error at its
 //! worst, and measured differences are 10 to 600 times below it; on the
 //! small fig45 plate with an intruder, 1.7e-13 of the bound's 1.1e-11 in
 //! f64, 7.9e-9 of 8.5e-8 in I16F48, 2.2e-4 of 7.1e-3 in f32). The parting
@@ -38,10 +38,10 @@ use swirl_kernel::{EnergyLedger, Error, Scalar, Stiffness};
 pub const WINDOW: u64 = super::horizon::CLOSE_STEPS;
 /// Factor between the error bound of the module docs and the tolerance
 /// (1: the bound already adds every term's error at its worst).
-pub const MARGIN: f64 = 1.0;
+pub(crate) const MARGIN: f64 = 1.0;
 
 /// The compared entries: the six works, then `ΔKE` and `ΔU`.
-pub const ENTRIES: [&str; 8] = [
+pub(crate) const ENTRIES: [&str; 8] = [
     CHANNEL_NAMES[0],
     CHANNEL_NAMES[1],
     CHANNEL_NAMES[2],
@@ -54,15 +54,15 @@ pub const ENTRIES: [&str; 8] = [
 
 /// One entry of both ledgers (physical energy units).
 #[derive(Clone, Debug, Default, serde::Serialize)]
-pub struct Entry {
+pub(crate) struct Entry {
     /// Its name ([`ENTRIES`]).
-    pub name: &'static str,
+    pub(crate) name: &'static str,
     /// The kernel's value.
-    pub kernel: f64,
+    pub(crate) kernel: f64,
     /// The reference's value.
-    pub reference: f64,
+    pub(crate) reference: f64,
     /// `|kernel - reference| / |injected work|`.
-    pub relative: f64,
+    pub(crate) relative: f64,
 }
 
 /// The two ledgers over one window, compared.
@@ -71,27 +71,27 @@ pub struct Comparison {
     /// Steps accounted by both.
     pub steps: u64,
     /// The reference's drive work over the window (physical units).
-    pub injected: f64,
+    pub(crate) injected: f64,
     /// The gross work `G` of the module docs.
-    pub gross: f64,
+    pub(crate) gross: f64,
     /// RMS position difference at the end of the window (units of `d`).
-    pub parted: f64,
+    pub(crate) parted: f64,
     /// The largest `parted` allowed (units of `d`).
-    pub parted_limit: f64,
+    pub(crate) parted_limit: f64,
     /// Each entry.
-    pub entries: Vec<Entry>,
+    pub(crate) entries: Vec<Entry>,
     /// The largest `relative`.
-    pub worst: f64,
+    pub(crate) worst: f64,
     /// The tolerance on `relative`.
-    pub tolerance: f64,
+    pub(crate) tolerance: f64,
     /// The kernel's and the reference's closing errors over the window,
     /// relative to the injected work.
-    pub closing: [f64; 2],
+    pub(crate) closing: [f64; 2],
 }
 
 impl Comparison {
     /// Whether every entry is within the tolerance, with work injected.
-    pub fn pass(&self) -> bool {
+    pub(crate) fn pass(&self) -> bool {
         self.injected > 0.0
             && self.steps > 0
             && self.parted <= self.parted_limit
@@ -103,7 +103,7 @@ impl Comparison {
 /// reference: each relative to the reference's injected work, against
 /// `MARGIN (force_rel + parted / max_overlap) G / injected`, with `parted`
 /// (in `d`) at most `parted_limit`.
-pub fn compare(
+pub(crate) fn compare(
     kernel: &[f64; 8],
     reference: &[f64; 8],
     force_rel: f64,
@@ -141,7 +141,7 @@ pub fn compare(
 /// Runs both ledgers over [`WINDOW`] steps from the common start after
 /// `warmup_steps` of the kernel (each kernel world passed through
 /// `tamper`).
-pub fn check<S: Scalar, const N: usize>(
+pub(crate) fn check<S: Scalar, const N: usize>(
     scenario: &Scenario,
     warmup_steps: u64,
     tamper: Tamper<'_, S, N>,

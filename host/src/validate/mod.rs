@@ -1,17 +1,17 @@
 //! `swirl validate`: the kernel against the independent f64
-//! [`reference`](crate::reference), in three checks (see
+//! `reference`, in three checks (see
 //! `docs/validation.md`):
 //!
 //! - [`forces`]: contact forces, accelerations and contact sets on random
 //!   configurations;
-//! - [`horizon`]: RMS divergence of the trajectories from a common state;
+//! - `horizon`: RMS divergence of the trajectories from a common state;
 //! - [`ensemble`]: long-time means of the two dynamics, Welch at 99 %;
 //! - [`ledger`]: the two energy ledgers over a window from a common state.
 
-pub mod bridge;
+pub(crate) mod bridge;
 pub mod ensemble;
 pub mod forces;
-pub mod horizon;
+pub(crate) mod horizon;
 pub mod ledger;
 pub mod plot;
 pub mod power;
@@ -30,7 +30,7 @@ use swirl_kernel::{Error, Scalar};
 /// Unit roundoff of `S`: the largest `u` (a power of two) with
 /// `1 + u` rounding to 1... halved once more; `2^-53` for f64, `2^-24` for
 /// f32.
-pub fn unit_roundoff<S: Scalar>() -> f64 {
+pub(crate) fn unit_roundoff<S: Scalar>() -> f64 {
     let mut u = 1.0;
     while S::from_f64(1.0 + u).to_f64() > 1.0 {
         u *= 0.5;
@@ -48,7 +48,10 @@ pub fn unit_roundoff<S: Scalar>() -> f64 {
 /// of resolution). For I16F48 at the default stiffness this is ~3e-8: its
 /// forces are ~2e-5 in scaled units, where `q = 2^-48` leaves only ~2e-10
 /// relative precision.
-pub fn force_tolerance<S: Scalar>(typical_force: f64, resolved: &swirl_kernel::Resolved) -> f64 {
+pub(crate) fn force_tolerance<S: Scalar>(
+    typical_force: f64,
+    resolved: &swirl_kernel::Resolved,
+) -> f64 {
     let p = resolved.params;
     let scaled = typical_force * resolved.dt * resolved.dt / (p.bead_mass * p.bead_radius);
     let u = unit_roundoff::<S>();
@@ -195,7 +198,7 @@ pub fn run<S: Scalar, const N: usize>(
 }
 
 /// Largest scenario `validate` accepts (the reference is O(N²)).
-pub const MAX_VALIDATE_BEADS: usize = 1024;
+pub(crate) const MAX_VALIDATE_BEADS: usize = 1024;
 
 macro_rules! by_capacity {
     ($beads:expr, $f:ident, $s:ty, $($arg:expr),*) => {

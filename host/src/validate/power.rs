@@ -11,10 +11,10 @@
 use crate::stats::{Difference, t_quantile};
 
 /// Power at which a difference counts as detectable.
-pub const POWER: f64 = 0.8;
+pub(crate) const POWER: f64 = 0.8;
 
 /// Smallest difference the 99 % check detects with probability
-/// [`POWER`], in the observable's unit.
+/// `POWER`, in the observable's unit.
 pub fn detectable(d: &Difference) -> f64 {
     let df = d.df.max(1.0);
     let t = t_quantile(0.995, df);
@@ -23,7 +23,7 @@ pub fn detectable(d: &Difference) -> f64 {
 
 /// Seeds per ensemble for [`detectable`] to fall to `rel |mean|`, from a
 /// pilot of `seeds` (at least `seeds`; `None` for a zero mean).
-pub fn seeds_needed(d: &Difference, mean: f64, seeds: usize, rel: f64) -> Option<usize> {
+pub(crate) fn seeds_needed(d: &Difference, mean: f64, seeds: usize, rel: f64) -> Option<usize> {
     let target = rel * mean.abs();
     if target.is_nan() || target <= 0.0 {
         return None;

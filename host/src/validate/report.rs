@@ -10,9 +10,9 @@ pub struct Check {
     /// `true` when within tolerance.
     pub pass: bool,
     /// What was measured, with its value.
-    pub measured: String,
+    pub(crate) measured: String,
     /// The tolerance it was held to.
-    pub tolerance: String,
+    pub(crate) tolerance: String,
 }
 
 /// Everything `swirl validate` measured.
@@ -21,21 +21,21 @@ pub struct Report {
     /// Scenario label.
     pub scenario: String,
     /// Kernel scalar.
-    pub scalar: &'static str,
+    pub(crate) scalar: &'static str,
     /// Quick mode?
-    pub quick: bool,
+    pub(crate) quick: bool,
     /// The verdicts, in order.
     pub checks: Vec<Check>,
     /// Force check measurements.
     pub forces: forces::ForceStats,
     /// Short-horizon measurements.
-    pub horizon: horizon::Divergence,
+    pub(crate) horizon: horizon::Divergence,
     /// The two energy ledgers over a common window.
     pub ledger: ledger::Comparison,
     /// Statistics measurements.
     pub ensembles: ensemble::Ensembles,
     /// Wall time per phase (s): forces, horizon, ensembles.
-    pub wall_time_s: [f64; 3],
+    pub(crate) wall_time_s: [f64; 3],
 }
 
 impl Report {

@@ -1,5 +1,5 @@
 //! The checks' verdicts from the measurements of [`super::forces`],
-//! [`super::horizon`] and [`super::ensemble`], with the tolerance each is
+//! `super::horizon` and [`super::ensemble`], with the tolerance each is
 //! held to and, for the statistics, the smallest difference it detects.
 
 use super::power::{POWER, detectable};
@@ -16,7 +16,7 @@ fn fmt_opt(v: Option<u64>) -> String {
 }
 
 /// Every check of one validation, in report order.
-pub fn checks<S: Scalar>(
+pub(crate) fn checks<S: Scalar>(
     scenario: &Scenario,
     opts: &Options,
     f: &forces::ForceStats,
@@ -150,7 +150,7 @@ pub fn checks<S: Scalar>(
 /// The ledgers' verdict: every channel's work, `ΔKE` and `ΔU` of the
 /// kernel within the tolerance of the reference's, relative to the
 /// injected work.
-pub fn ledger_check(l: &ledger::Comparison) -> Check {
+pub(crate) fn ledger_check(l: &ledger::Comparison) -> Check {
     let worst = l
         .entries
         .iter()
