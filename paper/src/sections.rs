@@ -170,22 +170,22 @@ pub const SECTIONS: [Section; 13] = [
     Section {
         name: "fig1",
         group: Group::Fig1,
-        report: fig1::analyse,
+        report: fig1::report,
     },
     Section {
         name: "fig2",
         group: Group::Fig2,
-        report: fig2::analyse,
+        report: fig2::report,
     },
     Section {
         name: "fig4",
         group: Group::Fig45,
-        report: fig45::analyse_fig4,
+        report: fig45::report_fig4,
     },
     Section {
         name: "fig5",
         group: Group::Fig45,
-        report: fig45::analyse_fig5,
+        report: fig45::report_fig5,
     },
     Section {
         name: "fig6",
@@ -195,7 +195,7 @@ pub const SECTIONS: [Section; 13] = [
     Section {
         name: "fig7",
         group: Group::Fig7,
-        report: fig7::analyse,
+        report: fig7::report,
     },
     Section {
         name: "omega",

@@ -18,8 +18,8 @@ pub mod crossing;
 pub mod fig4;
 pub mod fig5;
 
-pub use fig4::analyse as analyse_fig4;
-pub use fig5::analyse as analyse_fig5;
+pub use fig4::report as report_fig4;
+pub use fig5::report as report_fig5;
 
 use super::ensemble::{Job, JobResult};
 use super::report::{interval, window_circular, window_mean};

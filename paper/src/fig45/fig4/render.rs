@@ -1,11 +1,10 @@
-//! Fig. 4: radial velocities and `E_CM` against N, with the compact-disk
-//! energy `½ N m (R - rho)^2 w^2` and N_c by two criteria: the paper's
-//! (radial velocity to zero, relative to the CM) and the phase lock.
+//! Fig. 4's files (`fig4.csv`, three charts) and its markdown, from its
+//! [`Analysis`].
 
-use super::{AMPLITUDES, LOCKED, Point, STILL, critical, critical_still, points, rho, setup};
+use super::{Analysis, Trend};
 use crate::PaperError;
 use crate::Sizes;
-use crate::ensemble::JobResult;
+use crate::fig45::{AMPLITUDES, LOCKED, Point, STILL};
 use crate::report::{col, pm, significant, table, write_csv};
 use std::fmt::Write as _;
 use std::path::Path;
@@ -28,26 +27,26 @@ fn per_amplitude(ncs: &[Option<usize>]) -> String {
 
 /// Whether N_c falls (or stays) with A, in words.
 fn trend(ncs: &[Option<usize>]) -> &'static str {
-    let known: Vec<usize> = ncs.iter().flatten().copied().collect();
-    if known.len() < 2 {
-        "not enough amplitudes reach it to tell"
-    } else if known.len() == ncs.len() && known.windows(2).all(|w| w[1] <= w[0]) {
-        "N_c does not grow with A (consistent with the paper, at the sweep's resolution)"
-    } else {
-        "N_c does not fall monotonically with A (disagrees, at the sweep's resolution)"
+    match Trend::of(ncs) {
+        Trend::TooFew => "not enough amplitudes reach it to tell",
+        Trend::NotGrowing => {
+            "N_c does not grow with A (consistent with the paper, at the sweep's resolution)"
+        }
+        Trend::NotFalling => {
+            "N_c does not fall monotonically with A (disagrees, at the sweep's resolution)"
+        }
     }
 }
 
-/// The analysis: `fig4.csv`, two charts and the markdown section.
-pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<String, PaperError> {
-    let (d, m, r, w) = setup(results)?;
-    let pts = points(results);
-    let e_disk = |n: f64| 0.5 * n * m * (r - rho(n, d)).powi(2) * w * w;
-    // The CM on a circle of the measured radius at the drive's speed.
-    let e_ring = |p: &Point| 0.5 * p.n as f64 * m * p.r_cm.0.powi(2) * w * w;
-    let rows: Vec<Vec<f64>> = pts
+/// Writes `fig4.csv` and the charts into `dir`; returns the section.
+pub fn render(an: &Analysis, sizes: &Sizes, dir: &Path) -> Result<String, PaperError> {
+    let (d, r, w, nmax) = (an.d, an.r, an.w, an.nmax);
+    let pts: Vec<&Point> = an.rows.iter().map(|x| &x.point).collect();
+    let rows: Vec<Vec<f64>> = an
+        .rows
         .iter()
-        .map(|p| {
+        .map(|x| {
+            let p = &x.point;
             vec![
                 p.a,
                 p.n as f64,
@@ -62,10 +61,10 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
                 p.v_cm_r.1,
                 p.e_cm.0,
                 p.e_cm.1,
-                e_disk(p.n as f64),
+                x.e_disk,
                 p.resultant,
                 p.r_cm.0,
-                r - rho(p.n as f64, d),
+                x.r_minus_rho,
             ]
         })
         .collect();
@@ -125,13 +124,6 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
         ],
         &rows,
     )?;
-    let nmax = pts.iter().map(|p| p.n).max().unwrap_or(1) as f64;
-    let curve: Vec<(f64, f64)> = (1..=100)
-        .map(|k| {
-            let n = nmax * f64::from(k) / 100.0;
-            (n, e_disk(n))
-        })
-        .collect();
     let mut e = Chart::new("Fig. 4: E_CM against N", "N", "E_CM (erg)");
     let mut v = Chart::new(
         "Fig. 4: radial velocities relative to the CM and of the CM",
@@ -144,7 +136,7 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
         "velocity (cm/s)",
     );
     for (k, a) in AMPLITUDES.iter().enumerate() {
-        let mine: Vec<&Point> = pts.iter().filter(|p| p.a == *a).collect();
+        let mine: Vec<&Point> = pts.iter().copied().filter(|p| p.a == *a).collect();
         let at = |f: &dyn Fn(&Point) -> f64| mine.iter().map(|p| (p.n as f64, f(p))).collect();
         let ci = |f: &dyn Fn(&Point) -> f64| mine.iter().map(|p| f(p)).collect();
         e.add(
@@ -201,7 +193,7 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
     }
     e.add(Series::new(
         "½ N m (R - rho)² w²",
-        curve,
+        an.disk_curve.clone(),
         colour::BLACK,
         Style::Dashed,
     ));
@@ -210,12 +202,12 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
     c.save(dir, "repro-fig4-vr")?;
 
     let mut md = String::from("## Fig. 4: collective motion above N_c\n\n");
-    let runs = pts.first().map_or(0, |p| p.runs);
+    let runs = an.runs;
     let _ = writeln!(
         md,
         "Set-up: preset `fig45` (R = {r} cm, d = {d} cm, w = {w} 1/s) with N and A swept, {runs} run{} per point, {} periods each, means over the second half. {}. At most about 170 beads of radius 0.3 cm fit in R = 4.5 cm, so the sweep stops at N = {nmax}.\n",
         if runs == 1 { "" } else { "s" },
-        results.first().map_or(0.0, |x| x.job.periods),
+        an.periods,
         sizes.describe(),
     );
     let _ = writeln!(
@@ -227,8 +219,8 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
         "![E_CM against N, three amplitudes, with the compact-disk curve](fig4/repro-fig4-ecm.png) ![radial speed of the beads relative to the CM and the CM radial velocity against N](fig4/repro-fig4-vrel.png) ![radial velocities about the plate centre against N](fig4/repro-fig4-vr.png)\n"
     );
     let mut cells = Vec::new();
-    for p in &pts {
-        let ed = e_disk(p.n as f64);
+    for x in &an.rows {
+        let (p, ed) = (&x.point, x.e_disk);
         cells.push(vec![
             format!("{}", p.a),
             p.n.to_string(),
@@ -239,10 +231,10 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
             pm(p.e_cm.0, p.e_cm.1),
             significant(ed, 4),
             format!("{:.2}", p.e_cm.0 / ed),
-            format!("{:.2}", p.e_cm.0 / e_ring(p)),
+            format!("{:.2}", p.e_cm.0 / x.e_ring),
             format!("{:.2}", p.resultant),
             format!("{:.2}", p.r_cm.0),
-            format!("{:.2}", r - rho(p.n as f64, d)),
+            format!("{:.2}", x.r_minus_rho),
         ]);
     }
     md += &table(
@@ -263,72 +255,33 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
         ],
         &cells,
     );
-    let locked: Vec<Option<usize>> = AMPLITUDES.iter().map(|a| critical(&pts, *a)).collect();
-    let cm_still = |fraction: f64| -> Vec<Option<usize>> {
-        AMPLITUDES
-            .iter()
-            .map(|a| critical_still(&pts, *a, w, fraction, |p| p.v_cm_r.0))
-            .collect()
-    };
-    let bead_still: Vec<Option<usize>> = AMPLITUDES
-        .iter()
-        .map(|a| critical_still(&pts, *a, w, STILL[0], |p| p.v_rel.0))
-        .collect();
-    // The smallest `<|v_r'|> / (A w)` anywhere in the sweep.
-    let rel_min = pts
-        .iter()
-        .map(|p| p.v_rel.0 / (p.a * w))
-        .fold(f64::MAX, f64::min);
+    let (locked, bead_still, rel_min) = (&an.locked, &an.bead_still, an.rel_min);
     let _ = writeln!(
         md,
         "\nN_c, two criteria (the smallest swept N from which on the criterion holds at every larger swept N):\n"
     );
-    for fraction in STILL {
-        let nc = cm_still(fraction);
+    for (fraction, nc) in STILL.iter().zip(&an.cm_still) {
         let _ = writeln!(
             md,
             "- The paper's, the CM's radial velocity to zero (\"its CM gains no radial velocity\"): its RMS below {fraction} A w (a threshold we choose: it falls steadily with N and is nowhere exactly zero). {}. {}.",
-            per_amplitude(&nc),
-            trend(&nc)
+            per_amplitude(nc),
+            trend(nc)
         );
     }
     let _ = writeln!(
         md,
         "- The beads' radial speed relative to the CM, `<|v_r'|>`, never goes to zero: it is at least {rel_min:.2} A w everywhere in the sweep, so it never falls below {} A w ({}): the cluster is never rigid.",
         STILL[0],
-        per_amplitude(&bead_still)
+        per_amplitude(bead_still)
     );
     let _ = writeln!(
         md,
         "- Phase lock: the resultant length of the mean of e^(i theta) ≥ {LOCKED} (theta steady). {}. {}.",
-        per_amplitude(&locked),
-        trend(&locked)
+        per_amplitude(locked),
+        trend(locked)
     );
-    let ratios: Vec<f64> = pts.iter().map(|p| p.e_cm.0 / e_disk(p.n as f64)).collect();
-    let (lo, hi) = ratios
-        .iter()
-        .fold((f64::MAX, f64::MIN), |(l, h), &x| (l.min(x), h.max(x)));
-    let (rlo, rhi) = pts
-        .iter()
-        .map(|p| p.e_cm.0 / e_ring(p))
-        .fold((f64::MAX, f64::MIN), |(l, h), x| (l.min(x), h.max(x)));
-    let (llo, lhi) = pts
-        .iter()
-        .filter(|p| critical(&pts, p.a).is_some_and(|nc| p.n >= nc))
-        .map(|p| p.e_cm.0 / e_ring(p))
-        .fold((f64::MAX, f64::MIN), |(l, h), x| (l.min(x), h.max(x)));
-    let inside = pts
-        .iter()
-        .filter(|p| p.r_cm.0 < r - rho(p.n as f64, d))
-        .count();
-    let above = pts
-        .iter()
-        .filter(|p| p.e_cm.0 - p.e_cm.1 > e_disk(p.n as f64))
-        .count();
-    let below = pts
-        .iter()
-        .filter(|p| p.e_cm.0 + p.e_cm.1 < e_disk(p.n as f64))
-        .count();
+    let ((lo, hi), (rlo, rhi), (llo, lhi)) = (an.disk_ratio, an.ring_ratio, an.locked_ring_ratio);
+    let (inside, above, below) = (an.inside, an.above, an.below);
     let _ = writeln!(
         md,
         "\nE_CM against the paper's ½ N m (R - rho)² w²: **disagrees**. The ratio is {lo:.2} to {hi:.2} over the whole sweep ({below} of {} points below the formula beyond their interval, {above} above), at every N, collective or not. The formula assumes a compact disk of radius rho pressed to the rim, its CM at R - rho; the simulated cluster is not one: r_cm is below R - rho at {inside} of {} points. With the measured r_cm in place of R - rho, E_CM is {rlo:.2} to {rhi:.2} times ½ N m r_cm² w² over the sweep and {llo:.2} to {lhi:.2} times it at the phase-locked points (column `E_CM / ½Nm r_cm² w²`): above N_c the CM circles at the drive's w on a circle of radius r_cm < R - rho.",

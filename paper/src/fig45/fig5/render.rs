@@ -1,84 +1,32 @@
-//! Fig. 5: `theta(N)` against Eq. (4), `w_s(N)` against Eqs. (3) + (5),
-//! the sign changes of `w_s` ([`super::crossing`]) and our own `c1`, `c2`.
+//! Fig. 5's files (`fig5.csv`, two charts) and its markdown, from its
+//! [`Analysis`].
 
-use super::crossing::{Direction, measured_down, model_crossings, n_full, threshold};
-use super::{AMPLITUDES, PAPER_C, Point, critical, curve, points, setup, theta_eq4, w_s_model};
-use crate::ensemble::JobResult;
-use crate::fit::{Nonlinear, levenberg_marquardt};
+use super::{AT_THRESHOLD_DEG, Agreement, Analysis, Downward, FAR_N, Fits, ThetaCheck};
+use crate::fig45::Point;
+use crate::fig45::crossing::Crossing;
 use crate::report::{col, pm, table, write_csv};
 use crate::{PaperError, Sizes};
 use std::fmt::Write as _;
 use std::path::Path;
 use swirl_host::chart::{Chart, PALETTE, Series, Style};
 
-/// Points whose Eq. (4) `theta` is above this (degrees) sit at its
-/// threshold and stay out of the `c1`, `c2` fit: there `sin(theta) < 0.5`,
-/// `d theta / d N` grows without bound and Eqs. (3) + (5) hardly depend on
-/// `c1`, `c2`, so a point says more about the compact-disk `rho` than
-/// about `mu_eff`.
-pub const AT_THRESHOLD_DEG: f64 = 150.0;
-
-/// The sensitivity fit uses only `N >= FAR_N`, where Eq. (4) is below
-/// 131° at every amplitude of the sweep.
-pub const FAR_N: usize = 100;
-
-/// Least squares of `c1`, `c2` over `fit`, `theta` from Eq. (4) or measured.
-fn fit_c(fit: &[&Point], d: f64, r: f64, w: f64, measured: bool) -> Option<Nonlinear> {
-    if fit.len() < 3 {
-        return None;
-    }
-    levenberg_marquardt(&[PAPER_C.0, PAPER_C.1], false, |c, out| {
-        out.clear();
-        for p in fit {
-            let th = if measured {
-                p.theta.0
-            } else {
-                theta_eq4(p.n as f64, d, r, p.a).unwrap_or(0.0)
-            };
-            out.push(w_s_model(p.n as f64, d, r, w, th, (c[0], c[1])) - p.w_s.0);
-        }
-    })
-}
-
-/// The analysis: `fig5.csv`, two charts and the markdown section.
-pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<String, PaperError> {
-    let (d, _, r, w) = setup(results)?;
-    let pts = points(results);
-    let nmax = pts.iter().map(|p| p.n).max().unwrap_or(1) as f64;
-    let collective = |p: &Point| critical(&pts, p.a).is_some_and(|nc| p.n >= nc);
-    let fit_pts: Vec<&Point> = pts
+/// Writes `fig5.csv` and the charts into `dir`; returns the section.
+pub fn render(an: &Analysis, sizes: &Sizes, dir: &Path) -> Result<String, PaperError> {
+    let pts: Vec<&Point> = an.rows.iter().map(|x| &x.point).collect();
+    let rows: Vec<Vec<f64>> = an
+        .rows
         .iter()
-        .filter(|p| {
-            collective(p) && theta_eq4(p.n as f64, d, r, p.a).is_some_and(|t| t <= AT_THRESHOLD_DEG)
-        })
-        .collect();
-    let at_threshold = pts
-        .iter()
-        .filter(|p| {
-            collective(p) && theta_eq4(p.n as f64, d, r, p.a).is_some_and(|t| t > AT_THRESHOLD_DEG)
-        })
-        .count();
-    let (own, own_measured) = (
-        fit_c(&fit_pts, d, r, w, false),
-        fit_c(&fit_pts, d, r, w, true),
-    );
-    // The same fit without the points nearest Eq. (4)'s threshold: how much
-    // the constants depend on them.
-    let far: Vec<&Point> = fit_pts.iter().copied().filter(|p| p.n >= FAR_N).collect();
-    let own_far = fit_c(&far, d, r, w, false);
-    let rows: Vec<Vec<f64>> = pts
-        .iter()
-        .map(|p| {
-            let eq4 = theta_eq4(p.n as f64, d, r, p.a);
+        .map(|x| {
+            let p = &x.point;
             vec![
                 p.a,
                 p.n as f64,
                 p.theta.0,
                 p.theta.1,
-                eq4.unwrap_or(f64::NAN),
+                x.eq4.unwrap_or(f64::NAN),
                 p.w_s.0,
                 p.w_s.1,
-                eq4.map_or(f64::NAN, |t| w_s_model(p.n as f64, d, r, w, t, PAPER_C)),
+                x.paper.unwrap_or(f64::NAN),
             ]
         })
         .collect();
@@ -106,21 +54,15 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
         &rows,
     )?;
     let mut th = Chart::new("Fig. 5: phase lag theta against N", "N", "theta (deg)");
-    // The y range of the measured points (with their intervals) and a
-    // margin: the model curves dive to -w (R - rho) / rho at Eq. (4)'s
-    // threshold and would squeeze the data to a line.
-    let (lo, hi) = pts.iter().fold((0.0f64, 0.0f64), |(l, h), p| {
-        (l.min(p.w_s.0 - p.w_s.1), h.max(p.w_s.0 + p.w_s.1))
-    });
-    let margin = 0.25 * (hi - lo).max(0.1);
     let mut ws = Chart::new(
         "Fig. 5: spin w_s against N (model curves cut at the frame)",
         "N",
         "w_s (1/s)",
     )
-    .y_limits(lo - margin, hi + margin);
-    for (k, a) in AMPLITUDES.iter().enumerate() {
-        let mine: Vec<&Point> = pts.iter().filter(|p| p.a == *a).collect();
+    .y_limits(an.w_s_limits.0, an.w_s_limits.1);
+    for (k, curves) in an.curves.iter().enumerate() {
+        let a = &curves.a;
+        let mine: Vec<&Point> = pts.iter().copied().filter(|p| p.a == *a).collect();
         th.add(
             Series::new(
                 &format!("measured, A = {a} cm"),
@@ -132,7 +74,7 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
         );
         th.add(Series::new(
             &format!("Eq. (4), A = {a} cm"),
-            curve(nmax, |n| theta_eq4(n, d, r, *a)),
+            curves.theta.clone(),
             PALETTE[k],
             Style::Line(2),
         ));
@@ -147,19 +89,14 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
         );
         ws.add(Series::new(
             &format!("Eqs. (3)+(5), paper c, A = {a} cm"),
-            curve(nmax, |n| {
-                Some(w_s_model(n, d, r, w, theta_eq4(n, d, r, *a)?, PAPER_C))
-            }),
+            curves.paper.clone(),
             PALETTE[k],
             Style::Line(2),
         ));
-        if let Some(f) = &own {
-            let c = (f.params[0], f.params[1]);
+        if let Some(fitted) = &curves.fitted {
             ws.add(Series::new(
                 &format!("Eqs. (3)+(5), fitted c, A = {a} cm"),
-                curve(nmax, |n| {
-                    Some(w_s_model(n, d, r, w, theta_eq4(n, d, r, *a)?, c))
-                }),
+                fitted.clone(),
                 PALETTE[k],
                 Style::Dashed,
             ));
@@ -179,17 +116,15 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
         "![theta against N, measured and Eq. (4), three amplitudes](fig5/repro-fig5-theta.png) ![w_s against N, measured and Eqs. (3)+(5)](fig5/repro-fig5-ws.png)\n"
     );
     let mut cells = Vec::new();
-    for p in &pts {
-        let eq4 = theta_eq4(p.n as f64, d, r, p.a);
+    for x in &an.rows {
+        let p = &x.point;
         cells.push(vec![
             format!("{}", p.a),
             p.n.to_string(),
             pm(p.theta.0, p.theta.1),
-            eq4.map_or("no solution".into(), |t| format!("{t:.1}")),
+            x.eq4.map_or("no solution".into(), |t| format!("{t:.1}")),
             pm(p.w_s.0, p.w_s.1),
-            eq4.map_or("-".into(), |t| {
-                format!("{:.3}", w_s_model(p.n as f64, d, r, w, t, PAPER_C))
-            }),
+            x.paper.map_or("-".into(), |w| format!("{w:.3}")),
         ]);
     }
     md += &table(
@@ -203,87 +138,51 @@ pub fn analyse(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<Strin
         ],
         &cells,
     );
-    md += &theta_verdict(&pts, d, r, &collective);
-    md += &fit_section(&fit_pts, at_threshold, &own, &own_measured, &own_far);
-    md += &crossing_section(&pts, d, r, w);
+    md += &theta_verdict(&an.theta);
+    md += &fit_section(&an.fits);
+    md += &crossing_section(an);
     Ok(md)
 }
 
 /// theta against Eq. (4), over the phase-locked points where it is defined.
-fn theta_verdict(pts: &[Point], d: f64, r: f64, collective: &dyn Fn(&Point) -> bool) -> String {
+fn theta_verdict(t: &ThetaCheck) -> String {
     let mut md = String::from("\n### theta against Eq. (4)\n\n");
-    let mut off = 0;
-    let mut both = 0;
-    let (mut flat, mut steep, mut worst) = (0.0f64, f64::MAX, 0.0f64);
-    for a in AMPLITUDES {
-        let mine: Vec<(&Point, f64)> = pts
-            .iter()
-            .filter(|p| p.a == a && collective(p))
-            .filter_map(|p| Some((p, theta_eq4(p.n as f64, d, r, a)?)))
-            .collect();
-        let locked: Vec<&Point> = pts.iter().filter(|p| p.a == a && collective(p)).collect();
-        let span = |v: &mut dyn Iterator<Item = f64>| {
-            v.fold((f64::MAX, f64::MIN), |(l, h), x| (l.min(x), h.max(x)))
-        };
-        let (mlo, mhi) = span(&mut locked.iter().map(|p| p.theta.0));
-        let (elo, ehi) = span(&mut mine.iter().map(|(_, t)| *t));
-        off += mine
-            .iter()
-            .filter(|(p, t)| (p.theta.0 - t).abs() > p.theta.1)
-            .count();
-        worst = mine
-            .iter()
-            .map(|(p, t)| (p.theta.0 - t).abs())
-            .fold(worst, f64::max);
-        flat = flat.max(mhi - mlo);
-        if !mine.is_empty() {
-            steep = steep.min(ehi - elo);
-        }
-        both += mine.len();
-        if locked.is_empty() {
+    for s in &t.spans {
+        let a = s.a;
+        let Some(((mlo, mhi), (n0, n1))) = s.measured else {
             let _ = writeln!(md, "- A = {a} cm: no phase-locked point.");
             continue;
-        }
-        let (n0, n1) = (locked[0].n, locked[locked.len() - 1].n);
+        };
         let _ = writeln!(
             md,
             "- A = {a} cm: measured theta {mlo:.0}-{mhi:.0}° over the phase-locked N = {n0}-{n1}; Eq. (4) {}.",
-            if mine.is_empty() {
-                "has no solution there".to_owned()
-            } else {
-                format!(
-                    "falls from {ehi:.0}° to {elo:.0}° over N = {}-{}",
-                    mine[0].0.n,
-                    mine[mine.len() - 1].0.n
-                )
+            match s.eq4 {
+                None => "has no solution there".to_owned(),
+                Some(((elo, ehi), (e0, e1))) =>
+                    format!("falls from {ehi:.0}° to {elo:.0}° over N = {e0}-{e1}"),
             }
         );
     }
+    let (flat, steep, off, both, worst) = (t.flat, t.steep, t.off, t.both, t.worst);
     let _ = writeln!(
         md,
         "\nVerdict: **{}**. The measured lag changes by at most {flat:.0}° over the whole phase-locked range of an amplitude, while Eq. (4) falls by {steep:.0}° or more over the part of it where it has a solution, from near 180° at its threshold; the two cross once, at large N. {off} of {both} points where both exist differ by more than the measured interval, by up to {worst:.0}°.",
-        if both > 0 && 2 * off > both {
-            "disagrees"
-        } else {
-            "agrees at most points"
+        match t.verdict {
+            Agreement::Disagrees => "disagrees",
+            Agreement::AgreesAtMost => "agrees at most points",
         }
     );
     md
 }
 
 /// The `c1`, `c2` fits.
-fn fit_section(
-    fit_pts: &[&Point],
-    at_threshold: usize,
-    own: &Option<Nonlinear>,
-    own_measured: &Option<Nonlinear>,
-    own_far: &Option<Nonlinear>,
-) -> String {
+fn fit_section(fits: &Fits) -> String {
+    let at_threshold = fits.at_threshold;
     let mut md = String::from("\n### c1, c2 of Eq. (5)\n\n");
     let _ = writeln!(
         md,
         "Least squares over the w_s of the {} phase-locked points with Eq. (4) defined and below {AT_THRESHOLD_DEG:.0}° (all amplitudes together; standard errors scaled by the residual variance). {at_threshold} phase-locked point{} with Eq. (4) above {AT_THRESHOLD_DEG:.0}° stay out: at its threshold sin(theta) → 0, theta changes without bound with N, and Eqs. (3) + (5) hardly depend on c1, c2 there.\n",
-        fit_pts.len(),
+        fits.points,
         if at_threshold == 1 { "" } else { "s" }
     );
     let _ = writeln!(
@@ -292,9 +191,9 @@ fn fit_section(
     );
     let far_name = format!("ours, theta from Eq. (4), N >= {FAR_N} only");
     for (name, f) in [
-        ("ours, theta from Eq. (4)", own),
-        ("ours, measured theta", own_measured),
-        (far_name.as_str(), own_far),
+        ("ours, theta from Eq. (4)", &fits.own),
+        ("ours, measured theta", &fits.own_measured),
+        (far_name.as_str(), &fits.own_far),
     ] {
         match f {
             Some(f) => {
@@ -315,46 +214,32 @@ fn fit_section(
 }
 
 /// Every sign change of the model and the measured downward one.
-fn crossing_section(pts: &[Point], d: f64, r: f64, w: f64) -> String {
+fn crossing_section(an: &Analysis) -> String {
     let mut md = String::from("\n### Where w_s changes sign\n\n");
     let _ = writeln!(
         md,
         "The paper gives no N for the sign change. Its introduction says (of its Ref. [18]) that the spin \"decreases with increasing packing density\" and that \"at a certain critical packing density, the angular velocity becomes negative, i.e., the cluster and the plate rotate in opposite directions\": the **downward** crossing. Eqs. (3) + (5) with theta from Eq. (4) also change sign upward just above Eq. (4)'s threshold, where theta comes down from 180° and sin(theta) from 0 (an artefact of the threshold, not the effect), and upward again near rho = R (N ≈ {:.0}), beyond the ~170 beads that fit. Measured: the downward crossing is the zero of a straight line through every run's w_s at the two swept N either side of the last positive-to-negative change of the point means (95 % interval by the delta method); the raw sign changes of the means are listed too.\n",
-        n_full(d, r)
+        an.n_full
     );
     let mut cells = Vec::new();
-    for a in AMPLITUDES {
-        let model = model_crossings(d, r, w, a, PAPER_C);
-        let down = model.iter().find(|c| c.direction == Direction::Down);
-        let series: Vec<(usize, Vec<f64>)> = pts
-            .iter()
-            .filter(|p| p.a == a)
-            .map(|p| (p.n, p.w_s_runs.clone()))
-            .collect();
-        let measured = measured_down(&series);
-        let verdict = match (down, &measured) {
-            (Some(m), Some(x)) if x.half_width.is_finite() => {
-                let diff = x.n - m.n;
-                format!(
-                    "{:+.0} ± {:.0}: {}",
-                    diff,
-                    x.half_width,
-                    if diff.abs() <= x.half_width {
-                        "agrees"
-                    } else {
-                        "**disagrees**"
-                    }
-                )
+    for x in &an.crossings {
+        let (a, model, measured) = (x.a, &x.model, &x.measured);
+        let verdict = match x.verdict {
+            Downward::Agrees { diff, half_width } => {
+                format!("{diff:+.0} ± {half_width:.0}: agrees")
             }
-            (Some(_), Some(_)) => "measured slope not significant: undecided".into(),
-            _ => "no downward crossing to compare".into(),
+            Downward::Disagrees { diff, half_width } => {
+                format!("{diff:+.0} ± {half_width:.0}: **disagrees**")
+            }
+            Downward::Undecided => "measured slope not significant: undecided".into(),
+            Downward::Nothing => "no downward crossing to compare".into(),
         };
         cells.push(vec![
             format!("{a}"),
-            threshold(d, r, a).map_or("-".into(), |n| format!("{n:.0}")),
+            x.threshold.map_or("-".into(), |n| format!("{n:.0}")),
             model
                 .iter()
-                .map(|c| {
+                .map(|c: &Crossing| {
                     format!(
                         "{} at {:.0} (θ = {:.0}°)",
                         c.direction.name(),
