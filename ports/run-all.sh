@@ -4,6 +4,8 @@
 #   host x86_64 (test profile with debug assertions, and --release),
 #   Cortex-M4F under QEMU mps2-an386 (release and debug),
 #   Cortex-M3 under QEMU lm3s6965evb (release; soft-float f32),
+#   (those three by ports/embedded-counts.sh, which writes their instruction
+#   counts to docs/data/embedded.json),
 #   wasm32-unknown-unknown under Node.js (release and debug),
 # then checks that the fixed-point step built for thumbv6m-none-eabi (no FPU)
 # calls no soft-float routine, and prints flash sizes.
@@ -38,21 +40,9 @@ step "host x86_64: test profile (debug assertions) and release"
 (cd "$root" && cargo test -q --release -p swirl-kernel --features fixed --test golden -- --nocapture) \
   | tee "$log/host-release.txt" || fail "host release"
 
-# Runs the firmware for target $1 in profile $2 (release|dev) into $log/$3.
-firmware() {
-  local target=$1 profile=$2 name=$3 flag=()
-  [ "$profile" = release ] && flag=(--release)
-  (cd "$ports/cortex-m" && cargo build -q "${flag[@]}" --target "$target") || { fail "$name build"; return; }
-  (cd "$ports/cortex-m" && timeout 900 cargo run -q "${flag[@]}" --target "$target") \
-    | tee "$log/$name.txt" || fail "$name run"
-}
-
-step "Cortex-M4F (thumbv7em-none-eabihf, QEMU mps2-an386), release"
-firmware thumbv7em-none-eabihf release m4f-release
-step "Cortex-M4F, debug"
-firmware thumbv7em-none-eabihf dev m4f-debug
-step "Cortex-M3 (thumbv7m-none-eabi, QEMU lm3s6965evb, 64 KiB RAM), release"
-firmware thumbv7m-none-eabi release m3-release
+step "Cortex-M4F (QEMU mps2-an386) release and debug, Cortex-M3 (QEMU lm3s6965evb, 64 KiB RAM) release"
+# Also writes docs/data/embedded.json (the instruction counts docs quote).
+bash "$ports/embedded-counts.sh" "$log" || fail "Cortex-M firmware"
 
 step "wasm32-unknown-unknown under Node.js, release and debug"
 (cd "$ports/wasm" && cargo build -q --release --target wasm32-unknown-unknown && cargo build -q --target wasm32-unknown-unknown) \
