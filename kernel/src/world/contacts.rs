@@ -230,8 +230,15 @@ impl<S: Scalar, const N: usize> Contacts<'_, S, N> {
         let background = self.pair_of(BACKGROUND, BACKGROUND);
         let bb_reach = background.1.sum;
         let (law, reach, smaller) = background;
+        let len = pos.len().min(self.vel.len());
         for &[i, j] in pairs.background {
             let (i, j) = (i as usize, j as usize);
+            // One bounds test for both slots (the compiler drops those of
+            // the positions and velocities below once it knows
+            // `max(i, j) < len`).
+            if i.max(j) >= len {
+                continue;
+            }
             let (Some(&pi), Some(&pj)) = (pos.get(i), pos.get(j)) else {
                 continue;
             };
