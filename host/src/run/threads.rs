@@ -70,9 +70,9 @@ impl Spread for Pool {
 #[derive(Clone, Debug)]
 pub(crate) struct VecMemory<S> {
     pairs: Vec<[u16; 2]>,
-    forces: Vec<Option<Vec2<S>>>,
-    incidence: Vec<u32>,
-    ends: Vec<u32>,
+    forces: Vec<Vec2<S>>,
+    entries: Vec<u32>,
+    entries_end: Vec<u32>,
     rim: Vec<bool>,
 }
 
@@ -82,9 +82,9 @@ impl<S: Scalar> VecMemory<S> {
         let pairs = 4 * capacity;
         Self {
             pairs: vec![[0; 2]; pairs],
-            forces: vec![None; pairs],
-            incidence: vec![0; 2 * pairs],
-            ends: vec![0; capacity],
+            forces: vec![Vec2::ZERO; pairs],
+            entries: vec![0; 2 * pairs],
+            entries_end: vec![0; capacity],
             rim: vec![false; capacity],
         }
     }
@@ -95,8 +95,8 @@ impl<S: Scalar> ListMemory<S> for VecMemory<S> {
         ListParts {
             pairs: &mut self.pairs,
             forces: &mut self.forces,
-            incidence: &mut self.incidence,
-            ends: &mut self.ends,
+            entries: &mut self.entries,
+            entries_end: &mut self.entries_end,
             rim: &mut self.rim,
         }
     }

@@ -266,32 +266,45 @@ impl<S: Scalar, const N: usize> Contacts<'_, S, N> {
 
     /// The force on bead `i` of each listed pair `[i, j]` of `pairs`
     /// (slots, a stretch of a [`build_pairs`](Self::build_pairs) list whose
-    /// first `background` pairs are background pairs) into `out`: `Some`
+    /// first `background` pairs are background pairs) into `out`: the force
     /// where it touches, as [`for_each_listed`](Self::for_each_listed)
-    /// evaluates it (the same bits), `None` where not. Returns the slot `i`
+    /// evaluates it (the same bits), zero where not. Returns the slot `i`
     /// of the first pair whose overlap exceeds the smaller radius.
     pub(super) fn listed_forces(
         &self,
         pairs: &[[u16; 2]],
         background: usize,
-        out: &mut [Option<Vec2<S>>],
+        out: &mut [Vec2<S>],
     ) -> Option<usize> {
         let mut through = None;
-        let law = self.pair_of(BACKGROUND, BACKGROUND);
-        let bb_reach = law.1.sum;
-        for (k, (&[i, j], slot)) in pairs.iter().zip(out).enumerate() {
-            *slot = None;
+        let (law, reach, smaller) = self.pair_of(BACKGROUND, BACKGROUND);
+        let split = background.min(pairs.len()).min(out.len());
+        let (pairs, others) = pairs.split_at(split);
+        let (out, rest) = out.split_at_mut(split);
+        // As `for_each_listed`: the background pairs' contact inline.
+        for (&[i, j], slot) in pairs.iter().zip(out) {
+            *slot = Vec2::ZERO;
             let (i, j) = (i as usize, j as usize);
-            let pair = (k < background).then_some(&law);
-            if pair.is_some() {
-                let (Some(&pi), Some(&pj)) = (self.pos.get(i), self.pos.get(j)) else {
-                    continue;
-                };
-                if !S::may_touch(pi, pj, bb_reach) {
-                    continue;
-                }
+            let (Some(&pi), Some(&pj)) = (self.pos.get(i), self.pos.get(j)) else {
+                continue;
+            };
+            if !S::may_touch(pi, pj, reach.sum) {
+                continue;
             }
-            self.touch((i, j), pair, &mut through, &mut |_, _, f| *slot = Some(f));
+            let (Some(&vi), Some(&vj)) = (self.vel.get(i), self.vel.get(j)) else {
+                continue;
+            };
+            if let Some((f, overlap)) = pair_contact(pi, pj, vi, vj, reach, law) {
+                if overlap > smaller && through.is_none() {
+                    through = Some(i);
+                }
+                *slot = f;
+            }
+        }
+        for (&[i, j], slot) in others.iter().zip(rest) {
+            *slot = Vec2::ZERO;
+            let pair = (i as usize, j as usize);
+            self.touch(pair, None, &mut through, &mut |_, _, f| *slot = f);
         }
         through
     }

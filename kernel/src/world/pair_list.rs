@@ -20,12 +20,32 @@ use core::ops::Deref;
 /// medians of 5 interleaved runs): 8.87 at 0.2 d, 7.70 at 0.03, 7.37 at
 /// 0.015, 7.54 at 0.008; a smaller skin lists fewer pairs but rebuilds
 /// more often.
-pub(super) const LIST_DRIFT: f64 = 0.015;
+const LIST_DRIFT: f64 = 0.015;
 
 /// Allowance (scaled units) in the listed distance for the rounding of the
 /// squared distances: far above `f32`'s (about `1e-6 d` at these
 /// distances).
-pub(super) const SKIN_ROUNDING: f64 = 1e-3;
+const SKIN_ROUNDING: f64 = 1e-3;
+
+/// The skin (scaled units) to rebuild a pair list with, or `None` while
+/// the list built at the drift bound `built_at` (`None`: no list) still
+/// holds every contact: the cell list was not `rebuilt` and no bead can
+/// have moved the list's drift limit along either axis since. `drift` is
+/// [`Contacts::drift`](super::contacts::Contacts::drift).
+pub(super) fn stale_skin<S: Scalar>(
+    (drift, max_drift): (S, S),
+    built_at: Option<S>,
+    rebuilt: bool,
+) -> Option<S> {
+    let limit = S::from_f64(0.95 * LIST_DRIFT).min(max_drift);
+    if !rebuilt && built_at.is_some_and(|at| drift <= at + limit) {
+        return None;
+    }
+    // Beads move at most `limit` along each axis until the rebuild, so a
+    // pair's distance shrinks by at most `2 sqrt(2) limit`.
+    let reach = core::f64::consts::SQRT_2 * 2.0 * limit.to_f64() / 0.95;
+    Some(S::from_f64(reach + SKIN_ROUNDING))
+}
 
 /// A [`World`] with a pair list of room for `P` pairs of beads.
 ///
@@ -132,19 +152,11 @@ impl<S: Scalar, const N: usize, const P: usize> PairListWorld<S, N, P> {
         let stepped = world.step_with(|w| {
             // `force` is zero here (`step_with` leaves it so).
             let (contacts, force, rebuilt) = w.contacts_rebuilt();
-            let (drift, max_drift) = contacts.drift();
-            let limit = S::from_f64(0.95 * LIST_DRIFT).min(max_drift);
-            let fresh = !rebuilt && built_at.is_some_and(|at| drift <= at + limit);
-            if !fresh {
-                // Beads move at most `limit` along each axis until the
-                // rebuild, so a pair's distance shrinks by at most
-                // `2 sqrt(2) limit`.
-                let reach = core::f64::consts::SQRT_2 * 2.0 * limit.to_f64() / 0.95;
-                let skin = S::from_f64(reach + SKIN_ROUNDING);
+            if let Some(skin) = stale_skin(contacts.drift(), *built_at, rebuilt) {
                 match contacts.build_pairs(skin, pairs) {
                     Some((b, o)) => {
                         (*background, *other) = (b, o);
-                        *built_at = Some(drift);
+                        *built_at = Some(contacts.drift().0);
                     }
                     None => {
                         (*background, *other) = (0, 0);

@@ -78,7 +78,7 @@ pub(super) struct PairForces<'a, 'c, S, const N: usize> {
     pub(super) pairs: &'c [[u16; 2]],
     /// How many of `pairs` are background pairs (they come first).
     pub(super) background: usize,
-    pub(super) out: &'c mut [Option<Vec2<S>>],
+    pub(super) out: &'c mut [Vec2<S>],
     /// Slot of the first pair that overlaps by more than the smaller radius.
     pub(super) through: Option<usize>,
 }
@@ -91,15 +91,14 @@ impl<S: Scalar + Send + Sync, const N: usize> Job for PairForces<'_, '_, S, N> {
     }
 }
 
-/// What every bead job reads: the pair forces and, per slot, where its
-/// pairs end in `incidence` and whether it is listed at the rim.
+/// What every bead job reads: the pair forces and, per slot, its pairs
+/// (see [`ListParts`](super::ListParts)) and whether it is listed at the
+/// rim.
 pub(super) struct BeadShared<'a, S, const N: usize> {
     pub(super) world: BeadLaws<'a, S, N>,
-    pub(super) forces: &'a [Option<Vec2<S>>],
-    /// `2 k` for bead `i` of pair `k`, `2 k + 1` for bead `j`; each slot's
-    /// entries in list order.
-    pub(super) incidence: &'a [u32],
-    pub(super) ends: &'a [u32],
+    pub(super) forces: &'a [Vec2<S>],
+    pub(super) entries: &'a [u32],
+    pub(super) entries_end: &'a [u32],
     pub(super) rim: &'a [bool],
 }
 
@@ -135,36 +134,49 @@ pub(super) struct BeadForces<'a, 'c, S, const N: usize> {
 }
 
 impl<S: Scalar + Send + Sync, const N: usize> BeadForces<'_, '_, S, N> {
-    /// The pair and wall forces on the bead in slot `first + k`.
-    #[inline]
-    fn contact_force(&mut self, k: usize) -> Vec2<S> {
+    /// The pair and wall forces on every bead of the stretch into `force`.
+    ///
+    /// Each bead's pairs in list order, as `add_contact` adds them. A pair
+    /// that does not touch adds zero, which leaves the sum's bits as they
+    /// are (in IEEE arithmetic `x - 0 = x`, and `x + 0 = x` but for `x =
+    /// -0`, which a sum that starts at `+0` never is; fixed point adds zero
+    /// exactly), so nothing branches on touching.
+    fn gather(&mut self) {
         let shared = self.shared;
-        let i = self.first + k;
-        let start = i.checked_sub(1).and_then(|s| shared.ends.get(s));
-        let start = start.copied().unwrap_or(0) as usize;
-        let end = shared.ends.get(i).copied().unwrap_or(0) as usize;
-        let mut f = Vec2::ZERO;
-        for &e in shared.incidence.get(start..end).unwrap_or(&[]) {
-            let Some(Some(fk)) = shared.forces.get((e >> 1) as usize) else {
-                continue;
-            };
-            if e & 1 == 0 {
-                f += *fk;
-            } else {
-                f -= *fk;
+        let (forces, entries) = (shared.forces, shared.entries);
+        let n = self.force.len();
+        // A running start: each bead's entries follow the previous bead's.
+        let before = self.first.checked_sub(1);
+        let before = before.and_then(|s| shared.entries_end.get(s));
+        let mut at = before.map_or(0, |&e| e as usize);
+        let stretch = self.first..self.first + n;
+        let ends = shared.entries_end.get(stretch.clone()).unwrap_or(&[]);
+        let rim = shared.rim.get(stretch).unwrap_or(&[]);
+        for (k, (&end, &at_rim)) in ends.iter().zip(rim).enumerate() {
+            let end = end as usize;
+            let mut f = Vec2::ZERO;
+            for &e in entries.get(at..end).unwrap_or(&[]) {
+                let fk = forces.get((e >> 1) as usize).copied();
+                let fk = fk.unwrap_or(Vec2::ZERO);
+                let (plus, minus) = (f + fk, f - fk);
+                f = if e & 1 == 0 { plus } else { minus };
+            }
+            at = end;
+            if at_rim {
+                self.add_wall(k, &mut f);
+            }
+            if let Some(slot) = self.force.get_mut(k) {
+                *slot = f;
             }
         }
-        if shared.rim.get(i).copied().unwrap_or(false) {
-            self.add_wall(i, k, &mut f);
-        }
-        f
     }
 
-    /// The wall force on the bead in slot `i` (`vel[k]`), as the world's
-    /// wall search evaluates it.
+    /// The wall force on the bead `vel[k]`, as the world's wall search
+    /// evaluates it.
     #[inline]
-    fn add_wall(&mut self, i: usize, k: usize, f: &mut Vec2<S>) {
+    fn add_wall(&mut self, k: usize, f: &mut Vec2<S>) {
         let laws = &self.shared.world;
+        let i = self.first + k;
         let (Some(&p), Some(&v), Some(kind)) = (
             laws.pos.get(i),
             self.vel.get(k),
@@ -190,12 +202,7 @@ impl<S: Scalar + Send + Sync, const N: usize> BeadForces<'_, '_, S, N> {
 impl<S: Scalar + Send + Sync, const N: usize> Job for BeadForces<'_, '_, S, N> {
     fn run(&mut self) {
         if self.gather {
-            for k in 0..self.force.len() {
-                let f = self.contact_force(k);
-                if let Some(slot) = self.force.get_mut(k) {
-                    *slot = f;
-                }
-            }
+            self.gather();
             let laws = &self.shared.world;
             laws.bottom.add_to(self.force, self.vel, self.species);
         }

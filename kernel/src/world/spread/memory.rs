@@ -9,13 +9,14 @@ use crate::{Scalar, Vec2};
 pub struct ListParts<'a, S> {
     /// The listed pairs of slots (room `P`).
     pub pairs: &'a mut [[u16; 2]],
-    /// The force of each listed pair on its first bead, if it touches
-    /// (room `P`).
-    pub forces: &'a mut [Option<Vec2<S>>],
-    /// Each bead's pairs (room `2 P`).
-    pub incidence: &'a mut [u32],
-    /// Where each slot's pairs end in `incidence` (room `N`).
-    pub ends: &'a mut [u32],
+    /// The force of each listed pair on its first bead, zero where it does
+    /// not touch (room `P`).
+    pub forces: &'a mut [Vec2<S>],
+    /// Each slot's pairs in list order: `2 k` as the first bead of pair
+    /// `k`, `2 k + 1` as its second (room `2 P`).
+    pub entries: &'a mut [u32],
+    /// Where each slot's pairs end in `entries` (room `N`).
+    pub entries_end: &'a mut [u32],
     /// Whether each slot is listed at the rim (room `N`).
     pub rim: &'a mut [bool],
 }
@@ -31,19 +32,18 @@ impl<S: Scalar> ListParts<'_, S> {
     /// pair (the list's room, `pairs`, is checked as it is built).
     pub(super) fn holds(&self, n: usize) -> bool {
         let pairs = self.pairs.len();
-        self.ends.len() >= n
+        self.entries_end.len() >= n
             && self.rim.len() >= n
             && self.forces.len() >= pairs
-            && self.incidence.len() >= 2 * pairs
+            && self.entries.len() >= 2 * pairs
             && u32::try_from(2 * pairs).is_ok()
     }
 
-    /// Indexes the first `listed` pairs by bead (each slot's entries in
-    /// list order: `2 k` as the first bead of pair `k`, `2 k + 1` as the
-    /// second) and marks the slots the grid lists at the rim, for `n`
-    /// beads. Call only when [`holds`](Self::holds).
-    pub(super) fn index<const N: usize>(&mut self, listed: usize, n: usize, grid: &Grid<S, N>) {
-        let ends = self.ends.get_mut(..n).unwrap_or(&mut []);
+    /// Indexes the first `listed` pairs by bead, for `n` beads (each
+    /// slot's entries in list order). Call only when
+    /// [`holds`](Self::holds).
+    pub(super) fn index(&mut self, listed: usize, n: usize) {
+        let ends = self.entries_end.get_mut(..n).unwrap_or(&mut []);
         let pairs = self.pairs.get(..listed).unwrap_or(&[]);
         ends.fill(0);
         for &[i, j] in pairs {
@@ -63,13 +63,17 @@ impl<S: Scalar> ListParts<'_, S> {
             let k = k as u32;
             for (b, entry) in [(i, 2 * k), (j, 2 * k + 1)] {
                 if let Some(e) = ends.get_mut(b as usize) {
-                    if let Some(slot) = self.incidence.get_mut(*e as usize) {
+                    if let Some(slot) = self.entries.get_mut(*e as usize) {
                         *slot = entry;
                     }
                     *e += 1;
                 }
             }
         }
+    }
+
+    /// Marks the first `n` slots that `grid` lists at the rim.
+    pub(super) fn mark_rim<const N: usize>(&mut self, n: usize, grid: &Grid<S, N>) {
         let rim = self.rim.get_mut(..n).unwrap_or(&mut []);
         rim.fill(false);
         grid.for_each_rim_bead(|i| {
@@ -81,13 +85,13 @@ impl<S: Scalar> ListParts<'_, S> {
 }
 
 /// A full pair list in arrays: room for `P` pairs of `N` beads, `4 + 8 +
-/// size_of::<Option<Vec2<S>>>()` bytes per pair and 5 per bead.
+/// size_of::<Vec2<S>>()` bytes per pair and 5 per bead.
 #[derive(Clone, Debug)]
 pub struct ArrayMemory<S, const N: usize, const P: usize> {
     pairs: [[u16; 2]; P],
-    forces: [Option<Vec2<S>>; P],
-    incidence: [[u32; 2]; P],
-    ends: [u32; N],
+    forces: [Vec2<S>; P],
+    entries: [[u32; 2]; P],
+    entries_end: [u32; N],
     rim: [bool; N],
 }
 
@@ -96,9 +100,9 @@ impl<S: Scalar, const N: usize, const P: usize> ArrayMemory<S, N, P> {
     pub const fn new() -> Self {
         Self {
             pairs: [[0; 2]; P],
-            forces: [None; P],
-            incidence: [[0; 2]; P],
-            ends: [0; N],
+            forces: [Vec2::ZERO; P],
+            entries: [[0; 2]; P],
+            entries_end: [0; N],
             rim: [false; N],
         }
     }
@@ -115,8 +119,8 @@ impl<S: Scalar, const N: usize, const P: usize> ListMemory<S> for ArrayMemory<S,
         ListParts {
             pairs: &mut self.pairs,
             forces: &mut self.forces,
-            incidence: self.incidence.as_flattened_mut(),
-            ends: &mut self.ends,
+            entries: self.entries.as_flattened_mut(),
+            entries_end: &mut self.entries_end,
             rim: &mut self.rim,
         }
     }

@@ -22,7 +22,7 @@
 //! scenes), and the step's checks on failure.
 
 use super::World;
-use super::pair_list::{LIST_DRIFT, SKIN_ROUNDING};
+use super::pair_list::stale_skin;
 use super::step::{add_contact, clear};
 use crate::{Scalar, StepError};
 use core::ops::Deref;
@@ -182,21 +182,15 @@ impl<S: Scalar + Send + Sync, const N: usize, M: ListMemory<S>> SpreadWorld<S, N
         let mut parts = memory.parts();
         let n = world.len;
         let (contacts, force, rebuilt) = world.contacts_rebuilt();
-        let (drift, max_drift) = contacts.drift();
-        let limit = S::from_f64(0.95 * LIST_DRIFT).min(max_drift);
-        let fresh = !rebuilt && built_at.is_some_and(|at| drift <= at + limit);
         let mut indexed = false;
-        if !fresh {
-            // As `PairListWorld`: beads move at most `limit` along each
-            // axis until the rebuild.
-            let reach = core::f64::consts::SQRT_2 * 2.0 * limit.to_f64() / 0.95;
-            let skin = S::from_f64(reach + SKIN_ROUNDING);
+        if let Some(skin) = stale_skin(contacts.drift(), *built_at, rebuilt) {
             *built_at = None;
             if parts.holds(n)
                 && let Some((b, o)) = contacts.build_pairs(skin, parts.pairs)
             {
+                parts.index(b + o, n);
                 (*background, *other) = (b, o);
-                *built_at = Some(drift);
+                *built_at = Some(contacts.drift().0);
                 indexed = true;
             }
         }
@@ -228,7 +222,7 @@ impl<S: Scalar + Send + Sync, const N: usize, M: ListMemory<S>> SpreadWorld<S, N
         if built_at.is_none() {
             world.add_bottom_friction();
         } else if indexed {
-            parts.index(listed, n, &world.grid);
+            parts.mark_rim(n, &world.grid);
         }
         let gather = built_at.is_some();
         let World {
@@ -258,8 +252,8 @@ impl<S: Scalar + Send + Sync, const N: usize, M: ListMemory<S>> SpreadWorld<S, N
                 grid,
             },
             forces: parts.forces,
-            incidence: parts.incidence,
-            ends: parts.ends,
+            entries: parts.entries,
+            entries_end: parts.entries_end,
             rim: parts.rim,
         };
         let size = stretch(n);
