@@ -215,6 +215,36 @@ impl<S: Scalar, const N: usize> Contacts<'_, S, N> {
         through.map(|slot| self.grid.bead(slot)).or(wall_through)
     }
 
+    /// The force on `i` of the listed background pair `(i, j)` if it
+    /// touches (`i` noted in `through` past the smaller radius): `touch`,
+    /// inline (most listed pairs that pass the preselection touch).
+    #[inline(always)]
+    fn background_contact(
+        &self,
+        (i, j): (usize, usize),
+        &(law, reach, smaller): &(NormalLaw<S>, Reach<S>, S),
+        through: &mut Option<usize>,
+    ) -> Option<Vec2<S>> {
+        // One bounds test for both slots: the compiler drops those below.
+        if i.max(j) >= self.pos.len().min(self.vel.len()) {
+            return None;
+        }
+        let (Some(&pi), Some(&pj)) = (self.pos.get(i), self.pos.get(j)) else {
+            return None;
+        };
+        if !S::may_touch(pi, pj, reach.sum) {
+            return None;
+        }
+        let (Some(&vi), Some(&vj)) = (self.vel.get(i), self.vel.get(j)) else {
+            return None;
+        };
+        let (f, overlap) = pair_contact(pi, pj, vi, vj, reach, law)?;
+        if overlap > smaller && through.is_none() {
+            *through = Some(i);
+        }
+        Some(f)
+    }
+
     /// [`for_each`](Self::for_each) with the bead-bead candidates taken
     /// from `pairs` ([`build_pairs`](Self::build_pairs) of this cell
     /// layout, with a skin the beads have not outrun): the same contacts,
@@ -226,34 +256,10 @@ impl<S: Scalar, const N: usize> Contacts<'_, S, N> {
         mut visit: impl FnMut(usize, Option<usize>, Vec2<S>),
     ) -> Option<usize> {
         let mut through = None;
-        let pos = self.pos;
         let background = self.pair_of(BACKGROUND, BACKGROUND);
-        let bb_reach = background.1.sum;
-        let (law, reach, smaller) = background;
-        let len = pos.len().min(self.vel.len());
         for &[i, j] in pairs.background {
             let (i, j) = (i as usize, j as usize);
-            // One bounds test for both slots (the compiler drops those of
-            // the positions and velocities below once it knows
-            // `max(i, j) < len`).
-            if i.max(j) >= len {
-                continue;
-            }
-            let (Some(&pi), Some(&pj)) = (pos.get(i), pos.get(j)) else {
-                continue;
-            };
-            if !S::may_touch(pi, pj, bb_reach) {
-                continue;
-            }
-            // `touch_pair` of a background pair, inline: most listed pairs
-            // that pass the preselection touch.
-            let (Some(&vi), Some(&vj)) = (self.vel.get(i), self.vel.get(j)) else {
-                continue;
-            };
-            if let Some((f, overlap)) = pair_contact(pi, pj, vi, vj, reach, law) {
-                if overlap > smaller && through.is_none() {
-                    through = Some(i);
-                }
+            if let Some(f) = self.background_contact((i, j), &background, &mut through) {
                 visit(i, Some(j), f);
             }
         }
@@ -264,12 +270,10 @@ impl<S: Scalar, const N: usize> Contacts<'_, S, N> {
         through.map(|slot| self.grid.bead(slot)).or(wall_through)
     }
 
-    /// The force on bead `i` of each listed pair `[i, j]` of `pairs`
-    /// (slots, a stretch of a [`build_pairs`](Self::build_pairs) list whose
-    /// first `background` pairs are background pairs) into `out`: the force
-    /// where it touches, as [`for_each_listed`](Self::for_each_listed)
-    /// evaluates it (the same bits), zero where not. Returns the slot `i`
-    /// of the first pair whose overlap exceeds the smaller radius.
+    /// The force on `i` of each pair `[i, j]` of `pairs` (a stretch of a
+    /// [`build_pairs`](Self::build_pairs) list, `background` background
+    /// pairs first) into `out`, as `for_each_listed` (zero where it does
+    /// not touch); the slot `i` of the first that crossed, if any.
     pub(super) fn listed_forces(
         &self,
         pairs: &[[u16; 2]],
@@ -277,34 +281,16 @@ impl<S: Scalar, const N: usize> Contacts<'_, S, N> {
         out: &mut [Vec2<S>],
     ) -> Option<usize> {
         let mut through = None;
-        let (law, reach, smaller) = self.pair_of(BACKGROUND, BACKGROUND);
-        let split = background.min(pairs.len()).min(out.len());
-        let (pairs, others) = pairs.split_at(split);
-        let (out, rest) = out.split_at_mut(split);
-        // As `for_each_listed`: the background pairs' contact inline.
-        for (&[i, j], slot) in pairs.iter().zip(out) {
-            *slot = Vec2::ZERO;
+        let law = self.pair_of(BACKGROUND, BACKGROUND);
+        for (k, (&[i, j], slot)) in pairs.iter().zip(out).enumerate() {
             let (i, j) = (i as usize, j as usize);
-            let (Some(&pi), Some(&pj)) = (self.pos.get(i), self.pos.get(j)) else {
-                continue;
-            };
-            if !S::may_touch(pi, pj, reach.sum) {
-                continue;
+            let mut f = None;
+            if k < background {
+                f = self.background_contact((i, j), &law, &mut through);
+            } else {
+                self.touch((i, j), None, &mut through, &mut |_, _, g| f = Some(g));
             }
-            let (Some(&vi), Some(&vj)) = (self.vel.get(i), self.vel.get(j)) else {
-                continue;
-            };
-            if let Some((f, overlap)) = pair_contact(pi, pj, vi, vj, reach, law) {
-                if overlap > smaller && through.is_none() {
-                    through = Some(i);
-                }
-                *slot = f;
-            }
-        }
-        for (&[i, j], slot) in others.iter().zip(rest) {
-            *slot = Vec2::ZERO;
-            let pair = (i as usize, j as usize);
-            self.touch(pair, None, &mut through, &mut |_, _, f| *slot = f);
+            *slot = f.unwrap_or(Vec2::ZERO);
         }
         through
     }
