@@ -5,6 +5,7 @@
 //! ```text
 //! cargo run --release -p swirl-bench -- --cases fig7,swirl375 --runs 5
 //! cargo run --release -p swirl-bench -- --cases none --scaling --ensemble --memory
+//! cargo run --release -p swirl-bench -- --cases none --cores --data docs/data
 //! ```
 //!
 //! Markdown goes to stdout (and to `--markdown FILE`), progress to stderr.
@@ -13,6 +14,7 @@
 mod cases;
 mod check;
 mod compare;
+mod cores;
 mod harness;
 mod lammps;
 mod memory;
@@ -85,6 +87,11 @@ struct Cli {
     /// Also measure ensemble throughput on one core against two.
     #[arg(long)]
     ensemble: bool,
+    /// Also measure one world on every core: the threaded world (`world =
+    /// "threads"`) on one thread and on two against the pair-list world, at
+    /// N = 5000 and 50 000 (with `--data`: `bench-cores.csv`).
+    #[arg(long)]
+    cores: bool,
     /// Also report `size_of::<World<S, N>>()` and the bytes per bead.
     #[arg(long)]
     memory: bool,
@@ -344,6 +351,10 @@ fn sections(
     }
     if cli.ensemble {
         out.push(scaling::ensemble(b, cli.runs, cli.steps)?);
+    }
+    if cli.cores {
+        let data = cli.data.as_deref();
+        out.push(cores::measure(cli.runs, cli.bead_steps, cli.seed, data)?);
     }
     if cli.memory {
         out.push(format!(
