@@ -16,8 +16,9 @@ use swirl_kernel::{Bead, PairListWorld, World};
 /// The sizes measured (`swirl375` grown at its coverage).
 pub const CORES_BEADS: [usize; 2] = [5000, 50_000];
 
-/// The capacity every size is stepped in (the host's largest world).
-const CAP: usize = swirl_host::scenario::MAX_BEADS;
+/// The capacity every size is stepped in: the host's largest world (the
+/// kernel's `u16` bead index).
+const CAP: usize = u16::MAX as usize;
 
 /// What is measured, in the order of each round: the pair-list world on one
 /// thread, then the threaded world on one and on two.

@@ -58,7 +58,7 @@ pub fn init_global(threads: Option<usize>) -> Result<(), ThreadsError> {
 
 /// The jobs of a phase on the threads of the current rayon pool.
 #[derive(Clone, Copy, Debug, Default)]
-pub(crate) struct Pool;
+pub struct Pool;
 
 impl Spread for Pool {
     fn run<J: Job>(&self, jobs: &mut [J]) {
@@ -68,7 +68,7 @@ impl Spread for Pool {
 
 /// A full pair list in vectors: 4 pairs per bead.
 #[derive(Clone, Debug)]
-pub(crate) struct VecMemory<S> {
+pub struct VecMemory<S> {
     pairs: Vec<[u16; 2]>,
     forces: Vec<Vec2<S>>,
     entries: Vec<u32>,
@@ -103,12 +103,12 @@ impl<S: Scalar> ListMemory<S> for VecMemory<S> {
 }
 
 /// The world of `world = "threads"`.
-pub(crate) type Threaded<S, const N: usize> = SpreadWorld<S, N, VecMemory<S>>;
+pub type Threaded<S, const N: usize> = SpreadWorld<S, N, VecMemory<S>>;
 
 /// An empty threaded world of capacity `N`, boxed (set it up through
 /// `world_mut`).
 #[inline(never)]
-pub(crate) fn empty<S: Scalar + Send + Sync, const N: usize>() -> Box<Threaded<S, N>> {
+pub fn empty<S: Scalar + Send + Sync, const N: usize>() -> Box<Threaded<S, N>> {
     Box::new(SpreadWorld::new(World::empty(), VecMemory::new(N)))
 }
 
