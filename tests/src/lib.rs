@@ -1,6 +1,9 @@
 //! Shared helpers of the physics and integration tests in `tests/tests/`:
 //! a seeded RNG, uniform draws, angle wrapping and linear interpolation of
-//! zero crossings between two time steps.
+//! zero crossings between two time steps; [`tree`], the repository's own
+//! files for the tests of rules over the tree.
+
+pub mod tree;
 
 use rand_core::{Rng, SeedableRng};
 pub use rand_pcg::Pcg64Mcg;

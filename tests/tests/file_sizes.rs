@@ -11,7 +11,8 @@
 //! a test never looks like a feature.
 
 use std::fs;
-use std::path::{Path, PathBuf};
+use std::path::Path;
+use swirl_tests::tree;
 
 /// Most non-test lines in one file.
 const LIMIT: usize = 400;
@@ -26,23 +27,6 @@ fn test_only(path: &Path) -> bool {
     stem == "tests"
         || stem.starts_with("tests_")
         || path.components().any(|c| c.as_os_str() == "tests")
-}
-
-/// Every `.rs` file under `dir`, build outputs left out.
-fn sources(dir: &Path, out: &mut Vec<PathBuf>) {
-    let Ok(entries) = fs::read_dir(dir) else {
-        return;
-    };
-    for entry in entries.flatten() {
-        let path = entry.path();
-        if path.is_dir() {
-            if path.file_name().is_some_and(|n| n != "target") {
-                sources(&path, out);
-            }
-        } else if path.extension().is_some_and(|e| e == "rs") {
-            out.push(path);
-        }
-    }
 }
 
 /// The file's lines with string and character literals and comments
@@ -202,14 +186,8 @@ fn count(text: &str) -> (usize, Vec<String>) {
 
 #[test]
 fn no_file_over_the_limit_and_test_files_have_test_names() {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .expect("the workspace root")
-        .to_path_buf();
-    let mut files = Vec::new();
-    for dir in ROOTS {
-        sources(&root.join(dir), &mut files);
-    }
+    let root = tree::root();
+    let files = tree::sources(&ROOTS);
     assert!(files.len() > 50, "found only {} files", files.len());
     let mut over = Vec::new();
     let mut misnamed = Vec::new();

@@ -9,30 +9,14 @@
 //! aliases such as `io::Result<String>` carry their own error type).
 
 use std::fs;
-use std::path::{Path, PathBuf};
+use std::path::Path;
+use swirl_tests::tree;
 
 /// The directories the rule covers, from the repository root.
 const ROOTS: [&str; 3] = ["host", "paper", "host-cli"];
 
 /// The files where `String` may be the error: the top of the binary.
 const TOP: [&str; 1] = ["host-cli/src/main.rs"];
-
-/// Every `.rs` file under `dir`, build outputs left out.
-fn sources(dir: &Path, out: &mut Vec<PathBuf>) {
-    let Ok(entries) = fs::read_dir(dir) else {
-        return;
-    };
-    for entry in entries.flatten() {
-        let path = entry.path();
-        if path.is_dir() {
-            if path.file_name().is_some_and(|n| n != "target") {
-                sources(&path, out);
-            }
-        } else if path.extension().is_some_and(|e| e == "rs") {
-            out.push(path);
-        }
-    }
-}
 
 /// `text` with comments and the insides of string and character literals
 /// replaced by spaces (line breaks kept, so offsets give line numbers).
@@ -192,11 +176,8 @@ fn string_errors(path: &Path, text: &str) -> Vec<String> {
 
 #[test]
 fn no_string_errors_below_the_top() {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
-    let mut files = Vec::new();
-    for dir in ROOTS {
-        sources(&root.join(dir), &mut files);
-    }
+    let root = tree::root();
+    let files = tree::sources(&ROOTS);
     assert!(files.len() > 100, "found only {} files", files.len());
     let mut bad = Vec::new();
     for f in &files {
