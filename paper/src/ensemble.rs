@@ -289,7 +289,7 @@ pub fn run_job(
     } else {
         build(&scenario, job.seed, scenario.run.scalar)
     }
-    .map_err(|e| PaperError::Run(e.to_string()))?;
+    .map_err(PaperError::Build)?;
     let dt = world.resolved().dt;
     let plan = Plan::new(&scenario, dt);
     let mut columns: Vec<String> = COLUMNS.iter().map(|s| (*s).to_owned()).collect();
@@ -305,7 +305,10 @@ pub fn run_job(
         .map(|(_, path)| {
             File::create(path)
                 .map(|f| (BufWriter::new(f), path))
-                .map_err(|e| PaperError::Run(format!("{}: {e}", path.display())))
+                .map_err(|source| PaperError::DumpCreate {
+                    path: path.to_owned(),
+                    source,
+                })
         })
         .transpose()?;
     let schedule = Schedule {
@@ -327,12 +330,15 @@ pub fn run_job(
         &AtomicBool::new(false),
         &mut table,
     );
-    if let Err(e @ RunError::Write { .. }) = &outcome {
-        return Err(PaperError::Run(e.to_string()));
-    }
+    let outcome = match outcome {
+        Err(e @ RunError::Write { .. }) => return Err(PaperError::Write(e)),
+        other => other,
+    };
     if let Some((out, path)) = &mut table.xyz {
-        out.flush()
-            .map_err(|e| PaperError::Run(format!("cannot write {}: {e}", path.display())))?;
+        out.flush().map_err(|source| PaperError::DumpFlush {
+            path: path.to_path_buf(),
+            source,
+        })?;
     }
     let failed = outcome.err().map(|e| e.to_string());
     if failed.is_some() {
@@ -373,6 +379,5 @@ pub fn run_all(
             dump.map(|(every, dir)| (every, dir.join(format!("{}-{:04}.xyz", j.group(), j.index))));
         // Every failure of a job is the command's runtime failure.
         run_job(j, path.as_ref().map(|(e, p)| (*e, p.as_path())), tick)
-            .map_err(|e| PaperError::Run(e.to_string()))
     })
 }

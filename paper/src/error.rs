@@ -1,7 +1,9 @@
 //! The paper crate's errors: a section whose jobs, analysis or files fail.
 
+use std::io;
 use std::path::PathBuf;
 use swirl_host::chart::ChartError;
+use swirl_host::run::RunError;
 use swirl_host::run::pool::ThreadsError;
 use swirl_host::scenario::ScenarioError;
 
@@ -26,9 +28,34 @@ pub enum PaperError {
     /// A section's analysis found none of its runs.
     #[error("{0}: no runs")]
     NoRuns(&'static str),
-    /// A run could not start, or its dump could not be written.
-    #[error("{0}")]
-    Run(String),
+    /// A job's world could not be built from its scenario.
+    #[error(transparent)]
+    Build(ScenarioError),
+    /// A job's dump file could not be created.
+    #[error("{}: {source}", path.display())]
+    DumpCreate {
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        #[source]
+        source: io::Error,
+    },
+    /// A job's dump could not be flushed to its file.
+    #[error("cannot write {}: {source}", path.display())]
+    DumpFlush {
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        #[source]
+        source: io::Error,
+    },
+    /// A job's run could not write its dump (a failure of the step itself
+    /// is the job's result, not an error).
+    #[error(transparent)]
+    Write(RunError),
+    /// The worker threads could not start.
+    #[error(transparent)]
+    Threads(#[from] ThreadsError),
     /// A chart could not be drawn or written.
     #[error(transparent)]
     Chart(#[from] ChartError),
@@ -40,12 +67,6 @@ pub enum PaperError {
         /// Why.
         message: String,
     },
-}
-
-impl From<ThreadsError> for PaperError {
-    fn from(e: ThreadsError) -> Self {
-        Self::Run(e.to_string())
-    }
 }
 
 /// Why a reproduction's definition or a job's result read from a shard is

@@ -106,8 +106,8 @@ pub enum JobKey {
     Large(large::Key),
     /// One p, coverage and start of the ring scan.
     Ring(claims::ring::Key),
-    /// One point of the energy sweep.
-    Energy(energy::Key),
+    /// One point of the energy sweep (Fig. 4's grid).
+    Energy(fig45::Key),
 }
 
 impl JobKey {
@@ -145,7 +145,7 @@ impl fmt::Display for JobKey {
             JobKey::Speed(k) => k.fmt(f),
             JobKey::Large(k) => k.fmt(f),
             JobKey::Ring(k) => k.fmt(f),
-            JobKey::Energy(k) => k.fmt(f),
+            JobKey::Energy(k) => write!(f, "energy {k}"),
         }
     }
 }

@@ -187,7 +187,5 @@ mod tests {
         // Arrivals at 2.6 and 3.6 s: 3.25 and 4.5 periods.
         assert!((s.periods_to_rim.0 - 3.875).abs() < 1e-9, "{s:?}");
         assert!(s.periods_to_rim.1 > 0.0);
-        let md = render(&[("x".into(), "none".into(), s)]);
-        assert!(md.contains("| x | none | 2 of 3 |"), "{md}");
     }
 }

@@ -23,10 +23,7 @@ use crate::ensemble::{Job, JobResult};
 use crate::fig45::{self, AMPLITUDES, LOCKED};
 use crate::report::{interval, window_circular, window_mean};
 use crate::{JobKey, Sizes};
-use serde::{Deserialize, Serialize};
-use std::fmt;
 use std::path::Path;
-use swirl_host::scenario::Override;
 
 /// The dissipation channels, as `ledger.csv` names their works.
 pub const DISSIPATION: [&str; 4] = [
@@ -55,48 +52,17 @@ pub const LEDGER_COLUMNS: [&str; 8] = [
 /// before it is squared.
 pub const EXPLAINED: f64 = 0.1;
 
-/// A job: amplitude (cm), beads, run.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Key {
-    /// Amplitude `A` (cm).
-    pub a: f64,
-    /// Background beads.
-    pub n: usize,
-    /// Run of the point.
-    pub run: usize,
-}
-
-impl fmt::Display for Key {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "energy A={} N={} run {}", self.a, self.n, self.run)
-    }
-}
-
 /// Fig. 4's grid with the ledger on: every amplitude x N x run (full: 2
 /// runs of 4 periods, the power over periods 2-4; quick: Fig. 4's quick
 /// N, one run of 2 periods).
 pub fn jobs(sizes: &Sizes, seed: u64) -> Vec<Job> {
-    let runs = sizes.runs(1, 2);
-    let periods = sizes.periods(2.0, 4.0);
-    let mut v = Vec::new();
-    for a in AMPLITUDES {
-        for n in fig45::n_values(sizes) {
-            for run in 0..runs {
-                let index = v.len();
-                v.push(Job {
-                    key: JobKey::Energy(Key { a, n, run }),
-                    index,
-                    preset: "fig45".into(),
-                    sets: vec![Override::float("A", a), Override::int("N", n as i64)],
-                    seed: seed + index as u64,
-                    periods,
-                    sample_every: 0.05,
-                    tracked: Vec::new(),
-                });
-            }
-        }
-    }
-    v
+    fig45::grid(
+        sizes,
+        seed,
+        sizes.runs(1, 2),
+        sizes.periods(2.0, 4.0),
+        JobKey::Energy,
+    )
 }
 
 /// One run's steady state: powers over the second half (erg/s), the lag
@@ -240,24 +206,9 @@ pub struct Analysis {
     pub verdict: Verdict,
 }
 
-/// `(d, m, R, w)` of the sweep.
-fn setup(results: &[JobResult]) -> Result<(f64, f64, f64, f64), PaperError> {
-    let s = results
-        .first()
-        .ok_or(PaperError::NoRuns("energy"))?
-        .job
-        .scenario()?;
-    Ok((
-        s.bead_radius,
-        s.bead_mass,
-        s.plate_radius,
-        s.frequency.omega(),
-    ))
-}
-
 /// The analysis of the sweep's runs.
 pub fn analyse(results: &[JobResult]) -> Result<Analysis, PaperError> {
-    let (d, m, r, w) = setup(results)?;
+    let (d, m, r, w) = fig45::setup(results, "energy")?;
     let mut keys: Vec<(f64, usize)> = results
         .iter()
         .filter_map(|x| match &x.job.key {

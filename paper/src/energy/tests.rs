@@ -119,13 +119,19 @@ fn without_a_locked_point_nothing_is_claimed() {
     assert_eq!(analyse(&results).unwrap().verdict, Verdict::NoLockedPoint);
 }
 
-/// The section writes its table and charts.
+/// The section writes its table and charts from its analysis.
 #[test]
 fn the_report_writes_its_files() {
     let dir = tempfile::tempdir().unwrap();
-    let md = report(&sweep(80.0, 1.0), &QUICK, dir.path()).unwrap();
-    assert!(md.contains("the power balance explains E_CM"), "{md}");
-    assert!(md.contains("wall friction"));
+    let results = sweep(80.0, 1.0);
+    let a = analyse(&results).unwrap();
+    assert!(
+        matches!(a.verdict, Verdict::Explained { .. }),
+        "{:?}",
+        a.verdict
+    );
+    assert_eq!(DISSIPATION[a.dominant.0], "w_wall_friction");
+    render::render(&a, &QUICK, &results, dir.path()).unwrap();
     for f in ["energy.csv", "energy.units.json", "repro-energy-power.svg"] {
         assert!(dir.path().join(f).exists(), "{f}");
     }

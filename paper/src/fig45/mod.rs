@@ -56,7 +56,8 @@ pub(crate) fn n_values(sizes: &Sizes) -> Vec<usize> {
     }
 }
 
-/// A job of the sweep: amplitude (cm), beads, run.
+/// A job of the sweep (and of the energy section's): amplitude (cm),
+/// beads, run.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Key {
     /// Amplitude `A` (cm).
@@ -75,15 +76,31 @@ impl fmt::Display for Key {
 
 /// The sweep: every amplitude x N x run.
 pub fn jobs(sizes: &Sizes, seed: u64) -> Vec<Job> {
-    let runs = sizes.runs(1, 3);
-    let periods = sizes.periods(2.0, 12.0);
+    grid(
+        sizes,
+        seed,
+        sizes.runs(1, 3),
+        sizes.periods(2.0, 12.0),
+        JobKey::Fig45,
+    )
+}
+
+/// Every amplitude x N (of `sizes`) x run of preset `fig45`, `runs` runs
+/// of `periods` each, keyed by `key`.
+pub(crate) fn grid(
+    sizes: &Sizes,
+    seed: u64,
+    runs: usize,
+    periods: f64,
+    key: impl Fn(Key) -> JobKey,
+) -> Vec<Job> {
     let mut v = Vec::new();
     for a in AMPLITUDES {
         for n in n_values(sizes) {
             for k in 0..runs {
                 let index = v.len();
                 v.push(Job {
-                    key: JobKey::Fig45(Key { a, n, run: k }),
+                    key: key(Key { a, n, run: k }),
                     index,
                     preset: "fig45".into(),
                     sets: vec![Override::float("A", a), Override::int("N", n as i64)],
@@ -256,11 +273,14 @@ pub fn critical_still(
     critical_by(points, a, |p| speed(p) < fraction * a * w)
 }
 
-/// `(d, m, R, w)` of the sweep.
-fn setup(results: &[JobResult]) -> Result<(f64, f64, f64, f64), PaperError> {
+/// `(d, m, R, w)` of the sweep (of `section`'s runs).
+pub(crate) fn setup(
+    results: &[JobResult],
+    section: &'static str,
+) -> Result<(f64, f64, f64, f64), PaperError> {
     let s = results
         .first()
-        .ok_or(PaperError::NoRuns("fig4/5"))?
+        .ok_or(PaperError::NoRuns(section))?
         .job
         .scenario()?;
     Ok((
@@ -277,4 +297,69 @@ pub(super) fn curve(nmax: f64, f: impl Fn(f64) -> Option<f64>) -> Vec<(f64, f64)
         .map(|i| nmax * f64::from(i) / 200.0)
         .filter_map(|n| Some((n, f(n)?)))
         .collect()
+}
+
+/// Synthetic runs of the quick sweep for the analyses' tests.
+#[cfg(test)]
+pub(crate) mod synthetic {
+    use super::*;
+
+    /// The quick sizes.
+    pub const QUICK: Sizes = Sizes {
+        quick: true,
+        runs: None,
+        periods: None,
+    };
+
+    /// The observables a point's run holds constant over time.
+    pub struct Values {
+        /// `v_r`, `v_r_abs`, `e_cm`, `w_s`, `r_cm`, `v_rel_abs`, `v_cm_r`
+        /// (cm/s, erg, 1/s, cm) and `theta_deg`.
+        pub v: [f64; 8],
+    }
+
+    /// The quick sweep's runs, each with `values(A, N)` at every sample.
+    pub fn sweep(values: impl Fn(f64, usize) -> Values) -> Vec<JobResult> {
+        let columns = [
+            "t",
+            "v_r",
+            "v_r_abs",
+            "e_cm",
+            "w_s",
+            "r_cm",
+            "v_rel_abs",
+            "v_cm_r",
+            "theta_deg",
+        ]
+        .map(str::to_owned)
+        .to_vec();
+        jobs(&QUICK, 1)
+            .into_iter()
+            .map(|job| {
+                let JobKey::Fig45(k) = job.key else {
+                    unreachable!()
+                };
+                let v = values(k.a, k.n).v;
+                let rows = (0..=20)
+                    .map(|i| {
+                        let mut row = vec![0.1 * f64::from(i)];
+                        row.extend(v);
+                        row
+                    })
+                    .collect();
+                JobResult::synthetic(job, columns.clone(), rows)
+            })
+            .collect()
+    }
+
+    /// `(d, m, R, w)` of the sweep.
+    pub fn constants() -> (f64, f64, f64, f64) {
+        let s = jobs(&QUICK, 1)[0].scenario().unwrap();
+        (
+            s.bead_radius,
+            s.bead_mass,
+            s.plate_radius,
+            s.frequency.omega(),
+        )
+    }
 }

@@ -101,7 +101,7 @@ fn range(xs: impl Iterator<Item = f64>) -> Range {
 
 /// The analysis of the sweep for Fig. 4.
 pub fn analyse(results: &[JobResult]) -> Result<Analysis, PaperError> {
-    let (d, m, r, w) = setup(results)?;
+    let (d, m, r, w) = setup(results, "fig4/5")?;
     let pts = points(results);
     let e_disk = |n: f64| 0.5 * n * m * (r - rho(n, d)).powi(2) * w * w;
     let nmax = pts.iter().map(|p| p.n).max().unwrap_or(1) as f64;
@@ -167,4 +167,66 @@ pub fn analyse(results: &[JobResult]) -> Result<Analysis, PaperError> {
 /// The section's files (`fig4.csv`, three charts) and its markdown.
 pub fn report(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<String, PaperError> {
     render::render(&analyse(results)?, sizes, dir)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fig45::synthetic::{Values, constants, sweep};
+
+    /// A phase-locked sweep whose CM circles at half of `R - rho` with
+    /// 0.8 of the compact disk's energy, its radial RMS small from N = 100
+    /// on (5 cm/s at N = 40), the beads moving against the CM at half the drive speed.
+    #[test]
+    fn n_c_and_the_energy_ratios_come_from_the_points() {
+        let (d, m, r, w) = constants();
+        let e_disk = |n: f64| 0.5 * n * m * (r - rho(n, d)).powi(2) * w * w;
+        let results = sweep(|a, n| Values {
+            v: [
+                0.0,
+                0.2,
+                0.8 * e_disk(n as f64),
+                0.1,
+                0.5 * (r - rho(n as f64, d)),
+                0.5 * a * w,
+                if n == 40 { 5.0 } else { 0.01 },
+                100.0,
+            ],
+        });
+        let an = analyse(&results).unwrap();
+        assert_eq!((an.rows.len(), an.runs, an.nmax), (9, 1, 160.0));
+        assert_eq!(an.locked, vec![Some(40); 3]);
+        assert_eq!(Trend::of(&an.locked), Trend::NotGrowing);
+        assert_eq!(an.cm_still, vec![vec![Some(100); 3]; 2]);
+        assert_eq!(an.bead_still, vec![None; 3]);
+        assert!((an.rel_min - 0.5).abs() < 1e-12, "{}", an.rel_min);
+        let near =
+            |x: (f64, f64), want: f64| (x.0 - want).abs() < 1e-9 && (x.1 - want).abs() < 1e-9;
+        assert!(near(an.disk_ratio, 0.8), "{:?}", an.disk_ratio);
+        // E_ring at r_cm = (R - rho) / 2: a quarter of E_disk.
+        assert!(near(an.ring_ratio, 3.2), "{:?}", an.ring_ratio);
+        assert!(
+            near(an.locked_ring_ratio, 3.2),
+            "{:?}",
+            an.locked_ring_ratio
+        );
+        assert_eq!((an.inside, an.above, an.below), (9, 0, 9));
+        assert_eq!(an.disk_curve.len(), 100);
+        assert!((an.disk_curve[99].1 - e_disk(160.0)).abs() < 1e-9);
+    }
+
+    /// N_c's trend with A.
+    #[test]
+    fn the_trend_needs_two_amplitudes_and_every_one_for_not_growing() {
+        assert_eq!(Trend::of(&[Some(40), None, None]), Trend::TooFew);
+        assert_eq!(
+            Trend::of(&[Some(40), Some(40), Some(20)]),
+            Trend::NotGrowing
+        );
+        assert_eq!(
+            Trend::of(&[Some(20), Some(40), Some(40)]),
+            Trend::NotFalling
+        );
+        assert_eq!(Trend::of(&[Some(40), Some(20), None]), Trend::NotFalling);
+    }
 }

@@ -181,7 +181,7 @@ pub struct Analysis {
 
 /// The analysis of the sweep for Fig. 5.
 pub fn analyse(results: &[JobResult]) -> Result<Analysis, PaperError> {
-    let (d, _, r, w) = setup(results)?;
+    let (d, _, r, w) = setup(results, "fig4/5")?;
     let pts = points(results);
     let nmax = pts.iter().map(|p| p.n).max().unwrap_or(1) as f64;
     let collective = |p: &Point| critical(&pts, p.a).is_some_and(|nc| p.n >= nc);
@@ -341,4 +341,59 @@ fn crossings(pts: &[Point], d: f64, r: f64, w: f64, a: f64) -> Crossings {
 /// The section's files (`fig5.csv`, two charts) and its markdown.
 pub fn report(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<String, PaperError> {
     render::render(&analyse(results)?, sizes, dir)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fig45::synthetic::{Values, constants, sweep};
+
+    /// A locked sweep whose spin follows Eqs. (3) + (5) with the paper's
+    /// `c` and whose lag is Eq. (4)'s plus `offset` (170° where Eq. (4) has
+    /// no solution).
+    fn runs(offset: f64) -> Vec<JobResult> {
+        let (d, _, r, w) = constants();
+        sweep(|a, n| {
+            let eq4 = theta_eq4(n as f64, d, r, a);
+            let w_s = eq4.map_or(0.5, |t| w_s_model(n as f64, d, r, w, t, PAPER_C));
+            Values {
+                v: [
+                    0.0,
+                    0.2,
+                    1.0,
+                    w_s,
+                    1.0,
+                    0.1,
+                    0.01,
+                    eq4.map_or(170.0, |t| t + offset),
+                ],
+            }
+        })
+    }
+
+    /// The fit gives the paper's `c` back from its own model, and the lag
+    /// agrees with Eq. (4) where it is Eq. (4)'s.
+    #[test]
+    fn the_fit_returns_the_papers_constants_from_its_model() {
+        let an = analyse(&runs(0.0)).unwrap();
+        assert_eq!(an.rows.len(), 9);
+        // Eq. (4) has no solution at N = 40 for A = 1 and 1.5 cm.
+        assert_eq!(an.rows.iter().filter(|x| x.eq4.is_none()).count(), 2);
+        assert_eq!((an.fits.points, an.fits.at_threshold), (7, 0));
+        for f in [&an.fits.own, &an.fits.own_measured] {
+            let f = f.as_ref().unwrap();
+            assert!((f.params[0] - PAPER_C.0).abs() < 1e-6, "{f:?}");
+            assert!((f.params[1] - PAPER_C.1).abs() < 1e-6, "{f:?}");
+        }
+        assert!(an.curves.iter().all(|c| c.fitted.is_some()));
+        let t = &an.theta;
+        // The circular mean returns Eq. (4)'s lag to rounding; a single
+        // run's interval is 0, so a point may count as off by 1e-14°.
+        assert_eq!((t.both, t.verdict), (7, Agreement::AgreesAtMost));
+        assert!(t.worst < 1e-9, "{}", t.worst);
+        assert_eq!(an.crossings.len(), 3);
+        let off = analyse(&runs(20.0)).unwrap().theta;
+        assert_eq!((off.off, off.verdict), (7, Agreement::Disagrees));
+        assert!((off.worst - 20.0).abs() < 1e-9, "{}", off.worst);
+    }
 }
