@@ -120,9 +120,18 @@ impl Interval {
     }
 }
 
+impl From<Interval> for swirl_host::fields::plan::Every {
+    fn from(i: Interval) -> Self {
+        match i {
+            Interval::Periods(p) => Self::Periods(p),
+            Interval::Steps(k) => Self::Steps(k),
+        }
+    }
+}
+
 /// An interval flag's value that is neither.
 #[derive(Debug, thiserror::Error)]
-enum IntervalError {
+pub(crate) enum IntervalError {
     /// `NNNsteps` with no positive whole number.
     #[error("`{0}`: give a positive whole number of steps, e.g. 5000steps")]
     Steps(String),
@@ -132,7 +141,7 @@ enum IntervalError {
 }
 
 /// `0.5` (periods) or `5000steps`: positive.
-fn parse_interval(text: &str) -> Result<Interval, IntervalError> {
+pub(crate) fn parse_interval(text: &str) -> Result<Interval, IntervalError> {
     let t = text.trim();
     if let Some(k) = t.strip_suffix("steps") {
         return match k.trim().parse::<u64>() {

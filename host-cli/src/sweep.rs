@@ -2,16 +2,19 @@
 //! [--seeds K] [--periods P] [--out DIR] [--jobs J] [--shard K/N]` and the
 //! sweep half of `swirl merge DIR...`.
 
+use crate::args::{Interval, parse_interval};
 use crate::exit::{CliError, positive};
 use crate::merge as shard;
 use clap::Args;
 use serde_json::json;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
+use swirl_host::fields::plan::{Every, Request};
 use swirl_host::run::output::SUMMARY;
 use swirl_host::run::staging::{Staging, StagingError, check_target};
 use swirl_host::scenario::{Scenario, apply_override, parse_table};
 use swirl_host::sweep::SweepError;
+use swirl_host::sweep::fields as sweep_fields;
 use swirl_host::sweep::grid::{Axis, Grid};
 use swirl_host::sweep::runs::{Definition, RunResult, observables, run_all};
 use swirl_host::sweep::{plots, tables};
@@ -55,6 +58,21 @@ pub struct SweepArgs {
     /// Worker threads [default: all cores].
     #[arg(long, value_name = "J", default_value_t = 0, hide_default_value = true)]
     pub jobs: usize,
+    /// Also take every run's coarse-grained fields (docs/fields.md), as
+    /// swirl run --fields-every does, and write DIR/fields/: per grid point
+    /// the radial profiles' means over the seeds with their intervals, and
+    /// every run's own profiles. Drive periods (0.1) or steps (5000steps).
+    #[arg(long, value_name = "P", value_parser = parse_interval)]
+    pub fields_every: Option<Interval>,
+    /// The fields' kernel width (the cutoff c of Lucy's kernel, in the
+    /// scenario's length unit) [default: 4 d, two bead diameters].
+    #[arg(
+        long,
+        value_name = "C",
+        requires = "fields_every",
+        allow_negative_numbers = true
+    )]
+    pub fields_width: Option<f64>,
     /// Replace a previous sweep's output directory.
     #[arg(long)]
     pub force: bool,
@@ -86,8 +104,8 @@ fn definition(args: &SweepArgs) -> Result<(Definition, String), CliError> {
         }
         (None, None) => return Err(CliError::bad_input("give a scenario FILE or --preset NAME")),
     };
-    let (mut axes, file_seeds) = match table.remove("sweep") {
-        None => (Vec::new(), None),
+    let (mut axes, file_seeds, file_fields) = match table.remove("sweep") {
+        None => (Vec::new(), None, None),
         Some(Value::Table(t)) => sweep_table(&t)?,
         Some(_) => return Err(CliError::bad_input("`sweep` must be a table ([sweep])")),
     };
@@ -109,10 +127,18 @@ fn definition(args: &SweepArgs) -> Result<(Definition, String), CliError> {
     if seeds == 0 {
         return Err(CliError::bad_input("--seeds must be at least 1"));
     }
+    let fields = match (args.fields_every, file_fields) {
+        (Some(every), f) => Some(Request {
+            every: every.into(),
+            width: args.fields_width.or(f.and_then(|f| f.width)),
+        }),
+        (None, f) => f,
+    };
     let def = Definition {
         scenario: base.to_toml(),
         grid: Grid::new(axes)?,
         seeds,
+        fields,
     };
     if let Some(a) = def.grid.axes.iter().find(|a| a.key == "seed")
         && seeds > 1
@@ -125,11 +151,17 @@ fn definition(args: &SweepArgs) -> Result<(Definition, String), CliError> {
     Ok((def, stem))
 }
 
-/// A `[sweep]` table: `grid = ["KEY=VALUES", ...]`, `seeds = K`.
-fn sweep_table(t: &toml::Table) -> Result<(Vec<Axis>, Option<usize>), SweepError> {
+/// What a `[sweep]` table gives: axes, seeds, fields.
+type SweepTable = (Vec<Axis>, Option<usize>, Option<Request>);
+
+/// A `[sweep]` table: `grid = ["KEY=VALUES", ...]`, `seeds = K`,
+/// `fields_every = P` (periods, or `"5000steps"`), `fields_width = C`.
+fn sweep_table(t: &toml::Table) -> Result<SweepTable, SweepError> {
     let bad = SweepError::Table;
     let mut axes = Vec::new();
     let mut seeds = None;
+    let mut every = None;
+    let mut width = None;
     for (k, v) in t {
         match (k.as_str(), v) {
             ("grid", Value::Array(items)) => {
@@ -146,6 +178,26 @@ fn sweep_table(t: &toml::Table) -> Result<(Vec<Axis>, Option<usize>), SweepError
             ("seeds", Value::Integer(n)) if *n >= 1 => {
                 seeds = Some(usize::try_from(*n).map_err(|_| bad("seeds: too large".into()))?);
             }
+            ("fields_every", v) => {
+                let text = match v {
+                    Value::String(s) => s.clone(),
+                    Value::Float(x) => x.to_string(),
+                    Value::Integer(n) => n.to_string(),
+                    _ => String::new(),
+                };
+                let interval = parse_interval(&text).map_err(|_| {
+                    bad(
+                        "fields_every: expected positive drive periods (0.1) or \"5000steps\""
+                            .into(),
+                    )
+                })?;
+                every = Some(Every::from(interval));
+            }
+            ("fields_width", Value::Float(x)) => width = Some(*x),
+            ("fields_width", Value::Integer(n)) => width = Some(*n as f64),
+            ("fields_width", _) => {
+                return Err(bad("fields_width: expected a length".into()));
+            }
             ("grid" | "seeds", _) => {
                 return Err(bad(format!(
                     "{k}: expected {}",
@@ -158,13 +210,17 @@ fn sweep_table(t: &toml::Table) -> Result<(Vec<Axis>, Option<usize>), SweepError
             }
             _ => {
                 return Err(bad(format!(
-                    "{}: unknown key (known keys: grid, seeds)",
+                    "{}: unknown key (known keys: grid, seeds, fields_every, fields_width)",
                     swirl_host::text::clip(k)
                 )));
             }
         }
     }
-    Ok((axes, seeds))
+    if width.is_some() && every.is_none() {
+        return Err(bad("fields_width needs fields_every".into()));
+    }
+    let fields = every.map(|every| Request { every, width });
+    Ok((axes, seeds, fields))
 }
 
 /// `swirl sweep`.
@@ -259,8 +315,20 @@ fn finish(
     write("sweep.toml", &sweep_toml(def))?;
     let plotted =
         plots::draw(def, &points, &names, system, &staging.path("plots")).map_err(table)?;
+    let fields = match &def.fields {
+        None => None,
+        Some(request) => {
+            let dir = staging.path(sweep_fields::files::DIR);
+            let profiles = sweep_fields::aggregate::points(def, results);
+            let files = sweep_fields::files::write(&dir, def, request, &profiles, results, system)
+                .map_err(table)?;
+            let plots = sweep_fields::plots::draw(def, &profiles, system, &dir.join("plots"))
+                .map_err(table)?;
+            Some(json!({"files": files, "plots": plots}))
+        }
+    };
     let failed = results.iter().filter(|r| r.failed.is_some()).count();
-    let summary = json!({
+    let mut summary = json!({
         "points": def.grid.len(),
         "seeds": def.seeds,
         "runs": results.len(),
@@ -274,6 +342,9 @@ fn finish(
         "observables": names,
         "plots": plotted.as_ref().ok(),
     });
+    if let (Some(f), Some(m)) = (fields, summary.as_object_mut()) {
+        m.insert("fields".into(), f);
+    }
     write(SUMMARY, &format!("{summary:#}\n"))?;
     let dir = staging.commit(force).map_err(|e| fail(e.to_string()))?;
     if let Err(why) = plotted {
@@ -300,12 +371,23 @@ fn sweep_toml(def: &Definition) -> String {
             Value::String(spec).to_string()
         })
         .collect();
-    format!(
+    let mut text = format!(
         "{}\n[sweep]\ngrid = [{}]\nseeds = {}\n",
         def.scenario.trim_end(),
         specs.join(", "),
         def.seeds
-    )
+    );
+    if let Some(f) = &def.fields {
+        let every = match f.every {
+            Every::Periods(p) => Value::Float(p),
+            Every::Steps(_) => Value::String(f.every.to_string()),
+        };
+        text += &format!("fields_every = {every}\n");
+        if let Some(c) = f.width {
+            text += &format!("fields_width = {}\n", Value::Float(c));
+        }
+    }
+    text
 }
 
 /// `swirl merge DIR... [--out DIR]` for sweep shards.

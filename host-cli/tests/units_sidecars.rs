@@ -1,6 +1,6 @@
 //! Units on every number (issue 26 item 6), over what the commands really
 //! write: the output directories of `run` (with `--ledger`, a trajectory
-//! and `--fields-every`), `sweep`, its shards and `merge`, `reproduce --quick` (one
+//! and `--fields-every`), `sweep` (with `--fields-every`), its shards and `merge`, `reproduce --quick` (one
 //! cheap section with its top level, and `--only-job`), and `validate
 //! --quick --json` are walked, and
 //!
@@ -161,12 +161,18 @@ fn every_csv_of_every_command_has_its_units_and_json_numbers_are_numbers() {
             "2",
             "--periods",
             "0.05",
+            "--fields-every",
+            "0.01",
             "-q",
         ],
     ]
     .concat();
     swirl(&base, &[&sweep[..], &["--out", "sweep"]].concat());
-    assert_eq!(check_tree(&base.join("sweep")), 2, "runs.csv, points.csv");
+    assert_eq!(
+        check_tree(&base.join("sweep")),
+        6,
+        "runs.csv, points.csv, fields/: radial_plate.csv, radial_cm.csv, runs_radial_plate.csv, runs_radial_cm.csv"
+    );
     for k in ["1/2", "2/2"] {
         swirl(
             &base,
@@ -175,7 +181,7 @@ fn every_csv_of_every_command_has_its_units_and_json_numbers_are_numbers() {
     }
     check_tree(&base.join("shards"));
     swirl(&base, &["merge", "shards", "--out", "merged"]);
-    assert_eq!(check_tree(&base.join("merged")), 2);
+    assert_eq!(check_tree(&base.join("merged")), 6);
 
     let repro = ["--quick", "--runs", "2", "--periods", "0.5", "-q"];
     swirl(

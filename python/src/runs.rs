@@ -98,6 +98,7 @@ pub fn sweep_runs(
         scenario: scenario.inner.to_toml(),
         grid: Grid::new(axes).map_err(fail)?,
         seeds,
+        fields: None,
     };
     let intruders = def.check().map_err(fail)?;
     let indices: Vec<usize> = (0..def.runs()).collect();

@@ -11,6 +11,7 @@
 pub mod grid;
 pub mod heatmap;
 pub mod lucy;
+pub mod plan;
 pub mod profile;
 pub mod sampled;
 pub mod write;
@@ -71,6 +72,11 @@ impl Spec {
     /// Ring width `c / 4`.
     pub fn ring_width(&self) -> f64 {
         self.width / RINGS_PER_CUTOFF
+    }
+
+    /// Rings of a radial profile: out to [`Spec::reach`].
+    pub fn rings(&self) -> usize {
+        (self.reach() / self.ring_width()).ceil() as usize
     }
 }
 

@@ -2,6 +2,7 @@
 //! runs, or a run's result read back from a shard.
 
 use super::grid::AxisError;
+use crate::fields::plan::PlanError;
 use crate::run::pool::ThreadsError;
 use crate::scenario::ScenarioError;
 
@@ -43,6 +44,14 @@ pub enum SweepError {
         /// What is wrong with it.
         source: ScenarioError,
     },
+    /// A point's fields cannot be taken; `at` as for `Scenario`.
+    #[error("{at}{source}")]
+    Fields {
+        /// `N=40 A=1.5: `, or empty without axes.
+        at: String,
+        /// Why not.
+        source: PlanError,
+    },
     /// Points with different numbers of intruders.
     #[error("the sweep changes the number of intruders between points")]
     IntruderCount,
@@ -57,15 +66,30 @@ pub enum SweepError {
     Output(String),
 }
 
+/// `N=40 A=1.5: ` of point overrides `at`, or empty for none.
+fn prefix(at: &[String]) -> String {
+    if at.is_empty() {
+        String::new()
+    } else {
+        format!("{}: ", at.join(" "))
+    }
+}
+
 impl SweepError {
     /// A scenario error at point overrides `at` (`["N=40", "A=1.5"]`).
     pub fn at(at: &[String], source: ScenarioError) -> Self {
-        let at = if at.is_empty() {
-            String::new()
-        } else {
-            format!("{}: ", at.join(" "))
-        };
-        Self::Scenario { at, source }
+        Self::Scenario {
+            at: prefix(at),
+            source,
+        }
+    }
+
+    /// A fields error at point overrides `at`.
+    pub fn fields_at(at: &[String], source: PlanError) -> Self {
+        Self::Fields {
+            at: prefix(at),
+            source,
+        }
     }
 }
 

@@ -8,7 +8,10 @@
 //! which thread, shard or machine ran it.
 
 use super::SweepError;
+use super::fields::RunFields;
 use super::grid::Grid;
+use crate::fields::plan::{Plan as FieldsPlan, Request};
+use crate::fields::sampled::Sampled;
 use crate::run::output::MeanSums;
 use crate::run::{Hooks, Plan, RunError, Sample, Schedule, Simulation, build, drive, pool};
 use crate::scenario::{Scenario, apply_override, parse_table};
@@ -52,6 +55,9 @@ pub struct Definition {
     pub grid: Grid,
     /// Seeds per grid point (`>= 1`).
     pub seeds: usize,
+    /// The fields every run takes (`--fields-every`), if any.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fields: Option<Request>,
 }
 
 /// One run's outcome.
@@ -72,6 +78,10 @@ pub struct RunResult {
     pub failed: Option<String>,
     /// Beads times steps (for the rate printed at the end).
     pub bead_steps: f64,
+    /// The run's radial profiles, if the sweep takes fields and the run
+    /// finished.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fields: Option<RunFields>,
 }
 
 /// `f64`s in JSON with NaN as `null` (JSON has no NaN).
@@ -142,6 +152,22 @@ impl Definition {
         if !(r.bead_steps.is_finite() && r.bead_steps >= 0.0) {
             return bad(format!("bead_steps {} is not a count", r.bead_steps));
         }
+        let rings = self.fields_plan(r.index, &s)?.map(|f| f.empty.spec.rings());
+        match (&r.fields, rings, &r.failed) {
+            (None, None, _) | (None, Some(_), Some(_)) => {}
+            (Some(_), None, _) => return bad("fields where the sweep takes none".into()),
+            (Some(_), Some(_), Some(_)) => return bad("fields of a failed run".into()),
+            (None, Some(_), None) => return bad("no fields where the sweep takes them".into()),
+            (Some(f), Some(n), None) => {
+                if f.plate.len() != n || f.cm.len() != n {
+                    return bad(format!(
+                        "profiles of {} and {} rings where the sweep gives {n}",
+                        f.plate.len(),
+                        f.cm.len()
+                    ));
+                }
+            }
+        }
         Ok(())
     }
 
@@ -167,14 +193,30 @@ impl Definition {
         Scenario::from_table(table).map_err(|e| SweepError::at(&at, e))
     }
 
-    /// Checks every point's scenario and that all have the same number of
-    /// intruders; returns that number.
+    /// The fields plan of run `i`, of scenario `s`, if the sweep takes
+    /// fields.
+    pub fn fields_plan(&self, i: usize, s: &Scenario) -> Result<Option<FieldsPlan>, SweepError> {
+        let Some(request) = &self.fields else {
+            return Ok(None);
+        };
+        let at = self.grid.overrides(i / self.seeds);
+        let dt = s.resolved().map_err(|e| SweepError::at(&at, e))?.dt;
+        let steps = Plan::new(s, dt).total_steps;
+        request
+            .plan(s, dt, steps)
+            .map(Some)
+            .map_err(|source| SweepError::fields_at(&at, source))
+    }
+
+    /// Checks every point's scenario (and its fields plan) and that all
+    /// have the same number of intruders; returns that number.
     pub fn check(&self) -> Result<usize, SweepError> {
         let mut intruders = None;
         for p in 0..self.grid.len() {
             let s = self.scenario(p * self.seeds + self.seeds - 1)?;
             s.resolved()
                 .map_err(|e| SweepError::at(&self.grid.overrides(p), e))?;
+            self.fields_plan(p * self.seeds, &s)?;
             match intruders {
                 None => intruders = Some(s.intruders.len()),
                 Some(k) if k != s.intruders.len() => return Err(SweepError::IntruderCount),
@@ -252,13 +294,18 @@ pub fn run_one(
         tick,
         done: 0,
     };
-    let outcome = drive(
-        sim.as_mut(),
-        &plan,
-        Schedule::default(),
-        &AtomicBool::new(false),
-        &mut r,
-    );
+    let stop = AtomicBool::new(false);
+    let (outcome, fields) = match def.fields_plan(i, &s)? {
+        None => (
+            drive(sim.as_mut(), &plan, Schedule::default(), &stop, &mut r),
+            None,
+        ),
+        Some(f) => {
+            let mut sampled = Sampled::new(sim.as_mut(), f.empty, f.every, f.from);
+            let outcome = drive(&mut sampled, &plan, Schedule::default(), &stop, &mut r);
+            (outcome, Some(RunFields::of(&sampled.fields)))
+        }
+    };
     let bead_steps = sim.steps() as f64 * sim.len() as f64;
     let state_digest = format!("{:016x}", sim.state_digest());
     if let Err(e) = outcome {
@@ -270,6 +317,7 @@ pub fn run_one(
             state_digest,
             failed: Some(e.to_string()),
             bead_steps,
+            fields: None,
         });
     }
     let m = r
@@ -300,6 +348,7 @@ pub fn run_one(
         state_digest,
         failed: None,
         bead_steps,
+        fields,
     })
 }
 

@@ -128,7 +128,7 @@ pub fn points(def: &Definition, results: &[RunResult], names: &[String]) -> Vec<
 }
 
 /// A CSV cell: the number, or empty for NaN.
-fn cell(v: f64) -> String {
+pub(crate) fn cell(v: f64) -> String {
     if v.is_nan() { String::new() } else { number(v) }
 }
 

@@ -1,0 +1,192 @@
+//! `swirl sweep --fields-every`: every run's profiles and their
+//! aggregate per grid point in `fields/` (recomputed here from the runs'
+//! own rows: the mean and the t interval), intervals inside the
+//! quantities' ranges, no interval for one seed, shards merged to the
+//! same bytes, and bad values refused before anything is written.
+
+mod common;
+
+use common::{scratch, swirl_in};
+use std::collections::BTreeMap;
+use std::fs;
+use std::path::{Path, PathBuf};
+
+const SMALL: [&str; 8] = [
+    "sweep",
+    "--preset",
+    "fig45",
+    "--periods",
+    "0.2",
+    "--fields-every",
+    "0.05",
+    "-q",
+];
+
+fn ok(dir: &Path, args: &[&str]) {
+    let (code, err) = swirl_in(Some(dir), args);
+    assert_eq!(code, 0, "swirl {args:?}: {err}");
+}
+
+/// Header and rows of a CSV without quoted fields.
+fn csv(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
+    let text = fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let mut lines = text
+        .lines()
+        .map(|l| l.split(',').map(str::to_owned).collect());
+    (lines.next().unwrap(), lines.collect())
+}
+
+fn tree(dir: &Path) -> BTreeMap<PathBuf, Vec<u8>> {
+    let mut out = BTreeMap::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for e in fs::read_dir(&d).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                stack.push(p);
+            } else {
+                out.insert(p.strip_prefix(dir).unwrap().into(), fs::read(&p).unwrap());
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn profiles_averaged_over_the_seeds_with_t_intervals_in_range() {
+    let dir = scratch("sweep-fields", "mean");
+    let args = [
+        &SMALL[..],
+        &["--grid", "N=40", "--seeds", "2", "--out", "s"],
+    ]
+    .concat();
+    ok(&dir, &args);
+    let f = dir.join("s/fields");
+    for name in ["radial_plate", "radial_cm"] {
+        for file in [format!("{name}.csv"), format!("runs_{name}.csv")] {
+            let units: serde_json::Value = serde_json::from_str(
+                &fs::read_to_string(f.join(file.replace(".csv", ".units.json"))).unwrap(),
+            )
+            .unwrap();
+            let named: Vec<&str> = units["columns"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|c| c["name"].as_str().unwrap())
+                .collect();
+            assert_eq!(named, csv(&f.join(&file)).0, "{file}");
+        }
+        assert!(f.join(format!("plots/{name}_phi.svg")).is_file());
+        assert!(f.join(format!("plots/{name}_T.svg")).is_file());
+        let (head, rows) = csv(&f.join(format!("{name}.csv")));
+        let at = |c: &str| head.iter().position(|h| h == c).unwrap();
+        let (_, runs) = csv(&f.join(format!("runs_{name}.csv")));
+        // runs_*.csv: run, N, seed, samples, r, phi, n, v_r, v_theta, T;
+        // rows of run 0, then of run 1.
+        assert_eq!(runs.len(), 2 * rows.len());
+        let t2 = 12.706_204_736_174_7; // t_{0.975, 1}
+        for (k, row) in rows.iter().enumerate() {
+            assert_eq!(row[at("runs")], "2");
+            let (a, b) = (&runs[k], &runs[rows.len() + k]);
+            assert_eq!((a[0].as_str(), b[0].as_str()), ("0", "1"));
+            assert_eq!(a[3], "4", "0.05 of 0.2 periods: samples at 0.1 .. 0.2");
+            assert_eq!(row[at("r")], a[4]);
+            for (j, q) in ["phi", "n", "v_r", "v_theta", "T"].iter().enumerate() {
+                let (x, y) = (a[5 + j].parse::<f64>(), b[5 + j].parse::<f64>());
+                let cell = |c: &str| row[at(&format!("{q}_{c}"))].parse::<f64>();
+                let (Ok(x), Ok(y)) = (x, y) else {
+                    continue;
+                };
+                let mean = cell("mean").unwrap();
+                assert!((mean - (x + y) / 2.0).abs() <= 1e-12 * mean.abs().max(1e-12));
+                // Two values: s = |x - y| / sqrt 2, half-width t s / sqrt 2.
+                let h = t2 * (x - y).abs() / 2.0;
+                let (lo, hi) = (cell("lo").unwrap(), cell("hi").unwrap());
+                let (min, max) = match *q {
+                    "phi" => (0.0, 1.0),
+                    "n" | "T" => (0.0, f64::INFINITY),
+                    _ => (f64::NEG_INFINITY, f64::INFINITY),
+                };
+                let tol = 1e-9 * (h + mean.abs());
+                assert!(
+                    (lo - (mean - h).clamp(min, max)).abs() <= tol,
+                    "{q} {row:?}"
+                );
+                assert!(
+                    (hi - (mean + h).clamp(min, max)).abs() <= tol,
+                    "{q} {row:?}"
+                );
+                assert!(min <= lo && hi <= max, "{q} {row:?}");
+            }
+        }
+    }
+    let summary: serde_json::Value =
+        serde_json::from_str(&fs::read_to_string(dir.join("s/summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["fields"]["files"][0], "fields/radial_plate.csv");
+    let again = fs::read_to_string(dir.join("s/sweep.toml")).unwrap();
+    assert!(
+        again.ends_with("seeds = 2\nfields_every = 0.05\n"),
+        "{again}"
+    );
+    // One seed: means, no interval (empty cells).
+    ok(
+        &dir,
+        &[&SMALL[..], &["--grid", "N=40", "--out", "one"]].concat(),
+    );
+    let (head, rows) = csv(&dir.join("one/fields/radial_plate.csv"));
+    let lo = head.iter().position(|h| h == "phi_lo").unwrap();
+    assert!(
+        rows.iter()
+            .all(|r| r[lo].is_empty() && r[lo + 1].is_empty())
+    );
+    assert!(rows.iter().all(|r| !r[lo - 1].is_empty()));
+    let _ = fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn shards_merge_to_the_same_fields_and_bad_values_are_refused() {
+    let dir = scratch("sweep-fields", "shards");
+    let grid = ["--grid", "N=30,40", "--seeds", "2"];
+    ok(&dir, &[&SMALL[..], &grid, &["--out", "whole"]].concat());
+    for k in ["1/3", "2/3", "3/3"] {
+        ok(
+            &dir,
+            &[&SMALL[..], &grid, &["--shard", k, "--out", "shards"]].concat(),
+        );
+    }
+    ok(&dir, &["merge", "shards", "--out", "merged"]);
+    let (a, b) = (tree(&dir.join("whole")), tree(&dir.join("merged")));
+    assert!(a.keys().any(|k| k.starts_with("fields")));
+    assert_eq!(a.keys().collect::<Vec<_>>(), b.keys().collect::<Vec<_>>());
+    for (k, v) in &a {
+        assert!(b[k] == *v, "{} differs", k.display());
+    }
+    // Run again from its own sweep.toml: the same fields.
+    ok(&dir, &["sweep", "whole/sweep.toml", "--out", "again", "-q"]);
+    assert_eq!(tree(&dir.join("again")), a);
+    for (extra, message) in [
+        (&["--fields-every", "0"][..], "--fields-every"),
+        (
+            &["--fields-every", "1"],
+            "takes none in the averaging window",
+        ),
+        (
+            &["--fields-every", "0.05", "--fields-width", "0"],
+            "must be a positive length",
+        ),
+    ] {
+        let args = [
+            &["sweep", "--preset", "fig45", "--periods", "0.2", "-q"][..],
+            &grid,
+            extra,
+            &["--out", "bad"],
+        ]
+        .concat();
+        let (code, err) = swirl_in(Some(&dir), &args);
+        assert_eq!(code, 2, "{extra:?}: {err}");
+        assert!(err.contains(message), "{extra:?}: {err}");
+        assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+        assert!(!dir.join("bad").exists());
+    }
+    let _ = fs::remove_dir_all(&dir);
+}
