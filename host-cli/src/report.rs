@@ -123,18 +123,22 @@ fn quoted(text: &str) -> String {
     }
 }
 
-/// The files of a run directory.
-fn files(dumped: bool) -> Vec<&'static str> {
-    let mut files = vec![
+/// The files of a run directory; `dumped`: `trajectory.xyz` was
+/// written; `fields`: the `fields/` files written.
+fn files(dumped: bool, fields: &[String]) -> Vec<String> {
+    let mut files: Vec<String> = [
         output::TIMESERIES,
         swirl_host::units::TIMESERIES_UNITS,
         output::SUMMARY,
         output::SCENARIO,
         checkpoint::FILE,
-    ];
+    ]
+    .map(str::to_owned)
+    .to_vec();
     if dumped {
-        files.push(TRAJECTORY);
+        files.push(TRAJECTORY.to_owned());
     }
+    files.extend(fields.iter().cloned());
     files
 }
 
@@ -144,6 +148,7 @@ pub(super) fn json_report(
     s: &Summary,
     dir: &Path,
     dumped: bool,
+    fields: &[String],
     longer: &str,
 ) -> Result<String, CliError> {
     #[derive(Serialize)]
@@ -151,13 +156,13 @@ pub(super) fn json_report(
         #[serde(flatten)]
         summary: &'a Summary,
         directory: String,
-        files: Vec<&'static str>,
+        files: Vec<String>,
         run_longer: &'a str,
     }
     let report = Report {
         summary: s,
         directory: dir.display().to_string(),
-        files: files(dumped),
+        files: files(dumped, fields),
         run_longer: longer,
     };
     serde_json::to_string(&report)
@@ -165,12 +170,14 @@ pub(super) fn json_report(
         .map_err(|e| CliError::failure(format!("cannot encode the report: {e}")))
 }
 
-/// The closing report of a run; `dumped`: `trajectory.xyz` was written.
+/// The closing report of a run; `dumped`: `trajectory.xyz` was written,
+/// `fields`: the `fields/` files written.
 pub(super) fn closing_report(
     s: &Summary,
     scenario: &Scenario,
     dir: &Path,
     dumped: bool,
+    fields: &[String],
     longer: &str,
 ) -> String {
     let mut t = String::new();
@@ -226,7 +233,7 @@ pub(super) fn closing_report(
         t,
         "outputs: {} ({})",
         dir.display(),
-        files(dumped).join(", ")
+        files(dumped, fields).join(", ")
     );
     let _ = writeln!(t, "run longer: {longer}");
     t

@@ -9,12 +9,13 @@ use clap::Args;
 use serde_json::json;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
-use swirl_host::fields::plan::{Every, Request};
+use swirl_host::fields::plan::Request;
 use swirl_host::run::output::SUMMARY;
 use swirl_host::run::staging::{Staging, StagingError, check_target};
-use swirl_host::scenario::{Scenario, apply_override, parse_table};
+use swirl_host::scenario::{Override, Scenario, apply_override, parse_table};
 use swirl_host::sweep::SweepError;
 use swirl_host::sweep::fields as sweep_fields;
+use swirl_host::sweep::file::{self, FileSweep};
 use swirl_host::sweep::grid::{Axis, Grid};
 use swirl_host::sweep::runs::{Definition, RunResult, observables, run_all};
 use swirl_host::sweep::{plots, tables};
@@ -104,9 +105,13 @@ fn definition(args: &SweepArgs) -> Result<(Definition, String), CliError> {
         }
         (None, None) => return Err(CliError::bad_input("give a scenario FILE or --preset NAME")),
     };
-    let (mut axes, file_seeds, file_fields) = match table.remove("sweep") {
-        None => (Vec::new(), None, None),
-        Some(Value::Table(t)) => sweep_table(&t)?,
+    let FileSweep {
+        mut axes,
+        seeds: file_seeds,
+        fields: file_fields,
+    } = match table.remove("sweep") {
+        None => FileSweep::default(),
+        Some(Value::Table(t)) => file::read(&t)?,
         Some(_) => return Err(CliError::bad_input("`sweep` must be a table ([sweep])")),
     };
     for spec in &args.grid {
@@ -120,7 +125,7 @@ fn definition(args: &SweepArgs) -> Result<(Definition, String), CliError> {
         apply_override(&mut table, s)?;
     }
     if let Some(p) = args.periods {
-        apply_override(&mut table, &format!("periods={p}"))?;
+        Override::float("periods", p).apply(&mut table)?;
     }
     let base = Scenario::from_table(table)?;
     let seeds = args.seeds.or(file_seeds).unwrap_or(1);
@@ -135,7 +140,7 @@ fn definition(args: &SweepArgs) -> Result<(Definition, String), CliError> {
         (None, f) => f,
     };
     let def = Definition {
-        scenario: base.to_toml(),
+        scenario: base,
         grid: Grid::new(axes)?,
         seeds,
         fields,
@@ -149,78 +154,6 @@ fn definition(args: &SweepArgs) -> Result<(Definition, String), CliError> {
         )));
     }
     Ok((def, stem))
-}
-
-/// What a `[sweep]` table gives: axes, seeds, fields.
-type SweepTable = (Vec<Axis>, Option<usize>, Option<Request>);
-
-/// A `[sweep]` table: `grid = ["KEY=VALUES", ...]`, `seeds = K`,
-/// `fields_every = P` (periods, or `"5000steps"`), `fields_width = C`.
-fn sweep_table(t: &toml::Table) -> Result<SweepTable, SweepError> {
-    let bad = SweepError::Table;
-    let mut axes = Vec::new();
-    let mut seeds = None;
-    let mut every = None;
-    let mut width = None;
-    for (k, v) in t {
-        match (k.as_str(), v) {
-            ("grid", Value::Array(items)) => {
-                for item in items {
-                    let Value::String(spec) = item else {
-                        return Err(bad("grid: each entry is a string \"KEY=VALUES\"".into()));
-                    };
-                    axes.push(Axis::parse(spec).map_err(|e| match e {
-                        SweepError::Axis(e) => SweepError::TableAxis(e),
-                        other => other,
-                    })?);
-                }
-            }
-            ("seeds", Value::Integer(n)) if *n >= 1 => {
-                seeds = Some(usize::try_from(*n).map_err(|_| bad("seeds: too large".into()))?);
-            }
-            ("fields_every", v) => {
-                let text = match v {
-                    Value::String(s) => s.clone(),
-                    Value::Float(x) => x.to_string(),
-                    Value::Integer(n) => n.to_string(),
-                    _ => String::new(),
-                };
-                let interval = parse_interval(&text).map_err(|_| {
-                    bad(
-                        "fields_every: expected positive drive periods (0.1) or \"5000steps\""
-                            .into(),
-                    )
-                })?;
-                every = Some(Every::from(interval));
-            }
-            ("fields_width", Value::Float(x)) => width = Some(*x),
-            ("fields_width", Value::Integer(n)) => width = Some(*n as f64),
-            ("fields_width", _) => {
-                return Err(bad("fields_width: expected a length".into()));
-            }
-            ("grid" | "seeds", _) => {
-                return Err(bad(format!(
-                    "{k}: expected {}",
-                    if k == "grid" {
-                        "an array of \"KEY=VALUES\" strings"
-                    } else {
-                        "an integer >= 1"
-                    }
-                )));
-            }
-            _ => {
-                return Err(bad(format!(
-                    "{}: unknown key (known keys: grid, seeds, fields_every, fields_width)",
-                    swirl_host::text::clip(k)
-                )));
-            }
-        }
-    }
-    if width.is_some() && every.is_none() {
-        return Err(bad("fields_width needs fields_every".into()));
-    }
-    let fields = every.map(|every| Request { every, width });
-    Ok((axes, seeds, fields))
 }
 
 /// `swirl sweep`.
@@ -312,7 +245,7 @@ fn finish(
         "points.json",
         &tables::points_json(def, &points, &names, results),
     )?;
-    write("sweep.toml", &sweep_toml(def))?;
+    write("sweep.toml", &file::write(def))?;
     let plotted =
         plots::draw(def, &points, &names, system, &staging.path("plots")).map_err(table)?;
     let fields = match &def.fields {
@@ -336,7 +269,7 @@ fn finish(
         "bead_steps": results.iter().map(|r| r.bead_steps).sum::<f64>(),
         "axes": def.grid.axes.iter().map(|a| json!({
             "key": a.key,
-            "values": a.values.iter().map(|v| tables::value(v)).collect::<Vec<_>>(),
+            "values": a.values.iter().map(tables::value).collect::<Vec<_>>(),
         })).collect::<Vec<_>>(),
         "unit_system": system.name(),
         "observables": names,
@@ -357,37 +290,6 @@ fn finish(
         );
     }
     Ok(dir)
-}
-
-/// The sweep as one scenario file with its `[sweep]` table: `swirl sweep
-/// sweep.toml` runs it again.
-fn sweep_toml(def: &Definition) -> String {
-    let specs: Vec<String> = def
-        .grid
-        .axes
-        .iter()
-        .map(|a| {
-            let spec = format!("{}={}", a.key, a.values.join(","));
-            Value::String(spec).to_string()
-        })
-        .collect();
-    let mut text = format!(
-        "{}\n[sweep]\ngrid = [{}]\nseeds = {}\n",
-        def.scenario.trim_end(),
-        specs.join(", "),
-        def.seeds
-    );
-    if let Some(f) = &def.fields {
-        let every = match f.every {
-            Every::Periods(p) => Value::Float(p),
-            Every::Steps(_) => Value::String(f.every.to_string()),
-        };
-        text += &format!("fields_every = {every}\n");
-        if let Some(c) = f.width {
-            text += &format!("fields_width = {}\n", Value::Float(c));
-        }
-    }
-    text
 }
 
 /// `swirl merge DIR... [--out DIR]` for sweep shards.

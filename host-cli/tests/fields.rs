@@ -132,3 +132,59 @@ fn bad_values_are_refused_with_one_line() {
         let _ = fs::remove_dir_all(&dir);
     }
 }
+
+/// The closing report, text and `--json`, lists the `fields/` files
+/// beside the run's own.
+#[test]
+fn the_closing_report_lists_the_fields() {
+    let dir = scratch("fields", "report");
+    fs::write(dir.join("s.toml"), BASE).unwrap();
+    let run = |extra: &[&str]| {
+        let o = std::process::Command::new(env!("CARGO_BIN_EXE_swirl"))
+            .args(["run", "s.toml", "--fields-every", "0.005"])
+            .args(extra)
+            .current_dir(&dir)
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        String::from_utf8_lossy(&o.stdout).into_owned()
+    };
+    let fields = [
+        "fields/radial_plate.csv",
+        "fields/radial_plate.units.json",
+        "fields/radial_cm.csv",
+        "fields/radial_cm.units.json",
+        "fields/map.csv",
+        "fields/map.units.json",
+        "fields/fields.json",
+    ];
+    let v: serde_json::Value = serde_json::from_str(&run(&["--out", "json", "--json"])).unwrap();
+    let files: Vec<&str> = v["files"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| f.as_str().unwrap())
+        .collect();
+    assert_eq!(
+        files[..5],
+        [
+            "timeseries.csv",
+            "timeseries.units.json",
+            "summary.json",
+            "scenario.toml",
+            "checkpoint.bin"
+        ]
+    );
+    for f in fields {
+        assert!(files.contains(&f), "{f}: {files:?}");
+    }
+    for f in &files {
+        assert!(dir.join("json").join(f).is_file(), "{f}");
+    }
+    let text = run(&["--out", "text"]);
+    let outputs = text.lines().find(|l| l.starts_with("outputs:")).unwrap();
+    for f in fields {
+        assert!(outputs.contains(f), "{outputs}");
+    }
+    let _ = fs::remove_dir_all(&dir);
+}

@@ -89,7 +89,9 @@ fn profiles_averaged_over_the_seeds_with_t_intervals_in_range() {
             assert_eq!(row[at("runs")], "2");
             let (a, b) = (&runs[k], &runs[rows.len() + k]);
             assert_eq!((a[0].as_str(), b[0].as_str()), ("0", "1"));
-            assert_eq!(a[3], "4", "0.05 of 0.2 periods: samples at 0.1 .. 0.2");
+            // 0.05 periods are 3535 steps; the window starts at step 7071
+            // (0.1 periods are 7070.5 steps): samples at 10605 and 14140.
+            assert_eq!((a[3].as_str(), b[3].as_str()), ("2", "2"));
             assert_eq!(row[at("r")], a[4]);
             for (j, q) in ["phi", "n", "v_r", "v_theta", "T"].iter().enumerate() {
                 let (x, y) = (a[5 + j].parse::<f64>(), b[5 + j].parse::<f64>());
@@ -119,6 +121,39 @@ fn profiles_averaged_over_the_seeds_with_t_intervals_in_range() {
                 assert!(min <= lo && hi <= max, "{q} {row:?}");
             }
         }
+    }
+    // Run 0 is `swirl run` of its point and seed: the same profile.
+    ok(
+        &dir,
+        &[
+            "run",
+            "--preset",
+            "fig45",
+            "--set",
+            "N=40",
+            "--periods",
+            "0.2",
+            "--fields-every",
+            "0.05",
+            "--out",
+            "run",
+            "-q",
+        ],
+    );
+    for name in ["radial_plate", "radial_cm"] {
+        let (_, own) = csv(&dir.join(format!("run/fields/{name}.csv")));
+        let (_, runs) = csv(&f.join(format!("runs_{name}.csv")));
+        let value = |t: &str| t.parse::<f64>().unwrap_or(f64::NAN);
+        for (mine, theirs) in own.iter().zip(&runs) {
+            for (x, y) in mine.iter().zip(&theirs[4..]) {
+                let (x, y) = (value(x), value(y));
+                assert!(
+                    x == y || (x.is_nan() && y.is_nan()),
+                    "{name}: {mine:?} {theirs:?}"
+                );
+            }
+        }
+        assert_eq!(own.len() * 2, runs.len());
     }
     let summary: serde_json::Value =
         serde_json::from_str(&fs::read_to_string(dir.join("s/summary.json")).unwrap()).unwrap();

@@ -79,23 +79,23 @@ pub fn sweep_runs(
         let axis = match values {
             AxisValues::Spec(spec) => Axis::parse(&format!("{key}={spec}")).map_err(fail)?,
             AxisValues::List(list) => {
-                let values = list
+                let texts = list
                     .iter()
                     .map(|v| {
                         let a = assignment(&key, v)?;
                         Ok(a[key.len() + 1..].to_owned())
                     })
                     .collect::<PyResult<Vec<String>>>()?;
-                if values.is_empty() {
+                if texts.is_empty() {
                     return Err(fail(format!("grid {key}: no values")));
                 }
-                Axis { key, values }
+                Axis::of_texts(&key, &texts).map_err(fail)?
             }
         };
         axes.push(axis);
     }
     let def = Definition {
-        scenario: scenario.inner.to_toml(),
+        scenario: scenario.inner.clone(),
         grid: Grid::new(axes).map_err(fail)?,
         seeds,
         fields: None,

@@ -47,15 +47,16 @@ pub(super) fn stepped<T, E>(
     step(&mut sampled).map(|e| (e, Some(sampled.fields)))
 }
 
-/// Writes `dir/fields/` from the fields `taken` under `plan`, if any.
+/// Writes `dir/fields/` from the fields `taken` under `plan`, if any;
+/// returns the files written, relative to `dir`.
 pub(super) fn write(
     plan: Option<&Plan>,
     taken: Option<Fields>,
     dir: &Path,
     s: &Scenario,
-) -> Result<(), WriteError> {
+) -> Result<Vec<String>, WriteError> {
     match (plan, taken) {
-        (Some(p), Some(f)) => fields::write::write(dir, &f, s.units, p.sampling).map(|_| ()),
-        _ => Ok(()),
+        (Some(p), Some(f)) => fields::write::write(dir, &f, s.units, p.sampling),
+        _ => Ok(Vec::new()),
     }
 }

@@ -16,24 +16,25 @@
 
 mod dir;
 mod fields;
+mod finish;
 
 use crate::args::{Origin, RunArgs, resumed_origin, resumed_scenario, scenario_table};
-use crate::exit::{CliError, print};
+use crate::exit::CliError;
 use crate::progress::Progress;
-use crate::report::{Record, closing_report, invocation, json_report, longer_command, summary};
+use crate::report::{Record, invocation};
 use crate::signals::Signals;
 use dir::{default_dir, duration, io_failure, new_run_id};
+use finish::finish;
 use std::fs;
 use std::io;
 use std::path::PathBuf;
 use swirl_host::run::checkpoint::{self, Checkpoint, LoadError};
 use swirl_host::run::dump::dump_steps;
 use swirl_host::run::ledger::{WithLedger, build_ledgered};
-use swirl_host::run::output::{self, read_timeseries};
 use swirl_host::run::record::Recorder;
 use swirl_host::run::resume::{self, DamageError};
 use swirl_host::run::staging::check_target;
-use swirl_host::run::{Ended, Plan, RunError, Schedule, Simulation, atomic, build, drive, world};
+use swirl_host::run::{Ended, Plan, RunError, Schedule, Simulation, build, drive, world};
 use swirl_host::scenario::Scenario;
 use swirl_host::text::{count, short};
 use swirl_kernel::TimeStep;
@@ -346,9 +347,9 @@ pub fn run(args: RunArgs) -> Result<(), CliError> {
     match ended {
         (Ended::Interrupted { .. }, _) => Err(interrupted(&job, sim.as_ref(), &signals)),
         (Ended::Finished { .. }, taken) => {
-            fields::write(fields.as_ref(), taken, &job.dir, &job.scenario)
+            let written = fields::write(fields.as_ref(), taken, &job.dir, &job.scenario)
                 .map_err(|e| io_failure(&job.dir, e.to_string(), checkpointed()))?;
-            finish(&args, &job, sim.as_ref(), record)
+            finish(&args, &job, sim.as_ref(), record, &written)
         }
     }
 }
@@ -367,33 +368,5 @@ fn interrupted(job: &Job, sim: &dyn Simulation, signals: &Signals) -> CliError {
             invocation(),
             job.dir.display()
         ),
-    }
-}
-
-/// Writes `summary.json` of a finished run (`record.wall_s`: seconds of
-/// stepping, resumed parts included) and prints the closing report.
-fn finish(args: &RunArgs, job: &Job, sim: &dyn Simulation, record: Record) -> Result<(), CliError> {
-    let s = &job.scenario;
-    let sums = read_timeseries(&job.dir.join(output::TIMESERIES), s.average_from())
-        .map_err(CliError::failure)?;
-    let summary = summary(s, &job.origin, sim, &sums, record)?;
-    let json = serde_json::to_string_pretty(&summary)
-        .map_err(|e| CliError::failure(format!("cannot encode the summary: {e}")))?;
-    let path = job.dir.join(output::SUMMARY);
-    atomic::write(&path, format!("{json}\n").as_bytes()).map_err(|e| {
-        io_failure(
-            &job.dir,
-            format!("cannot write {}: {e}", path.display()),
-            true,
-        )
-    })?;
-    let longer = longer_command(&job.dir, 10.0 * s.run.periods);
-    let dumped = job.dir.join(swirl_host::run::dump::TRAJECTORY).is_file();
-    if args.json {
-        print(&json_report(&summary, &job.dir, dumped, &longer)?)
-    } else if args.quiet {
-        Ok(())
-    } else {
-        print(&closing_report(&summary, s, &job.dir, dumped, &longer))
     }
 }

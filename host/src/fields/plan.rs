@@ -22,6 +22,23 @@ pub enum Every {
 }
 
 impl Every {
+    /// `0.5` (periods) or `5000steps`, positive; `None` otherwise.
+    pub fn parse(text: &str) -> Option<Self> {
+        let t = text.trim();
+        if let Some(k) = t.strip_suffix("steps") {
+            return k
+                .trim()
+                .parse::<u64>()
+                .ok()
+                .filter(|&k| k > 0)
+                .map(Every::Steps);
+        }
+        t.parse::<f64>()
+            .ok()
+            .filter(|p| p.is_finite() && *p > 0.0)
+            .map(Every::Periods)
+    }
+
     /// In steps (at least 1) for drive period `period` and time step `dt`.
     pub fn steps(self, period: f64, dt: f64) -> u64 {
         match self {

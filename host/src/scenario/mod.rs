@@ -28,7 +28,7 @@ pub use error::ScenarioError;
 pub use file::{FileError, MAX_FILE_BYTES, read_file};
 pub use keys::{INTRUDER_KEYS, KEYS, KeyDefault, KeyDoc};
 pub use parse::{closest, parse_table};
-pub use set::{Number, Override, apply_override};
+pub use set::{Override, Setting, apply_override};
 
 use crate::units::UnitSystem;
 use serde::Deserialize;

@@ -55,23 +55,91 @@ fn parse_value(path: &str, text: &str) -> Result<Value, ScenarioError> {
 }
 
 /// One typed override, as `--set KEY=VALUE` but without text: a key path
-/// (`mu_b`, `intruder[0].M`) and a number. Its `Display` is the `--set`
+/// (`mu_b`, `intruder[0].M`) and a value. Its `Display` is the `--set`
 /// argument of the same override.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Override {
     /// Key path, as for `--set`.
     pub(crate) key: String,
     /// The value.
-    pub(crate) value: Number,
+    pub(crate) value: Setting,
 }
 
-/// The value of an [`Override`].
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub enum Number {
+/// The value of an [`Override`]: a number, or for the keys that take one
+/// a flag or a word (`scalar = "f64"`, `units = "si"`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub enum Setting {
     /// A count or seed (`N`).
     Int(i64),
     /// A quantity in the key's unit.
     Float(f64),
+    /// A flag.
+    Bool(bool),
+    /// A word or a name.
+    Text(String),
+}
+
+impl Setting {
+    /// A value from its TOML value text (`40`, `1.5`, `true`, `"f64"`), or
+    /// a bare word taken as a string (`f64`), as `--set` reads it; `key`
+    /// names it in the error. Arrays and tables are no single setting.
+    pub fn parse(key: &str, text: &str) -> Result<Self, ScenarioError> {
+        match parse_value(key, text.trim())? {
+            Value::Integer(n) => Ok(Self::Int(n)),
+            Value::Float(x) => Ok(Self::Float(x)),
+            Value::Boolean(b) => Ok(Self::Bool(b)),
+            Value::String(s) => Ok(Self::Text(s)),
+            _ => Err(ScenarioError::at(
+                key,
+                format!(
+                    "`{}`: give a number, true/false or a word",
+                    clip(text.trim())
+                ),
+            )),
+        }
+    }
+
+    /// The TOML value text that [`Setting::parse`] reads back to this
+    /// value: integers as they are, floats in their shortest round-trip
+    /// form with a `.0` where they would read as an integer (`2.0`,
+    /// `0.3`, `1e-5`), a word bare where it reads back as that word
+    /// (`f64`), else quoted.
+    pub fn toml_text(&self) -> String {
+        match self {
+            Self::Int(n) => n.to_string(),
+            Self::Float(x) => {
+                // The files' shortest round-trip form (`run::output::number`).
+                let a = x.abs();
+                let t = if x.is_nan() {
+                    "nan".to_owned()
+                } else if a != 0.0 && !(1e-4..1e15).contains(&a) {
+                    format!("{x:e}")
+                } else {
+                    x.to_string()
+                };
+                if t.contains(['.', 'e', 'n', 'i']) {
+                    t
+                } else {
+                    format!("{t}.0")
+                }
+            }
+            Self::Bool(b) => b.to_string(),
+            Self::Text(s) => match parse_value("", s) {
+                Ok(Value::String(back)) if back == *s => s.clone(),
+                _ => Value::String(s.clone()).to_string(),
+            },
+        }
+    }
+
+    /// As a TOML value.
+    pub fn to_toml(&self) -> Value {
+        match self {
+            Self::Int(n) => Value::Integer(*n),
+            Self::Float(x) => Value::Float(*x),
+            Self::Bool(b) => Value::Boolean(*b),
+            Self::Text(s) => Value::String(s.clone()),
+        }
+    }
 }
 
 impl Override {
@@ -79,7 +147,7 @@ impl Override {
     pub fn int(key: &str, value: i64) -> Self {
         Self {
             key: key.to_owned(),
-            value: Number::Int(value),
+            value: Setting::Int(value),
         }
     }
 
@@ -87,26 +155,23 @@ impl Override {
     pub fn float(key: &str, value: f64) -> Self {
         Self {
             key: key.to_owned(),
-            value: Number::Float(value),
+            value: Setting::Float(value),
         }
     }
 
     /// Applies the override to a scenario table, as [`apply_override`]
     /// does with its text.
     pub fn apply(&self, table: &mut Table) -> Result<(), ScenarioError> {
-        let value = match self.value {
-            Number::Int(n) => Value::Integer(n),
-            Number::Float(x) => Value::Float(x),
-        };
-        set_path(table, &self.key, value)
+        set_path(table, &self.key, self.value.to_toml())
     }
 }
 
 impl std::fmt::Display for Override {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self.value {
-            Number::Int(n) => write!(f, "{}={n}", self.key),
-            Number::Float(x) => write!(f, "{}={x}", self.key),
+        match &self.value {
+            Setting::Int(n) => write!(f, "{}={n}", self.key),
+            Setting::Float(x) => write!(f, "{}={x}", self.key),
+            v => write!(f, "{}={}", self.key, v.toml_text()),
         }
     }
 }
@@ -229,5 +294,27 @@ mod tests {
         assert_eq!(e.key.as_deref(), Some("intruder[2].M"));
         let e = apply_override(&mut t, "eps").unwrap_err();
         assert_eq!(e.key.as_deref(), Some("eps"));
+    }
+
+    #[test]
+    fn settings_read_back_from_their_text() {
+        for (text, want) in [
+            ("40", Setting::Int(40)),
+            ("1.0", Setting::Float(1.0)),
+            ("0.3", Setting::Float(0.3)),
+            ("1e-5", Setting::Float(1e-5)),
+            ("true", Setting::Bool(true)),
+            ("f64", Setting::Text("f64".into())),
+            ("\"two words\"", Setting::Text("two words".into())),
+            ("\"40\"", Setting::Text("40".into())),
+        ] {
+            let v = Setting::parse("k", text).unwrap();
+            assert_eq!(v, want, "{text}");
+            assert_eq!(Setting::parse("k", &v.toml_text()).unwrap(), v, "{text}");
+        }
+        assert_eq!(Setting::Float(2.0).toml_text(), "2.0");
+        assert_eq!(Setting::Text("f64".into()).toml_text(), "f64");
+        assert_eq!(Setting::Text("40".into()).toml_text(), "\"40\"");
+        assert!(Setting::parse("k", "[1, 2]").is_err());
     }
 }

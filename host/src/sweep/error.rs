@@ -1,20 +1,114 @@
 //! [`SweepError`]: what can be wrong with a sweep's definition, one of its
-//! runs, or a run's result read back from a shard.
+//! runs ([`RunFailure`]), a run's result read back from a shard
+//! ([`ResultError`]), or its outputs ([`OutputError`]).
 
+use super::file::TableError;
 use super::grid::AxisError;
+use crate::chart::ChartError;
 use crate::fields::plan::PlanError;
+use crate::run::output::TableError as CsvError;
 use crate::run::pool::ThreadsError;
 use crate::scenario::ScenarioError;
+use std::path::PathBuf;
+
+/// Why a run of the sweep could not be run to its end (a runtime failure
+/// of the command, not bad input).
+#[derive(Debug, thiserror::Error)]
+pub enum RunFailure {
+    /// Its world could not be built.
+    #[error(transparent)]
+    Build(ScenarioError),
+    /// Its seed is past the largest.
+    #[error("run {0}: the seed overflows")]
+    SeedOverflow(usize),
+    /// Its averaging window holds no sample.
+    #[error("run {0}: the averaging window holds no sample")]
+    NoSample(usize),
+    /// The thread pool could not be made.
+    #[error(transparent)]
+    Threads(#[from] ThreadsError),
+    /// Anything else that stopped a run (under [`super::runs::run_all`]).
+    #[error(transparent)]
+    Of(Box<SweepError>),
+}
+
+/// Why a run's result read back from a shard does not fit its place.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum ResultError {
+    /// Another seed than its index gives.
+    #[error("seed {got} where the sweep gives {want}")]
+    Seed {
+        /// In the file.
+        got: u64,
+        /// From the index.
+        want: u64,
+    },
+    /// A value count other than the observables'.
+    #[error("{got} values for {want} observables")]
+    Values {
+        /// In the file.
+        got: usize,
+        /// The observables.
+        want: usize,
+    },
+    /// A failed run with values.
+    #[error("a failed run with {0} values")]
+    FailedWithValues(usize),
+    /// No state digest (the text, clipped).
+    #[error("state digest `{0}` is not 16 hex digits")]
+    Digest(String),
+    /// A bead-step count that is none.
+    #[error("bead_steps {0} is not a count")]
+    BeadSteps(f64),
+    /// Fields in a sweep without them.
+    #[error("fields where the sweep takes none")]
+    UnaskedFields,
+    /// Fields of a failed run.
+    #[error("fields of a failed run")]
+    FailedWithFields,
+    /// A finished run without fields in a sweep with them.
+    #[error("no fields where the sweep takes them")]
+    NoFields,
+    /// Profiles of other lengths than the point's rings.
+    #[error("profiles of {plate} and {cm} rings where the sweep gives {want}")]
+    Rings {
+        /// About the plate centre.
+        plate: usize,
+        /// About the CM.
+        cm: usize,
+        /// The point's rings.
+        want: usize,
+    },
+}
+
+/// A table, file or plot of the sweep that could not be made.
+#[derive(Debug, thiserror::Error)]
+pub enum OutputError {
+    /// A CSV table.
+    #[error(transparent)]
+    Csv(#[from] CsvError),
+    /// A directory or file.
+    #[error("{}: {source}", path.display())]
+    Write {
+        /// The directory or file.
+        path: PathBuf,
+        /// Why.
+        source: std::io::Error,
+    },
+    /// A chart.
+    #[error(transparent)]
+    Chart(#[from] ChartError),
+}
 
 /// A sweep problem, one line.
-#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[derive(Debug, thiserror::Error)]
 pub enum SweepError {
     /// An axis spec (`--grid KEY=VALUES` or a `[sweep]` entry).
     #[error(transparent)]
     Axis(#[from] AxisError),
-    /// A `[sweep]` table entry that is not an axis list or a seed count.
+    /// A `[sweep]` table entry that cannot be read.
     #[error("[sweep] {0}")]
-    Table(String),
+    Table(#[from] TableError),
     /// An axis of a `[sweep]` table.
     #[error("[sweep] {0}")]
     TableAxis(AxisError),
@@ -56,14 +150,14 @@ pub enum SweepError {
     #[error("the sweep changes the number of intruders between points")]
     IntruderCount,
     /// A run could not be set up or stepped to its end.
-    #[error("{0}")]
-    Run(String),
+    #[error(transparent)]
+    Run(#[from] RunFailure),
     /// A run's result does not fit its place in the sweep.
-    #[error("{0}")]
-    Result(String),
+    #[error(transparent)]
+    Result(#[from] ResultError),
     /// A table or plot could not be made.
-    #[error("{0}")]
-    Output(String),
+    #[error(transparent)]
+    Output(#[from] OutputError),
 }
 
 /// `N=40 A=1.5: ` of point overrides `at`, or empty for none.
@@ -95,6 +189,28 @@ impl SweepError {
 
 impl From<ThreadsError> for SweepError {
     fn from(e: ThreadsError) -> Self {
-        Self::Run(e.to_string())
+        Self::Run(e.into())
+    }
+}
+
+impl From<CsvError> for SweepError {
+    fn from(e: CsvError) -> Self {
+        Self::Output(e.into())
+    }
+}
+
+impl From<ChartError> for SweepError {
+    fn from(e: ChartError) -> Self {
+        Self::Output(e.into())
+    }
+}
+
+impl SweepError {
+    /// `path` could not be written.
+    pub fn write(path: &std::path::Path, source: std::io::Error) -> Self {
+        Self::Output(OutputError::Write {
+            path: path.to_path_buf(),
+            source,
+        })
     }
 }

@@ -4,12 +4,15 @@
 //! `intruder[0].M`) with a list of values, written `KEY=START:STOP:STEP`
 //! (inclusive, `STEP > 0`) or `KEY=V1,V2,...`, on the command line
 //! (`--grid`) or in a scenario's `[sweep]` table (`grid = ["N=20:60:20"]`).
-//! Values are kept as TOML value text, exactly as `--set` will set them.
-//! The grid is the cartesian product of the axes, the first axis varying
+//! Values are read once, as `--set` reads them, into typed
+//! [`Setting`]s, which the grid's points apply to the scenario table as
+//! [`Override`]s; they are TOML text again only in files (the shard
+//! files' definition, `sweep.toml`), in [`Setting::toml_text`] form. The
+//! grid is the cartesian product of the axes, the first axis varying
 //! slowest.
 
 use super::SweepError;
-use crate::run::output::number;
+use crate::scenario::{Override, ScenarioError, Setting};
 use crate::text::clip;
 use serde::{Deserialize, Serialize};
 
@@ -72,6 +75,9 @@ pub enum ValuesError {
     /// `V1,,V3`.
     #[error("`{0}`: an empty value")]
     Empty(String),
+    /// A value that is no setting (`[1`, `[]`).
+    #[error("{0}")]
+    Value(ScenarioError),
 }
 
 /// One swept key and its values.
@@ -79,8 +85,29 @@ pub enum ValuesError {
 pub struct Axis {
     /// The scenario key, as `--set` takes it.
     pub key: String,
-    /// The values, as TOML value text (`40`, `1.5`, `"f64"`), in order.
-    pub values: Vec<String>,
+    /// The values, in order; in files, their TOML value text
+    /// ([`Setting::toml_text`]: `40`, `1.5`, `f64`).
+    #[serde(with = "settings_as_text")]
+    pub values: Vec<Setting>,
+}
+
+/// [`Setting`]s in files as their TOML value text.
+mod settings_as_text {
+    use crate::scenario::Setting;
+    use serde::de::Error;
+    use serde::{Deserialize, Deserializer, Serializer};
+
+    pub fn serialize<S: Serializer>(v: &[Setting], s: S) -> Result<S::Ok, S::Error> {
+        s.collect_seq(v.iter().map(Setting::toml_text))
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<Setting>, D::Error> {
+        let texts: Vec<String> = Vec::deserialize(d)?;
+        texts
+            .iter()
+            .map(|t| Setting::parse("grid", t).map_err(D::Error::custom))
+            .collect()
+    }
 }
 
 impl Axis {
@@ -101,7 +128,7 @@ impl Axis {
         let values = if values.contains(':') {
             range(values)
         } else {
-            list(values)
+            list(key, values)
         }
         .map_err(|why| AxisError::Values {
             key: clip(key),
@@ -113,17 +140,41 @@ impl Axis {
         })
     }
 
-    /// The values as numbers, if every one is a number.
-    pub fn numbers(&self) -> Option<Vec<f64>> {
-        self.values.iter().map(|v| v.parse().ok()).collect()
+    /// An axis of `key` over `texts`, each read as `--set` reads a value.
+    pub fn of_texts(key: &str, texts: &[String]) -> Result<Self, SweepError> {
+        let values = texts
+            .iter()
+            .map(|t| Setting::parse(key, t).map_err(ValuesError::Value))
+            .collect::<Result<_, _>>()
+            .map_err(|why| AxisError::Values {
+                key: clip(key),
+                why,
+            })?;
+        Ok(Self {
+            key: key.to_owned(),
+            values,
+        })
     }
 
-    /// Value `i` as written in tables: strings without their quotes.
+    /// The values as numbers, if every one is a number.
+    pub fn numbers(&self) -> Option<Vec<f64>> {
+        self.values
+            .iter()
+            .map(|v| match v {
+                Setting::Int(n) => Some(*n as f64),
+                Setting::Float(x) => Some(*x),
+                _ => None,
+            })
+            .collect()
+    }
+
+    /// Value `i` as written in tables: words without quotes, numbers in
+    /// their TOML form.
     pub fn label(&self, i: usize) -> String {
-        let v = self.values.get(i).map_or("", String::as_str);
-        match v.strip_prefix('"').and_then(|v| v.strip_suffix('"')) {
-            Some(inner) => inner.to_owned(),
-            None => v.to_owned(),
+        match self.values.get(i) {
+            Some(Setting::Text(s)) => s.clone(),
+            Some(v) => v.toml_text(),
+            None => String::new(),
         }
     }
 }
@@ -131,7 +182,7 @@ impl Axis {
 /// `START:STOP:STEP`, inclusive: integers if all three are integers, else
 /// numbers rounded to 12 significant digits (so `0.1:0.5:0.1` gives
 /// `0.3`, not `0.30000000000000004`).
-fn range(text: &str) -> Result<Vec<String>, ValuesError> {
+fn range(text: &str) -> Result<Vec<Setting>, ValuesError> {
     let shown = clip(text);
     let parts: Vec<&str> = text.split(':').map(str::trim).collect();
     let [a, b, s] = parts[..] else {
@@ -145,7 +196,7 @@ fn range(text: &str) -> Result<Vec<String>, ValuesError> {
         if n as u128 > MAX_VALUES as u128 {
             return Err(ValuesError::TooManyIntegers { shown, n });
         }
-        return Ok((0..n).map(|i| (a + i * s).to_string()).collect());
+        return Ok((0..n).map(|i| Setting::Int(a + i * s)).collect());
     }
     let num = |x: &str| {
         x.parse::<f64>()
@@ -168,26 +219,22 @@ fn range(text: &str) -> Result<Vec<String>, ValuesError> {
     Ok((0..n as usize)
         .map(|i| {
             let v = a + i as f64 * s;
-            let v: f64 = format!("{v:.11e}").parse().unwrap_or(v);
-            let t = number(v);
-            // Keep floats floats in TOML (`2.0`, not `2`, for a float axis).
-            if t.contains(['.', 'e', 'n', 'i']) {
-                t
-            } else {
-                format!("{t}.0")
-            }
+            Setting::Float(format!("{v:.11e}").parse().unwrap_or(v))
         })
         .collect())
 }
 
-/// `V1,V2,...`: each a TOML value, or a bare word taken as a string (as
-/// `--set` does).
-fn list(text: &str) -> Result<Vec<String>, ValuesError> {
-    let values: Vec<String> = text.split(',').map(|v| v.trim().to_owned()).collect();
-    if values.iter().any(String::is_empty) {
+/// `V1,V2,...` of `key`: each a TOML value, or a bare word taken as a
+/// string (as `--set` does).
+fn list(key: &str, text: &str) -> Result<Vec<Setting>, ValuesError> {
+    let values: Vec<&str> = text.split(',').map(str::trim).collect();
+    if values.iter().any(|v| v.is_empty()) {
         return Err(ValuesError::Empty(clip(text)));
     }
-    Ok(values)
+    values
+        .iter()
+        .map(|v| Setting::parse(key, v).map_err(ValuesError::Value))
+        .collect()
 }
 
 /// The axes of a sweep and the number of seeds per grid point.
@@ -237,12 +284,25 @@ impl Grid {
         out
     }
 
-    /// The `KEY=VALUE` overrides of point `p`.
-    pub fn overrides(&self, p: usize) -> Vec<String> {
+    /// The overrides of point `p`, one per axis.
+    pub fn overrides(&self, p: usize) -> Vec<Override> {
         self.indices(p)
             .into_iter()
             .zip(&self.axes)
-            .map(|(i, a)| format!("{}={}", a.key, a.values[i]))
+            .map(|(i, a)| Override {
+                key: a.key.clone(),
+                value: a.values[i].clone(),
+            })
+            .collect()
+    }
+
+    /// Point `p` for messages: `KEY=VALUE` per axis, values in their
+    /// TOML form.
+    pub fn labels(&self, p: usize) -> Vec<String> {
+        self.indices(p)
+            .into_iter()
+            .zip(&self.axes)
+            .map(|(i, a)| format!("{}={}", a.key, a.values[i].toml_text()))
             .collect()
     }
 }
@@ -253,18 +313,24 @@ mod tests {
 
     #[test]
     fn integer_and_float_ranges() {
+        let texts = |spec: &str| -> Vec<String> {
+            let a = Axis::parse(spec).unwrap();
+            (0..a.values.len()).map(|i| a.label(i)).collect()
+        };
+        assert_eq!(texts("N=40:100:20"), ["40", "60", "80", "100"]);
         assert_eq!(
-            Axis::parse("N=40:100:20").unwrap().values,
-            ["40", "60", "80", "100"]
+            Axis::parse("N=40:60:20").unwrap().values,
+            [Setting::Int(40), Setting::Int(60)]
         );
         assert_eq!(
-            Axis::parse("eps=0.1:0.5:0.1").unwrap().values,
+            texts("eps=0.1:0.5:0.1"),
             ["0.1", "0.2", "0.3", "0.4", "0.5"]
         );
         assert_eq!(
-            Axis::parse("A=1:2:0.5").unwrap().values,
-            ["1.0", "1.5", "2.0"]
+            Axis::parse("eps=0.1:0.3:0.1").unwrap().values[2],
+            Setting::Float(0.3)
         );
+        assert_eq!(texts("A=1:2:0.5"), ["1.0", "1.5", "2.0"]);
         assert!(Axis::parse("N=40:10:5").is_err());
         assert!(Axis::parse("N=1:10:0").is_err());
         assert!(Axis::parse("N=1:1000000000:1").is_err());
@@ -274,9 +340,19 @@ mod tests {
     fn lists_and_paths() {
         let a = Axis::parse("intruder[0].M=1,2.5, 4").unwrap();
         assert_eq!(a.key, "intruder[0].M");
-        assert_eq!(a.values, ["1", "2.5", "4"]);
+        assert_eq!(
+            a.values,
+            [Setting::Int(1), Setting::Float(2.5), Setting::Int(4)]
+        );
         assert_eq!(a.numbers(), Some(vec![1.0, 2.5, 4.0]));
+        let s = Axis::parse("scalar=f32,\"f64\"").unwrap();
+        assert_eq!(
+            s.values,
+            [Setting::Text("f32".into()), Setting::Text("f64".into())]
+        );
+        assert_eq!((s.label(1), s.numbers()), ("f64".into(), None));
         assert!(Axis::parse("A=1,,2").is_err());
+        assert!(Axis::parse("A=[1").is_err());
         assert!(Axis::parse("A").is_err());
     }
 
@@ -289,7 +365,11 @@ mod tests {
         .unwrap();
         assert_eq!(g.len(), 6);
         assert_eq!(g.indices(4), [1, 1]);
-        assert_eq!(g.overrides(2), ["N=1", "A=9"]);
+        assert_eq!(g.labels(2), ["N=1", "A=9"]);
+        assert_eq!(
+            g.overrides(2),
+            [Override::int("N", 1), Override::int("A", 9)]
+        );
         assert!(
             Grid::new(vec![
                 Axis::parse("N=1").unwrap(),

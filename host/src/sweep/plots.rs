@@ -70,8 +70,7 @@ pub fn draw(
     let Some(xs) = first.numbers() else {
         return Ok(Err(NoPlots::NotNumeric(first.key.clone())));
     };
-    std::fs::create_dir_all(dir)
-        .map_err(|e| SweepError::Output(format!("{}: {e}", dir.display())))?;
+    std::fs::create_dir_all(dir).map_err(|e| SweepError::write(dir, e))?;
     // Points grouped by the values of the axes after the second.
     let rest = |p: &Point| p.indices.get(2..).unwrap_or(&[]).to_vec();
     let mut groups: Vec<Vec<usize>> = Vec::new();
@@ -146,9 +145,7 @@ pub fn draw(
                 .chain(fixed.iter().map(|f| sanitize(f)))
                 .collect::<Vec<_>>()
                 .join("_");
-            chart
-                .save(dir, &stem)
-                .map_err(|e| SweepError::Output(e.to_string()))?;
+            chart.save(dir, &stem)?;
             stems.push(stem);
         }
     }

@@ -7,14 +7,14 @@
 //! point, and a run's result depends only on its point and seed, never on
 //! which thread, shard or machine ran it.
 
-use super::SweepError;
 use super::fields::RunFields;
 use super::grid::Grid;
+use super::{ResultError, RunFailure, SweepError};
 use crate::fields::plan::{Plan as FieldsPlan, Request};
 use crate::fields::sampled::Sampled;
 use crate::run::output::MeanSums;
 use crate::run::{Hooks, Plan, RunError, Sample, Schedule, Simulation, build, drive, pool};
-use crate::scenario::{Scenario, apply_override, parse_table};
+use crate::scenario::{Override, Scenario};
 use crate::shard;
 use crate::stats::LineSums;
 use crate::stats::mean::TimeMean;
@@ -49,8 +49,10 @@ pub fn observables(intruders: usize) -> Vec<String> {
 /// Two shards belong together when their definitions are equal.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Definition {
-    /// The base scenario as TOML (overrides applied, no `[sweep]`).
-    pub scenario: String,
+    /// The base scenario (overrides applied, no `[sweep]`); in files, its
+    /// TOML text ([`Scenario::to_toml`]).
+    #[serde(with = "scenario_as_toml")]
+    pub scenario: Scenario,
     /// The grid.
     pub grid: Grid,
     /// Seeds per grid point (`>= 1`).
@@ -82,6 +84,22 @@ pub struct RunResult {
     /// finished.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub fields: Option<RunFields>,
+}
+
+/// A scenario in files as its TOML text.
+mod scenario_as_toml {
+    use crate::scenario::Scenario;
+    use serde::de::Error;
+    use serde::{Deserialize, Deserializer, Serializer};
+
+    pub fn serialize<S: Serializer>(v: &Scenario, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(&v.to_toml())
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Scenario, D::Error> {
+        let text = String::deserialize(d)?;
+        Scenario::from_toml_str(&text).map_err(D::Error::custom)
+    }
 }
 
 /// `f64`s in JSON with NaN as `null` (JSON has no NaN).
@@ -126,49 +144,41 @@ impl Definition {
     /// and its state digest is one.
     pub fn check_result(&self, r: &RunResult) -> Result<(), SweepError> {
         let s = self.scenario(r.index)?;
-        let bad = |why: String| Err(SweepError::Result(why));
+        let bad = |why: ResultError| Err(SweepError::Result(why));
         if r.seed != s.run.seed {
-            return bad(format!(
-                "seed {} where the sweep gives {}",
-                r.seed, s.run.seed
-            ));
+            return bad(ResultError::Seed {
+                got: r.seed,
+                want: s.run.seed,
+            });
         }
         let want = observables(s.intruders.len()).len();
+        let got = r.values.len();
         match &r.failed {
-            None if r.values.len() != want => {
-                return bad(format!("{} values for {want} observables", r.values.len()));
-            }
-            Some(_) if !r.values.is_empty() => {
-                return bad(format!("a failed run with {} values", r.values.len()));
-            }
+            None if got != want => return bad(ResultError::Values { got, want }),
+            Some(_) if got > 0 => return bad(ResultError::FailedWithValues(got)),
             _ => {}
         }
         if !shard::is_state_digest(&r.state_digest) {
-            return bad(format!(
-                "state digest `{}` is not 16 hex digits",
-                crate::text::clip(&r.state_digest)
-            ));
+            return bad(ResultError::Digest(crate::text::clip(&r.state_digest)));
         }
         if !(r.bead_steps.is_finite() && r.bead_steps >= 0.0) {
-            return bad(format!("bead_steps {} is not a count", r.bead_steps));
+            return bad(ResultError::BeadSteps(r.bead_steps));
         }
         let rings = self.fields_plan(r.index, &s)?.map(|f| f.empty.spec.rings());
         match (&r.fields, rings, &r.failed) {
-            (None, None, _) | (None, Some(_), Some(_)) => {}
-            (Some(_), None, _) => return bad("fields where the sweep takes none".into()),
-            (Some(_), Some(_), Some(_)) => return bad("fields of a failed run".into()),
-            (None, Some(_), None) => return bad("no fields where the sweep takes them".into()),
-            (Some(f), Some(n), None) => {
-                if f.plate.len() != n || f.cm.len() != n {
-                    return bad(format!(
-                        "profiles of {} and {} rings where the sweep gives {n}",
-                        f.plate.len(),
-                        f.cm.len()
-                    ));
-                }
+            (None, None, _) | (None, Some(_), Some(_)) => Ok(()),
+            (Some(_), None, _) => bad(ResultError::UnaskedFields),
+            (Some(_), Some(_), Some(_)) => bad(ResultError::FailedWithFields),
+            (None, Some(_), None) => bad(ResultError::NoFields),
+            (Some(f), Some(want), None) if f.plate.len() != want || f.cm.len() != want => {
+                bad(ResultError::Rings {
+                    plate: f.plate.len(),
+                    cm: f.cm.len(),
+                    want,
+                })
             }
+            (Some(_), Some(_), None) => Ok(()),
         }
-        Ok(())
     }
 
     /// The scenario of run `i`: base, point overrides, seed.
@@ -176,20 +186,22 @@ impl Definition {
         if self.seeds == 0 {
             return Err(SweepError::NoSeeds);
         }
-        let none: &[String] = &[];
-        let mut table = parse_table(&self.scenario).map_err(|e| SweepError::at(none, e))?;
         let point = i / self.seeds;
-        let at = self.grid.overrides(point);
-        for s in &at {
-            apply_override(&mut table, s).map_err(|e| SweepError::at(&at, e))?;
+        let at = self.grid.labels(point);
+        let mut table = self.scenario.to_table();
+        for o in self.grid.overrides(point) {
+            o.apply(&mut table).map_err(|e| SweepError::at(&at, e))?;
         }
         let base = Scenario::from_table(table.clone()).map_err(|e| SweepError::at(&at, e))?;
         let seed = base
             .run
             .seed
             .checked_add((i % self.seeds) as u64)
-            .ok_or_else(|| SweepError::Run(format!("run {i}: the seed overflows")))?;
-        apply_override(&mut table, &format!("seed={seed}")).map_err(|e| SweepError::at(&at, e))?;
+            .and_then(|s| i64::try_from(s).ok())
+            .ok_or(RunFailure::SeedOverflow(i))?;
+        Override::int("seed", seed)
+            .apply(&mut table)
+            .map_err(|e| SweepError::at(&at, e))?;
         Scenario::from_table(table).map_err(|e| SweepError::at(&at, e))
     }
 
@@ -199,7 +211,7 @@ impl Definition {
         let Some(request) = &self.fields else {
             return Ok(None);
         };
-        let at = self.grid.overrides(i / self.seeds);
+        let at = self.grid.labels(i / self.seeds);
         let dt = s.resolved().map_err(|e| SweepError::at(&at, e))?.dt;
         let steps = Plan::new(s, dt).total_steps;
         request
@@ -215,7 +227,7 @@ impl Definition {
         for p in 0..self.grid.len() {
             let s = self.scenario(p * self.seeds + self.seeds - 1)?;
             s.resolved()
-                .map_err(|e| SweepError::at(&self.grid.overrides(p), e))?;
+                .map_err(|e| SweepError::at(&self.grid.labels(p), e))?;
             self.fields_plan(p * self.seeds, &s)?;
             match intruders {
                 None => intruders = Some(s.intruders.len()),
@@ -283,8 +295,7 @@ pub fn run_one(
     tick: &(dyn Fn(u64) + Sync),
 ) -> Result<RunResult, SweepError> {
     let s = def.scenario(i)?;
-    let mut sim =
-        build(&s, s.run.seed, s.run.scalar).map_err(|e| SweepError::Run(e.to_string()))?;
+    let mut sim = build(&s, s.run.seed, s.run.scalar).map_err(RunFailure::Build)?;
     let plan = Plan::new(&s, sim.resolved().dt);
     let from = s.average_from();
     let mut r = Reduction {
@@ -320,10 +331,7 @@ pub fn run_one(
             fields: None,
         });
     }
-    let m = r
-        .means
-        .means()
-        .ok_or_else(|| SweepError::Run(format!("run {i}: the averaging window holds no sample")))?;
+    let m = r.means.means().ok_or(RunFailure::NoSample(i))?;
     let mut values = vec![
         m.r_cm,
         m.theta_deg,
@@ -372,6 +380,9 @@ pub fn run_all(
     }
     pool::run_all(&sizes, threads, progress, |j, tick| {
         // Every failure of a run is the command's runtime failure.
-        run_one(def, indices[j], tick).map_err(|e| SweepError::Run(e.to_string()))
+        run_one(def, indices[j], tick).map_err(|e| match e {
+            SweepError::Run(_) => e,
+            e => SweepError::Run(RunFailure::Of(Box::new(e))),
+        })
     })
 }

@@ -13,6 +13,7 @@
 use super::SweepError;
 use super::runs::{Definition, RunResult};
 use crate::run::output::{csv_table, number};
+use crate::scenario::Setting;
 use crate::stats::bounded::Range;
 use crate::units::{Column, Dim, UnitSystem, sidecar};
 use serde_json::{Map, Value, json};
@@ -162,7 +163,7 @@ pub fn runs_csv(
         row.push(r.failed.clone().unwrap_or_default());
         t.push(row);
     }
-    csv_table(t).map_err(|e| SweepError::Output(e.to_string()))
+    Ok(csv_table(t)?)
 }
 
 /// `points.csv`: the swept keys, `runs`, `failed`, then per observable
@@ -193,7 +194,7 @@ pub fn points_csv(
         }
         t.push(row);
     }
-    csv_table(t).map_err(|e| SweepError::Output(e.to_string()))
+    Ok(csv_table(t)?)
 }
 
 /// A JSON number, or null for NaN and infinities.
@@ -201,18 +202,13 @@ fn num(v: f64) -> Value {
     serde_json::Number::from_f64(v).map_or(Value::Null, Value::Number)
 }
 
-/// A swept value as JSON: the TOML value's own type where it has one.
-pub fn value(text: &str) -> Value {
-    match format!("v = {text}")
-        .parse::<toml::Table>()
-        .ok()
-        .and_then(|mut t| t.remove("v"))
-    {
-        Some(toml::Value::Integer(i)) => json!(i),
-        Some(toml::Value::Float(f)) => num(f),
-        Some(toml::Value::Boolean(b)) => json!(b),
-        Some(toml::Value::String(s)) => json!(s),
-        _ => json!(text),
+/// A swept value as JSON, of its own type.
+pub fn value(v: &Setting) -> Value {
+    match v {
+        Setting::Int(i) => json!(i),
+        Setting::Float(f) => num(*f),
+        Setting::Bool(b) => json!(b),
+        Setting::Text(s) => json!(s),
     }
 }
 
@@ -229,7 +225,7 @@ pub fn points_json(
         .grid
         .axes
         .iter()
-        .map(|a| json!({"key": a.key, "values": a.values.iter().map(|v| value(v)).collect::<Vec<_>>()}))
+        .map(|a| json!({"key": a.key, "values": a.values.iter().map(value).collect::<Vec<_>>()}))
         .collect();
     let entries: Vec<Value> = points
         .iter()

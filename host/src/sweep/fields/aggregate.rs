@@ -43,7 +43,7 @@ pub struct RingMean {
     /// `v_theta` and `T`.
     pub with_mass: usize,
     /// Per quantity of [`QUANTITIES`]: mean and interval.
-    pub q: [Interval; 5],
+    pub(crate) q: [Interval; 5],
 }
 
 /// A grid point's two profiles ([`super::CENTRES`]) over its seeds.

@@ -99,7 +99,7 @@ fn aggregate_csv(
             t.push(row);
         }
     }
-    let text = csv_table(t).map_err(|e| SweepError::Output(e.to_string()))?;
+    let text = csv_table(t)?;
     Ok((text, cols))
 }
 
@@ -134,7 +134,7 @@ fn runs_csv(
             t.push(row);
         }
     }
-    let text = csv_table(t).map_err(|e| SweepError::Output(e.to_string()))?;
+    let text = csv_table(t)?;
     Ok((text, cols))
 }
 
@@ -178,11 +178,10 @@ pub fn write(
     results: &[RunResult],
     system: UnitSystem,
 ) -> Result<Vec<String>, SweepError> {
-    let fail = |e: std::io::Error| SweepError::Output(format!("{}: {e}", dir.display()));
-    std::fs::create_dir_all(dir).map_err(fail)?;
+    std::fs::create_dir_all(dir).map_err(|e| SweepError::write(dir, e))?;
     let mut written = Vec::new();
     let mut put = |name: &str, text: &str| {
-        std::fs::write(dir.join(name), text).map_err(fail)?;
+        std::fs::write(dir.join(name), text).map_err(|e| SweepError::write(dir, e))?;
         written.push(format!("{DIR}/{name}"));
         Ok::<(), SweepError>(())
     };

@@ -32,8 +32,7 @@ pub fn draw(
     system: UnitSystem,
     dir: &Path,
 ) -> Result<Vec<String>, SweepError> {
-    std::fs::create_dir_all(dir)
-        .map_err(|e| SweepError::Output(format!("{}: {e}", dir.display())))?;
+    std::fs::create_dir_all(dir).map_err(|e| SweepError::write(dir, e))?;
     let length = system.unit(Dim::Length);
     let mut stems = Vec::new();
     for (c, (name, about)) in CENTRES.iter().enumerate() {
@@ -67,9 +66,7 @@ pub fn draw(
                 chart.add(Series::new("", pts, colour, Style::Markers(2)).with_bounds(bars));
             }
             let stem = format!("{name}_{q}");
-            chart
-                .save(dir, &stem)
-                .map_err(|e| SweepError::Output(e.to_string()))?;
+            chart.save(dir, &stem)?;
             stems.push(stem);
         }
     }
