@@ -4,6 +4,7 @@ use std::io;
 use std::path::PathBuf;
 use swirl_host::chart::ChartError;
 use swirl_host::run::RunError;
+use swirl_host::run::output::TableError;
 use swirl_host::run::pool::ThreadsError;
 use swirl_host::scenario::ScenarioError;
 
@@ -60,13 +61,35 @@ pub enum PaperError {
     #[error(transparent)]
     Chart(#[from] ChartError),
     /// A table could not be encoded or written.
-    #[error("{}: {message}", path.display())]
+    #[error("{}: {source}", path.display())]
     Table {
         /// The file.
         path: PathBuf,
         /// Why.
-        message: String,
+        #[source]
+        source: TableFailure,
     },
+}
+
+/// Why a section's table could not be written.
+#[derive(Debug, thiserror::Error)]
+pub enum TableFailure {
+    /// A row of another length than the columns (nothing written).
+    #[error("row {row} has {values} values for {columns} columns")]
+    Row {
+        /// The row.
+        row: usize,
+        /// Its values.
+        values: usize,
+        /// The columns.
+        columns: usize,
+    },
+    /// The CSV could not be encoded.
+    #[error(transparent)]
+    Encode(TableError),
+    /// The file could not be written.
+    #[error(transparent)]
+    Write(io::Error),
 }
 
 /// Why a reproduction's definition or a job's result read from a shard is

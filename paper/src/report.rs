@@ -2,6 +2,7 @@
 //! 95 % interval of an ensemble, and the combined `report.md`.
 
 use crate::PaperError;
+use crate::error::TableFailure;
 use std::fmt::Write as _;
 use std::path::Path;
 use swirl_host::run::output::{csv_table, number};
@@ -28,32 +29,33 @@ pub fn write_csv(
     rows: &[Vec<f64>],
 ) -> Result<(), PaperError> {
     let path = dir.join(name);
-    let fail = |message: String| PaperError::Table {
+    let fail = |source: TableFailure| PaperError::Table {
         path: path.clone(),
-        message,
+        source,
     };
     if let Some((i, r)) = rows
         .iter()
         .enumerate()
         .find(|(_, r)| r.len() != columns.len())
     {
-        return Err(fail(format!(
-            "row {i} has {} values for {} columns",
-            r.len(),
-            columns.len()
-        )));
+        return Err(fail(TableFailure::Row {
+            row: i,
+            values: r.len(),
+            columns: columns.len(),
+        }));
     }
     let head: Vec<String> = columns.iter().map(|c| c.name.clone()).collect();
     let body = rows
         .iter()
         .map(|r| r.iter().map(|&v| number(v)).collect::<Vec<_>>());
-    let t = csv_table(std::iter::once(head).chain(body)).map_err(|e| fail(e.to_string()))?;
+    let t =
+        csv_table(std::iter::once(head).chain(body)).map_err(|e| fail(TableFailure::Encode(e)))?;
     let units = sidecar(name, UnitSystem::Cgs, columns, |_| None);
-    std::fs::write(&path, t).map_err(|e| fail(e.to_string()))?;
+    std::fs::write(&path, t).map_err(|e| fail(TableFailure::Write(e)))?;
     let side = dir.join(sidecar_name(name));
     std::fs::write(&side, units).map_err(|e| PaperError::Table {
         path: side.clone(),
-        message: e.to_string(),
+        source: TableFailure::Write(e),
     })
 }
 
@@ -185,7 +187,20 @@ mod tests {
             (&"cm".into(), &"position".into())
         );
         let short = write_csv(dir.path(), "b.csv", &cols, &[vec![1.0, 2.0], vec![1.0]]);
-        assert!(matches!(short, Err(PaperError::Table { .. })), "{short:?}");
+        assert!(
+            matches!(
+                short,
+                Err(PaperError::Table {
+                    source: TableFailure::Row {
+                        row: 1,
+                        values: 1,
+                        columns: 2
+                    },
+                    ..
+                })
+            ),
+            "{short:?}"
+        );
         assert!(!dir.path().join("b.csv").exists());
         assert!(!dir.path().join("b.units.json").exists());
     }
