@@ -226,16 +226,7 @@ pub fn measure(
         }
     }
     if let Some(dir) = data {
-        let name = "bench-cores.csv";
-        let cols: Vec<Column> = COLUMNS
-            .iter()
-            .map(|&(c, unit, meaning)| Column::new(c, Dim::Named(unit), meaning))
-            .collect();
-        crate::write_atomically(&dir.join(name), &csv)?;
-        crate::write_atomically(
-            &dir.join(sidecar_name(name)),
-            &sidecar(name, UnitSystem::Cgs, &cols, |_| None),
-        )?;
+        write_with_units(dir, "bench-cores.csv", &csv, &COLUMNS)?;
     }
     Ok(format!(
         "### One world on every core (swirl, f32)\n\n`swirl375` grown at its coverage, kicked start as \
@@ -244,4 +235,21 @@ pub fn measure(
          world on one thread over the row (wall time).\n\n{}",
         t.render()
     ))
+}
+
+/// Writes `csv` as `DIR/name` and its units sidecar for `columns` (name,
+/// unit, meaning), each through a sibling temporary file renamed over it.
+pub(crate) fn write_with_units(
+    dir: &std::path::Path,
+    name: &str,
+    csv: &str,
+    columns: &[(&str, &'static str, &str)],
+) -> Result<(), String> {
+    let cols: Vec<Column> = columns
+        .iter()
+        .map(|&(c, unit, meaning)| Column::new(c, Dim::Named(unit), meaning))
+        .collect();
+    crate::write_atomically(&dir.join(name), csv)?;
+    let units = sidecar(name, UnitSystem::Cgs, &cols, |_| None);
+    crate::write_atomically(&dir.join(sidecar_name(name)), &units)
 }

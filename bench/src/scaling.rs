@@ -13,9 +13,34 @@ use crate::worker::{Precision, placed_positions};
 /// pair list).
 const PRECISIONS: [Precision; 2] = [Precision::F32Pairs, Precision::F64Pairs];
 
-/// Header of `bench-scaling.csv`, written by [`sizes`] into `--data`.
-const SCALING_HEADER: &str = "beads,plate_radius_cm,timed_steps,runs,world,cpu_ns_per_bead_step,\
-                              relative_to_n185,contacts_per_bead";
+/// The columns of `bench-scaling.csv` (written by [`sizes`] into `--data`):
+/// name, unit, meaning.
+const SCALING_COLUMNS: [(&str, &str, &str); 8] = [
+    ("beads", "1", "background beads N"),
+    (
+        "plate_radius_cm",
+        "cm",
+        "plate radius R (swirl375's coverage)",
+    ),
+    ("timed_steps", "1", "steps timed per run"),
+    ("runs", "1", "timed runs, interleaved with the other sizes"),
+    ("world", "1", "the world and scalar stepped"),
+    (
+        "cpu_ns_per_bead_step",
+        "ns",
+        "median CPU time per bead and step",
+    ),
+    (
+        "relative_to_n185",
+        "1",
+        "this cost over the cost at N = 185",
+    ),
+    (
+        "contacts_per_bead",
+        "1",
+        "touching pairs per bead at the end of the first run",
+    ),
+];
 
 fn med(samples: &[Sample], f: fn(&Sample) -> f64) -> f64 {
     median(&samples.iter().map(f).collect::<Vec<_>>()).unwrap_or(f64::NAN)
@@ -83,7 +108,7 @@ pub fn sizes(
         "f64-pairs / N=185",
         "contacts/bead (end)",
     ]);
-    let mut csv = format!("{SCALING_HEADER}\n");
+    let mut csv = format!("{}\n", SCALING_COLUMNS.map(|c| c.0).join(","));
     let base: Vec<f64> = samples
         .first()
         .map(|per| {
@@ -144,7 +169,7 @@ pub fn sizes(
         t.render()
     );
     if let Some(dir) = data {
-        crate::write_atomically(&dir.join("bench-scaling.csv"), &csv)?;
+        crate::cores::write_with_units(dir, "bench-scaling.csv", &csv, &SCALING_COLUMNS)?;
     }
     Ok(text)
 }
