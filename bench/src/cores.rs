@@ -7,7 +7,7 @@ use crate::cases::Case;
 use crate::check::kicked;
 use crate::scaling::steps_for;
 use crate::table::{Table, median, sig};
-use crate::worker::placed_positions;
+use crate::worker::placed;
 use std::time::Instant;
 use swirl_host::run::threads::{Pool, empty};
 use swirl_host::units::{Column, Dim, UnitSystem, sidecar, sidecar_name};
@@ -97,7 +97,10 @@ fn load_average() -> f64 {
 /// as `--scaling` starts), as a world.
 fn start(case: &Case, seed: u64) -> Result<Box<World<f32, CAP>>, String> {
     let speed = case.params.amplitude * case.params.omega;
-    let rows = kicked(&placed_positions(case, seed)?, speed, seed);
+    // Placed as `--scaling` places (f64, the same seed), in a world that
+    // holds every size.
+    let positions = placed::<f64, CAP>(case, seed)?;
+    let rows = kicked(&positions, speed, seed);
     let mut w = Box::new(World::<f32, CAP>::empty());
     w.init(&case.params).map_err(|e| format!("cores: {e}"))?;
     for [x, y, vx, vy] in rows {
@@ -117,7 +120,9 @@ fn time(
     steps: u64,
 ) -> Result<[f64; 3], String> {
     let failed = |e: &dyn std::fmt::Display| format!("cores: {world} on {threads}: {e}");
+    // Room for a world of 65 535 beads copied on the pool's threads.
     let pool = rayon::ThreadPoolBuilder::new()
+        .stack_size(64 << 20)
         .num_threads(threads)
         .build()
         .map_err(|e| failed(&e))?;

@@ -126,7 +126,11 @@ pub fn placed_positions(case: &Case, seed: u64) -> Result<Vec<[f64; 2]>, String>
     with_capacity!(case.beads, placed::<f64>(case, seed))
 }
 
-fn placed<S: Scalar, const N: usize>(case: &Case, seed: u64) -> Result<Vec<[f64; 2]>, String> {
+/// The placed positions of `case` in a world of `S` and capacity `N`.
+pub(crate) fn placed<S: Scalar, const N: usize>(
+    case: &Case,
+    seed: u64,
+) -> Result<Vec<[f64; 2]>, String> {
     let mut w = Box::new(World::<S, N>::empty());
     w.place_into(
         &case.params,
