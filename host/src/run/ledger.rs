@@ -7,7 +7,7 @@
 //! the checkpoint): `--ledger` is for fresh runs.
 
 use super::driver::{Hooks, Sample};
-use super::error::{RunError, StateError};
+use super::error::RunError;
 use super::output::{TableError, csv_table, number};
 use super::world::{Simulation, WorldSource, capacity_of, dispatch};
 use crate::scenario::{ScalarKind, Scenario, ScenarioError};
@@ -15,9 +15,7 @@ use crate::units::{Column, Dim, UnitSystem, sidecar};
 use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
-use swirl_kernel::{
-    BeadState, EnergyLedger, EnergyTotals, Observables, Resolved, Scalar, StepError, World,
-};
+use swirl_kernel::{EnergyLedger, EnergyTotals, Scalar, StepError, World};
 
 /// The ledger file's name.
 pub(crate) const LEDGER: &str = "ledger.csv";
@@ -115,39 +113,7 @@ impl<S: Scalar + Send, const N: usize> Simulation for Ledgered<S, N> {
     fn energy(&self) -> Option<EnergyTotals> {
         Some(self.ledger.totals())
     }
-    fn observe(&self) -> Observables {
-        self.world.observe()
-    }
-    fn intruder_distances(&self, obs: &Observables) -> Vec<f64> {
-        Simulation::intruder_distances(&*self.world, obs)
-    }
-    fn resolved(&self) -> Resolved {
-        *self.world.resolved()
-    }
-    fn steps(&self) -> u64 {
-        self.world.steps()
-    }
-    fn time(&self) -> f64 {
-        self.world.time()
-    }
-    fn len(&self) -> usize {
-        self.world.len()
-    }
-    fn capacity(&self) -> usize {
-        N
-    }
-    fn scalar_name(&self) -> &'static str {
-        S::NAME
-    }
-    fn state_digest(&self) -> u64 {
-        self.world.state_digest()
-    }
-    fn bead(&self, i: usize) -> Option<BeadState> {
-        self.world.bead(i)
-    }
-    fn write_state(&self) -> Result<Vec<u8>, StateError> {
-        Simulation::write_state(&*self.world)
-    }
+    super::world::reads_through!(self => self.world);
 }
 
 /// A new world with a ledger: a scenario placed from a seed.

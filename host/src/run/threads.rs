@@ -13,8 +13,7 @@ use super::world::Simulation;
 use rayon::prelude::*;
 use swirl_kernel::snapshot::SnapshotError;
 use swirl_kernel::{
-    BeadState, Job, ListMemory, ListParts, Observables, Resolved, Scalar, Spread, SpreadWorld,
-    StepError, Vec2, World,
+    Job, ListMemory, ListParts, Scalar, Spread, SpreadWorld, StepError, Vec2, World,
 };
 
 /// Stack of each pool thread: a world of 65 535 beads is set up on the
@@ -127,39 +126,7 @@ impl<S: Scalar + Send + Sync, const N: usize> Simulation for Threaded<S, N> {
     fn run_steps(&mut self, steps: u64) -> Result<(), StepError> {
         rayon::scope(|_| self.run(steps, &Pool))
     }
-    fn observe(&self) -> Observables {
-        self.world().observe()
-    }
-    fn intruder_distances(&self, obs: &Observables) -> Vec<f64> {
-        Simulation::intruder_distances(self.world(), obs)
-    }
-    fn resolved(&self) -> Resolved {
-        *self.world().resolved()
-    }
-    fn steps(&self) -> u64 {
-        self.world().steps()
-    }
-    fn time(&self) -> f64 {
-        self.world().time()
-    }
-    fn len(&self) -> usize {
-        self.world().len()
-    }
-    fn capacity(&self) -> usize {
-        N
-    }
-    fn scalar_name(&self) -> &'static str {
-        S::NAME
-    }
-    fn state_digest(&self) -> u64 {
-        self.world().state_digest()
-    }
-    fn bead(&self, i: usize) -> Option<BeadState> {
-        self.world().bead(i)
-    }
-    fn write_state(&self) -> Result<Vec<u8>, super::error::StateError> {
-        Simulation::write_state(self.world())
-    }
+    super::world::reads_through!(self => self.world());
 }
 
 #[cfg(test)]

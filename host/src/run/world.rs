@@ -109,6 +109,48 @@ impl<S: Scalar + Send, const N: usize> Simulation for World<S, N> {
     }
 }
 
+/// The reads of [`Simulation`] for a world that wraps a kernel [`World`]:
+/// each goes to `$world` (an expression of `$self` that derefs to the
+/// world), the capacity is the impl's `N`, the scalar its `S`.
+macro_rules! reads_through {
+    ($self:ident => $world:expr) => {
+        fn observe(&$self) -> swirl_kernel::Observables {
+            $world.observe()
+        }
+        fn intruder_distances(&$self, obs: &swirl_kernel::Observables) -> Vec<f64> {
+            $crate::run::world::Simulation::intruder_distances(&*$world, obs)
+        }
+        fn resolved(&$self) -> swirl_kernel::Resolved {
+            *$world.resolved()
+        }
+        fn steps(&$self) -> u64 {
+            $world.steps()
+        }
+        fn time(&$self) -> f64 {
+            $world.time()
+        }
+        fn len(&$self) -> usize {
+            $world.len()
+        }
+        fn capacity(&$self) -> usize {
+            N
+        }
+        fn scalar_name(&$self) -> &'static str {
+            S::NAME
+        }
+        fn state_digest(&$self) -> u64 {
+            $world.state_digest()
+        }
+        fn bead(&$self, i: usize) -> Option<swirl_kernel::BeadState> {
+            $world.bead(i)
+        }
+        fn write_state(&$self) -> Result<Vec<u8>, $crate::run::error::StateError> {
+            $crate::run::world::Simulation::write_state(&*$world)
+        }
+    };
+}
+pub(super) use reads_through;
+
 /// Reads go to the world inside; a full pair list is no failure: that step
 /// is complete and exact (its forces from the cell list alone).
 impl<S: Scalar + Send, const N: usize, const P: usize> Simulation for PairListWorld<S, N, P> {
@@ -121,39 +163,7 @@ impl<S: Scalar + Send, const N: usize, const P: usize> Simulation for PairListWo
         }
         Ok(())
     }
-    fn observe(&self) -> Observables {
-        self.world().observe()
-    }
-    fn intruder_distances(&self, obs: &Observables) -> Vec<f64> {
-        Simulation::intruder_distances(self.world(), obs)
-    }
-    fn resolved(&self) -> Resolved {
-        *self.world().resolved()
-    }
-    fn steps(&self) -> u64 {
-        self.world().steps()
-    }
-    fn time(&self) -> f64 {
-        self.world().time()
-    }
-    fn len(&self) -> usize {
-        self.world().len()
-    }
-    fn capacity(&self) -> usize {
-        N
-    }
-    fn scalar_name(&self) -> &'static str {
-        S::NAME
-    }
-    fn state_digest(&self) -> u64 {
-        self.world().state_digest()
-    }
-    fn bead(&self, i: usize) -> Option<BeadState> {
-        self.world().bead(i)
-    }
-    fn write_state(&self) -> Result<Vec<u8>, StateError> {
-        Simulation::write_state(self.world())
-    }
+    reads_through!(self => self.world());
 }
 
 /// The placement RNG of a seed: `Pcg64Mcg::seed_from_u64(seed)`.
