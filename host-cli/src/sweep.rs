@@ -257,7 +257,11 @@ fn finish(
                 .map_err(table)?;
             let plots = sweep_fields::plots::draw(def, &profiles, system, &dir.join("plots"))
                 .map_err(table)?;
-            Some(json!({"files": files, "plots": plots}))
+            let maps = sweep_fields::map::points(def, results);
+            let maps =
+                sweep_fields::map::write(&dir.join(sweep_fields::map::DIR), def, &maps, system)
+                    .map_err(table)?;
+            Some(json!({"files": files, "plots": plots, "maps": maps}))
         }
     };
     let failed = results.iter().filter(|r| r.failed.is_some()).count();

@@ -155,8 +155,73 @@ fn profiles_averaged_over_the_seeds_with_t_intervals_in_range() {
         }
         assert_eq!(own.len() * 2, runs.len());
     }
+    // The map of point 0: cell by cell the mean of its two runs' own maps
+    // (`swirl run` of each seed), `T` over the runs with mass only.
+    let (head, runs) = csv(&f.join("runs_radial_plate.csv"));
+    let seed = head.iter().position(|h| h == "seed").unwrap();
+    let seed1 = runs.iter().find(|r| r[0] == "1").unwrap()[seed].clone();
+    ok(
+        &dir,
+        &[
+            "run",
+            "--preset",
+            "fig45",
+            "--set",
+            "N=40",
+            "--periods",
+            "0.2",
+            "--fields-every",
+            "0.05",
+            "--seed",
+            &seed1,
+            "--out",
+            "run1",
+            "-q",
+        ],
+    );
+    let (head, means) = csv(&f.join("maps/point_0.csv"));
+    let units: serde_json::Value =
+        serde_json::from_str(&fs::read_to_string(f.join("maps/point_0.units.json")).unwrap())
+            .unwrap();
+    let named: Vec<&str> = units["columns"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c["name"].as_str().unwrap())
+        .collect();
+    assert_eq!(named, head);
+    let at = |c: &str| head.iter().position(|h| h == c).unwrap();
+    let (own, a) = csv(&dir.join("run/fields/map.csv"));
+    let (_, b) = csv(&dir.join("run1/fields/map.csv"));
+    let of = |c: &str| own.iter().position(|h| h == c).unwrap();
+    let value = |t: &str| t.parse::<f64>().unwrap_or(f64::NAN);
+    assert_eq!((means.len(), a.len()), (b.len(), b.len()));
+    let mut with_mass = 0;
+    for ((m, x), y) in means.iter().zip(&a).zip(&b) {
+        assert_eq!((&m[at("x")], &m[at("y")]), (&x[of("x")], &x[of("y")]));
+        assert_eq!((m[at("N")].as_str(), m[at("runs")].as_str()), ("40", "2"));
+        let phi = value(&m[at("phi_mean")]);
+        let want = (value(&x[of("phi")]) + value(&y[of("phi")])) / 2.0;
+        assert!((phi - want).abs() <= 1e-15, "{m:?} {x:?} {y:?}");
+        assert!((0.0..=1.0).contains(&phi), "{m:?}");
+        let ts: Vec<f64> = [value(&x[of("T")]), value(&y[of("T")])]
+            .into_iter()
+            .filter(|t| !t.is_nan())
+            .collect();
+        assert_eq!(m[at("with_mass")], ts.len().to_string(), "{m:?}");
+        let t = value(&m[at("T_mean")]);
+        if ts.is_empty() {
+            assert!(m[at("T_mean")].is_empty(), "{m:?}");
+        } else {
+            let want = ts.iter().sum::<f64>() / ts.len() as f64;
+            assert!((t - want).abs() <= 1e-12 * want.abs().max(1e-30), "{m:?}");
+            with_mass += 1;
+        }
+    }
+    assert!(with_mass > 0);
     let summary: serde_json::Value =
         serde_json::from_str(&fs::read_to_string(dir.join("s/summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["fields"]["maps"][0], "fields/maps/point_0.csv");
     assert_eq!(summary["fields"]["files"][0], "fields/radial_plate.csv");
     let again = fs::read_to_string(dir.join("s/sweep.toml")).unwrap();
     assert!(

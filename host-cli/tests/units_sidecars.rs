@@ -170,8 +170,8 @@ fn every_csv_of_every_command_has_its_units_and_json_numbers_are_numbers() {
     swirl(&base, &[&sweep[..], &["--out", "sweep"]].concat());
     assert_eq!(
         check_tree(&base.join("sweep")),
-        6,
-        "runs.csv, points.csv, fields/: radial_plate.csv, radial_cm.csv, runs_radial_plate.csv, runs_radial_cm.csv"
+        8,
+        "runs.csv, points.csv, fields/: radial_plate.csv, radial_cm.csv, runs_radial_plate.csv, runs_radial_cm.csv, maps/point_0.csv, maps/point_1.csv"
     );
     for k in ["1/2", "2/2"] {
         swirl(
@@ -181,7 +181,7 @@ fn every_csv_of_every_command_has_its_units_and_json_numbers_are_numbers() {
     }
     check_tree(&base.join("shards"));
     swirl(&base, &["merge", "shards", "--out", "merged"]);
-    assert_eq!(check_tree(&base.join("merged")), 6);
+    assert_eq!(check_tree(&base.join("merged")), 8);
 
     let repro = ["--quick", "--runs", "2", "--periods", "0.5", "-q"];
     swirl(

@@ -79,6 +79,20 @@ pub enum ResultError {
         /// The point's rings.
         want: usize,
     },
+    /// A map of another grid than the point's.
+    #[error(
+        "a map of {cells} cells per side with {phi} and {temperature} values where the sweep gives {want} cells per side"
+    )]
+    Map {
+        /// Cells per side in the file.
+        cells: usize,
+        /// Its `phi` values.
+        phi: usize,
+        /// Its `T` values.
+        temperature: usize,
+        /// The point's cells per side.
+        want: usize,
+    },
 }
 
 /// A table, file or plot of the sweep that could not be made.

@@ -164,19 +164,27 @@ impl Definition {
         if !(r.bead_steps.is_finite() && r.bead_steps >= 0.0) {
             return bad(ResultError::BeadSteps(r.bead_steps));
         }
-        let rings = self.fields_plan(r.index, &s)?.map(|f| f.empty.spec.rings());
+        let rings = self
+            .fields_plan(r.index, &s)?
+            .map(|f| (f.empty.spec.rings(), f.empty.plate.cells));
         match (&r.fields, rings, &r.failed) {
             (None, None, _) | (None, Some(_), Some(_)) => Ok(()),
             (Some(_), None, _) => bad(ResultError::UnaskedFields),
             (Some(_), Some(_), Some(_)) => bad(ResultError::FailedWithFields),
             (None, Some(_), None) => bad(ResultError::NoFields),
-            (Some(f), Some(want), None) if f.plate.len() != want || f.cm.len() != want => {
+            (Some(f), Some((want, _)), None) if f.plate.len() != want || f.cm.len() != want => {
                 bad(ResultError::Rings {
                     plate: f.plate.len(),
                     cm: f.cm.len(),
                     want,
                 })
             }
+            (Some(f), Some((_, cells)), None) if !f.map.fits(cells) => bad(ResultError::Map {
+                cells: f.map.cells,
+                phi: f.map.phi.len(),
+                temperature: f.map.temperature.len(),
+                want: cells,
+            }),
             (Some(_), Some(_), None) => Ok(()),
         }
     }

@@ -161,6 +161,7 @@ fn meta(request: &Request, points: &[PointProfiles], system: UnitSystem) -> Stri
         "level": LEVEL,
         "intervals": intervals,
         "points": points.len(),
+        "maps": "maps/point_P.csv, P the grid point's row of points.csv from 0: per cell of the plate grid x, y and the means over the seeds of phi (every run) and T (the runs with mass within reach of the cell), no interval; maps/point_P_phi.png and point_P_T.png draw them",
         "profiles": CENTRES.iter().map(|(n, about)| json!({"file": format!("{n}.csv"), "runs_file": format!("runs_{n}.csv"), "about": about})).collect::<Vec<_>>(),
         "method": "per run as swirl run --fields-every writes fields/radial_*.csv (docs/fields.md); per grid point and ring the mean over the seeds and its Student-t interval",
     });

@@ -4,10 +4,13 @@
 //! carried in the shard files), then per grid point the profiles are
 //! aggregated over the seeds ring by ring ([`aggregate`]: the mean and the
 //! Student-t interval, inside each quantity's range) and written
-//! ([`files`]) and drawn ([`plots`]) into `DIR/fields/`.
+//! ([`files`]) and drawn ([`plots`]) into `DIR/fields/`. Each run also
+//! keeps its map of `phi` and `T` ([`map::RunMap`]), averaged per point
+//! over the seeds cell by cell into `DIR/fields/maps/` ([`map`]).
 
 pub mod aggregate;
 pub mod files;
+pub mod map;
 pub mod plots;
 
 use crate::fields::Fields;
@@ -21,8 +24,9 @@ pub const QUANTITIES: [&str; 5] = ["phi", "n", "v_r", "v_theta", "T"];
 /// within reach, for `v_r`, `v_theta`, `T`).
 pub type Row = [f64; 6];
 
-/// A run's fields: its samples and its time-averaged profiles about the
-/// plate centre and about the background CM, one [`Row`] per ring.
+/// A run's fields: its samples, its time-averaged profiles about the
+/// plate centre and about the background CM, one [`Row`] per ring, and
+/// its map of the plate.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct RunFields {
     /// Samples averaged.
@@ -33,6 +37,8 @@ pub struct RunFields {
     /// Rings about the background CM.
     #[serde(with = "rows_nan_as_null")]
     pub cm: Vec<Row>,
+    /// The map of `phi` and `T` on the plate grid.
+    pub map: map::RunMap,
 }
 
 /// A ring as a [`Row`].
@@ -47,6 +53,7 @@ impl RunFields {
             samples: f.samples,
             plate: f.radial_plate().iter().map(row).collect(),
             cm: f.radial_cm().iter().map(row).collect(),
+            map: map::RunMap::of(f),
         }
     }
 }
