@@ -29,9 +29,8 @@ fn read_ledger(dir: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
 #[test]
 fn fig1_in_f64_closes_to_1e_9_of_the_injected_work() {
     let base = common::scratch("ledger", "fig1");
-    let (code, err) = common::swirl_in(
-        Some(&base),
-        &[
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_swirl"))
+        .args([
             "run",
             "--preset",
             "fig1",
@@ -42,11 +41,29 @@ fn fig1_in_f64_closes_to_1e_9_of_the_injected_work() {
             "0.5",
             "--out",
             "run",
-            "-q",
-        ],
+            "--json",
+        ])
+        .current_dir(&base)
+        .output()
+        .unwrap();
+    let (stdout, err) = (
+        String::from_utf8_lossy(&o.stdout),
+        String::from_utf8_lossy(&o.stderr),
     );
-    assert_eq!(code, 0, "{err}");
+    assert!(o.status.success(), "{err}");
     let dir = base.join("run");
+    // The closing report lists the ledger's two files.
+    let report: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    let files: Vec<&str> = report["files"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| f.as_str().unwrap())
+        .collect();
+    assert!(
+        files.ends_with(&["ledger.csv", "ledger.units.json"]),
+        "{files:?}"
+    );
     let (header, rows) = read_ledger(&dir);
     let at = |name: &str| header.iter().position(|h| h == name).unwrap();
     let (drive, closing, bound) = (at("w_drive"), at("closing_error"), at("closing_bound"));

@@ -1,5 +1,6 @@
 //! The end of a finished `swirl run`: `summary.json`, then the closing
-//! report (text or `--json`) with every file written, the fields' too.
+//! report (text or `--json`) with every file written, the ledger's and
+//! the fields' too.
 
 use super::Job;
 use super::dir::io_failure;
@@ -11,7 +12,8 @@ use swirl_host::run::{Simulation, atomic};
 
 /// Writes `summary.json` of a finished run (`record.wall_s`: seconds of
 /// stepping, resumed parts included) and prints the closing report, which
-/// lists the `fields` files too.
+/// lists the ledger's files (where the run keeps one) and the `fields`
+/// files too.
 pub(super) fn finish(
     args: &RunArgs,
     job: &Job,
@@ -35,6 +37,13 @@ pub(super) fn finish(
     })?;
     let longer = longer_command(&job.dir, 10.0 * s.run.periods);
     let dumped = job.dir.join(swirl_host::run::dump::TRAJECTORY).is_file();
+    let ledger = swirl_host::run::ledger::LEDGER;
+    let mut extra: Vec<String> = Vec::new();
+    if job.dir.join(ledger).is_file() {
+        extra.extend([ledger.to_owned(), swirl_host::units::sidecar_name(ledger)]);
+    }
+    extra.extend(fields.iter().cloned());
+    let fields = &extra[..];
     if args.json {
         print(&json_report(&summary, &job.dir, dumped, fields, &longer)?)
     } else if args.quiet {

@@ -18,7 +18,7 @@ use std::path::{Path, PathBuf};
 use swirl_kernel::{EnergyLedger, EnergyTotals, Scalar, StepError, World};
 
 /// The ledger file's name.
-pub(crate) const LEDGER: &str = "ledger.csv";
+pub const LEDGER: &str = "ledger.csv";
 
 /// The sidecar of `ledger.csv`.
 pub(crate) const LEDGER_UNITS: &str = "ledger.units.json";
