@@ -123,23 +123,21 @@ fn profiles_averaged_over_the_seeds_with_t_intervals_in_range() {
         }
     }
     // Run 0 is `swirl run` of its point and seed: the same profile.
-    ok(
-        &dir,
-        &[
-            "run",
-            "--preset",
-            "fig45",
-            "--set",
-            "N=40",
-            "--periods",
-            "0.2",
-            "--fields-every",
-            "0.05",
-            "--out",
-            "run",
-            "-q",
-        ],
-    );
+    let (head, runs) = csv(&f.join("runs_radial_plate.csv"));
+    let seed = head.iter().position(|h| h == "seed").unwrap();
+    let seed_of = |run: &str| runs.iter().find(|r| r[0] == run).unwrap()[seed].clone();
+    let own_run = |seed: &str, out: &str| {
+        ok(
+            &dir,
+            &[
+                &["run"][..],
+                &SMALL[1..],
+                &["--set", "N=40", "--seed", seed, "--out", out],
+            ]
+            .concat(),
+        )
+    };
+    own_run(&seed_of("0"), "run");
     for name in ["radial_plate", "radial_cm"] {
         let (_, own) = csv(&dir.join(format!("run/fields/{name}.csv")));
         let (_, runs) = csv(&f.join(format!("runs_{name}.csv")));
@@ -157,28 +155,7 @@ fn profiles_averaged_over_the_seeds_with_t_intervals_in_range() {
     }
     // The map of point 0: cell by cell the mean of its two runs' own maps
     // (`swirl run` of each seed), `T` over the runs with mass only.
-    let (head, runs) = csv(&f.join("runs_radial_plate.csv"));
-    let seed = head.iter().position(|h| h == "seed").unwrap();
-    let seed1 = runs.iter().find(|r| r[0] == "1").unwrap()[seed].clone();
-    ok(
-        &dir,
-        &[
-            "run",
-            "--preset",
-            "fig45",
-            "--set",
-            "N=40",
-            "--periods",
-            "0.2",
-            "--fields-every",
-            "0.05",
-            "--seed",
-            &seed1,
-            "--out",
-            "run1",
-            "-q",
-        ],
-    );
+    own_run(&seed_of("1"), "run1");
     let (head, means) = csv(&f.join("maps/point_0.csv"));
     let units: serde_json::Value =
         serde_json::from_str(&fs::read_to_string(f.join("maps/point_0.units.json")).unwrap())
