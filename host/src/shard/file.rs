@@ -15,11 +15,11 @@ use swirl_kernel::snapshot::fnv1a;
 #[serde(bound = "")]
 pub struct ShardFile<D: Sharded> {
     /// `(K, N)`: shard `K` of `N` (1-based).
-    pub(crate) shard: (usize, usize),
+    pub shard: (usize, usize),
     /// What the whole list is.
-    pub(crate) definition: D,
+    pub definition: D,
     /// The shard's results, in index order.
-    pub(crate) results: Vec<D::Result>,
+    pub results: Vec<D::Result>,
 }
 
 /// The parts of the file around its body (the format tag is read first,
