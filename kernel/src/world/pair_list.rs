@@ -74,6 +74,13 @@ pub(super) fn stale_skin<S: Scalar>(
 #[derive(Clone, Debug)]
 pub struct PairListWorld<S, const N: usize, const P: usize> {
     world: World<S, N>,
+    list: PairList<S, P>,
+}
+
+/// The pair list of a [`PairListWorld`]: the listed slots of one cell
+/// layout and the drift bound it was built at.
+#[derive(Clone, Debug)]
+pub(super) struct PairList<S, const P: usize> {
     /// Slots of the listed pairs: `background` background pairs, then
     /// `other` pairs with a bead of another species.
     pairs: [[u16; 2]; P],
@@ -84,12 +91,9 @@ pub struct PairListWorld<S, const N: usize, const P: usize> {
     built_at: Option<S>,
 }
 
-impl<S: Scalar, const N: usize, const P: usize> PairListWorld<S, N, P> {
-    /// An unconfigured world with an empty list, every bit zero (see
-    /// [`World::empty`]); set it up through [`world_mut`](Self::world_mut).
-    pub const fn empty() -> Self {
+impl<S: Scalar, const P: usize> PairList<S, P> {
+    const fn empty() -> Self {
         Self {
-            world: World::empty(),
             pairs: [[0; 2]; P],
             background: 0,
             other: 0,
@@ -97,14 +101,71 @@ impl<S: Scalar, const N: usize, const P: usize> PairListWorld<S, N, P> {
         }
     }
 
+    /// The listed pairs, `None` while the list is stale.
+    pub(super) fn slots(&self) -> Option<PairSlots<'_>> {
+        self.built_at?;
+        Some(PairSlots {
+            background: self.pairs.get(..self.background).unwrap_or(&[]),
+            other: self
+                .pairs
+                .get(self.background..self.background + self.other)
+                .unwrap_or(&[]),
+        })
+    }
+
+    /// Adds the forces of `w` at its state into its `force`, which is
+    /// zero, as [`World::step`]'s evaluation does to the bit: through the
+    /// list, rebuilt first if stale, or through the cell list alone (and
+    /// `full` set) if more than `P` pairs lie within the skin. Returns the
+    /// bead of a contact that crossed, as that evaluation does.
+    pub(super) fn add_forces<const N: usize>(
+        &mut self,
+        w: &mut World<S, N>,
+        full: &mut bool,
+    ) -> Option<usize> {
+        let (contacts, force, rebuilt) = w.contacts_rebuilt();
+        if let Some(skin) = stale_skin(contacts.drift(), self.built_at, rebuilt) {
+            match contacts.build_pairs(skin, &mut self.pairs) {
+                Some((b, o)) => {
+                    (self.background, self.other) = (b, o);
+                    self.built_at = Some(contacts.drift().0);
+                }
+                None => {
+                    (self.background, self.other) = (0, 0);
+                    self.built_at = None;
+                }
+            }
+        }
+        let through = match self.slots() {
+            Some(slots) => contacts.for_each_listed(&slots, |i, partner, f| {
+                add_contact(force, i, partner, f);
+            }),
+            None => {
+                *full = true;
+                contacts.for_each(|i, partner, f| add_contact(force, i, partner, f))
+            }
+        };
+        w.add_bottom_friction();
+        w.forces_current = true;
+        through
+    }
+}
+
+impl<S: Scalar, const N: usize, const P: usize> PairListWorld<S, N, P> {
+    /// An unconfigured world with an empty list, every bit zero (see
+    /// [`World::empty`]); set it up through [`world_mut`](Self::world_mut).
+    pub const fn empty() -> Self {
+        Self {
+            world: World::empty(),
+            list: PairList::empty(),
+        }
+    }
+
     /// `world` with a pair list (built at the first step).
     pub fn new(world: World<S, N>) -> Self {
         Self {
             world,
-            pairs: [[0; 2]; P],
-            background: 0,
-            other: 0,
-            built_at: None,
+            list: PairList::empty(),
         }
     }
 
@@ -116,7 +177,7 @@ impl<S: Scalar, const N: usize, const P: usize> PairListWorld<S, N, P> {
     /// The world, to change: drops the pair list (the next step rebuilds
     /// it).
     pub fn world_mut(&mut self) -> &mut World<S, N> {
-        self.built_at = None;
+        self.list.built_at = None;
         &mut self.world
     }
 
@@ -127,7 +188,7 @@ impl<S: Scalar, const N: usize, const P: usize> PairListWorld<S, N, P> {
 
     /// Pairs in the list (0 until the first step).
     pub fn pairs(&self) -> usize {
-        self.background + self.other
+        self.list.background + self.list.other
     }
 
     /// Room in the list, `P`.
@@ -141,49 +202,18 @@ impl<S: Scalar, const N: usize, const P: usize> PairListWorld<S, N, P> {
     /// and exact (its forces come from the cell list alone), and the next
     /// step tries the list again.
     pub fn step(&mut self) -> Result<(), StepError> {
-        let Self {
-            world,
-            pairs,
-            background,
-            other,
-            built_at,
-        } = self;
+        let Self { world, list } = self;
         let mut full = false;
-        let stepped = world.step_with(|w| {
-            // `force` is zero here (`step_with` leaves it so).
-            let (contacts, force, rebuilt) = w.contacts_rebuilt();
-            if let Some(skin) = stale_skin(contacts.drift(), *built_at, rebuilt) {
-                match contacts.build_pairs(skin, pairs) {
-                    Some((b, o)) => {
-                        (*background, *other) = (b, o);
-                        *built_at = Some(contacts.drift().0);
-                    }
-                    None => {
-                        (*background, *other) = (0, 0);
-                        *built_at = None;
-                    }
-                }
-            }
-            let through = if built_at.is_some() {
-                let slots = PairSlots {
-                    background: pairs.get(..*background).unwrap_or(&[]),
-                    other: pairs.get(*background..*background + *other).unwrap_or(&[]),
-                };
-                contacts.for_each_listed(&slots, |i, partner, f| {
-                    add_contact(force, i, partner, f);
-                })
-            } else {
-                full = true;
-                contacts.for_each(|i, partner, f| add_contact(force, i, partner, f))
-            };
-            w.add_bottom_friction();
-            w.forces_current = true;
-            through
-        });
+        let stepped = world.step_with(|w| list.add_forces(w, &mut full));
         match stepped {
             Ok(()) if full => Err(StepError::PairListFull { capacity: P }),
             other => other,
         }
+    }
+
+    /// The world and its list, to step them together (`ledger/`).
+    pub(super) fn parts(&mut self) -> (&mut World<S, N>, &mut PairList<S, P>) {
+        (&mut self.world, &mut self.list)
     }
 
     /// Runs `steps` steps, stopping at the first error.

@@ -18,6 +18,7 @@
 //! takes the very step [`World::step`] takes (the same bits) and reads the
 //! state around it; the world keeps its size and its speed.
 
+mod listed;
 mod split;
 
 use super::World;
@@ -242,16 +243,33 @@ impl<S: Scalar, const N: usize> World<S, N> {
     /// evaluations), and the same errors, after which the step is
     /// accounted too.
     pub fn step_with_ledger(&mut self, ledger: &mut EnergyLedger<N>) -> Result<(), StepError> {
+        self.step_accounted(ledger, |w, out| {
+            let through = w.compute_forces();
+            (through, w.split_forces(out, None))
+        })
+    }
+
+    /// A step with the ledger kept, its forces evaluated by `evaluate`:
+    /// into a `force` of zeros, what [`compute_forces`](Self::compute_forces)
+    /// leaves there, to the bit, returning the same bead and the
+    /// [`split_forces`](Self::split_forces) of that evaluation into its
+    /// second argument.
+    fn step_accounted(
+        &mut self,
+        ledger: &mut EnergyLedger<N>,
+        mut evaluate: impl FnMut(&mut Self, &mut [Split; N]) -> (Option<usize>, f64),
+    ) -> Result<(), StepError> {
         let u = self.units();
         let unit = u.mass * u.length * u.length / (u.time * u.time);
         let here = (self.steps, self.len);
+        let n = self.len;
         let accounted = if ledger.at == Some(here) && self.forces_current {
             true
         } else if !self.forces_current {
             // What `step` would evaluate first, then split.
-            let _ = self.compute_forces();
+            super::step::clear(self.force.get_mut(..n).unwrap_or(&mut []));
             ledger.restart(unit);
-            ledger.elastic_start = self.split_forces(&mut ledger.now);
+            (_, ledger.elastic_start) = evaluate(self, &mut ledger.now);
             ledger.elastic = ledger.elastic_start;
             ledger.kinetic_start = self.kinetic_scaled();
             ledger.kinetic = ledger.kinetic_start;
@@ -260,7 +278,6 @@ impl<S: Scalar, const N: usize> World<S, N> {
             ledger.restart(unit);
             false
         };
-        let n = self.len;
         for slot in 0..n {
             let id = self.grid.bead(slot);
             if let (Some(s), Some(&v)) = (ledger.start.get_mut(id), self.vel.get(slot)) {
@@ -269,8 +286,8 @@ impl<S: Scalar, const N: usize> World<S, N> {
         }
         let mut elastic = 0.0;
         let result = self.step_with(|w| {
-            let through = w.compute_forces();
-            elastic = w.split_forces(&mut ledger.next);
+            let through;
+            (through, elastic) = evaluate(w, &mut ledger.next);
             through
         });
         if accounted {

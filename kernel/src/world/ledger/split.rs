@@ -11,6 +11,7 @@
 //! (bounded in [`Split::abs`]).
 
 use super::super::World;
+use super::super::contacts::PairSlots;
 use crate::contact::bead_wall;
 use crate::{MAX_SPECIES, Scalar, Vec2};
 
@@ -50,8 +51,11 @@ impl<S: Scalar, const N: usize> World<S, N> {
     /// `sum k xi² / 2` of every contact (scaled units). Call it only right
     /// after [`compute_forces`](Self::compute_forces), with the velocities
     /// that evaluation saw; it changes nothing in the world (the cell list
-    /// is current, so the contact search does not rebuild it).
-    pub(super) fn split_forces(&mut self, out: &mut [Split; N]) -> f64 {
+    /// is current, so the contact search does not rebuild it). The contacts
+    /// come from `listed` (a pair list of this cell layout that holds every
+    /// contact) or, if `None`, from the cell list: the same contacts in the
+    /// same order.
+    pub(super) fn split_forces(&mut self, out: &mut [Split; N], listed: Option<&PairSlots>) -> f64 {
         let n = self.len;
         let g = wide(self.drive.acceleration());
         let inv: [f64; MAX_SPECIES] = self.inv_mass.0.map(|x| x.to_f64());
@@ -76,7 +80,7 @@ impl<S: Scalar, const N: usize> World<S, N> {
             }
         }
         let mut elastic = 0.0;
-        view.for_each(|i, partner, f| {
+        let split = |i: usize, partner: Option<usize>, f: Vec2<S>| {
             let si = species_of(i);
             let (Some(kind), Some(&p), Some(&v)) = (kinds.get(si as usize), pos.get(i), vel.get(i))
             else {
@@ -134,7 +138,11 @@ impl<S: Scalar, const N: usize> World<S, N> {
                 o.abs += abs(f).scale(inv_i);
                 o.terms += 1;
             }
-        });
+        };
+        let _ = match listed {
+            Some(pairs) => view.for_each_listed(pairs, split),
+            None => view.for_each(split),
+        };
         if bottom.on {
             for slot in 0..n {
                 let s = species_of(slot);
