@@ -39,18 +39,18 @@ struct Moments {
 /// Time sums at a cell: `sum phi`, `sum n`, `sum rho`, `sum rho V`,
 /// `sum e` over the samples.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct CellSums {
+pub(crate) struct CellSums {
     /// Packing fraction (1).
-    pub phi: f64,
+    pub(crate) phi: f64,
     /// Number density (1/length²).
-    pub n: f64,
+    pub(crate) n: f64,
     /// Mass density (mass/length²).
-    pub rho: f64,
+    pub(crate) rho: f64,
     /// Momentum density of the local-linear velocity, `rho V`.
-    pub momentum: [f64; 2],
+    pub(crate) momentum: [f64; 2],
     /// Fluctuation energy density `e` (twice the kinetic energy density of
     /// the fluctuations, mass/time²).
-    pub fluctuation: f64,
+    pub(crate) fluctuation: f64,
 }
 
 /// A square grid of `cells`² field points, spacing `spacing`, centred on
@@ -58,7 +58,7 @@ pub struct CellSums {
 #[derive(Clone, Debug)]
 pub struct Grid {
     /// Cells per side.
-    pub cells: usize,
+    pub(crate) cells: usize,
     /// Cell side (length).
     pub spacing: f64,
     scratch: Vec<Moments>,
@@ -68,7 +68,7 @@ pub struct Grid {
 impl Grid {
     /// A grid of `cells`² cells of side `spacing` (covering a square of
     /// half-side `cells spacing / 2`).
-    pub fn new(cells: usize, spacing: f64) -> Self {
+    pub(crate) fn new(cells: usize, spacing: f64) -> Self {
         Self {
             cells,
             spacing,
@@ -78,14 +78,14 @@ impl Grid {
     }
 
     /// Cell `(i, j)`'s centre relative to the grid's centre.
-    pub fn offset(&self, i: usize, j: usize) -> [f64; 2] {
+    pub(crate) fn offset(&self, i: usize, j: usize) -> [f64; 2] {
         let half = 0.5 * self.cells as f64 * self.spacing;
         let at = |k: usize| (k as f64 + 0.5) * self.spacing - half;
         [at(i), at(j)]
     }
 
     /// The time sums, row by row (`j` slowest), as [`Grid::offset`] orders.
-    pub fn sums(&self) -> &[CellSums] {
+    pub(crate) fn sums(&self) -> &[CellSums] {
         &self.sums
     }
 
@@ -104,7 +104,7 @@ impl Grid {
     }
 
     /// Adds one sample: `beads` (plate frame) about `centre`.
-    pub fn add(&mut self, beads: &[BeadState], centre: [f64; 2], kernel: &Lucy) {
+    pub(crate) fn add(&mut self, beads: &[BeadState], centre: [f64; 2], kernel: &Lucy) {
         self.scratch.fill(Moments::default());
         let c = kernel.cutoff;
         for b in beads {

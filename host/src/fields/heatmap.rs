@@ -16,7 +16,7 @@ const VIRIDIS: [(f64, f64, f64); 5] = [
 ];
 
 /// The viridis colour of `t` in [0, 1] (clamped), linearly between stops.
-pub fn viridis(t: f64) -> RGBColor {
+pub(crate) fn viridis(t: f64) -> RGBColor {
     let t = if t.is_finite() {
         t.clamp(0.0, 1.0)
     } else {
@@ -33,36 +33,36 @@ pub fn viridis(t: f64) -> RGBColor {
 /// plotters could not draw a map (its message).
 #[derive(Debug, thiserror::Error)]
 #[error("{0}")]
-pub struct DrawError(pub String);
+pub(crate) struct DrawError(pub String);
 
 /// One map to draw.
-pub struct Map<'a> {
+pub(crate) struct Map<'a> {
     /// Caption.
-    pub title: &'a str,
+    pub(crate) title: &'a str,
     /// The colour bar's label (quantity and unit).
-    pub label: &'a str,
+    pub(crate) label: &'a str,
     /// Values cell by cell, `x` fastest, `cells`² of them.
-    pub values: &'a [f64],
+    pub(crate) values: &'a [f64],
     /// Cells per side.
-    pub cells: usize,
+    pub(crate) cells: usize,
     /// Half the side of the square they cover (length).
-    pub reach: f64,
+    pub(crate) reach: f64,
     /// The plate's radius, drawn as a circle.
-    pub plate_radius: f64,
+    pub(crate) plate_radius: f64,
     /// The axes' label (`x (cm)`).
-    pub axis: &'a str,
+    pub(crate) axis: &'a str,
 }
 
 impl Map<'_> {
     /// The map as SVG text.
-    pub fn svg(&self) -> Result<String, DrawError> {
+    pub(crate) fn svg(&self) -> Result<String, DrawError> {
         let mut text = String::new();
         self.draw(&mut text).map_err(|e| DrawError(e.to_string()))?;
         Ok(text)
     }
 
     /// The map as PNG bytes; `None` without the `png` feature or fonts.
-    pub fn png(&self) -> Result<Option<Vec<u8>>, DrawError> {
+    pub(crate) fn png(&self) -> Result<Option<Vec<u8>>, DrawError> {
         Ok(crate::chart::png(&self.svg()?))
     }
 

@@ -12,16 +12,16 @@ use std::f64::consts::PI;
 
 /// Lucy's 2D kernel of cutoff `c` (length): `W(r)` in 1/length².
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Lucy {
+pub(crate) struct Lucy {
     /// The cutoff `c` (length, > 0).
-    pub cutoff: f64,
+    pub(crate) cutoff: f64,
     /// `5 / (pi c^2)`.
     norm: f64,
 }
 
 impl Lucy {
     /// The kernel of cutoff `c` (finite and positive; the caller checks).
-    pub fn new(c: f64) -> Self {
+    pub(crate) fn new(c: f64) -> Self {
         Self {
             cutoff: c,
             norm: 5.0 / (PI * c * c),
@@ -29,7 +29,7 @@ impl Lucy {
     }
 
     /// `W` at squared distance `r2` (1/length²).
-    pub fn at_squared(&self, r2: f64) -> f64 {
+    pub(crate) fn at_squared(&self, r2: f64) -> f64 {
         let c2 = self.cutoff * self.cutoff;
         if r2 >= c2 {
             return 0.0;
@@ -40,7 +40,7 @@ impl Lucy {
     }
 
     /// Its standard deviation per coordinate, `c sqrt(5/56)` (length).
-    pub fn sigma(&self) -> f64 {
+    pub(crate) fn sigma(&self) -> f64 {
         self.cutoff * (5.0f64 / 56.0).sqrt()
     }
 }

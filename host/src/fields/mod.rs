@@ -8,11 +8,11 @@
 //! pictures. Everything is in the plate frame (the kernel's frame: it
 //! translates with the plate and does not rotate), velocities included.
 
-pub mod grid;
-pub mod heatmap;
-pub mod lucy;
+pub(crate) mod grid;
+pub(crate) mod heatmap;
+pub(crate) mod lucy;
 pub mod plan;
-pub mod profile;
+pub(crate) mod profile;
 pub mod sampled;
 pub mod write;
 
@@ -22,11 +22,11 @@ use profile::Ring;
 use swirl_kernel::BeadState;
 
 /// Field points per cutoff along a grid's side.
-pub const CELLS_PER_CUTOFF: f64 = 8.0;
+pub(crate) const CELLS_PER_CUTOFF: f64 = 8.0;
 /// Rings per cutoff in a radial profile.
-pub const RINGS_PER_CUTOFF: f64 = 4.0;
+pub(crate) const RINGS_PER_CUTOFF: f64 = 4.0;
 /// Cells per side at most (a grid of 1024² cells is 200 MB of sums).
-pub const MAX_CELLS: usize = 1024;
+pub(crate) const MAX_CELLS: usize = 1024;
 
 /// A field set-up that cannot be used.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -65,7 +65,7 @@ impl Spec {
     }
 
     /// Half the side of each grid, `R + c`.
-    pub fn reach(&self) -> f64 {
+    pub(crate) fn reach(&self) -> f64 {
         self.plate_radius + self.width
     }
 
@@ -75,7 +75,7 @@ impl Spec {
     }
 
     /// Rings of a radial profile: out to [`Spec::reach`].
-    pub fn rings(&self) -> usize {
+    pub(crate) fn rings(&self) -> usize {
         (self.reach() / self.ring_width()).ceil() as usize
     }
 }
@@ -84,14 +84,14 @@ impl Spec {
 #[derive(Clone, Debug)]
 pub struct Fields {
     /// The set-up.
-    pub spec: Spec,
+    pub(crate) spec: Spec,
     kernel: Lucy,
     /// About the plate centre.
     pub plate: Grid,
     /// About the background beads' centre of mass.
-    pub cm: Grid,
+    pub(crate) cm: Grid,
     /// Samples added.
-    pub samples: u64,
+    pub(crate) samples: u64,
 }
 
 impl Fields {
@@ -122,7 +122,7 @@ impl Fields {
     }
 
     /// The kernel.
-    pub fn kernel(&self) -> Lucy {
+    pub(crate) fn kernel(&self) -> Lucy {
         self.kernel
     }
 
@@ -145,7 +145,7 @@ impl Fields {
     }
 
     /// The time-averaged profile about the CM (the same rings).
-    pub fn radial_cm(&self) -> Vec<Ring> {
+    pub(crate) fn radial_cm(&self) -> Vec<Ring> {
         profile::radial(
             &self.cm,
             self.samples,

@@ -23,7 +23,7 @@ pub enum Every {
 
 impl Every {
     /// `0.5` (periods) or `5000steps`, positive; `None` otherwise.
-    pub fn parse(text: &str) -> Option<Self> {
+    pub(crate) fn parse(text: &str) -> Option<Self> {
         let t = text.trim();
         if let Some(k) = t.strip_suffix("steps") {
             return k
@@ -40,7 +40,7 @@ impl Every {
     }
 
     /// In steps (at least 1) for drive period `period` and time step `dt`.
-    pub fn steps(self, period: f64, dt: f64) -> u64 {
+    pub(crate) fn steps(self, period: f64, dt: f64) -> u64 {
         match self {
             Every::Periods(p) => dump_steps(p, period, dt),
             Every::Steps(k) => k.max(1),

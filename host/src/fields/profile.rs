@@ -29,7 +29,7 @@ pub struct Ring {
 
 /// The profile of `grid` over `samples` samples in rings of width `dr`
 /// out to `r_max`.
-pub fn radial(grid: &Grid, samples: u64, dr: f64, r_max: f64) -> Vec<Ring> {
+pub(crate) fn radial(grid: &Grid, samples: u64, dr: f64, r_max: f64) -> Vec<Ring> {
     let rings = (r_max / dr).ceil() as usize;
     // Per ring: cells, sum phi, sum n, sum rho, sum p_r, sum p_theta, sum e.
     let mut acc = vec![[0.0f64; 7]; rings];

@@ -48,7 +48,7 @@ impl<'a> Sampled<'a> {
 
 /// The samples a run from step 0 to `total` takes, every `every` steps at
 /// steps `>= from`.
-pub fn samples_between(from: u64, total: u64, every: u64) -> u64 {
+pub(crate) fn samples_between(from: u64, total: u64, every: u64) -> u64 {
     let every = every.max(1);
     let first = from.div_ceil(every);
     (total / every + 1).saturating_sub(first)

@@ -15,38 +15,38 @@ use serde_json::json;
 use std::path::{Path, PathBuf};
 
 /// The fields' directory in a run directory.
-pub const DIR: &str = "fields";
+pub(crate) const DIR: &str = "fields";
 /// The profile about the plate centre.
-pub const RADIAL_PLATE: &str = "radial_plate.csv";
+pub(crate) const RADIAL_PLATE: &str = "radial_plate.csv";
 /// The profile about the background CM.
-pub const RADIAL_CM: &str = "radial_cm.csv";
+pub(crate) const RADIAL_CM: &str = "radial_cm.csv";
 /// The map of the plate.
-pub const MAP: &str = "map.csv";
+pub(crate) const MAP: &str = "map.csv";
 /// The set-up and sample count.
-pub const META: &str = "fields.json";
+pub(crate) const META: &str = "fields.json";
 
 /// A field file could not be written.
 #[derive(Debug, thiserror::Error)]
 #[error("cannot write {}: {source}", path.display())]
 pub struct WriteError {
     /// The file.
-    pub path: PathBuf,
+    pub(crate) path: PathBuf,
     /// Why.
     #[source]
-    pub source: std::io::Error,
+    pub(crate) source: std::io::Error,
 }
 
 /// How the samples were taken, for `fields.json`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Sampling {
     /// Steps between samples.
-    pub every_steps: u64,
+    pub(crate) every_steps: u64,
     /// The time step (time).
-    pub dt: f64,
+    pub(crate) dt: f64,
     /// The drive period (time).
-    pub period: f64,
+    pub(crate) period: f64,
     /// Start of the averaging window (time).
-    pub from: f64,
+    pub(crate) from: f64,
 }
 
 /// The unit of a density per area and of a temperature, per system.
@@ -68,7 +68,7 @@ fn temperature(s: UnitSystem) -> Dim {
 const T_MEANING: &str = "granular temperature per degree of freedom, sum m W |v - V - B dx|^2 / (2 sum m W) (local-linear fit V + B dx), time-averaged with weight rho";
 
 /// The columns of a radial profile about `about`.
-pub fn ring_columns(s: UnitSystem, about: &str) -> Vec<Column> {
+pub(crate) fn ring_columns(s: UnitSystem, about: &str) -> Vec<Column> {
     vec![
         Column::new(
             "r",
@@ -98,7 +98,7 @@ pub fn ring_columns(s: UnitSystem, about: &str) -> Vec<Column> {
 }
 
 /// The columns of the map.
-pub fn map_columns(s: UnitSystem) -> Vec<Column> {
+pub(crate) fn map_columns(s: UnitSystem) -> Vec<Column> {
     vec![
         Column::new(
             "x",

@@ -185,7 +185,7 @@ fn prefix(at: &[String]) -> String {
 
 impl SweepError {
     /// A scenario error at point overrides `at` (`["N=40", "A=1.5"]`).
-    pub fn at(at: &[String], source: ScenarioError) -> Self {
+    pub(crate) fn at(at: &[String], source: ScenarioError) -> Self {
         Self::Scenario {
             at: prefix(at),
             source,
@@ -193,7 +193,7 @@ impl SweepError {
     }
 
     /// A fields error at point overrides `at`.
-    pub fn fields_at(at: &[String], source: PlanError) -> Self {
+    pub(crate) fn fields_at(at: &[String], source: PlanError) -> Self {
         Self::Fields {
             at: prefix(at),
             source,
@@ -221,7 +221,7 @@ impl From<ChartError> for SweepError {
 
 impl SweepError {
     /// `path` could not be written.
-    pub fn write(path: &std::path::Path, source: std::io::Error) -> Self {
+    pub(crate) fn write(path: &std::path::Path, source: std::io::Error) -> Self {
         Self::Output(OutputError::Write {
             path: path.to_path_buf(),
             source,

@@ -17,7 +17,7 @@ use crate::text::clip;
 use serde::{Deserialize, Serialize};
 
 /// Values per axis, at most (a typo such as `N=1:1e9:1` is refused early).
-pub const MAX_VALUES: usize = 100_000;
+pub(crate) const MAX_VALUES: usize = 100_000;
 
 /// An axis spec that cannot be read (bad input).
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -97,11 +97,11 @@ mod settings_as_text {
     use serde::de::Error;
     use serde::{Deserialize, Deserializer, Serializer};
 
-    pub fn serialize<S: Serializer>(v: &[Setting], s: S) -> Result<S::Ok, S::Error> {
+    pub(crate) fn serialize<S: Serializer>(v: &[Setting], s: S) -> Result<S::Ok, S::Error> {
         s.collect_seq(v.iter().map(Setting::toml_text))
     }
 
-    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<Setting>, D::Error> {
+    pub(crate) fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<Setting>, D::Error> {
         let texts: Vec<String> = Vec::deserialize(d)?;
         texts
             .iter()
@@ -157,7 +157,7 @@ impl Axis {
     }
 
     /// The values as numbers, if every one is a number.
-    pub fn numbers(&self) -> Option<Vec<f64>> {
+    pub(crate) fn numbers(&self) -> Option<Vec<f64>> {
         self.values
             .iter()
             .map(|v| match v {
@@ -170,7 +170,7 @@ impl Axis {
 
     /// Value `i` as written in tables: words without quotes, numbers in
     /// their TOML form.
-    pub fn label(&self, i: usize) -> String {
+    pub(crate) fn label(&self, i: usize) -> String {
         match self.values.get(i) {
             Some(Setting::Text(s)) => s.clone(),
             Some(v) => v.toml_text(),
@@ -273,7 +273,7 @@ impl Grid {
     }
 
     /// The value index on each axis of point `p` (last axis fastest).
-    pub fn indices(&self, p: usize) -> Vec<usize> {
+    pub(crate) fn indices(&self, p: usize) -> Vec<usize> {
         let mut rest = p;
         let mut out = vec![0; self.axes.len()];
         for (slot, a) in out.iter_mut().zip(&self.axes).rev() {
@@ -285,7 +285,7 @@ impl Grid {
     }
 
     /// The overrides of point `p`, one per axis.
-    pub fn overrides(&self, p: usize) -> Vec<Override> {
+    pub(crate) fn overrides(&self, p: usize) -> Vec<Override> {
         self.indices(p)
             .into_iter()
             .zip(&self.axes)
@@ -298,7 +298,7 @@ impl Grid {
 
     /// Point `p` for messages: `KEY=VALUE` per axis, values in their
     /// TOML form.
-    pub fn labels(&self, p: usize) -> Vec<String> {
+    pub(crate) fn labels(&self, p: usize) -> Vec<String> {
         self.indices(p)
             .into_iter()
             .zip(&self.axes)

@@ -23,7 +23,7 @@ use std::sync::atomic::AtomicBool;
 
 /// The observables every run reports, before the per-intruder ones:
 /// time means over the averaging window (`average_from` to the end).
-pub const OBSERVABLES: [&str; 7] = [
+pub(crate) const OBSERVABLES: [&str; 7] = [
     "r_cm",
     "theta_deg",
     "theta_resultant",
@@ -66,16 +66,16 @@ pub struct Definition {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct RunResult {
     /// Run index (`point * seeds + replica`).
-    pub index: usize,
+    pub(crate) index: usize,
     /// Placement seed.
-    pub seed: u64,
+    pub(crate) seed: u64,
     /// One value per observable ([`observables`]; NaN, `null` in JSON,
     /// where undefined); empty if it failed.
     #[serde(with = "nan_as_null")]
-    pub values: Vec<f64>,
+    pub(crate) values: Vec<f64>,
     /// The kernel's state digest at the end of the run (16 hex digits,
     /// as in `swirl run`'s `summary.json`).
-    pub state_digest: String,
+    pub(crate) state_digest: String,
     /// Step error, if the run failed.
     pub failed: Option<String>,
     /// Beads times steps (for the rate printed at the end).
@@ -83,7 +83,7 @@ pub struct RunResult {
     /// The run's radial profiles, if the sweep takes fields and the run
     /// finished.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub fields: Option<RunFields>,
+    pub(crate) fields: Option<RunFields>,
 }
 
 /// A scenario in files as its TOML text.
@@ -92,11 +92,11 @@ mod scenario_as_toml {
     use serde::de::Error;
     use serde::{Deserialize, Deserializer, Serializer};
 
-    pub fn serialize<S: Serializer>(v: &Scenario, s: S) -> Result<S::Ok, S::Error> {
+    pub(crate) fn serialize<S: Serializer>(v: &Scenario, s: S) -> Result<S::Ok, S::Error> {
         s.serialize_str(&v.to_toml())
     }
 
-    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Scenario, D::Error> {
+    pub(crate) fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Scenario, D::Error> {
         let text = String::deserialize(d)?;
         Scenario::from_toml_str(&text).map_err(D::Error::custom)
     }
@@ -106,11 +106,11 @@ mod scenario_as_toml {
 mod nan_as_null {
     use serde::{Deserialize, Deserializer, Serializer};
 
-    pub fn serialize<S: Serializer>(v: &[f64], s: S) -> Result<S::Ok, S::Error> {
+    pub(crate) fn serialize<S: Serializer>(v: &[f64], s: S) -> Result<S::Ok, S::Error> {
         s.collect_seq(v.iter().map(|x| (!x.is_nan()).then_some(*x)))
     }
 
-    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<f64>, D::Error> {
+    pub(crate) fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<f64>, D::Error> {
         let v: Vec<Option<f64>> = Vec::deserialize(d)?;
         Ok(v.into_iter().map(|x| x.unwrap_or(f64::NAN)).collect())
     }
@@ -142,7 +142,7 @@ impl Definition {
     /// Whether `r` can be run [`RunResult::index`] of this sweep: its seed
     /// is that run's, it has a value per observable (none if it failed),
     /// and its state digest is one.
-    pub fn check_result(&self, r: &RunResult) -> Result<(), SweepError> {
+    pub(crate) fn check_result(&self, r: &RunResult) -> Result<(), SweepError> {
         let s = self.scenario(r.index)?;
         let bad = |why: ResultError| Err(SweepError::Result(why));
         if r.seed != s.run.seed {
@@ -215,7 +215,11 @@ impl Definition {
 
     /// The fields plan of run `i`, of scenario `s`, if the sweep takes
     /// fields.
-    pub fn fields_plan(&self, i: usize, s: &Scenario) -> Result<Option<FieldsPlan>, SweepError> {
+    pub(crate) fn fields_plan(
+        &self,
+        i: usize,
+        s: &Scenario,
+    ) -> Result<Option<FieldsPlan>, SweepError> {
         let Some(request) = &self.fields else {
             return Ok(None);
         };
@@ -297,7 +301,7 @@ impl Hooks for Reduction<'_> {
 }
 
 /// Runs run `i` of `def`; `tick(n)` after each `n` steps.
-pub fn run_one(
+pub(crate) fn run_one(
     def: &Definition,
     i: usize,
     tick: &(dyn Fn(u64) + Sync),

@@ -19,10 +19,10 @@ use crate::units::{Column, Dim, UnitSystem, sidecar};
 use serde_json::{Map, Value, json};
 
 /// Two-sided level of the intervals.
-pub const LEVEL: f64 = 0.95;
+pub(crate) const LEVEL: f64 = 0.95;
 
 /// The range of observable `name`, which picks its interval.
-pub fn range(name: &str) -> Range {
+pub(crate) fn range(name: &str) -> Range {
     match name {
         "theta_deg" => Range::AngleDeg,
         "theta_resultant" => Range::Unit,
@@ -33,7 +33,7 @@ pub fn range(name: &str) -> Range {
 }
 
 /// The dimension and meaning of observable `name`.
-pub fn observable(name: &str) -> (Dim, String) {
+pub(crate) fn observable(name: &str) -> (Dim, String) {
     let (dim, meaning) = match name {
         "r_cm" => (
             Dim::Length,
@@ -71,21 +71,21 @@ pub fn observable(name: &str) -> (Dim, String) {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Point {
     /// Value index on each axis.
-    pub indices: Vec<usize>,
+    pub(crate) indices: Vec<usize>,
     /// Runs that finished.
-    pub runs: usize,
+    pub(crate) runs: usize,
     /// Runs stopped by a step error.
-    pub failed: usize,
+    pub(crate) failed: usize,
     /// Per observable: mean over the finished runs (circular for
     /// `theta_deg`; NaN without any).
-    pub mean: Vec<f64>,
+    pub(crate) mean: Vec<f64>,
     /// Per observable: the interval's ends, inside the observable's range
     /// (NaN for fewer than 2 runs).
-    pub lo: Vec<f64>,
+    pub(crate) lo: Vec<f64>,
     /// Per observable: see `lo`.
-    pub hi: Vec<f64>,
+    pub(crate) hi: Vec<f64>,
     /// Per observable: each finished run's value (for the plots).
-    pub values: Vec<Vec<f64>>,
+    pub(crate) values: Vec<Vec<f64>>,
 }
 
 /// The aggregate of every grid point, in grid order.

@@ -13,7 +13,7 @@ use crate::sweep::tables::LEVEL;
 
 /// The range of ring quantity `q` of [`QUANTITIES`], which picks its
 /// interval.
-pub fn range(q: &str) -> Range {
+pub(crate) fn range(q: &str) -> Range {
     match q {
         "phi" => Range::Unit,
         "n" | "T" => Range::NonNegative,
@@ -22,7 +22,7 @@ pub fn range(q: &str) -> Range {
 }
 
 /// Which interval [`range`] gives quantity `q`, for the files.
-pub fn describe(q: &str) -> String {
+pub(crate) fn describe(q: &str) -> String {
     match range(q) {
         Range::Unit => format!(
             "{} % Student-t interval of the mean over the seeds, cut to [0, 1] (a packing fraction)",
@@ -34,14 +34,14 @@ pub fn describe(q: &str) -> String {
 
 /// One ring of a point's profile over its seeds.
 #[derive(Clone, Debug, PartialEq)]
-pub struct RingMean {
+pub(crate) struct RingMean {
     /// Ring centre (length).
-    pub r: f64,
+    pub(crate) r: f64,
     /// Runs averaged for `phi` and `n`.
-    pub runs: usize,
+    pub(crate) runs: usize,
     /// Runs with mass within reach of the ring: averaged for `v_r`,
     /// `v_theta` and `T`.
-    pub with_mass: usize,
+    pub(crate) with_mass: usize,
     /// Per quantity of [`QUANTITIES`]: mean and interval.
     pub(crate) q: [Interval; 5],
 }
@@ -50,15 +50,15 @@ pub struct RingMean {
 #[derive(Clone, Debug, PartialEq)]
 pub struct PointProfiles {
     /// Value index on each axis.
-    pub indices: Vec<usize>,
+    pub(crate) indices: Vec<usize>,
     /// Runs with fields (the point's finished runs).
-    pub runs: usize,
+    pub(crate) runs: usize,
     /// Per centre of [`super::CENTRES`], its rings.
-    pub profiles: [Vec<RingMean>; 2],
+    pub(crate) profiles: [Vec<RingMean>; 2],
 }
 
 /// The rings of `runs` (each a profile of the same rings), averaged.
-pub fn rings(runs: &[&[Row]]) -> Vec<RingMean> {
+pub(crate) fn rings(runs: &[&[Row]]) -> Vec<RingMean> {
     let count = runs.iter().map(|p| p.len()).min().unwrap_or(0);
     (0..count)
         .map(|k| {

@@ -26,27 +26,27 @@ pub const DIR: &str = "maps";
 /// A run's map: its grid and, cell by cell (`x` fastest, as
 /// [`Fields::map`]), the time averages of `phi` and `T`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct RunMap {
+pub(crate) struct RunMap {
     /// Cells per side.
-    pub cells: usize,
+    pub(crate) cells: usize,
     /// Cell side (length).
-    pub spacing: f64,
+    pub(crate) spacing: f64,
     /// Half the side of the square the cells cover, centred on the plate
     /// centre (length).
-    pub reach: f64,
+    pub(crate) reach: f64,
     /// The plate's radius (length).
-    pub plate_radius: f64,
+    pub(crate) plate_radius: f64,
     /// Packing fraction per cell (NaN: no sample).
     #[serde(with = "nan_as_null")]
-    pub phi: Vec<f64>,
+    pub(crate) phi: Vec<f64>,
     /// Granular temperature per cell (NaN: no mass within reach).
     #[serde(with = "nan_as_null")]
-    pub temperature: Vec<f64>,
+    pub(crate) temperature: Vec<f64>,
 }
 
 impl RunMap {
     /// The map of the sums `f`.
-    pub fn of(f: &Fields) -> Self {
+    pub(crate) fn of(f: &Fields) -> Self {
         let map = f.map();
         Self {
             cells: f.plate.cells,
@@ -59,7 +59,7 @@ impl RunMap {
     }
 
     /// Whether it holds `cells`² cells of each quantity.
-    pub fn fits(&self, cells: usize) -> bool {
+    pub(crate) fn fits(&self, cells: usize) -> bool {
         self.cells == cells
             && self.phi.len() == cells * cells
             && self.temperature.len() == cells * cells
@@ -78,13 +78,13 @@ impl RunMap {
 #[derive(Clone, Debug, PartialEq)]
 pub struct PointMap {
     /// Grid point index (the row of `points.csv`).
-    pub point: usize,
+    pub(crate) point: usize,
     /// The grid, as the runs' (`phi` and `temperature` hold the means).
-    pub map: RunMap,
+    pub(crate) map: RunMap,
     /// Runs averaged for `phi`.
-    pub runs: usize,
+    pub(crate) runs: usize,
     /// Per cell, the runs with mass within reach, averaged for `T`.
-    pub with_mass: Vec<usize>,
+    pub(crate) with_mass: Vec<usize>,
 }
 
 /// The mean of `values` without its NaNs, and how many it averaged (NaN
@@ -98,7 +98,7 @@ fn mean_of(values: impl Iterator<Item = f64>) -> (f64, usize) {
 
 /// The cell-by-cell mean of `maps` (all of one grid); `None` without a
 /// map, or if they are not of one grid (which the shard check refuses).
-pub fn mean(point: usize, maps: &[&RunMap]) -> Option<PointMap> {
+pub(crate) fn mean(point: usize, maps: &[&RunMap]) -> Option<PointMap> {
     let first = maps.first()?;
     if !maps.iter().all(|m| m.fits(first.cells)) {
         return None;
@@ -268,11 +268,11 @@ pub fn write(
 mod nan_as_null {
     use serde::{Deserialize, Deserializer, Serializer};
 
-    pub fn serialize<S: Serializer>(values: &[f64], s: S) -> Result<S::Ok, S::Error> {
+    pub(crate) fn serialize<S: Serializer>(values: &[f64], s: S) -> Result<S::Ok, S::Error> {
         s.collect_seq(values.iter().map(|&x| (!x.is_nan()).then_some(x)))
     }
 
-    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<f64>, D::Error> {
+    pub(crate) fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<f64>, D::Error> {
         let values: Vec<Option<f64>> = Vec::deserialize(d)?;
         Ok(values.into_iter().map(|x| x.unwrap_or(f64::NAN)).collect())
     }

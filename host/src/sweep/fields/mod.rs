@@ -18,37 +18,37 @@ use crate::fields::profile::Ring;
 use serde::{Deserialize, Serialize};
 
 /// The quantities of a ring after its centre `r`, in file order.
-pub const QUANTITIES: [&str; 5] = ["phi", "n", "v_r", "v_theta", "T"];
+pub(crate) const QUANTITIES: [&str; 5] = ["phi", "n", "v_r", "v_theta", "T"];
 
 /// One ring as the files hold it: `r`, then [`QUANTITIES`] (NaN: no mass
 /// within reach, for `v_r`, `v_theta`, `T`).
-pub type Row = [f64; 6];
+pub(crate) type Row = [f64; 6];
 
 /// A run's fields: its samples, its time-averaged profiles about the
 /// plate centre and about the background CM, one [`Row`] per ring, and
 /// its map of the plate.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct RunFields {
+pub(crate) struct RunFields {
     /// Samples averaged.
-    pub samples: u64,
+    pub(crate) samples: u64,
     /// Rings about the plate centre.
     #[serde(with = "rows_nan_as_null")]
-    pub plate: Vec<Row>,
+    pub(crate) plate: Vec<Row>,
     /// Rings about the background CM.
     #[serde(with = "rows_nan_as_null")]
-    pub cm: Vec<Row>,
+    pub(crate) cm: Vec<Row>,
     /// The map of `phi` and `T` on the plate grid.
-    pub map: map::RunMap,
+    pub(crate) map: map::RunMap,
 }
 
 /// A ring as a [`Row`].
-pub fn row(r: &Ring) -> Row {
+pub(crate) fn row(r: &Ring) -> Row {
     [r.r, r.phi, r.n, r.v_r, r.v_theta, r.temperature]
 }
 
 impl RunFields {
     /// The profiles of the sums `f`.
-    pub fn of(f: &Fields) -> Self {
+    pub(crate) fn of(f: &Fields) -> Self {
         Self {
             samples: f.samples,
             plate: f.radial_plate().iter().map(row).collect(),
@@ -60,14 +60,14 @@ impl RunFields {
 
 /// The two profiles, by name: `radial_plate` (about the plate centre) and
 /// `radial_cm` (about the background CM), with what they are about.
-pub const CENTRES: [(&str, &str); 2] = [
+pub(crate) const CENTRES: [(&str, &str); 2] = [
     ("radial_plate", "the plate centre"),
     ("radial_cm", "the background beads' centre of mass"),
 ];
 
 impl RunFields {
     /// Profile `c` of [`CENTRES`].
-    pub fn profile(&self, c: usize) -> &[Row] {
+    pub(crate) fn profile(&self, c: usize) -> &[Row] {
         if c == 0 { &self.plate } else { &self.cm }
     }
 }
@@ -77,11 +77,11 @@ mod rows_nan_as_null {
     use super::Row;
     use serde::{Deserialize, Deserializer, Serializer};
 
-    pub fn serialize<S: Serializer>(rows: &[Row], s: S) -> Result<S::Ok, S::Error> {
+    pub(crate) fn serialize<S: Serializer>(rows: &[Row], s: S) -> Result<S::Ok, S::Error> {
         s.collect_seq(rows.iter().map(|r| r.map(|x| (!x.is_nan()).then_some(x))))
     }
 
-    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<Row>, D::Error> {
+    pub(crate) fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<Row>, D::Error> {
         let rows: Vec<[Option<f64>; 6]> = Vec::deserialize(d)?;
         Ok(rows
             .into_iter()
