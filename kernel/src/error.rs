@@ -200,7 +200,7 @@ pub enum StepError {
         /// A bead of the first such contact found.
         bead: usize,
     },
-    /// More pairs lie within the skin of a
+    /// More pairs (and beads near the wall) lie within the skin of a
     /// [`PairListWorld`](crate::PairListWorld) than its list holds (the
     /// step itself is complete and exact).
     PairListFull {

@@ -2,20 +2,20 @@
 //! the cell list, and every wall contact, with its force.
 
 use super::{Species, World};
-use crate::contact::{NormalLaw, Reach, bead_wall, pair_contact};
+use crate::contact::{NormalLaw, Reach, pair_contact};
 use crate::grid::{BACKGROUND, Grid, swap_in};
 use crate::{MAX_SPECIES, Scalar, Vec2};
 
 /// A read-only view of the state and laws the contact search needs.
 pub(super) struct Contacts<'a, S, const N: usize> {
-    pos: &'a [Vec2<S>],
-    vel: &'a [Vec2<S>],
-    species: &'a [u8],
-    kinds: &'a [Species<S>],
+    pub(super) pos: &'a [Vec2<S>],
+    pub(super) vel: &'a [Vec2<S>],
+    pub(super) species: &'a [u8],
+    pub(super) kinds: &'a [Species<S>],
     pair: &'a [[NormalLaw<S>; MAX_SPECIES]; MAX_SPECIES],
     reach_cells: &'a [u8],
-    grid: &'a Grid<S, N>,
-    plate_radius: S,
+    pub(super) grid: &'a Grid<S, N>,
+    pub(super) plate_radius: S,
     /// The world's drift bound since the cell list was built, and its
     /// limit (scaled units).
     drift: S,
@@ -266,7 +266,7 @@ impl<S: Scalar, const N: usize> Contacts<'_, S, N> {
         for &[i, j] in pairs.other {
             self.touch((i as usize, j as usize), None, &mut through, &mut visit);
         }
-        let wall_through = self.for_each_wall(&mut visit);
+        let wall_through = self.for_each_wall_listed(pairs.wall, &mut visit);
         through.map(|slot| self.grid.bead(slot)).or(wall_through)
     }
 
@@ -353,38 +353,6 @@ impl<S: Scalar, const N: usize> Contacts<'_, S, N> {
         Some((background_len, len - background_len))
     }
 
-    /// Calls `visit(i, None, force_on_i)` for every wall contact; returns
-    /// the lowest index of a bead whose wall overlap exceeds its radius.
-    #[inline]
-    fn for_each_wall(
-        &self,
-        visit: &mut impl FnMut(usize, Option<usize>, Vec2<S>),
-    ) -> Option<usize> {
-        let (pos, vel, species) = (self.pos, self.vel, self.species);
-        // The lowest such bead at the wall, as a search in bead order finds.
-        let mut wall_through: Option<usize> = None;
-        self.grid.for_each_rim_bead(|i| {
-            let (Some(p), Some(v), Some(kind)) = (
-                pos.get(i),
-                vel.get(i),
-                species.get(i).and_then(|&s| self.kinds.get(s as usize)),
-            ) else {
-                return;
-            };
-            if !S::may_touch_wall(*p, kind.radius, self.plate_radius) {
-                return;
-            }
-            if let Some(w) = bead_wall(*p, *v, kind.radius, self.plate_radius, kind.wall) {
-                if w.overlap > kind.radius {
-                    let bead = self.grid.bead(i);
-                    wall_through = Some(wall_through.map_or(bead, |t| t.min(bead)));
-                }
-                visit(i, None, w.total());
-            }
-        });
-        wall_through
-    }
-
     /// The drift bound since the cell list was built, and the bound at
     /// which the next step rebuilds it (scaled units).
     pub(super) fn drift(&self) -> (S, S) {
@@ -392,8 +360,11 @@ impl<S: Scalar, const N: usize> Contacts<'_, S, N> {
     }
 }
 
-/// The listed candidate pairs of slots: background pairs, then the rest.
+/// The listed candidate pairs of slots: background pairs, then the rest;
+/// and the wall candidates (`[slot, 0]`, see
+/// [`build_wall_candidates`](Contacts::build_wall_candidates)).
 pub(super) struct PairSlots<'a> {
     pub(super) background: &'a [[u16; 2]],
     pub(super) other: &'a [[u16; 2]],
+    pub(super) wall: &'a [[u16; 2]],
 }

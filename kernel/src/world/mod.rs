@@ -34,6 +34,7 @@ mod spread;
 mod step;
 #[cfg(test)]
 mod tests;
+mod wall;
 
 pub use bead::{Bead, BeadState, Kind, Units};
 pub use ledger::{CHANNELS, Channel, EnergyLedger, EnergyTotals};

@@ -51,9 +51,12 @@ pub(super) fn stale_skin<S: Scalar>(
 ///
 /// It steps exactly as the world inside it (same forces, same bits) and
 /// is faster where beads have few neighbours within the skin compared
-/// with the cell list's candidates. Each pair of the list takes 4 bytes:
-/// `P = 4 N` adds 16 bytes per bead (the dense swirl-plate scenes list
-/// about 1.3 pairs per bead within the skin of 0.043 d). Read the world
+/// with the cell list's candidates. Each pair of the list takes 4 bytes,
+/// and so does each wall candidate (a bead of the cell list's rim closer
+/// than the skin to touching the wall, whose wall contact the step then
+/// tests instead of every rim bead's): `P = 4 N` adds 16 bytes per bead
+/// (the dense swirl-plate scenes list about 1.3 pairs per bead within the
+/// skin of 0.043 d). Read the world
 /// through [`Deref`] or [`world`](Self::world); change it only through
 /// [`world_mut`](Self::world_mut), which drops the list.
 ///
@@ -82,10 +85,12 @@ pub struct PairListWorld<S, const N: usize, const P: usize> {
 #[derive(Clone, Debug)]
 pub(super) struct PairList<S, const P: usize> {
     /// Slots of the listed pairs: `background` background pairs, then
-    /// `other` pairs with a bead of another species.
+    /// `other` pairs with a bead of another species, then `wall` wall
+    /// candidates (`[slot, 0]`).
     pairs: [[u16; 2]; P],
     background: usize,
     other: usize,
+    wall: usize,
     /// The world's drift bound when the list was built; `None` when the
     /// list is stale (never built, the world changed, or it overflowed).
     built_at: Option<S>,
@@ -97,6 +102,7 @@ impl<S: Scalar, const P: usize> PairList<S, P> {
             pairs: [[0; 2]; P],
             background: 0,
             other: 0,
+            wall: 0,
             built_at: None,
         }
     }
@@ -104,12 +110,11 @@ impl<S: Scalar, const P: usize> PairList<S, P> {
     /// The listed pairs, `None` while the list is stale.
     pub(super) fn slots(&self) -> Option<PairSlots<'_>> {
         self.built_at?;
+        let (b, o) = (self.background, self.background + self.other);
         Some(PairSlots {
-            background: self.pairs.get(..self.background).unwrap_or(&[]),
-            other: self
-                .pairs
-                .get(self.background..self.background + self.other)
-                .unwrap_or(&[]),
+            background: self.pairs.get(..b).unwrap_or(&[]),
+            other: self.pairs.get(b..o).unwrap_or(&[]),
+            wall: self.pairs.get(o..o + self.wall).unwrap_or(&[]),
         })
     }
 
@@ -125,13 +130,19 @@ impl<S: Scalar, const P: usize> PairList<S, P> {
     ) -> Option<usize> {
         let (contacts, force, rebuilt) = w.contacts_rebuilt();
         if let Some(skin) = stale_skin(contacts.drift(), self.built_at, rebuilt) {
-            match contacts.build_pairs(skin, &mut self.pairs) {
-                Some((b, o)) => {
-                    (self.background, self.other) = (b, o);
+            let built = contacts
+                .build_pairs(skin, &mut self.pairs)
+                .and_then(|(b, o)| {
+                    let rest = self.pairs.get_mut(b + o..)?;
+                    Some((b, o, contacts.build_wall_candidates(skin, rest)?))
+                });
+            match built {
+                Some((b, o, wall)) => {
+                    (self.background, self.other, self.wall) = (b, o, wall);
                     self.built_at = Some(contacts.drift().0);
                 }
                 None => {
-                    (self.background, self.other) = (0, 0);
+                    (self.background, self.other, self.wall) = (0, 0, 0);
                     self.built_at = None;
                 }
             }
@@ -318,6 +329,38 @@ mod tests {
         assert_eq!(
             (roomy.pairs(), roomy.state_digest()),
             (3, plain.state_digest())
+        );
+    }
+
+    /// A bead thrown at the wall from the centre, listed against plain,
+    /// every step: it is a wall candidate whenever it touches the wall, and
+    /// the two stay the same to the bit.
+    #[test]
+    fn the_wall_candidates_find_every_wall_contact() {
+        let p = Params::default();
+        let mut w = World::<f64, 8>::new(&p).unwrap();
+        // 2 d short of touching, 0.01 d per step towards the wall.
+        w.add_bead(Bead::background(6.0, 0.0).moving(50.0, 5.0))
+            .unwrap();
+        let mut plain = w.clone();
+        let mut listed = PairListWorld::<f64, 8, 8>::new(w);
+        // Scaled units (d): the wall is touched past this distance.
+        let reach = p.plate_radius / p.bead_radius - 1.0;
+        let mut touched = 0;
+        let mut farthest = 0.0f64;
+        for step in 0..3000 {
+            plain.step().unwrap();
+            listed.step().unwrap();
+            assert_eq!(listed.state_digest(), plain.state_digest(), "step {step}");
+            farthest = farthest.max(plain.position(0).unwrap().norm2().sqrt());
+            if plain.position(0).unwrap().norm2() > reach * reach {
+                touched += 1;
+                assert!(listed.list.wall > 0, "step {step}: at the wall, not listed");
+            }
+        }
+        assert!(
+            touched > 10,
+            "{touched} steps at the wall, {farthest} d out"
         );
     }
 
