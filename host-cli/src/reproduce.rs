@@ -21,7 +21,9 @@ pub struct ReproduceArgs {
     /// frequency: energy and N_c), wall (wall friction and migration),
     /// bottom (bottom friction), speed (migration speed against p), large
     /// (Fig. 6's large intruders), ring (the large intruder's ring against
-    /// p and coverage) or all.
+    /// p and coverage), energy (Fig. 4's sweep with the energy ledger),
+    /// all, or names joined by commas (fig4,fig5 runs their shared sweep
+    /// once).
     pub figure: String,
     /// Test sizes: a few short runs per figure (the report says so).
     #[arg(long)]

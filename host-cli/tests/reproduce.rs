@@ -229,6 +229,7 @@ fn quick_fig7_end_to_end_and_shards_merge_to_the_same_outputs() {
     for f in [
         "fig7_outward.csv",
         "fig7_inward.csv",
+        "fig7_fits.csv",
         "repro-fig7-outward.svg",
         "section.md",
     ] {

@@ -244,12 +244,21 @@ pub fn figure_names() -> Vec<&'static str> {
     SECTIONS.iter().map(|s| s.name).collect()
 }
 
-/// The figures of a `FIG` argument (`all` or one name).
+/// The figures of a `FIG` argument: `all`, one name, or names joined by
+/// commas (`fig4,fig5`: sections that share their runs, run once), each
+/// once, in the argument's order. `None` if any name is unknown.
 pub fn figures_of(arg: &str) -> Option<Vec<String>> {
     if arg == "all" {
         return Some(figure_names().into_iter().map(str::to_owned).collect());
     }
-    section(arg).map(|_| vec![arg.to_owned()])
+    let mut out: Vec<String> = Vec::new();
+    for name in arg.split(',') {
+        section(name)?;
+        if !out.iter().any(|f| f == name) {
+            out.push(name.to_owned());
+        }
+    }
+    Some(out)
 }
 
 /// The groups of `figures`, each once, in order.
@@ -312,5 +321,10 @@ mod tests {
         }
         assert_eq!(figures_of("all").unwrap().len(), SECTIONS.len());
         assert!(figures_of("nope").is_none());
+        assert_eq!(
+            figures_of("fig4,fig5,fig4").unwrap(),
+            vec!["fig4".to_owned(), "fig5".to_owned()]
+        );
+        assert!(figures_of("fig4,nope").is_none() && figures_of("fig4,").is_none());
     }
 }

@@ -15,6 +15,7 @@ pub mod omega;
 pub mod rim;
 pub mod ring;
 pub mod wall;
+mod wall_data;
 
 /// A verdict on one half of a claim, in words for the report.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -173,7 +174,20 @@ mod tests {
             assert!((mean(on) - mean(off)).abs() < 1e-9, "{on:?} {off:?}");
         }
         wall::render(&same, &QUICK, &dir).unwrap();
-        assert!(dir.join("wall.csv").is_file() && dir.join("repro-wall.svg").is_file());
+        for f in [
+            "wall.csv",
+            "wall_delta.csv",
+            "wall_rim.csv",
+            "repro-wall.svg",
+        ] {
+            assert!(dir.join(f).is_file(), "{f}");
+        }
+        // The same drifts with and without friction: no change, in the file.
+        let delta = std::fs::read_to_string(dir.join("wall_delta.csv")).unwrap();
+        for row in delta.lines().skip(1) {
+            let v: Vec<f64> = row.split(',').map(|x| x.parse().unwrap()).collect();
+            assert!(v[1].abs() < 1e-9 && v[3] == 0.0, "{row}");
+        }
         // Without friction the outward intruder stops: a contribution.
         let stops = |off: bool, p: f64| if off && p > 1.0 { 0.0 } else { sign(p) };
         let stopped = wall::analyse(&wall_runs(stops), &QUICK).unwrap();

@@ -303,6 +303,7 @@ pub fn render(a: &Analysis, sizes: &Sizes, dir: &Path) -> Result<String, PaperEr
         ],
         &rows,
     )?;
+    super::wall_data::write(a, dir)?;
     let mut c = Chart::new(
         "Intruder drift with and without wall friction",
         "p = (1 + D/d) / (1 + M/m)",

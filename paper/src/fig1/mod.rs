@@ -154,7 +154,8 @@ pub fn analyse(results: &[JobResult]) -> Result<Analysis, PaperError> {
     })
 }
 
-/// The section's files (`fig1.csv`, three charts) and its markdown.
+/// The section's files (`fig1.csv`, `fig1_summary.csv`, three charts) and its
+/// markdown.
 pub fn report(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<String, PaperError> {
     render::render(&analyse(results)?, sizes, dir)
 }
@@ -204,6 +205,28 @@ mod tests {
         assert_eq!(a.paths.intruder[0], (3.5 + 1e-3, 0.0));
         assert_eq!(a.setup.n_beads, 375);
         assert!((a.setup.p - 0.12).abs() < 0.01, "{}", a.setup.p);
+        // The summary file holds the same numbers.
+        let dir = tempfile::tempdir().unwrap();
+        render::render(&a, &QUICK, dir.path()).unwrap();
+        let csv = std::fs::read_to_string(dir.path().join("fig1_summary.csv")).unwrap();
+        let row: Vec<f64> = csv
+            .lines()
+            .nth(1)
+            .unwrap()
+            .split(',')
+            .map(|x| x.parse().unwrap())
+            .collect();
+        assert_eq!(
+            row,
+            [
+                a.setup.p,
+                a.distance.0,
+                a.distance.1,
+                f.slope,
+                a.slope_ci,
+                1.0
+            ]
+        );
         let out = analyse(&[run(3.0, 0.5)]).unwrap();
         assert_eq!(out.drift, Some(Drift::NotSignificant));
         assert!(matches!(analyse(&[]), Err(PaperError::NoRuns("fig1"))));

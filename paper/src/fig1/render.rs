@@ -1,4 +1,4 @@
-//! Fig. 1's files (`fig1.csv`, three charts) and its markdown, from its
+//! Fig. 1's files (`fig1.csv`, `fig1_summary.csv`, three charts) and its markdown, from its
 //! [`Analysis`].
 
 use super::{Analysis, Drift};
@@ -9,7 +9,53 @@ use std::fmt::Write as _;
 use std::path::Path;
 use swirl_host::chart::{Chart, Series, Style, circle, colour};
 
-/// Writes `fig1.csv` and the charts into `dir`; returns the section.
+/// `fig1_summary.csv`: the numbers the section quotes, one row (NaN
+/// where the fit failed).
+fn write_summary(a: &Analysis, dir: &Path) -> Result<(), PaperError> {
+    let (slope, inward) = match (&a.fit, a.drift) {
+        (Some(f), Some(d)) => (f.slope, f64::from(u8::from(d == Drift::Inward))),
+        _ => (f64::NAN, f64::NAN),
+    };
+    write_csv(
+        dir,
+        "fig1_summary.csv",
+        &[
+            col("p", "1", "the intruder's p = (1 + D/d) / (1 + M/m)"),
+            col(
+                "distance_start_cm",
+                "cm",
+                "intruder-CM distance at the start of the fit window (one period)",
+            ),
+            col("distance_end_cm", "cm", "intruder-CM distance at the end"),
+            col(
+                "drift_cm_per_s",
+                "cm/s",
+                "slope of the intruder-CM distance from one period on",
+            ),
+            col(
+                "drift_ci95",
+                "cm/s",
+                "95 % half-width of the slope (least squares, optimistic)",
+            ),
+            col(
+                "inward",
+                "1",
+                "1 if the whole interval is below zero, else 0",
+            ),
+        ],
+        &[vec![
+            a.setup.p,
+            a.distance.0,
+            a.distance.1,
+            slope,
+            a.slope_ci,
+            inward,
+        ]],
+    )
+}
+
+/// Writes `fig1.csv`, `fig1_summary.csv` and the charts into `dir`;
+/// returns the section.
 pub fn render(a: &Analysis, sizes: &Sizes, dir: &Path) -> Result<String, PaperError> {
     let (s, p) = (&a.setup, &a.paths);
     let rows: Vec<Vec<f64>> = (0..p.t.len())
@@ -45,6 +91,7 @@ pub fn render(a: &Analysis, sizes: &Sizes, dir: &Path) -> Result<String, PaperEr
         ],
         &rows,
     )?;
+    write_summary(a, dir)?;
     let mut plate = Chart::new("Fig. 1: plate frame (cm)", "x (cm)", "y (cm)");
     plate.equal_aspect = true;
     plate.add(Series::new(

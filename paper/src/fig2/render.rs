@@ -1,5 +1,5 @@
-//! Fig. 2's files (`fig2_fits.csv`, `fig2_path.csv`, the chart) and its
-//! markdown, from its [`Analysis`].
+//! Fig. 2's files (`fig2_fits.csv`, `fig2_summary.csv`, `fig2_path.csv`,
+//! the chart) and its markdown, from its [`Analysis`].
 
 use super::Analysis;
 use crate::PaperError;
@@ -8,6 +8,39 @@ use crate::report::{col, pm, table, write_csv};
 use std::fmt::Write as _;
 use std::path::Path;
 use swirl_host::chart::{Chart, Series, Style, circle, colour};
+
+/// `fig2_summary.csv`: the window's drive and spin and the compact
+/// disk's `R - rho`, beside the best-fitted bead (NaN if none).
+fn write_summary(a: &Analysis, dir: &Path) -> Result<(), PaperError> {
+    write_csv(
+        dir,
+        "fig2_summary.csv",
+        &[
+            col("w", "1/s", "the drive's angular frequency"),
+            col(
+                "w_s",
+                "1/s",
+                "cluster spin, mean of the observable over the fit window",
+            ),
+            col("rho", "cm", "compact disk radius d sqrt(N eta)"),
+            col("R_minus_rho", "cm", "R - rho: the compact disk's |a1|"),
+            col("fitted", "1", "beads whose path could be fitted"),
+            col(
+                "best_bead",
+                "1",
+                "index of the bead with the smallest relative residual",
+            ),
+        ],
+        &[vec![
+            a.w,
+            a.w_s,
+            a.rho,
+            a.plate_radius - a.rho,
+            a.fits.len() as f64,
+            a.best.as_ref().map_or(f64::NAN, |b| b.bead.bead as f64),
+        ]],
+    )
+}
 
 /// Writes the files into `dir`; returns the section.
 pub fn render(a: &Analysis, sizes: &Sizes, dir: &Path) -> Result<String, PaperError> {
@@ -73,6 +106,7 @@ pub fn render(a: &Analysis, sizes: &Sizes, dir: &Path) -> Result<String, PaperEr
         ],
         &rows,
     )?;
+    write_summary(a, dir)?;
     let w = a.w;
     let mut md = String::from("## Fig. 2: background bead path as a trochoid\n\n");
     let _ = writeln!(

@@ -1,5 +1,5 @@
 //! Figs. 7 and 8's files (`fig7_outward.csv`, `fig7_inward.csv`, a chart
-//! each) and their markdown, from the [`Analysis`].
+//! each, `fig7_fits.csv`) and their markdown, from the [`Analysis`].
 
 use super::{Analysis, Case, Sign};
 use crate::PaperError;
@@ -9,8 +9,98 @@ use std::fmt::Write as _;
 use std::path::Path;
 use swirl_host::chart::{Chart, Series, Style, colour};
 
+/// `fig7_fits.csv`: one row per ensemble, the fits to its mean path
+/// (NaN where a fit does not exist or failed).
+fn write_fits(a: &Analysis, dir: &Path) -> Result<(), PaperError> {
+    let nan = f64::NAN;
+    let rows: Vec<Vec<f64>> = a
+        .ensembles
+        .iter()
+        .map(|c| {
+            let (fm, line, law) = (&c.fit_mean, c.line.as_ref(), c.law.as_ref());
+            let ls = line.map_or([nan; 4], |l| {
+                let f = &l.fit;
+                [f.slope, t95(f.dof) * f.se_slope, f.r2, l.chi2]
+            });
+            let inward = law.map_or([nan; 9], |l| {
+                let f = &l.fit;
+                let sq = &f.inverse_square;
+                [
+                    f.r0,
+                    t95(f.dof) * f.se_r0,
+                    f.beta,
+                    t95(f.dof) * f.se_beta,
+                    l.jackknife.0,
+                    l.jackknife.1,
+                    l.r2,
+                    l.chi2,
+                    sq.r2,
+                ]
+            });
+            let sign = match c.sign {
+                Sign::Positive => 1.0,
+                Sign::Negative => -1.0,
+                Sign::Undecided => 0.0,
+            };
+            let mut r = vec![
+                f64::from(u8::from(c.case == Case::Inward)),
+                c.p,
+                c.paths.len() as f64,
+                fm.first().copied().unwrap_or(nan),
+                fm.last().copied().unwrap_or(nan),
+            ];
+            r.extend(ls);
+            r.extend([c.speed.0, c.speed.1]);
+            r.extend(inward);
+            r.push(sign);
+            r
+        })
+        .collect();
+    write_csv(
+        dir,
+        "fig7_fits.csv",
+        &[
+            col("case", "1", "0: outward, 1: inward"),
+            col("p", "1", "the intruder's p"),
+            col("runs", "1", "runs in the ensemble"),
+            col(
+                "start_d",
+                "d",
+                "mean distance at the start of the fit window",
+            ),
+            col("end_d", "d", "mean distance at the end"),
+            col(
+                "v_ls",
+                "d/s",
+                "slope of the straight line through the mean path",
+            ),
+            col("v_ls_ci95", "d/s", "its 95 % half-width (least squares)"),
+            col("line_r2", "1", "R² of the straight line"),
+            col("line_chi2", "1", "χ²/dof of the straight line, SEM as σ"),
+            col("v_runs", "d/s", "mean of the runs' own slopes"),
+            col("v_runs_ci95", "d/s", "its 95 % t half-width"),
+            col("r0", "d", "r0 of r0 / sqrt(1 - beta t) (inward only)"),
+            col("r0_ci95", "d", "its 95 % half-width (least squares)"),
+            col("beta", "1/s", "beta of the inward law, least squares"),
+            col("beta_ci95", "1/s", "its 95 % half-width"),
+            col("beta_jackknife", "1/s", "beta from a jackknife over runs"),
+            col("beta_jackknife_ci95", "1/s", "its 95 % half-width"),
+            col("law_r2", "1", "R² of the inward law"),
+            col("law_chi2", "1", "χ²/dof of the inward law, SEM as σ"),
+            col("inverse_square_r2", "1", "R² of 1/r² linear in t"),
+            col(
+                "sign",
+                "1",
+                "the verdict's sign: 1 positive, -1 negative, 0 undecided",
+            ),
+        ],
+        &rows,
+    )
+}
+
 /// Writes the files into `dir`; returns the section.
 pub fn render(a: &Analysis, sizes: &Sizes, dir: &Path) -> Result<String, PaperError> {
+    write_fits(a, dir)?;
     let mut md = String::from("## Figs. 7 and 8: radial trajectories and migration speed\n\n");
     let _ = writeln!(
         md,

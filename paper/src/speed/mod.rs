@@ -374,7 +374,12 @@ mod tests {
         let outward = a.points.iter().find(|q| q.p == 2.0).unwrap();
         assert!((outward.speed.0 - 0.1).abs() < 0.01, "{:?}", outward.speed);
         render::render(&a, &sizes, &dir).unwrap();
-        for f in ["speed.csv", "repro-speed.svg", "repro-speed-beta.svg"] {
+        for f in [
+            "speed.csv",
+            "speed_trends.csv",
+            "repro-speed.svg",
+            "repro-speed-beta.svg",
+        ] {
             assert!(dir.join(f).exists(), "{f} missing");
         }
         // Outward intruders that move inward, all at the same speed.

@@ -1,5 +1,5 @@
-//! The speed claim's files (`speed.csv`, the speed and beta charts) and
-//! its markdown section, from its [`Analysis`].
+//! The speed claim's files (`speed.csv`, `speed_trends.csv`, the speed and
+//! beta charts) and its markdown section, from its [`Analysis`].
 
 use super::{Analysis, D, mass_ratio};
 use crate::PaperError;
@@ -10,9 +10,54 @@ use std::fmt::Write as _;
 use std::path::Path;
 use swirl_host::chart::{Chart, Series, Style, colour};
 
+/// `speed_trends.csv`: the straight-line trends against p, one row (NaN
+/// where fewer than 3 p values).
+fn write_trends(a: &Analysis, dir: &Path) -> Result<(), PaperError> {
+    let mut row = Vec::new();
+    for t in [a.speed_trends[0], a.speed_trends[1], a.beta_trend] {
+        let (s, h) = t.map_or((f64::NAN, f64::NAN), |t| (t.slope, t.half));
+        row.extend([s, h]);
+    }
+    let line = "slope against p of the weighted straight line through";
+    write_csv(
+        dir,
+        "speed_trends.csv",
+        &[
+            col(
+                "inward_speed_slope",
+                "cm/period",
+                format!("{line} the speeds at p < 1, per unit p"),
+            ),
+            col(
+                "inward_speed_slope_ci95",
+                "cm/period",
+                "its 95 % half-width",
+            ),
+            col(
+                "outward_speed_slope",
+                "cm/period",
+                format!("{line} the speeds at p > 1, per unit p"),
+            ),
+            col(
+                "outward_speed_slope_ci95",
+                "cm/period",
+                "its 95 % half-width",
+            ),
+            col(
+                "beta_slope",
+                "1/period",
+                format!("{line} beta at p < 1, per unit p"),
+            ),
+            col("beta_slope_ci95", "1/period", "its 95 % half-width"),
+        ],
+        &[row],
+    )
+}
+
 /// Speeds and betas per p, the plots, the section.
 /// Writes the files into `dir`; returns the section.
 pub fn render(a: &Analysis, sizes: &Sizes, dir: &Path) -> Result<String, PaperError> {
+    write_trends(a, dir)?;
     let pts = &a.points;
     let nan = f64::NAN;
     let rows: Vec<Vec<f64>> = pts

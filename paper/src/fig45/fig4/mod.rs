@@ -2,6 +2,7 @@
 //! energy `½ N m (R - rho)^2 w^2` and N_c by two criteria: the paper's
 //! (radial velocity to zero, relative to the CM) and the phase lock.
 
+mod data;
 mod render;
 
 use super::{AMPLITUDES, Point, STILL, critical, critical_still, points, rho, setup};
@@ -164,7 +165,8 @@ pub fn analyse(results: &[JobResult]) -> Result<Analysis, PaperError> {
     })
 }
 
-/// The section's files (`fig4.csv`, three charts) and its markdown.
+/// The section's files (`fig4.csv`, `fig4_nc.csv`, `fig4_summary.csv`,
+/// three charts) and its markdown.
 pub fn report(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<String, PaperError> {
     render::render(&analyse(results)?, sizes, dir)
 }

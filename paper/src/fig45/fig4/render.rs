@@ -1,5 +1,5 @@
-//! Fig. 4's files (`fig4.csv`, three charts) and its markdown, from its
-//! [`Analysis`].
+//! Fig. 4's files (`fig4.csv`, `fig4_nc.csv`, `fig4_summary.csv`, three
+//! charts) and its markdown, from its [`Analysis`].
 
 use super::{Analysis, Trend};
 use crate::PaperError;
@@ -38,7 +38,8 @@ fn trend(ncs: &[Option<usize>]) -> &'static str {
     }
 }
 
-/// Writes `fig4.csv` and the charts into `dir`; returns the section.
+/// Writes `fig4.csv`, `fig4_nc.csv`, `fig4_summary.csv` and the charts
+/// into `dir`; returns the section.
 pub fn render(an: &Analysis, sizes: &Sizes, dir: &Path) -> Result<String, PaperError> {
     let (d, r, w, nmax) = (an.d, an.r, an.w, an.nmax);
     let pts: Vec<&Point> = an.rows.iter().map(|x| &x.point).collect();
@@ -124,6 +125,7 @@ pub fn render(an: &Analysis, sizes: &Sizes, dir: &Path) -> Result<String, PaperE
         ],
         &rows,
     )?;
+    super::data::write(an, dir)?;
     let mut e = Chart::new("Fig. 4: E_CM against N", "N", "E_CM (erg)");
     let mut v = Chart::new(
         "Fig. 4: radial velocities relative to the CM and of the CM",

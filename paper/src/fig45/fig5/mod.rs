@@ -1,6 +1,7 @@
 //! Fig. 5: `theta(N)` against Eq. (4), `w_s(N)` against Eqs. (3) + (5),
 //! the sign changes of `w_s` ([`super::crossing`]) and our own `c1`, `c2`.
 
+mod data;
 mod render;
 
 use super::crossing::{
@@ -338,7 +339,8 @@ fn crossings(pts: &[Point], d: f64, r: f64, w: f64, a: f64) -> Crossings {
     }
 }
 
-/// The section's files (`fig5.csv`, two charts) and its markdown.
+/// The section's files (`fig5.csv`, `fig5_theta.csv`, `fig5_fits.csv`,
+/// `fig5_crossings.csv`, `fig5_summary.csv`, two charts) and its markdown.
 pub fn report(results: &[JobResult], sizes: &Sizes, dir: &Path) -> Result<String, PaperError> {
     render::render(&analyse(results)?, sizes, dir)
 }

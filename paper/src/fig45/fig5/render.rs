@@ -1,5 +1,5 @@
-//! Fig. 5's files (`fig5.csv`, two charts) and its markdown, from its
-//! [`Analysis`].
+//! Fig. 5's files (`fig5.csv` and the tables of [`super::data`], two
+//! charts) and its markdown, from its [`Analysis`].
 
 use super::{AT_THRESHOLD_DEG, Agreement, Analysis, Downward, FAR_N, Fits, ThetaCheck};
 use crate::fig45::Point;
@@ -10,7 +10,8 @@ use std::fmt::Write as _;
 use std::path::Path;
 use swirl_host::chart::{Chart, PALETTE, Series, Style};
 
-/// Writes `fig5.csv` and the charts into `dir`; returns the section.
+/// Writes `fig5.csv`, the other tables and the charts into `dir`;
+/// returns the section.
 pub fn render(an: &Analysis, sizes: &Sizes, dir: &Path) -> Result<String, PaperError> {
     let pts: Vec<&Point> = an.rows.iter().map(|x| &x.point).collect();
     let rows: Vec<Vec<f64>> = an
@@ -53,6 +54,7 @@ pub fn render(an: &Analysis, sizes: &Sizes, dir: &Path) -> Result<String, PaperE
         ],
         &rows,
     )?;
+    super::data::write(an, dir)?;
     let mut th = Chart::new("Fig. 5: phase lag theta against N", "N", "theta (deg)");
     let mut ws = Chart::new(
         "Fig. 5: spin w_s against N (model curves cut at the frame)",
