@@ -1,0 +1,746 @@
+//! The numbers `docs/reproduction.md` quotes are those of the files the
+//! full runs wrote (`docs/data/reproduce/`, refreshed by
+//! `scripts/refresh-reproduce-data.sh`): each check names an anchor in the
+//! doc and the values, from a table's row and column, that the numbers
+//! right after it must equal at the precision they are printed with.
+//! A number changed in the doc but not in its file, or the other way
+//! round, fails here.
+
+use std::path::PathBuf;
+use swirl_tests::tree;
+
+/// The doc's text.
+fn doc() -> String {
+    std::fs::read_to_string(tree::root().join("docs/reproduction.md")).unwrap()
+}
+
+/// `docs/data/reproduce/NAME`.
+fn data(name: &str) -> PathBuf {
+    tree::root().join("docs/data/reproduce").join(name)
+}
+
+/// A CSV table: its header and rows, as numbers (text cells, such as a
+/// section's name or a date, as NaN) and as written.
+struct Table {
+    head: Vec<String>,
+    rows: Vec<Vec<f64>>,
+    text: Vec<Vec<String>>,
+}
+
+fn table(name: &str) -> Table {
+    let path = data(&format!("{name}.csv"));
+    let body = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path:?}: {e}"));
+    let mut lines = body.lines();
+    let head = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(str::to_owned)
+        .collect();
+    let text: Vec<Vec<String>> = lines
+        .map(|l| l.split(',').map(str::to_owned).collect())
+        .collect();
+    let rows = text
+        .iter()
+        .map(|r| r.iter().map(|v| v.parse().unwrap_or(f64::NAN)).collect())
+        .collect();
+    Table { head, rows, text }
+}
+
+/// A number of `summary.json`-like JSON: the value after `"key":`.
+fn json_number(name: &str, key: &str) -> f64 {
+    let text = std::fs::read_to_string(data(name)).unwrap();
+    let at = text
+        .find(&format!("\"{key}\":"))
+        .unwrap_or_else(|| panic!("{name}: no {key}"));
+    let rest = text[at + key.len() + 3..].trim_start();
+    let end = rest.find([',', '\n', '}']).unwrap();
+    rest[..end].trim().parse().unwrap()
+}
+
+/// Where a quoted value comes from.
+enum Source {
+    /// Table, the row whose columns equal these values (to 0.005), a
+    /// column, and a factor the doc applies (1 mostly).
+    Cell(&'static str, Vec<(&'static str, f64)>, &'static str, f64),
+    /// Table, the row whose `key` column reads `name`, a column.
+    Named(&'static str, &'static str, &'static str, &'static str),
+    /// A JSON file and key.
+    Json(&'static str, &'static str),
+    /// The smallest (`false`) or largest (`true`) value of a column over
+    /// the rows whose `filter` column lies in `[lo, hi]`.
+    Extreme(
+        &'static str,
+        &'static str,
+        Option<(&'static str, f64, f64)>,
+        bool,
+    ),
+    /// The same for the ratio of two columns.
+    RatioExtreme(&'static str, &'static str, &'static str, bool),
+    /// A number of the text that is no measurement (a label, a window's
+    /// bounds): passed over.
+    Skip,
+}
+use Source::{Cell, Extreme, Json, Named, RatioExtreme, Skip};
+
+/// A value in the file's own unit.
+fn cell(file: &'static str, at: &[(&'static str, f64)], column: &'static str) -> Source {
+    Cell(file, at.to_vec(), column, 1.0)
+}
+
+impl Source {
+    fn value(&self) -> Option<f64> {
+        match self {
+            Skip => None,
+            Json(file, key) => Some(json_number(file, key)),
+            RatioExtreme(file, num, den, max) => {
+                let t = table(file);
+                let index = |c: &str| t.head.iter().position(|h| h == c).unwrap();
+                let (n, d) = (index(num), index(den));
+                let values = t.rows.iter().map(|r| r[n] / r[d]);
+                Some(if *max {
+                    values.fold(f64::NEG_INFINITY, f64::max)
+                } else {
+                    values.fold(f64::INFINITY, f64::min)
+                })
+            }
+            Named(file, key, name, column) => {
+                let t = table(file);
+                let index = |c: &str| t.head.iter().position(|h| h == c).unwrap();
+                let (k, c) = (index(key), index(column));
+                let row = t.text.iter().position(|r| r[k] == *name);
+                let row = row.unwrap_or_else(|| panic!("{file}: no {key} {name}"));
+                Some(t.rows[row][c])
+            }
+            Extreme(file, column, filter, max) => {
+                let t = table(file);
+                let index = |c: &str| {
+                    t.head
+                        .iter()
+                        .position(|h| h == c)
+                        .unwrap_or_else(|| panic!("{file}: no column {c}"))
+                };
+                let c = index(column);
+                let values = t
+                    .rows
+                    .iter()
+                    .filter(|r| filter.is_none_or(|(f, lo, hi)| (lo..=hi).contains(&r[index(f)])));
+                let values = values.map(|r| r[c]);
+                Some(if *max {
+                    values.fold(f64::NEG_INFINITY, f64::max)
+                } else {
+                    values.fold(f64::INFINITY, f64::min)
+                })
+            }
+            Cell(file, at, column, factor) => {
+                let t = table(file);
+                let index = |c: &str| {
+                    t.head
+                        .iter()
+                        .position(|h| h == c)
+                        .unwrap_or_else(|| panic!("{file}: no column {c}"))
+                };
+                let keys: Vec<(usize, f64)> = at.iter().map(|(c, v)| (index(c), *v)).collect();
+                let rows: Vec<&Vec<f64>> = t
+                    .rows
+                    .iter()
+                    // Keys as the doc labels them (p = 0.12 for 0.1209):
+                    // the labels of a table differ by 0.05 at least.
+                    .filter(|r| keys.iter().all(|(i, v)| (r[*i] - v).abs() < 0.005))
+                    .collect();
+                assert_eq!(rows.len(), 1, "{file}: rows at {at:?}");
+                Some(rows[0][index(column)] * factor)
+            }
+        }
+    }
+}
+
+/// The numbers in `text` in order, as written (`−` as `-`, no `+`).
+fn numbers(text: &str) -> Vec<String> {
+    let chars: Vec<char> = text.chars().collect();
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < chars.len() {
+        let signed = matches!(chars[i], '-' | '−' | '+')
+            && chars.get(i + 1).is_some_and(char::is_ascii_digit)
+            && (i == 0 || !chars[i - 1].is_alphanumeric());
+        if !(signed || chars[i].is_ascii_digit()) {
+            i += 1;
+            continue;
+        }
+        // Digits inside a word (w1, a2, fig45) are no numbers.
+        if !signed && i > 0 && (chars[i - 1].is_alphabetic() || chars[i - 1] == '_') {
+            while i < chars.len() && (chars[i].is_alphanumeric() || chars[i] == '_') {
+                i += 1;
+            }
+            continue;
+        }
+        let mut s = String::new();
+        if signed {
+            if chars[i] != '+' {
+                s.push('-');
+            }
+            i += 1;
+        }
+        while i < chars.len()
+            && (chars[i].is_ascii_digit()
+                || (chars[i] == '.' && chars.get(i + 1).is_some_and(char::is_ascii_digit)))
+        {
+            s.push(chars[i]);
+            i += 1;
+        }
+        // An exponent: 1.05e10, 2e-3.
+        let exp_digit = |j: usize| chars.get(j).is_some_and(char::is_ascii_digit);
+        if chars.get(i) == Some(&'e')
+            && (exp_digit(i + 1) || (chars.get(i + 1) == Some(&'-') && exp_digit(i + 2)))
+        {
+            s.push('e');
+            i += 1;
+            if chars[i] == '-' {
+                s.push('-');
+                i += 1;
+            }
+            while i < chars.len() && chars[i].is_ascii_digit() {
+                s.push(chars[i]);
+                i += 1;
+            }
+        }
+        // A unit's numerator (1/s, 1/period) is no number.
+        if s == "1"
+            && chars.get(i) == Some(&'/')
+            && chars.get(i + 1).is_some_and(|c| c.is_alphabetic())
+        {
+            continue;
+        }
+        out.push(s);
+    }
+    out
+}
+
+/// `value` as the doc prints `written`: the same number of decimals (of
+/// the mantissa, for `1.05e10`).
+fn as_written(value: f64, written: &str) -> String {
+    if let Some((mantissa, _)) = written.split_once('e') {
+        let decimals = mantissa.split_once('.').map_or(0, |(_, f)| f.len());
+        return format!("{value:.decimals$e}");
+    }
+    let decimals = written.split_once('.').map_or(0, |(_, f)| f.len());
+    let s = format!("{value:.decimals$}");
+    // -0.00 prints as 0.00 in the doc.
+    if s.trim_start_matches('-')
+        .chars()
+        .all(|c| c == '0' || c == '.')
+    {
+        s.trim_start_matches('-').to_owned()
+    } else {
+        s
+    }
+}
+
+/// Every number after `anchor` (its first occurrence) up to the end of
+/// its paragraph or table (the next blank line) equals its source's value
+/// at the printed precision, in order. Returns the mismatches.
+fn check(doc: &str, anchor: &str, sources: &[Source]) -> Vec<String> {
+    let Some(at) = doc.find(anchor) else {
+        return vec![format!("anchor not in the doc: {anchor:?}")];
+    };
+    let after = &doc[at + anchor.len()..];
+    let block = after.split("\n\n").next().unwrap_or("");
+    let found = numbers(block);
+    let mut bad = Vec::new();
+    for (k, src) in sources.iter().enumerate() {
+        let Some(written) = found.get(k) else {
+            bad.push(format!("{anchor:?}: number {k} missing"));
+            continue;
+        };
+        let Some(value) = src.value() else { continue };
+        let want = as_written(value, written);
+        if &want != written {
+            bad.push(format!(
+                "{anchor:?}: number {k} is {written}, the data file gives {want}"
+            ));
+        }
+    }
+    bad
+}
+
+/// The values of `columns` at the rows whose `key` column is each of
+/// `keys`, row by row (a table with one row per key).
+fn rows(
+    file: &'static str,
+    key: &'static str,
+    keys: &[f64],
+    columns: &[&'static str],
+) -> Vec<Source> {
+    keys.iter()
+        .flat_map(|&k| columns.iter().map(move |&c| cell(file, &[(key, k)], c)))
+        .collect()
+}
+
+/// The same, column by column (a table with one column per key): each
+/// group of `columns` (a value and its half-width, say) is one row of
+/// the doc's table.
+fn columns(
+    file: &'static str,
+    key: &'static str,
+    keys: &[f64],
+    groups: &[&[&'static str]],
+) -> Vec<Source> {
+    groups
+        .iter()
+        .flat_map(|g| {
+            keys.iter()
+                .flat_map(move |&k| g.iter().map(move |&c| cell(file, &[(key, k)], c)))
+        })
+        .collect()
+}
+
+/// The smallest or largest of a column, over rows with `filter` in range.
+fn lo(
+    file: &'static str,
+    column: &'static str,
+    filter: Option<(&'static str, f64, f64)>,
+) -> Source {
+    Extreme(file, column, filter, false)
+}
+
+fn hi(
+    file: &'static str,
+    column: &'static str,
+    filter: Option<(&'static str, f64, f64)>,
+) -> Source {
+    Extreme(file, column, filter, true)
+}
+
+/// The headline numbers of every section, each after its anchor.
+fn quotes() -> Vec<(&'static str, Vec<Source>)> {
+    let mut q: Vec<(&'static str, Vec<Source>)> = Vec::new();
+    // The wall times, as `times.csv` has them.
+    let mut t = Vec::new();
+    for name in table("times").text.iter().map(|r| r[0].clone()) {
+        let name: &'static str = name.leak();
+        for c in ["runs", "bead_steps", "cpu_s", "wall_s"] {
+            t.push(Named("times", "section", name, c));
+        }
+    }
+    q.push((
+        "| section | runs | bead-steps | CPU (s) | wall (s) |\n|---|---|---|---|---|\n",
+        t,
+    ));
+    // Fig. 1.
+    let f1 = |c| cell("fig1_summary", &[], c);
+    q.push((
+        "The steel intruder (p = ",
+        vec![
+            f1("p"),
+            f1("distance_start_cm"),
+            f1("distance_end_cm"),
+            f1("drift_cm_per_s"),
+            f1("drift_ci95"),
+        ],
+    ));
+    // Fig. 2: every bead's fit, then the text's ranges over the six
+    // beads locked on the drive (w1 within 1 % of w = 7.54 1/s).
+    let beads = [0.0, 47.0, 94.0, 141.0, 188.0, 235.0, 282.0, 329.0];
+    let locked = Some(("w1", 7.54 * 0.99, 7.54 * 1.01));
+    q.push((
+        "| bead | w1 | w2 | \\|a1\\| | \\|a2\\| | rel. RMS |",
+        rows(
+            "fig2_fits",
+            "bead",
+            &beads,
+            &[
+                "bead",
+                "w1",
+                "se_w1",
+                "w2",
+                "se_w2",
+                "R_minus_rho_eff",
+                "r_prime",
+                "relative_rms",
+            ],
+        ),
+    ));
+    let best = |c| cell("fig2_fits", &[("bead", 235.0)], c);
+    q.push((
+        "beads give w1 at the drive's w = ",
+        vec![
+            cell("fig2_summary", &[], "w"),
+            Skip,
+            hi("fig2_fits", "w2", locked),
+            lo("fig2_fits", "w2", locked),
+            cell("fig2_summary", &[], "best_bead"),
+            best("w1"),
+            best("se_w1"),
+            best("w2"),
+            best("se_w2"),
+            cell("fig2_summary", &[], "w_s"),
+            lo("fig2_fits", "R_minus_rho_eff", locked),
+            hi("fig2_fits", "R_minus_rho_eff", locked),
+            Skip,
+            cell("fig2_summary", &[], "R_minus_rho"),
+        ],
+    ));
+    // Fig. 4: the CM's and the beads' radial motion at the ends of the
+    // sweep, N_c per amplitude, the E_CM ratios.
+    let amplitudes = [1.0, 1.5, 2.0];
+    let ends = |c: &'static str| {
+        let mut v: Vec<Source> = amplitudes
+            .iter()
+            .map(|&a| cell("fig4", &[("A", a), ("N", 5.0)], c))
+            .collect();
+        v.push(Skip);
+        v.extend(
+            amplitudes
+                .iter()
+                .map(|&a| cell("fig4", &[("A", a), ("N", 160.0)], c)),
+        );
+        v
+    };
+    q.push((
+        "the RMS radial velocity of the CM about the plate centre falls steadily, from ",
+        ends("v_cm_r_rms"),
+    ));
+    let nc = |a, c| cell("fig4_nc", &[("A", a)], c);
+    q.push((
+        "| CM radial RMS < 0.1 A w |\n    |---|---|---|---|\n",
+        vec![
+            nc(1.0, "A"),
+            nc(1.0, "nc_lock"),
+            nc(1.0, "nc_cm_still_hi"),
+            nc(1.5, "A"),
+            nc(1.5, "nc_lock"),
+            nc(1.5, "nc_cm_still_lo"),
+            nc(1.5, "nc_cm_still_hi"),
+            nc(2.0, "A"),
+            nc(2.0, "nc_lock"),
+            nc(2.0, "nc_cm_still_lo"),
+            nc(2.0, "nc_cm_still_hi"),
+        ],
+    ));
+    let mut rel = ends("v_rel_abs");
+    rel.extend([Skip, cell("fig4_summary", &[], "rel_min")]);
+    q.push(("**never goes to zero**: it falls from ", rel));
+    let f4 = |c| cell("fig4_summary", &[], c);
+    q.push((
+        "**E_CM: disagrees, at every N.** E_CM is ",
+        vec![
+            f4("disk_ratio_min"),
+            f4("disk_ratio_max"),
+            f4("below"),
+            lo("fig4", "r_cm", None),
+            hi("fig4", "r_cm", None),
+            lo("fig4", "R_minus_rho", None),
+            hi("fig4", "R_minus_rho", None),
+            f4("inside"),
+            f4("points"),
+            f4("locked_ring_ratio_min"),
+            f4("locked_ring_ratio_max"),
+        ],
+    ));
+    // Fig. 5: theta against Eq. (4), the sign changes, the fits.
+    let f5 = |c| cell("fig5_summary", &[], c);
+    q.push((
+        "it changes by at most ",
+        vec![
+            f5("flat_deg"),
+            Skip,
+            Skip,
+            f5("steep_deg"),
+            f5("off"),
+            f5("both"),
+            f5("worst_deg"),
+        ],
+    ));
+    let mut t = Vec::new();
+    for a in amplitudes {
+        let th = |c| cell("fig5_theta", &[("A", a)], c);
+        let at = |c| cell("fig5", &[("A", a), ("N", 160.0)], c);
+        t.extend([
+            th("A"),
+            th("theta_min_deg"),
+            th("theta_max_deg"),
+            th("N_first"),
+            th("N_last"),
+            th("eq4_min_deg"),
+            th("eq4_max_deg"),
+            th("eq4_N_first"),
+            cell("fig5_crossings", &[("A", a)], "eq4_threshold_N"),
+            at("theta_deg"),
+            at("theta_ci"),
+            at("theta_eq4_deg"),
+        ]);
+    }
+    q.push((
+        "| Eq. (4) at N = 160 |\n  |---|---|---|---|---|---|---|---|---|\n",
+        t,
+    ));
+    q.push((
+        "| measured − model (N) |\n  |---|---|---|---|\n",
+        rows(
+            "fig5_crossings",
+            "A",
+            &amplitudes,
+            &[
+                "A",
+                "model_down_N",
+                "measured_down_N",
+                "measured_ci95",
+                "measured_minus_model",
+            ],
+        ),
+    ));
+    let fit = |k: f64, c| cell("fig5_fits", &[("fit", k)], c);
+    let mut t = Vec::new();
+    for (k, skips) in [(0.0, 1), (1.0, 0), (2.0, 2)] {
+        t.extend((0..skips).map(|_| Skip));
+        for c in ["c1", "c1_se", "c2", "c2_se", "rms_residual"] {
+            t.push(fit(k, c));
+        }
+    }
+    q.push(("| RMS residual of w_s (1/s) |\n  |---|---|---|---|\n", t));
+    // The drive frequency: N_c per w, the exponents, the disk ratio.
+    let ws = [3.77, 7.54, 11.31, 15.08];
+    let mut t: Vec<Source> = ws
+        .iter()
+        .map(|&w| cell("omega_nc", &[("w", w)], "w"))
+        .collect();
+    for c in ["lock", "cm0.05", "cm0.1"] {
+        t.push(Skip);
+        for &w in &ws {
+            for end in ["", "_lo", "_hi"] {
+                let name: &'static str = format!("nc_{c}{end}").leak();
+                t.push(cell("omega_nc", &[("w", w)], name));
+            }
+        }
+    }
+    q.push(("| w (1/s) | ", t));
+    let ns = [
+        20.0, 25.0, 30.0, 40.0, 60.0, 80.0, 100.0, 120.0, 140.0, 160.0,
+    ];
+    q.push((
+        "\n  | N | ",
+        columns(
+            "omega_energy",
+            "N",
+            &ns,
+            &[&["N"], &["exponent", "exponent_ci"]],
+        ),
+    ));
+    q.push((
+        "That curve is ",
+        vec![
+            RatioExtreme("omega", "e_cm", "e_disk", false),
+            RatioExtreme("omega", "e_cm", "e_disk", true),
+        ],
+    ));
+    // Migration speed against p: the table, the trends.
+    let all = [0.3, 0.5, 0.75, 1.25, 1.6, 2.0];
+    let inward = [0.3, 0.5, 0.75];
+    let mut t = columns(
+        "speed",
+        "p",
+        &all,
+        &[
+            &["p"],
+            &["M_over_m"],
+            &["speed_cm_per_period", "speed_ci95"],
+        ],
+    );
+    // "mean distance at 24 periods".
+    t.push(Skip);
+    t.extend(columns(
+        "speed",
+        "p",
+        &all,
+        &[&["end_mean_d"], &["line_r2"]],
+    ));
+    t.extend(columns(
+        "speed",
+        "p",
+        &inward,
+        &[
+            &["inverse_sqrt_r2"],
+            &["beta_jackknife_per_period", "beta_ci95"],
+        ],
+    ));
+    q.push(("`speed_trends.csv`.\n\n", t));
+    let tr = |c| cell("speed_trends", &[], c);
+    q.push((
+        "line through the three points has slope ",
+        vec![tr("inward_speed_slope"), tr("inward_speed_slope_ci95")],
+    ));
+    let sp = |p, c| cell("speed", &[("p", p)], c);
+    q.push((
+        "and the slope against p,\n  ",
+        vec![
+            tr("beta_slope"),
+            tr("beta_slope_ci95"),
+            Skip,
+            Skip,
+            Skip,
+            Skip,
+            sp(0.3, "inverse_sqrt_r2"),
+            sp(0.5, "inverse_sqrt_r2"),
+            sp(0.75, "inverse_sqrt_r2"),
+            sp(0.3, "line_r2"),
+            sp(0.5, "line_r2"),
+            sp(0.75, "line_r2"),
+        ],
+    ));
+    let outward = Some(("p", 1.1, 10.0));
+    q.push((
+        "The means rise with p, but the trend,\n  ",
+        vec![
+            tr("outward_speed_slope"),
+            tr("outward_speed_slope_ci95"),
+            Skip,
+            lo("speed", "line_r2", outward),
+            hi("speed", "line_r2", outward),
+        ],
+    ));
+    q.push((
+        "6 runs per p resolve a speed to ±",
+        vec![
+            lo("speed", "speed_ci95", None),
+            hi("speed", "speed_ci95", None),
+        ],
+    ));
+    // Bottom friction (`bottom --runs 23`): the table, row by row.
+    let mu = [0.0, 0.3, 1.0, 3.0, 10.0];
+    let b = "bottom";
+    let mut t: Vec<Source> = mu
+        .iter()
+        .map(|&m| cell(b, &[("mu_b", m)], "mu_b"))
+        .collect();
+    for (v, d) in [
+        ("drift", "drift_diff"),
+        ("w_s", "w_s_diff"),
+        ("theta", "theta_diff"),
+    ] {
+        let (vc, dc) = (format!("{v}_ci"), format!("{d}_ci"));
+        let (vc, dc): (&'static str, &'static str) = (vc.leak(), dc.leak());
+        t.extend(columns(b, "mu_b", &mu, &[&[v, vc]]));
+        t.extend(columns(b, "mu_b", &mu[1..], &[&[d, dc]]));
+    }
+    t.extend(columns(b, "mu_b", &mu, &[&["theta_resultant"]]));
+    q.push(("| mu_b (1/s) |", t));
+    // The runs' sizes, from their summaries.
+    let b = "bottom.summary.json";
+    q.push((
+        "`swirl reproduce bottom --runs 23` (seed 1; [`",
+        vec![
+            Json(b, "runs"),
+            Skip,
+            Json(b, "bead_steps"),
+            Json(b, "wall_s"),
+        ],
+    ));
+    let r = "ring.summary.json";
+    q.push((
+        "`swirl reproduce ring` (seed 1; [`",
+        vec![Json(r, "runs"), Json(r, "bead_steps"), Json(r, "wall_s")],
+    ));
+    // The ring scan: one row per point.
+    let points = [
+        (0.0, 0.7, 0.7),
+        (0.0, 0.9, 0.7),
+        (1.0, 0.5, 0.4),
+        (1.0, 0.5, 0.45),
+        (1.0, 0.5, 0.5),
+        (1.0, 0.5, 0.55),
+        (1.0, 0.5, 0.6),
+        (1.0, 0.5, 0.65),
+        (1.0, 0.5, 0.7),
+    ];
+    let mut t = Vec::new();
+    for (scan, p, c) in points {
+        let at = [("scan", scan), ("p", p), ("coverage", c)];
+        t.push(cell("ring", &at, "p"));
+        t.push(Cell("ring", at.to_vec(), "coverage", 100.0));
+        for c in [
+            "N",
+            "drift_half",
+            "drift_half_ci95",
+            "drift_rim",
+            "drift_rim_ci95",
+            "end_half_cm",
+            "end_half_cm_ci95",
+            "end_rim_cm",
+            "end_rim_cm_ci95",
+            "gap_cm",
+            "gap_cm_ci95",
+        ] {
+            t.push(cell("ring", &at, c));
+        }
+    }
+    q.push((
+        "| rim − R/2 (cm) | verdict |\n|---|---|---|---|---|---|---|---|\n",
+        t,
+    ));
+    q
+}
+
+#[test]
+fn the_doc_quotes_the_data_files() {
+    let doc = doc();
+    let bad: Vec<String> = quotes()
+        .iter()
+        .flat_map(|(anchor, sources)| check(&doc, anchor, sources))
+        .collect();
+    assert!(bad.is_empty(), "docs/reproduction.md:\n{}", bad.join("\n"));
+}
+
+/// The checker itself: a planted wrong number and a missing anchor fail,
+/// the true ones pass.
+#[test]
+fn a_drifted_number_is_caught() {
+    assert_eq!(
+        numbers("drift −0.129 ± 0.005 cm/s, +1.5 at N = 20-30, 1.05e10 bead-steps, w1 = 7.5 1/s"),
+        ["-0.129", "0.005", "1.5", "20", "30", "1.05e10", "7.5"]
+    );
+    assert_eq!(as_written(1.0498e10, "1.05e10"), "1.05e10");
+    assert_eq!(as_written(-0.12876, "-0.129"), "-0.129");
+    assert_eq!(as_written(-0.0004, "0.000"), "0.000");
+    let doc = doc();
+    let (anchor, sources) = &quotes()[0];
+    assert!(check(&doc, anchor, sources).is_empty());
+    let at = doc.find(anchor).unwrap() + anchor.len();
+    let n = numbers(&doc[at..])[0].clone();
+    let planted = format!("{}9{}", &doc[..at], &doc[at..]);
+    assert!(!check(&planted, anchor, sources).is_empty(), "{n}");
+    assert!(!check(&doc, "no such anchor in the doc", sources).is_empty());
+}
+
+/// Every table in `docs/data/reproduce/` has its units sidecar, naming
+/// each of its columns with a unit.
+#[test]
+fn every_data_table_has_its_units() {
+    let mut seen = 0;
+    for entry in std::fs::read_dir(data("")).unwrap() {
+        let path = entry.unwrap().path();
+        let name = path.file_name().unwrap().to_str().unwrap().to_owned();
+        let Some(stem) = name.strip_suffix(".csv") else {
+            continue;
+        };
+        seen += 1;
+        let head = std::fs::read_to_string(&path).unwrap();
+        let head = head.lines().next().unwrap_or("");
+        let units = std::fs::read_to_string(data(&format!("{stem}.units.json")))
+            .unwrap_or_else(|e| panic!("{stem}.units.json: {e}"));
+        for column in head.split(',') {
+            let at = units
+                .find(&format!("\"name\": \"{column}\""))
+                .unwrap_or_else(|| panic!("{stem}.units.json: no column {column}"));
+            // Each column's object holds its unit (the keys are sorted:
+            // meaning, name, unit).
+            let rest = &units[at..];
+            let end = rest.find('}').unwrap();
+            assert!(
+                rest[..end].contains("\"unit\""),
+                "{stem}: {column} has no unit"
+            );
+        }
+    }
+    assert!(seen > 0, "no tables in docs/data/reproduce");
+}
