@@ -72,7 +72,8 @@ pub struct RunArgs {
     /// ledger.csv: per sample the work of the drive, the springs, the
     /// dashpots and the frictions, the kinetic and elastic energy, and the
     /// ledger's closing error with its bound (erg in CGS). The same steps
-    /// to the bit; fresh runs only.
+    /// to the bit, on the scenario's world (`threads` steps as `pairs`);
+    /// fresh runs only.
     #[arg(long)]
     pub ledger: bool,
     /// Threads that step a `world = "threads"` run (the `world` key)

@@ -3,6 +3,13 @@
 //! the same steps to the bit, and `ledger.csv` beside `timeseries.csv`: a
 //! row per sample with the ledger's totals since the start.
 //!
+//! The ledger steps the scenario's `world`: the pair list
+//! ([`PairListWorld::step_with_ledger`]) or the plain world
+//! ([`World::step_with_ledger`]), the same bits either way. `world =
+//! "threads"` is stepped as `pairs` (the same bits again): the kernel's
+//! threaded step has no ledger, whose split and accounting are serial
+//! passes over every bead and contact that would stay on one core anyway.
+//!
 //! A resumed run continues without its ledger (the ledger is not part of
 //! the checkpoint): `--ledger` is for fresh runs.
 
@@ -10,12 +17,12 @@ use super::driver::{Hooks, Sample};
 use super::error::RunError;
 use super::output::{TableError, csv_table, number};
 use super::world::{Simulation, WorldSource, capacity_of, dispatch};
-use crate::scenario::{ScalarKind, Scenario, ScenarioError};
+use crate::scenario::{ScalarKind, Scenario, ScenarioError, WorldKind};
 use crate::units::{Column, Dim, UnitSystem, sidecar};
 use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
-use swirl_kernel::{EnergyLedger, EnergyTotals, Scalar, StepError, World};
+use swirl_kernel::{EnergyLedger, EnergyTotals, PairListWorld, Scalar, StepError, World};
 
 /// The ledger file's name.
 pub const LEDGER: &str = "ledger.csv";
@@ -97,23 +104,47 @@ pub(crate) fn units_sidecar(system: UnitSystem) -> String {
     sidecar(LEDGER, system, &columns, |_| None)
 }
 
+/// The worlds that step with a ledger (`P`: the pair list's room).
+enum LedgerWorld<S, const N: usize, const P: usize> {
+    Plain(Box<World<S, N>>),
+    Pairs(Box<PairListWorld<S, N, P>>),
+}
+
 /// A world stepped with its energy ledger.
-struct Ledgered<S, const N: usize> {
-    world: Box<World<S, N>>,
+struct Ledgered<S, const N: usize, const P: usize> {
+    world: LedgerWorld<S, N, P>,
     ledger: Box<EnergyLedger<N>>,
 }
 
-impl<S: Scalar + Send, const N: usize> Simulation for Ledgered<S, N> {
+impl<S: Scalar, const N: usize, const P: usize> Ledgered<S, N, P> {
+    fn world(&self) -> &World<S, N> {
+        match &self.world {
+            LedgerWorld::Plain(w) => w,
+            LedgerWorld::Pairs(w) => w.world(),
+        }
+    }
+}
+
+/// A full pair list is no failure: that step is complete, exact and
+/// accounted (its forces from the cell list alone).
+impl<S: Scalar + Send, const N: usize, const P: usize> Simulation for Ledgered<S, N, P> {
     fn run_steps(&mut self, steps: u64) -> Result<(), StepError> {
+        let ledger = &mut self.ledger;
         for _ in 0..steps {
-            self.world.step_with_ledger(&mut self.ledger)?;
+            match &mut self.world {
+                LedgerWorld::Plain(w) => w.step_with_ledger(ledger)?,
+                LedgerWorld::Pairs(w) => match w.step_with_ledger(ledger) {
+                    Ok(()) | Err(StepError::PairListFull { .. }) => {}
+                    Err(e) => return Err(e),
+                },
+            }
         }
         Ok(())
     }
     fn energy(&self) -> Option<EnergyTotals> {
         Some(self.ledger.totals())
     }
-    super::world::reads_through!(self => self.world);
+    super::world::reads_through!(self => self.world());
 }
 
 /// A new world with a ledger: a scenario placed from a seed.
@@ -128,7 +159,25 @@ impl WorldSource for PlaceLedgered<'_> {
     fn make<S: Scalar + Send + Sync + 'static, const CAP: usize, const P: usize>(
         self,
     ) -> Result<Box<dyn Simulation>, ScenarioError> {
-        let world = super::world::build_world::<S, CAP>(self.scenario, self.seed)?;
+        let s = self.scenario;
+        let world = match s.run.world {
+            WorldKind::Plain => {
+                LedgerWorld::Plain(super::world::build_world::<S, CAP>(s, self.seed)?)
+            }
+            WorldKind::Pairs | WorldKind::Threads => {
+                // Set up in place: nothing the size of the world on the stack.
+                let mut w = Box::new(PairListWorld::<S, CAP, P>::empty());
+                w.world_mut()
+                    .place_into(
+                        &s.params(),
+                        s.n_beads,
+                        &s.intruder_placements(),
+                        &mut super::world::placement_rng(self.seed),
+                    )
+                    .map_err(|e| s.kernel_error(e))?;
+                LedgerWorld::Pairs(w)
+            }
+        };
         Ok(Box::new(Ledgered {
             world,
             ledger: Box::new(EnergyLedger::new()),
@@ -263,16 +312,28 @@ mod tests {
         .unwrap();
         for scalar in [ScalarKind::F64, ScalarKind::F32, ScalarKind::Fixed] {
             let mut plain = build(&s, 3, scalar).unwrap();
-            let mut with = build_ledgered(&s, 3, scalar).unwrap();
             plain.run_steps(3000).unwrap();
-            with.run_steps(3000).unwrap();
-            assert_eq!(plain.state_digest(), with.state_digest(), "{scalar:?}");
             assert!(plain.energy().is_none());
-            let t = with.energy().unwrap();
-            assert_eq!(t.steps, 3000);
-            assert!(t.closing_error.abs() <= t.closing_bound, "{t:?}");
-            assert!(t.work[Channel::Drive as usize] != 0.0);
-            assert_eq!(row(0.5, &t).len(), COLUMNS.len());
+            let mut totals = Vec::new();
+            for world in [WorldKind::Pairs, WorldKind::Plain, WorldKind::Threads] {
+                let mut s = s.clone();
+                s.run.world = world;
+                let mut with = build_ledgered(&s, 3, scalar).unwrap();
+                with.run_steps(3000).unwrap();
+                assert_eq!(
+                    plain.state_digest(),
+                    with.state_digest(),
+                    "{scalar:?} {world:?}"
+                );
+                let t = with.energy().unwrap();
+                assert_eq!(t.steps, 3000);
+                assert!(t.closing_error.abs() <= t.closing_bound, "{t:?}");
+                assert!(t.work[Channel::Drive as usize] != 0.0);
+                assert_eq!(row(0.5, &t).len(), COLUMNS.len());
+                totals.push(t);
+            }
+            // Every world keeps the same ledger, to the bit.
+            assert!(totals.iter().all(|t| *t == totals[0]), "{scalar:?}");
         }
     }
 
