@@ -121,7 +121,7 @@ fn fast() -> Options {
     }
 }
 
-fn fast_validate<S: Scalar>(fault: Option<Fault>) -> Report {
+fn fast_validate<S: Scalar + Send + Sync>(fault: Option<Fault>) -> Report {
     let tamper = move |w: &mut World<S, 256>| {
         if let Some(f) = fault {
             w.inject_fault(f);
@@ -143,7 +143,7 @@ const MUST_CATCH: [(Fault, &str); 5] = [
     (Fault::IntruderExtraDrift, "horizon"),
 ];
 
-fn every_fault_is_caught<S: Scalar>() {
+fn every_fault_is_caught<S: Scalar + Send + Sync>() {
     let clean = fast_validate::<S>(None);
     assert!(clean.passed(), "{}", clean.text());
     for (fault, check) in MUST_CATCH {
@@ -185,7 +185,7 @@ fn with_bottom_friction() -> Scenario {
 /// compares the drag on beads without a contact, and the fault that drops
 /// the drag fails that check (and the acceleration check, which sees it
 /// as well).
-fn bottom_friction_is_checked<S: Scalar>() {
+fn bottom_friction_is_checked<S: Scalar + Send + Sync>() {
     let run_with = |fault: Option<Fault>| {
         let tamper = move |w: &mut World<S, 256>| {
             if let Some(f) = fault {

@@ -147,6 +147,15 @@ impl<S: Scalar + Send, const N: usize, const P: usize> Simulation for Ledgered<S
     super::world::reads_through!(self => self.world());
 }
 
+/// The world a ledgered run of the world `kind` steps: `kind`, but
+/// `threads` steps as `pairs` (the same bits; see the module docs).
+pub(crate) const fn ledger_world(kind: WorldKind) -> WorldKind {
+    match kind {
+        WorldKind::Threads => WorldKind::Pairs,
+        other => other,
+    }
+}
+
 /// A new world with a ledger: a scenario placed from a seed.
 struct PlaceLedgered<'a> {
     scenario: &'a Scenario,

@@ -5,6 +5,7 @@
 //! ensemble means must contain zero.
 
 use super::bridge::{Tamper, bodies, placed};
+use super::stepped::Stepped;
 use crate::reference::Reference;
 use crate::scenario::Scenario;
 use crate::stats::{Difference, Estimate, circular_mean, estimate, welch, wrap};
@@ -115,23 +116,23 @@ fn sample_steps(scenario: &Scenario, dt: f64, w: Window) -> Vec<u64> {
         .collect()
 }
 
-fn kernel_run<S: Scalar, const N: usize>(
+fn kernel_run<S: Scalar + Send + Sync, const N: usize>(
     scenario: &Scenario,
     seed: u64,
     w: Window,
     tamper: Tamper<'_, S, N>,
     tick: &(dyn Fn(u64) + Sync),
 ) -> Result<Option<RunMeans>, Error> {
-    let mut world = placed::<S, N>(scenario, seed)?;
-    tamper(&mut world);
+    let mut world = Stepped::new(scenario.run.world, placed::<S, N>(scenario, seed)?);
+    tamper(world.world_mut());
     let mut acc = Accumulator::default();
-    for s in sample_steps(scenario, world.resolved().dt, w) {
-        let todo = s - world.steps();
+    for s in sample_steps(scenario, world.world().resolved().dt, w) {
+        let todo = s - world.world().steps();
         if world.run(todo).is_err() {
             return Ok(None);
         }
         tick(todo);
-        let o = world.observe();
+        let o = world.world().observe();
         acc.add(o.r_cm, o.theta_deg.to_radians(), o.spin, o.e_cm);
     }
     Ok(Some(acc.means()))
@@ -165,7 +166,7 @@ pub(crate) fn total_steps(scenario: &Scenario, dt: f64, seeds: usize, w: Window)
 }
 
 /// Runs both ensembles in parallel (rayon) and compares them at 99 %.
-pub(crate) fn check<S: Scalar, const N: usize>(
+pub(crate) fn check<S: Scalar + Send + Sync, const N: usize>(
     scenario: &Scenario,
     seeds: usize,
     w: Window,

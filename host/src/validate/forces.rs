@@ -35,7 +35,9 @@
 //! hide its errors).
 
 use super::bridge::{Tamper, bead_of, bodies};
+use super::stepped::Stepped;
 use crate::reference::{Body, Partner, Reference};
+use crate::scenario::WorldKind;
 use rand_core::{Rng, SeedableRng};
 use rand_pcg::Pcg64Mcg;
 use std::collections::BTreeMap;
@@ -205,9 +207,23 @@ fn diff(a: [f64; 2], b: [f64; 2]) -> f64 {
     (a[0] - b[0]).hypot(a[1] - b[1])
 }
 
-/// Runs the check on `count` configurations of the scenario's physics.
-pub fn check<S: Scalar, const N: usize>(
+/// Runs the check on `count` configurations of the scenario's physics,
+/// each stepped a few times by the pair-list world (`swirl run`'s
+/// default).
+pub fn check<S: Scalar + Send + Sync, const N: usize>(
     params: &Params,
+    count: usize,
+    tamper: Tamper<'_, S, N>,
+) -> ForceStats {
+    check_on(params, WorldKind::default(), count, tamper)
+}
+
+/// [`check`], each configuration stepped by the world `kind`; the contacts
+/// and forces compared are those of the world inside, re-evaluated at the
+/// state reached.
+pub(crate) fn check_on<S: Scalar + Send + Sync, const N: usize>(
+    params: &Params,
+    kind: WorldKind,
     count: usize,
     tamper: Tamper<'_, S, N>,
 ) -> ForceStats {
@@ -233,19 +249,21 @@ pub fn check<S: Scalar, const N: usize>(
                 st.refused_beads += 1;
             }
         }
-        tamper(&mut world);
+        let mut stepped = Stepped::new(kind, world);
+        tamper(stepped.world_mut());
         let steps = index % 41;
-        if world.run(steps).is_err() {
+        if stepped.run(steps).is_err() {
             st.skipped += 1;
             continue;
         }
+        let world = stepped.world_mut();
         world.reevaluate_forces();
         // The reference evaluates the kernel's own geometry: plate and bead
         // radii as rounded into `S`. (In `f32` that rounding moves the wall
         // by up to half an ulp of `R`, 1e-4 of a typical overlap: part of
         // representing the inputs, not of the contact arithmetic measured
         // here; the horizon and statistics checks see it.)
-        let mut state = bodies(&world);
+        let mut state = bodies(world);
         for (i, b) in state.iter_mut().enumerate() {
             b.radius = world.contact_radius(i).unwrap_or(b.radius);
         }

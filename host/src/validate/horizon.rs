@@ -9,6 +9,7 @@
 //! handed to the reference with its clock.
 
 use super::bridge::{Tamper, placed, reference_of, rms_difference};
+use super::stepped::Stepped;
 use crate::scenario::Scenario;
 use crate::stats::line_fit;
 use swirl_kernel::{Error, Scalar};
@@ -45,20 +46,23 @@ pub struct Divergence {
 /// Runs the two side by side for at most `max_steps`, stopping soon after
 /// the RMS passes [`PARTED`] (at 10 × [`PARTED`]) or the kernel stops.
 /// `on_steps` is told how many steps were taken, for progress.
-pub(crate) fn check<S: Scalar, const N: usize>(
+pub(crate) fn check<S: Scalar + Send + Sync, const N: usize>(
     scenario: &Scenario,
     warmup_steps: u64,
     max_steps: u64,
     tamper: Tamper<'_, S, N>,
     on_steps: &(dyn Fn(u64) + Sync),
 ) -> Result<Divergence, Error> {
-    let mut world = placed::<S, N>(scenario, scenario.run.seed)?;
-    tamper(&mut world);
+    let mut world = Stepped::new(
+        scenario.run.world,
+        placed::<S, N>(scenario, scenario.run.seed)?,
+    );
+    tamper(world.world_mut());
     let warm = world.run(warmup_steps).is_ok();
     // The kernel's stored forces saw the half-step velocities; the common
     // start is the state as read back, so both evaluate it afresh.
-    world.reevaluate_forces();
-    let mut reference = reference_of(&world);
+    world.world_mut().reevaluate_forces();
+    let mut reference = reference_of(world.world());
     let mut out = Divergence {
         scalar: S::NAME,
         dt: reference.constants.dt,
@@ -75,7 +79,7 @@ pub(crate) fn check<S: Scalar, const N: usize>(
         let ok = world.step().is_ok();
         reference.step();
         let rms = if ok {
-            rms_difference(&world, &reference)
+            rms_difference(world.world(), &reference)
         } else {
             f64::INFINITY
         };

@@ -30,6 +30,7 @@
 
 use super::bridge::{Tamper, placed, reference_of, rms_difference};
 use super::force_tolerance;
+use super::stepped::Stepped;
 use crate::reference::CHANNEL_NAMES;
 use crate::scenario::Scenario;
 use swirl_kernel::{EnergyLedger, Error, Scalar, Stiffness};
@@ -141,25 +142,26 @@ pub(crate) fn compare(
 /// Runs both ledgers over [`WINDOW`] steps from the common start after
 /// `warmup_steps` of the kernel (each kernel world passed through
 /// `tamper`).
-pub(crate) fn check<S: Scalar, const N: usize>(
+pub(crate) fn check<S: Scalar + Send + Sync, const N: usize>(
     scenario: &Scenario,
     warmup_steps: u64,
     tamper: Tamper<'_, S, N>,
 ) -> Result<Comparison, Error> {
     let params = scenario.params();
     let resolved = params.validate()?;
-    let mut warm = placed::<S, N>(scenario, scenario.run.seed)?;
-    tamper(&mut warm);
-    if warm.run(warmup_steps).is_err() {
+    // The scenario's world, as `swirl run --ledger` steps it.
+    let kind = crate::run::ledger::ledger_world(scenario.run.world);
+    let mut world = Stepped::new(kind, placed::<S, N>(scenario, scenario.run.seed)?);
+    tamper(world.world_mut());
+    if world.run(warmup_steps).is_err() {
         return Ok(Comparison::default());
     }
     // The warmed world itself goes on, as in the horizon check (rebuilding
     // it from its bodies would refuse the overlaps of touching contacts);
     // its stored forces saw the half-step velocities, so both evaluate the
     // common start afresh.
-    let mut world = warm;
-    world.reevaluate_forces();
-    let mut reference = reference_of(&world);
+    world.world_mut().reevaluate_forces();
+    let mut reference = reference_of(world.world());
     let mut kernel_ledger = Box::new(EnergyLedger::<N>::new());
     let mut reference_ledger = reference.start_ledger();
     // On a world whose forces are current, the kernel's ledger starts after
@@ -196,7 +198,7 @@ pub(crate) fn check<S: Scalar, const N: usize>(
         // stops, in d.
         Stiffness::Direct(k) => p.amplitude * p.omega * (p.bead_mass / k).sqrt() / p.bead_radius,
     };
-    let parted = rms_difference(&world, &reference);
+    let parted = rms_difference(world.world(), &reference);
     let limit = if super::unit_roundoff::<S>() < 1e-12 {
         super::horizon::CLOSE
     } else {

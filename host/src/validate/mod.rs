@@ -16,6 +16,7 @@ pub mod ledger;
 pub mod plot;
 pub mod power;
 pub mod report;
+mod stepped;
 pub mod verdicts;
 
 pub use report::{Check, Report};
@@ -125,9 +126,10 @@ impl Options {
     }
 }
 
-/// The three checks for scalar `S` and capacity `N`, each kernel world
-/// passed through `tamper` after it is built.
-pub fn run<S: Scalar, const N: usize>(
+/// The checks for scalar `S` and capacity `N` on the scenario's `world`
+/// (the pair list by default), each kernel world passed through `tamper`
+/// after it is built.
+pub fn run<S: Scalar + Send + Sync, const N: usize>(
     scenario: &Scenario,
     opts: &Options,
     tamper: Tamper<'_, S, N>,
@@ -152,7 +154,8 @@ pub fn run<S: Scalar, const N: usize>(
 
     bar.set_message("forces");
     let t0 = Instant::now();
-    let f = forces::check::<S, N>(&params, opts.configurations, tamper);
+    let world = scenario.run.world;
+    let f = forces::check_on::<S, N>(&params, world, opts.configurations, tamper);
     let t_forces = t0.elapsed().as_secs_f64();
 
     bar.set_message("horizon");
@@ -187,6 +190,8 @@ pub fn run<S: Scalar, const N: usize>(
     Ok(Report {
         scenario: scenario.name.clone().unwrap_or_else(|| "scenario".into()),
         scalar: S::NAME,
+        world: world.name(),
+        ledger_world: crate::run::ledger::ledger_world(world).name(),
         quick: opts.quick,
         checks,
         forces: f,
@@ -210,7 +215,7 @@ macro_rules! by_capacity {
     };
 }
 
-fn untampered<S: Scalar, const N: usize>(
+fn untampered<S: Scalar + Send + Sync, const N: usize>(
     scenario: &Scenario,
     opts: &Options,
 ) -> Result<Report, Error> {
@@ -266,7 +271,7 @@ pub fn divergence_curves(
     let (warm, span) = ((warm * per).round() as u64, (span * per).round() as u64);
     let beads = scenario.total_beads();
     let quiet = |_: u64| {};
-    fn one<S: Scalar, const N: usize>(
+    fn one<S: Scalar + Send + Sync, const N: usize>(
         s: &Scenario,
         warm: u64,
         span: u64,

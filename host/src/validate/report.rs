@@ -22,6 +22,11 @@ pub struct Report {
     pub scenario: String,
     /// Kernel scalar.
     pub(crate) scalar: &'static str,
+    /// The world stepped (the scenario's `world` key: `pairs`, `plain` or
+    /// `threads`).
+    pub(crate) world: &'static str,
+    /// The world the ledger check stepped (`threads` steps as `pairs`).
+    pub(crate) ledger_world: &'static str,
     /// Quick mode?
     pub(crate) quick: bool,
     /// The verdicts, in order.
@@ -47,9 +52,10 @@ impl Report {
     /// The human-readable report, one line per check and per observable.
     pub fn text(&self) -> String {
         let mut s = format!(
-            "swirl validate: {} ({}, {} mode)\n",
+            "swirl validate: {} ({}, world {}, {} mode)\n",
             self.scenario,
             self.scalar,
+            self.world,
             if self.quick { "quick" } else { "full" }
         );
         for c in &self.checks {
@@ -63,8 +69,8 @@ impl Report {
         }
         let l = &self.ledger;
         s += &format!(
-            "  ledgers over {} steps from a common state, relative to the injected work:\n",
-            l.steps
+            "  ledgers over {} steps from a common state (world {}), relative to the injected work:\n",
+            l.steps, self.ledger_world
         );
         for x in &l.entries {
             s += &format!(
