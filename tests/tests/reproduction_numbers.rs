@@ -606,6 +606,80 @@ fn quotes() -> Vec<(&'static str, Vec<Source>)> {
             hi("speed", "speed_ci95", None),
         ],
     ));
+    // Wall friction: slopes and spins with and without it, Δ, the rim.
+    let intruders = [0.12, 0.2, 1.9];
+    let mut t = Vec::new();
+    for p in intruders {
+        let on = [("p", p), ("friction_off", 0.0)];
+        let off = [("p", p), ("friction_off", 1.0)];
+        t.extend([
+            cell("wall_delta", &[("p", p)], "p"),
+            cell("wall", &on, "D_over_d"),
+            cell("wall", &on, "drift_cm_per_s"),
+            cell("wall", &on, "drift_ci"),
+            cell("wall", &off, "drift_cm_per_s"),
+            cell("wall", &off, "drift_ci"),
+            cell("wall_delta", &[("p", p)], "delta_drift"),
+            cell("wall_delta", &[("p", p)], "delta_ci95"),
+            cell("wall", &on, "w_s"),
+            cell("wall", &on, "w_s_ci"),
+            cell("wall", &off, "w_s"),
+            cell("wall", &off, "w_s_ci"),
+        ]);
+    }
+    q.push(("| w_s none (1/s) |\n|---|---|---|---|---|---|---|\n", t));
+    let mut t = Vec::new();
+    for p in intruders {
+        let off = [("p", p), ("friction_off", 1.0)];
+        let c = |name| cell("wall_rim", &off, name);
+        t.extend([c("p"), c("reached"), c("runs")]);
+        if p < 1.0 {
+            t.extend([c("periods_to_rim"), c("periods_to_rim_ci95")]);
+        }
+        for name in ["start_cm", "last_cm", "peak_cm", "slide_back_cm"] {
+            let ci: &'static str = format!("{name}_ci95").leak();
+            t.extend([c(name), c(ci)]);
+        }
+    }
+    q.push(("| slides back (cm) |\n|---|---|---|---|---|---|---|\n", t));
+    // Figs. 7 and 8: the fits to both mean paths.
+    let o = |c| cell("fig7_fits", &[("case", 0.0)], c);
+    q.push((
+        "the mean distance grows from ",
+        vec![
+            o("start_d"),
+            o("end_d"),
+            o("v_ls"),
+            o("v_ls_ci95"),
+            o("line_r2"),
+            o("line_chi2"),
+            Skip,
+            o("v_runs_ci95"),
+        ],
+    ));
+    let i = |c| cell("fig7_fits", &[("case", 1.0)], c);
+    q.push((
+        "from the border): mean ",
+        vec![
+            i("start_d"),
+            i("end_d"),
+            Skip,
+            i("r0"),
+            i("r0_ci95"),
+            i("beta"),
+            i("beta_ci95"),
+            i("beta_jackknife"),
+            i("beta_jackknife_ci95"),
+            // "beta < 0", "physics.md §3".
+            Skip,
+            Skip,
+            i("law_r2"),
+            i("line_r2"),
+            i("law_chi2"),
+            i("line_chi2"),
+            i("inverse_square_r2"),
+        ],
+    ));
     // Bottom friction (`bottom --runs 23`): the table, row by row.
     let mu = [0.0, 0.3, 1.0, 3.0, 10.0];
     let b = "bottom";
