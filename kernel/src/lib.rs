@@ -98,8 +98,7 @@ mod world;
 pub use self::fixed::{Fixed, Fx, Q16_48, Q32_32};
 pub use error::{Error, StepError};
 pub use observe::Observables;
-pub use params::{MAX_SPECIES, Params, Resolved, Stiffness, TimeStep};
-pub use place::IntruderAt;
+pub use params::{IntruderAt, MAX_SPECIES, Params, Resolved, Stiffness, TimeStep};
 pub use scalar::Scalar;
 pub use vec2::Vec2;
 pub use world::{

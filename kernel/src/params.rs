@@ -8,6 +8,31 @@
 use crate::Error;
 use core::f64::consts::PI;
 
+/// Where to put an intruder (physical units), for
+/// [`World::place_into`](crate::World::place_into).
+///
+/// ```
+/// use swirl_kernel::{IntruderAt, Params, World, golden::SplitMix64};
+/// // The paper's steel disk, 5 cm from the centre along +y.
+/// let steel = IntruderAt { distance: 5.0, angle: core::f64::consts::FRAC_PI_2, ..swirl_kernel::scenes::STEEL };
+/// let w = World::<f32, 101>::place(&Params::default(), 100, &[steel], &mut SplitMix64::new(7))?;
+/// let p = w.bead(0).unwrap().position;
+/// assert!(p[0].abs() < 1e-6 && (p[1] - 5.0).abs() < 1e-6);
+/// # Ok::<(), swirl_kernel::Error>(())
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct IntruderAt {
+    /// Radius `D`.
+    pub radius: f64,
+    /// Mass `M`.
+    pub mass: f64,
+    /// Distance of its centre from the plate centre.
+    pub distance: f64,
+    /// Direction from the plate centre, radians counter-clockwise from `+x`
+    /// (the drive direction at `t = 0`).
+    pub angle: f64,
+}
+
 /// How the normal contact stiffness `k` is chosen.
 ///
 /// ```

@@ -8,33 +8,8 @@
 //! fixed order, so no site list is stored. Each chosen site is jittered by
 //! at most `0.9 g d`, which cannot make two beads overlap.
 
-use crate::{Bead, Error, Params, Scalar, World};
+use crate::{Bead, Error, IntruderAt, Params, Scalar, World};
 use rand_core::Rng;
-
-/// Where to put an intruder (physical units), for
-/// [`World::place_into`](crate::World::place_into).
-///
-/// ```
-/// use swirl_kernel::{IntruderAt, Params, World, golden::SplitMix64};
-/// // The paper's steel disk, 5 cm from the centre along +y.
-/// let steel = IntruderAt { distance: 5.0, angle: core::f64::consts::FRAC_PI_2, ..swirl_kernel::scenes::STEEL };
-/// let w = World::<f32, 101>::place(&Params::default(), 100, &[steel], &mut SplitMix64::new(7))?;
-/// let p = w.bead(0).unwrap().position;
-/// assert!(p[0].abs() < 1e-6 && (p[1] - 5.0).abs() < 1e-6);
-/// # Ok::<(), swirl_kernel::Error>(())
-/// ```
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct IntruderAt {
-    /// Radius `D`.
-    pub radius: f64,
-    /// Mass `M`.
-    pub mass: f64,
-    /// Distance of its centre from the plate centre.
-    pub distance: f64,
-    /// Direction from the plate centre, radians counter-clockwise from `+x`
-    /// (the drive direction at `t = 0`).
-    pub angle: f64,
-}
 
 /// Lattice gaps tried in turn, as fractions of `2 d`.
 const GAPS: [f64; 5] = [0.02, 0.01, 0.005, 0.002, 0.0005];

@@ -1,6 +1,8 @@
-//! The module order `host/src/lib.rs` states, checked against what the
-//! code uses: it lists the host's top-level modules in an order in which,
-//! outside its tests, each uses only those above it.
+//! The module order `host/src/lib.rs` states and the kernel layers
+//! `docs/architecture.md` draws, checked against what the code uses.
+//! `lib.rs` lists the host's top-level modules in an order in which,
+//! outside its tests, each uses only those above it; the drawing stacks the
+//! kernel's, each using only its own layer and those below.
 //!
 //! A module's uses are the `crate::` paths in its files (`use crate::x`,
 //! `use crate::{x, y::z}`, `crate::x::f()`, `$crate::x` in macros), with
@@ -200,6 +202,125 @@ fn the_host_modules_use_only_those_above_them() {
         bad.is_empty(),
         "host/src/lib.rs's order:\n{}",
         bad.join("\n")
+    );
+}
+
+/// Width of the module column of `docs/architecture.md`'s kernel drawing:
+/// the names stand in the first `NAMES` characters of a line, the
+/// description after them.
+const NAMES: usize = 34;
+
+/// The kernel's layers as `docs/architecture.md` draws them, top first:
+/// the code block after "A layer cake", rows split by lines of `─`, the
+/// module names (`grid/` is `grid`) in each row's left column.
+fn kernel_layers(doc: &str) -> Vec<Vec<String>> {
+    let block = doc
+        .lines()
+        .skip_while(|l| !l.starts_with("A layer cake"))
+        .skip_while(|l| !l.starts_with("```"))
+        .skip(1)
+        .take_while(|l| !l.starts_with("```"));
+    let mut rows = vec![Vec::new()];
+    for line in block {
+        if line.contains('─') {
+            rows.push(Vec::new());
+            continue;
+        }
+        let names: String = line.chars().take(NAMES).collect();
+        let row = rows.last_mut().expect("one row");
+        row.extend(
+            names
+                .split_whitespace()
+                .map(|n| n.trim_end_matches('/').to_owned()),
+        );
+    }
+    rows.retain(|r| !r.is_empty());
+    rows
+}
+
+/// The uses against a layer drawing: one line per use of a module in a
+/// higher layer, or of a module the drawing does not show.
+fn broken_layers(uses: &BTreeMap<String, BTreeSet<String>>, layers: &[Vec<String>]) -> Vec<String> {
+    // Each module's layer, counted from the bottom.
+    let rank: BTreeMap<&str, usize> = layers
+        .iter()
+        .rev()
+        .enumerate()
+        .flat_map(|(i, row)| row.iter().map(move |m| (m.as_str(), i)))
+        .collect();
+    let mut out = Vec::new();
+    for (module, used) in uses {
+        let Some(&own) = rank.get(module.as_str()) else {
+            out.push(format!("{module}: not in the drawing"));
+            continue;
+        };
+        for u in used {
+            match rank.get(u.as_str()) {
+                None => out.push(format!("{module} uses crate::{u}, not in the drawing")),
+                Some(&r) if r > own => {
+                    out.push(format!("{module} uses {u}, which is in a higher layer"))
+                }
+                Some(_) => {}
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn the_kernel_modules_use_only_their_layer_and_those_below() {
+    let lib = fs::read_to_string(tree::root().join("kernel/src/lib.rs")).expect("lib.rs");
+    let doc = fs::read_to_string(tree::root().join("docs/architecture.md")).expect("doc");
+    let layers = kernel_layers(&doc);
+    let mut drawn: Vec<String> = layers.iter().flatten().cloned().collect();
+    drawn.sort();
+    let root = root_of(&lib);
+    assert_eq!(
+        drawn,
+        root.modules.iter().cloned().collect::<Vec<_>>(),
+        "docs/architecture.md's kernel drawing and kernel/src/lib.rs's `mod` lines differ \
+         (each module once)"
+    );
+    let uses = uses("kernel/src", &root);
+    assert!(
+        uses.len() >= 10,
+        "found the files of {} modules",
+        uses.len()
+    );
+    let bad = broken_layers(&uses, &layers);
+    assert!(
+        bad.is_empty(),
+        "docs/architecture.md's kernel layers:\n{}",
+        bad.join("\n")
+    );
+}
+
+#[test]
+fn layers_are_read_as_drawn() {
+    let doc = "# x\nA layer cake: text.\n\n```\n   top                             \
+               uses all\n   ──────\n   mid/  side                      two\n\
+               \x20                                  more text here\n   ──────\n   \
+               low                             the base\n```\nafter\n";
+    let layers = kernel_layers(doc);
+    assert_eq!(layers, [vec!["top"], vec!["mid", "side"], vec!["low"]]);
+    let uses = BTreeMap::from([
+        (
+            "top".to_owned(),
+            BTreeSet::from(["low".to_owned(), "mid".to_owned()]),
+        ),
+        (
+            "mid".to_owned(),
+            BTreeSet::from(["side".to_owned(), "low".to_owned()]),
+        ),
+        ("side".to_owned(), BTreeSet::from(["top".to_owned()])),
+        ("low".to_owned(), BTreeSet::from(["gone".to_owned()])),
+    ]);
+    assert_eq!(
+        broken_layers(&uses, &layers),
+        [
+            "low uses crate::gone, not in the drawing",
+            "side uses top, which is in a higher layer"
+        ]
     );
 }
 
