@@ -237,16 +237,21 @@ fn as_written(value: f64, written: &str) -> String {
     }
 }
 
+/// The text after `anchor` (its first occurrence) up to the end of its
+/// paragraph or table (the next blank line).
+fn block<'a>(doc: &'a str, anchor: &str) -> Option<&'a str> {
+    let at = doc.find(anchor)?;
+    doc[at + anchor.len()..].split("\n\n").next()
+}
+
 /// Every number after `anchor` (its first occurrence) up to the end of
 /// its paragraph or table (the next blank line) equals its source's value
 /// at the printed precision, in order. Returns the mismatches.
 fn check(doc: &str, anchor: &str, sources: &[Source]) -> Vec<String> {
-    let Some(at) = doc.find(anchor) else {
+    let Some(text) = block(doc, anchor) else {
         return vec![format!("anchor not in the doc: {anchor:?}")];
     };
-    let after = &doc[at + anchor.len()..];
-    let block = after.split("\n\n").next().unwrap_or("");
-    let found = numbers(block);
+    let found = numbers(text);
     let mut bad = Vec::new();
     for (k, src) in sources.iter().enumerate() {
         let Some(written) = found.get(k) else {
@@ -312,6 +317,10 @@ fn hi(
     Extreme(file, column, filter, true)
 }
 
+/// Fig. 6's p values below 1 and above.
+const HEAVY: [f64; 8] = [0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9];
+const LIGHT: [f64; 8] = [1.1, 1.2, 1.35, 1.5, 1.7, 1.9, 2.1, 2.3];
+
 /// The headline numbers of every section, each after its anchor.
 fn quotes() -> Vec<(&'static str, Vec<Source>)> {
     let mut q: Vec<(&'static str, Vec<Source>)> = Vec::new();
@@ -319,12 +328,12 @@ fn quotes() -> Vec<(&'static str, Vec<Source>)> {
     let mut t = Vec::new();
     for name in table("times").text.iter().map(|r| r[0].clone()) {
         let name: &'static str = name.leak();
-        for c in ["runs", "bead_steps", "cpu_s", "wall_s"] {
+        for c in ["runs", "bead_steps", "cpu_s", "wall_s", "jobs"] {
             t.push(Named("times", "section", name, c));
         }
     }
     q.push((
-        "| section | runs | bead-steps | CPU (s) | wall (s) |\n|---|---|---|---|---|\n",
+        "| section | runs | bead-steps | CPU (s) | wall (s) | jobs |\n|---|---|---|---|---|---|\n",
         t,
     ));
     // Fig. 1.
@@ -642,6 +651,27 @@ fn quotes() -> Vec<(&'static str, Vec<Source>)> {
         }
     }
     q.push(("| slides back (cm) |\n|---|---|---|---|---|---|---|\n", t));
+    // Fig. 6: the run's size, the drift at every p, heavy intruders and
+    // light ones.
+    let f6 = "fig6.summary.json";
+    q.push((
+        "[`fig6.summary.json`](data/reproduce/fig6.summary.json):\n",
+        vec![Json(f6, "runs"), Json(f6, "bead_steps")],
+    ));
+    for (anchor, ps) in [
+        ("Heavy intruders (`fig6.csv`):\n\n", &HEAVY),
+        ("Light intruders (`fig6.csv`):\n\n", &LIGHT),
+    ] {
+        q.push((
+            anchor,
+            columns(
+                "fig6",
+                "p",
+                ps,
+                &[&["p"], &["D_over_d"], &["drift_cm_per_s", "ci95"]],
+            ),
+        ));
+    }
     // Figs. 7 and 8: the fits to both mean paths.
     let o = |c| cell("fig7_fits", &[("case", 0.0)], c);
     q.push((
@@ -763,6 +793,64 @@ fn the_doc_quotes_the_data_files() {
         .flat_map(|(anchor, sources)| check(&doc, anchor, sources))
         .collect();
     assert!(bad.is_empty(), "docs/reproduction.md:\n{}", bad.join("\n"));
+}
+
+/// A drift's sign from its 95 % interval (0 when it contains 0), as
+/// `swirl-paper` decides it.
+fn sign(mean: f64, half: f64) -> f64 {
+    if mean - half <= 0.0 && mean + half >= 0.0 {
+        0.0
+    } else {
+        mean.signum()
+    }
+}
+
+/// The cells of the first table row in `text` that starts with `label`,
+/// after the label, without emphasis.
+fn row_cells(text: &str, label: &str) -> Vec<String> {
+    let row = text.lines().find(|l| l.starts_with(label));
+    let row = row.unwrap_or_else(|| panic!("no row {label:?}"));
+    row[label.len()..]
+        .split('|')
+        .map(|c| c.trim().trim_matches('*').to_owned())
+        .filter(|c| !c.is_empty())
+        .collect()
+}
+
+/// The verdicts in the doc's tables follow from the files' intervals:
+/// Fig. 6's per p (the interval's sign against the paper's, inward below
+/// p = 1 and outward above), the large intruders' direction per case.
+#[test]
+fn the_doc_verdicts_follow_the_data_files() {
+    let doc = doc();
+    let t = table("fig6");
+    let index = |c: &str| t.head.iter().position(|h| h == c).unwrap();
+    let (p, m, h) = (index("p"), index("drift_cm_per_s"), index("ci95"));
+    for (anchor, label, ps) in [
+        ("Heavy intruders (`fig6.csv`):\n\n", "| vs inward |", &HEAVY),
+        (
+            "Light intruders (`fig6.csv`):\n\n",
+            "| vs outward |",
+            &LIGHT,
+        ),
+    ] {
+        let want: Vec<&str> = ps
+            .iter()
+            .map(|&k| {
+                let r = t.rows.iter().find(|r| (r[p] - k).abs() < 0.005).unwrap();
+                let s = sign(r[m], r[h]);
+                if s == 0.0 {
+                    "undecided"
+                } else if s == (k - 1.0).signum() {
+                    "agrees"
+                } else {
+                    "disagrees"
+                }
+            })
+            .collect();
+        let text = block(&doc, anchor).unwrap_or_else(|| panic!("no {anchor:?}"));
+        assert_eq!(row_cells(text, label), want, "{anchor:?}");
+    }
 }
 
 /// The checker itself: a planted wrong number and a missing anchor fail,
