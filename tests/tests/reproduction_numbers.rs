@@ -321,6 +321,9 @@ fn hi(
 const HEAVY: [f64; 8] = [0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9];
 const LIGHT: [f64; 8] = [1.1, 1.2, 1.35, 1.5, 1.7, 1.9, 2.1, 2.3];
 
+/// The head of the `large` section's table.
+const LARGE_TABLE: &str = "| direction |\n|---|---|---|---|---|---|---|---|\n";
+
 /// The headline numbers of every section, each after its anchor.
 fn quotes() -> Vec<(&'static str, Vec<Source>)> {
     let mut q: Vec<(&'static str, Vec<Source>)> = Vec::new();
@@ -672,6 +675,110 @@ fn quotes() -> Vec<(&'static str, Vec<Source>)> {
             ),
         ));
     }
+    // Fig. 6's large intruders: the run's size, the table row by row (the
+    // change each case makes, then its drifts and distances), the text.
+    let l = "large.summary.json";
+    q.push((
+        "[`large.summary.json`](data/reproduce/large.summary.json):\n",
+        vec![Json(l, "runs"), Json(l, "bead_steps")],
+    ));
+    let lc = |k: f64, c| cell("large", &[("case", k)], c);
+    let measured = |k: f64| {
+        [
+            "drift_cm_per_period",
+            "drift_ci95",
+            "window1_drift",
+            "window1_ci95",
+            "window2_drift",
+            "window2_ci95",
+            "window3_drift",
+            "window3_ci95",
+            "start_dist_cm",
+            "start_ci95",
+            "end_dist_cm",
+            "end_ci95",
+        ]
+        .map(|c| lc(k, c))
+    };
+    let mut t = Vec::new();
+    t.extend(measured(0.0));
+    // "r0 = R − D − 0.1 d".
+    t.extend([Skip, lc(1.0, "r0_cm")]);
+    t.extend(measured(1.0));
+    t.extend([
+        Cell("large", vec![("case", 2.0)], "coverage", 100.0),
+        lc(2.0, "N"),
+    ]);
+    t.extend(measured(2.0));
+    t.extend([lc(3.0, "D_over_d"), lc(3.0, "M_over_m")]);
+    t.extend(measured(3.0));
+    q.push((LARGE_TABLE, t));
+    // Fig. 6's drift at p = 0.5 in cm/period (one period is 1/1.2 s).
+    let f6 = |c| Cell("fig6", vec![("p", 0.5)], c, 1.0 / 1.2);
+    q.push((
+        "**Base case: not reproduced.** From R/2 the large intruder's drift over periods 1-16,\n  ",
+        vec![
+            lc(0.0, "drift_cm_per_period"),
+            lc(0.0, "drift_ci95"),
+            // "Fig. 6's", "p = 0.5".
+            Skip,
+            Skip,
+            f6("drift_cm_per_s"),
+            f6("ci95"),
+            cell("fig6", &[("p", 0.5)], "drift_cm_per_s"),
+            cell("fig6", &[("p", 0.5)], "ci95"),
+            lc(0.0, "window1_drift"),
+            lc(0.0, "window1_ci95"),
+            // "periods 1-6", "Fig. 6", "12 runs".
+            Skip,
+            Skip,
+            Skip,
+            Skip,
+            lc(0.0, "window3_drift"),
+            lc(0.0, "window3_ci95"),
+            lc(0.0, "start_dist_cm"),
+            lc(0.0, "start_ci95"),
+            lc(0.0, "end_dist_cm"),
+            lc(0.0, "end_ci95"),
+        ],
+    ));
+    q.push((
+        "**Starting radius: inward from the rim.** ",
+        vec![
+            lc(1.0, "drift_cm_per_period"),
+            lc(1.0, "drift_ci95"),
+            lc(1.0, "start_dist_cm"),
+            lc(1.0, "start_ci95"),
+            lc(1.0, "end_dist_cm"),
+            lc(1.0, "end_ci95"),
+            // "R/2".
+            Skip,
+            lc(0.0, "end_dist_cm"),
+            lc(0.0, "end_ci95"),
+        ],
+    ));
+    q.push((
+        "**Coverage: inward.** At 50 % coverage the intruder from R/2 goes inward, ",
+        vec![
+            lc(2.0, "drift_cm_per_period"),
+            lc(2.0, "drift_ci95"),
+            lc(2.0, "end_dist_cm"),
+            lc(2.0, "end_ci95"),
+        ],
+    ));
+    q.push((
+        "the D/d = 1.5 intruder from R/2 stays where it starts\n  (",
+        vec![lc(3.0, "drift_cm_per_period"), lc(3.0, "drift_ci95")],
+    ));
+    q.push((
+        "the `large` section's\n  12 runs end at ",
+        vec![
+            lc(0.0, "end_dist_cm"),
+            lc(0.0, "end_ci95"),
+            lc(1.0, "end_dist_cm"),
+            lc(1.0, "end_ci95"),
+        ],
+    ));
     // Figs. 7 and 8: the fits to both mean paths.
     let o = |c| cell("fig7_fits", &[("case", 0.0)], c);
     q.push((
@@ -851,6 +958,25 @@ fn the_doc_verdicts_follow_the_data_files() {
         let text = block(&doc, anchor).unwrap_or_else(|| panic!("no {anchor:?}"));
         assert_eq!(row_cells(text, label), want, "{anchor:?}");
     }
+    // The large intruders: each case's direction over the whole run.
+    let t = table("large");
+    let index = |c: &str| t.head.iter().position(|h| h == c).unwrap();
+    let (m, h) = (index("drift_cm_per_period"), index("drift_ci95"));
+    let want: Vec<&str> = t
+        .rows
+        .iter()
+        .map(|r| match sign(r[m], r[h]) {
+            s if s > 0.0 => "outward",
+            s if s < 0.0 => "inward",
+            _ => "undecided",
+        })
+        .collect();
+    let text = block(&doc, LARGE_TABLE).expect("the large table");
+    let found: Vec<String> = text
+        .lines()
+        .map(|l| row_cells(l, "|").last().cloned().unwrap_or_default())
+        .collect();
+    assert_eq!(found, want, "the large table's directions");
 }
 
 /// The checker itself: a planted wrong number and a missing anchor fail,
