@@ -779,6 +779,12 @@ fn quotes() -> Vec<(&'static str, Vec<Source>)> {
             lc(1.0, "end_ci95"),
         ],
     ));
+    // The energy ledger's run.
+    let e = "energy.summary.json";
+    q.push((
+        "[`energy.summary.json`](data/reproduce/energy.summary.json):\n",
+        vec![Json(e, "runs"), Json(e, "bead_steps")],
+    ));
     // Figs. 7 and 8: the fits to both mean paths.
     let o = |c| cell("fig7_fits", &[("case", 0.0)], c);
     q.push((
