@@ -11,7 +11,7 @@ use crate::worker::placed;
 use std::time::Instant;
 use swirl_host::run::threads::{Pool, empty};
 use swirl_host::units::{Column, Dim, UnitSystem, sidecar, sidecar_name};
-use swirl_kernel::{Bead, PairListWorld, World};
+use swirl_kernel::{Bead, InOrder, PairListWorld, World};
 
 /// The sizes measured (`swirl375` grown at its coverage).
 pub const CORES_BEADS: [usize; 2] = [5000, 50_000];
@@ -158,6 +158,67 @@ fn time(
         }
         Ok([wall, cpu, digest as f64])
     })
+}
+
+/// What `cores-steps` steps.
+#[derive(Clone, Debug, clap::Args)]
+pub struct StepsArgs {
+    /// `pairs` (the pair-list world) or `threads` (the threaded world, its
+    /// jobs in order on the calling thread).
+    #[arg(long)]
+    pub world: String,
+    /// Background beads (`swirl375` grown at its coverage).
+    #[arg(long)]
+    pub beads: usize,
+    /// Counted steps after the first.
+    #[arg(long)]
+    pub steps: u64,
+    /// Placement and kick seed.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+}
+
+/// `cores-steps`: prints the end state's digest.
+pub fn steps(args: &StepsArgs) -> Result<(), String> {
+    if !(1..=CAP).contains(&args.beads) {
+        return Err(format!("beads: 1 to {CAP}, got {}", args.beads));
+    }
+    let from = start(&Case::scaled(args.beads), args.seed)?;
+    let digest = match args.world.as_str() {
+        "pairs" => {
+            let mut w = Box::new(PairListWorld::<f32, CAP, { 4 * CAP }>::empty());
+            *w.world_mut() = *from;
+            let _ = w.step();
+            counted(args.steps, || match w.step() {
+                Ok(()) | Err(swirl_kernel::StepError::PairListFull { .. }) => Ok(()),
+                Err(e) => Err(e),
+            })?;
+            w.state_digest()
+        }
+        "threads" => {
+            let mut w = empty::<f32, CAP>();
+            *w.world_mut() = *from;
+            w.step(&InOrder).map_err(|e| e.to_string())?;
+            counted(args.steps, || w.step(&InOrder))?;
+            w.state_digest()
+        }
+        other => return Err(format!("world: pairs or threads, got `{other}`")),
+    };
+    println!("{digest:016x}");
+    Ok(())
+}
+
+/// `steps` calls of `step`, out of line so that callgrind counts only
+/// these.
+#[inline(never)]
+fn counted(
+    steps: u64,
+    mut step: impl FnMut() -> Result<(), swirl_kernel::StepError>,
+) -> Result<(), String> {
+    for _ in 0..steps {
+        step().map_err(|e| format!("cores-steps: {e}"))?;
+    }
+    Ok(())
 }
 
 /// The threaded world against the pair-list world at every size of

@@ -137,6 +137,11 @@ enum Command {
     /// Any scenario in swirl and in LAMMPS over K seeds: the ensemble
     /// comparison of r_cm, theta, w_s, E_CM and the intruder's drift.
     SecondOpinion(second::Args),
+    /// One world of `--cores` on the calling thread, for callgrind: the
+    /// kicked start of N beads, one untimed step, then the counted steps
+    /// in `cores::counted` (`--toggle-collect='*counted*'`).
+    #[command(hide = true)]
+    CoresSteps(cores::StepsArgs),
 }
 
 /// A failure: its one-line message and exit code.
@@ -151,6 +156,7 @@ fn main() -> ExitCode {
     let result = match &cli.command {
         Some(Command::Worker(args)) => worker::main(args).map_err(usage),
         Some(Command::SecondOpinion(args)) => second::main(args).map_err(|e| Failure(e, 1)),
+        Some(Command::CoresSteps(args)) => cores::steps(args).map_err(usage),
         None => bench(&cli),
     };
     match result {

@@ -1,8 +1,7 @@
 //! `world = "threads"`: one world on every core. The kernel's
-//! [`SpreadWorld`] cuts each step into jobs (a stretch of beads or of the
-//! pair list each, at most 32 per phase, the cut fixed by the bead count);
-//! here rayon runs them on the threads of the pool the world is stepped
-//! in. The state is that of the single-threaded worlds to the bit for any
+//! [`SpreadWorld`] cuts each step into jobs (a stretch of beads or of
+//! slots each, two per thread of the pool the world is stepped in, at most
+//! 32 per phase); here rayon runs them on that pool's threads. The state is that of the single-threaded worlds to the bit for any
 //! number of threads, so checkpoints move freely between `world` choices.
 //!
 //! Which pool: `swirl run --threads N` sizes rayon's global pool (default:
@@ -63,6 +62,12 @@ impl Spread for Pool {
     fn run<J: Job>(&self, jobs: &mut [J]) {
         jobs.par_iter_mut().for_each(|job| job.run());
     }
+
+    /// The threads of the pool the caller runs in (the step cuts its work
+    /// for them; the bits do not depend on it).
+    fn threads(&self) -> usize {
+        rayon::current_num_threads()
+    }
 }
 
 /// A full pair list in vectors: 4 pairs per bead.
@@ -71,8 +76,10 @@ pub struct VecMemory<S> {
     pairs: Vec<[u16; 2]>,
     forces: Vec<Vec2<S>>,
     entries: Vec<u32>,
+    shared: Vec<bool>,
+    shared_slots: Vec<u16>,
     entries_end: Vec<u32>,
-    rim: Vec<bool>,
+    rim: Vec<u16>,
 }
 
 impl<S: Scalar> VecMemory<S> {
@@ -83,8 +90,10 @@ impl<S: Scalar> VecMemory<S> {
             pairs: vec![[0; 2]; pairs],
             forces: vec![Vec2::ZERO; pairs],
             entries: vec![0; 2 * pairs],
+            shared: vec![false; capacity],
+            shared_slots: vec![0; capacity],
             entries_end: vec![0; capacity],
-            rim: vec![false; capacity],
+            rim: vec![0; capacity],
         }
     }
 }
@@ -95,6 +104,8 @@ impl<S: Scalar> ListMemory<S> for VecMemory<S> {
             pairs: &mut self.pairs,
             forces: &mut self.forces,
             entries: &mut self.entries,
+            shared: &mut self.shared,
+            shared_slots: &mut self.shared_slots,
             entries_end: &mut self.entries_end,
             rim: &mut self.rim,
         }

@@ -78,7 +78,7 @@ pub(crate) enum WorldKind {
     /// The plain `World` (the cell list alone).
     Plain,
     /// `SpreadWorld`: the pair list's work cut into jobs for every core
-    /// (`run::threads`; 4 pairs per bead, 85 B more per bead in f32).
+    /// (`run::threads`; 4 pairs per bead, 89 B more per bead in f32).
     Threads,
 }
 

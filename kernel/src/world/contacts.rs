@@ -270,27 +270,31 @@ impl<S: Scalar, const N: usize> Contacts<'_, S, N> {
         through.map(|slot| self.grid.bead(slot)).or(wall_through)
     }
 
-    /// The force on `i` of each pair `[i, j]` of `pairs` (a stretch of a
-    /// [`build_pairs`](Self::build_pairs) list, `background` background
-    /// pairs first) into `out`, as `for_each_listed` (zero where it does
-    /// not touch); the slot `i` of the first that crossed, if any.
-    pub(super) fn listed_forces(
+    /// Calls `visit(k, i, j, f)` for each pair `[i, j]` of `pairs` (a
+    /// stretch of a [`build_pairs`](Self::build_pairs) list, `background`
+    /// background pairs first), `k` its place in `pairs` and `f` its force
+    /// on `i` as `for_each_listed` finds it (`None` where it does not
+    /// touch); returns the slot `i` of the first that crossed, if any.
+    #[inline(always)]
+    pub(super) fn for_each_listed_force(
         &self,
         pairs: &[[u16; 2]],
         background: usize,
-        out: &mut [Vec2<S>],
+        mut visit: impl FnMut(usize, usize, usize, Option<Vec2<S>>),
     ) -> Option<usize> {
         let mut through = None;
         let law = self.pair_of(BACKGROUND, BACKGROUND);
-        for (k, (&[i, j], slot)) in pairs.iter().zip(out).enumerate() {
+        let (ours, others) = pairs.split_at(background.min(pairs.len()));
+        for (k, &[i, j]) in ours.iter().enumerate() {
+            let (i, j) = (i as usize, j as usize);
+            let f = self.background_contact((i, j), &law, &mut through);
+            visit(k, i, j, f);
+        }
+        for (k, &[i, j]) in others.iter().enumerate() {
             let (i, j) = (i as usize, j as usize);
             let mut f = None;
-            if k < background {
-                f = self.background_contact((i, j), &law, &mut through);
-            } else {
-                self.touch((i, j), None, &mut through, &mut |_, _, g| f = Some(g));
-            }
-            *slot = f.unwrap_or(Vec2::ZERO);
+            self.touch((i, j), None, &mut through, &mut |_, _, g| f = Some(g));
+            visit(ours.len() + k, i, j, f);
         }
         through
     }

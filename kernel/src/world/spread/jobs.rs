@@ -10,9 +10,19 @@ use crate::contact::bead_wall;
 use crate::grid::Grid;
 use crate::{Scalar, Vec2};
 
-/// Most jobs of one phase: a phase cuts its beads (or pairs) into at most
-/// this many stretches of equal length, whatever the threads.
+/// Most jobs of one phase.
 pub(super) const JOBS: usize = 32;
+
+/// The jobs a phase is cut into for a [`Spread`] of `threads` threads: one
+/// on one thread, else two per thread (room for a thread that another
+/// process holds up), at most `JOBS - 1`. Any cut gives the same bits.
+pub(super) fn jobs_for(threads: usize) -> usize {
+    if threads <= 1 {
+        1
+    } else {
+        threads.saturating_mul(2).min(JOBS - 1)
+    }
+}
 
 /// A piece of work that [`Spread::run`] may run on any thread.
 pub trait Job: Send {
@@ -26,6 +36,12 @@ pub trait Job: Send {
 pub trait Spread {
     /// Runs every job of `jobs` once.
     fn run<J: Job>(&self, jobs: &mut [J]);
+
+    /// How many threads run the jobs (the step cuts its work into about
+    /// twice as many jobs; the bits do not depend on it). One by default.
+    fn threads(&self) -> usize {
+        1
+    }
 }
 
 /// Every job on the calling thread, in order.
@@ -40,10 +56,10 @@ impl Spread for InOrder {
     }
 }
 
-/// The stretch length that cuts `len` items into at most [`JOBS`]
+/// The stretch length that cuts `len` items into at most `jobs`
 /// stretches (at least 1).
-pub(super) fn stretch(len: usize) -> usize {
-    len.div_ceil(JOBS).max(1)
+pub(super) fn stretch(len: usize, jobs: usize) -> usize {
+    len.div_ceil(jobs.max(1)).max(1)
 }
 
 /// First half kick and drift of a stretch of beads; its largest velocity
@@ -72,34 +88,70 @@ impl<S: Scalar + Send + Sync> Job for KickDrift<'_, S> {
     }
 }
 
-/// The force of each pair of a stretch of the list on its first bead.
+/// The pairs of one stretch of the list: each force added straight into
+/// the beads of the job's own slots that are not shared, and kept in its
+/// pair's slot where a bead is shared.
 pub(super) struct PairForces<'a, 'c, S, const N: usize> {
     pub(super) contacts: &'c Contacts<'a, S, N>,
     pub(super) pairs: &'c [[u16; 2]],
     /// How many of `pairs` are background pairs (they come first).
     pub(super) background: usize,
+    /// Each pair's force on its first bead where a bead is shared.
     pub(super) out: &'c mut [Vec2<S>],
+    /// Whether each slot is shared (see [`ListParts`](super::ListParts)).
+    pub(super) shared: &'c [bool],
+    /// The forces of the slots this job owns, from slot `first`.
+    pub(super) own: &'c mut [Vec2<S>],
+    pub(super) first: usize,
     /// Slot of the first pair that overlaps by more than the smaller radius.
     pub(super) through: Option<usize>,
 }
 
 impl<S: Scalar + Send + Sync, const N: usize> Job for PairForces<'_, '_, S, N> {
     fn run(&mut self) {
-        self.through = self
-            .contacts
-            .listed_forces(self.pairs, self.background, self.out);
+        let Self {
+            contacts,
+            pairs,
+            background,
+            out,
+            shared,
+            own,
+            first,
+            ..
+        } = self;
+        let first = *first;
+        // A bead that is not shared has all its pairs here, in list order,
+        // and only this job adds to it: `add_contact`'s sums, to the bit.
+        self.through = contacts.for_each_listed_force(pairs, *background, |k, i, j, f| {
+            let si = shared.get(i).copied().unwrap_or(true);
+            let sj = shared.get(j).copied().unwrap_or(true);
+            if let Some(f) = f {
+                if !si && let Some(fi) = own.get_mut(i.wrapping_sub(first)) {
+                    *fi += f;
+                }
+                if !sj && let Some(fj) = own.get_mut(j.wrapping_sub(first)) {
+                    *fj -= f;
+                }
+            }
+            if (si | sj)
+                && let Some(slot) = out.get_mut(k)
+            {
+                *slot = f.unwrap_or(Vec2::ZERO);
+            }
+        });
     }
 }
 
-/// What every bead job reads: the pair forces and, per slot, its pairs
-/// (see [`ListParts`](super::ListParts)) and whether it is listed at the
-/// rim.
+/// What every bead job reads: the forces of the pairs with a shared bead,
+/// the shared slots with their pairs, and the slots at the rim (see
+/// [`ListParts`](super::ListParts); each slice as long as it is filled).
 pub(super) struct BeadShared<'a, S, const N: usize> {
     pub(super) world: BeadLaws<'a, S, N>,
     pub(super) forces: &'a [Vec2<S>],
     pub(super) entries: &'a [u32],
+    pub(super) shared_slots: &'a [u16],
     pub(super) entries_end: &'a [u32],
-    pub(super) rim: &'a [bool],
+    pub(super) rim: &'a [u16],
 }
 
 /// The world's constants a bead job needs.
@@ -134,25 +186,31 @@ pub(super) struct BeadForces<'a, 'c, S, const N: usize> {
 }
 
 impl<S: Scalar + Send + Sync, const N: usize> BeadForces<'_, '_, S, N> {
-    /// The pair and wall forces on every bead of the stretch into `force`.
+    /// The forces of the shared beads of the stretch into `force`, then
+    /// the wall forces of its beads at the rim.
     ///
-    /// Each bead's pairs in list order, as `add_contact` adds them. A pair
-    /// that does not touch adds zero, which leaves the sum's bits as they
-    /// are (in IEEE arithmetic `x - 0 = x`, and `x + 0 = x` but for `x =
-    /// -0`, which a sum that starts at `+0` never is; fixed point adds zero
-    /// exactly), so nothing branches on touching.
+    /// Each shared bead's pairs in list order, as `add_contact` adds them.
+    /// A pair that does not touch adds zero, which leaves the sum's bits as
+    /// they are (in IEEE arithmetic `x - 0 = x`, and `x + 0 = x` but for
+    /// `x = -0`, which a sum that starts at `+0` never is; fixed point adds
+    /// zero exactly), so nothing branches on touching.
     fn gather(&mut self) {
         let shared = self.shared;
         let (forces, entries) = (shared.forces, shared.entries);
-        let n = self.force.len();
-        // A running start: each bead's entries follow the previous bead's.
-        let before = self.first.checked_sub(1);
+        let (first, n) = (self.first, self.force.len());
+        let within = |slots: &[u16]| {
+            let at = |s: usize| slots.partition_point(|&x| (x as usize) < s);
+            at(first)..at(first + n)
+        };
+        let mine = within(shared.shared_slots);
+        // A running start: each shared slot's entries follow the previous
+        // one's.
+        let before = mine.start.checked_sub(1);
         let before = before.and_then(|s| shared.entries_end.get(s));
         let mut at = before.map_or(0, |&e| e as usize);
-        let stretch = self.first..self.first + n;
-        let ends = shared.entries_end.get(stretch.clone()).unwrap_or(&[]);
-        let rim = shared.rim.get(stretch).unwrap_or(&[]);
-        for (k, (&end, &at_rim)) in ends.iter().zip(rim).enumerate() {
+        let slots = shared.shared_slots.get(mine.clone()).unwrap_or(&[]);
+        let ends = shared.entries_end.get(mine).unwrap_or(&[]);
+        for (&slot, &end) in slots.iter().zip(ends) {
             let end = end as usize;
             let mut f = Vec2::ZERO;
             for &e in entries.get(at..end).unwrap_or(&[]) {
@@ -162,19 +220,20 @@ impl<S: Scalar + Send + Sync, const N: usize> BeadForces<'_, '_, S, N> {
                 f = if e & 1 == 0 { plus } else { minus };
             }
             at = end;
-            if at_rim {
-                self.add_wall(k, &mut f);
+            if let Some(to) = self.force.get_mut((slot as usize).wrapping_sub(first)) {
+                *to = f;
             }
-            if let Some(slot) = self.force.get_mut(k) {
-                *slot = f;
-            }
+        }
+        let rim = shared.rim.get(within(shared.rim)).unwrap_or(&[]);
+        for &slot in rim {
+            self.add_wall((slot as usize).wrapping_sub(first));
         }
     }
 
-    /// The wall force on the bead `vel[k]`, as the world's wall search
-    /// evaluates it.
+    /// Adds the wall force on the bead `vel[k]` to `force[k]`, as the
+    /// world's wall search evaluates it.
     #[inline]
-    fn add_wall(&mut self, k: usize, f: &mut Vec2<S>) {
+    fn add_wall(&mut self, k: usize) {
         let laws = &self.shared.world;
         let i = self.first + k;
         let (Some(&p), Some(&v), Some(kind)) = (
@@ -194,7 +253,9 @@ impl<S: Scalar + Send + Sync, const N: usize> BeadForces<'_, '_, S, N> {
                 let bead = laws.grid.bead(i);
                 self.wall_through = Some(self.wall_through.map_or(bead, |t| t.min(bead)));
             }
-            *f += w.total();
+            if let Some(f) = self.force.get_mut(k) {
+                *f += w.total();
+            }
         }
     }
 }

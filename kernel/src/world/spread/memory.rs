@@ -1,30 +1,73 @@
-//! The memory of a [`SpreadWorld`](super::SpreadWorld)'s full pair list:
-//! the caller's (the kernel allocates nothing), as arrays
+//! The memory of a [`SpreadWorld`](super::SpreadWorld)'s pair list and its
+//! index: the caller's (the kernel allocates nothing), as arrays
 //! ([`ArrayMemory`]) or a host's vectors.
 
 use crate::grid::Grid;
 use crate::{Scalar, Vec2};
+use core::ops::Range;
 
-/// The parts of a full pair list, for `P` pairs and `N` beads.
+/// The parts of a pair list cut into jobs, for `P` pairs and `N` beads.
+///
+/// Each pair job takes the listed background pairs of one stretch of slots
+/// (its own beads) and adds their forces straight into the beads of that
+/// stretch whose pairs all lie in it. A bead with pairs in another job's
+/// stretch (or in the list of pairs with another species) is *shared*:
+/// its pairs' forces go into `forces`, and it sums them from `entries`
+/// after the pair jobs.
 pub struct ListParts<'a, S> {
     /// The listed pairs of slots (room `P`).
     pub pairs: &'a mut [[u16; 2]],
-    /// The force of each listed pair on its first bead, zero where it does
-    /// not touch (room `P`).
+    /// The force of each listed pair with a shared bead on its first bead,
+    /// zero where it does not touch (room `P`).
     pub forces: &'a mut [Vec2<S>],
-    /// Each slot's pairs in list order: `2 k` as the first bead of pair
-    /// `k`, `2 k + 1` as its second (room `2 P`).
+    /// The pairs of each shared bead in list order: `2 k` as the first bead
+    /// of pair `k`, `2 k + 1` as its second (room `2 P`).
     pub entries: &'a mut [u32],
-    /// Where each slot's pairs end in `entries` (room `N`).
+    /// Whether each slot is shared (room `N`).
+    pub shared: &'a mut [bool],
+    /// The shared slots in ascending order (room `N`).
+    pub shared_slots: &'a mut [u16],
+    /// Where each shared slot's pairs end in `entries` (room `N`).
     pub entries_end: &'a mut [u32],
-    /// Whether each slot is listed at the rim (room `N`).
-    pub rim: &'a mut [bool],
+    /// The slots the cell list has at the rim, ascending (room `N`).
+    pub rim: &'a mut [u16],
 }
 
-/// Memory for a full pair list; the same memory at every step.
+/// Memory for a pair list and its index; the same memory at every step.
 pub trait ListMemory<S> {
     /// The parts, each with its room.
     fn parts(&mut self) -> ListParts<'_, S>;
+}
+
+/// How the listed pairs of `n` slots are cut into `cuts` pair jobs: job
+/// `k` owns slots `slots(k)` and takes the background pairs `pairs(k)`
+/// (those whose first slot it owns; the sweep lists them by first slot).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) struct Cut {
+    pub(super) cuts: usize,
+    pub(super) n: usize,
+}
+
+impl Cut {
+    /// The slots job `k` owns.
+    pub(super) fn slots(self, k: usize) -> Range<usize> {
+        let at = |k: usize| k * self.n / self.cuts.max(1);
+        at(k)..at(k + 1)
+    }
+
+    /// The background pairs (of `pairs`) job `k` takes.
+    pub(super) fn pairs(self, k: usize, pairs: &[[u16; 2]]) -> Range<usize> {
+        let first = |k: usize| {
+            let start = self.slots(k).start;
+            pairs.partition_point(|&[i, _]| (i as usize) < start)
+        };
+        let end = if k + 1 < self.cuts {
+            first(k + 1)
+        } else {
+            pairs.len()
+        };
+        first(k)..end.max(first(k))
+    }
 }
 
 impl<S: Scalar> ListParts<'_, S> {
@@ -32,37 +75,80 @@ impl<S: Scalar> ListParts<'_, S> {
     /// pair (the list's room, `pairs`, is checked as it is built).
     pub(super) fn holds(&self, n: usize) -> bool {
         let pairs = self.pairs.len();
-        self.entries_end.len() >= n
+        self.shared.len() >= n
+            && self.shared_slots.len() >= n
+            && self.entries_end.len() >= n
             && self.rim.len() >= n
             && self.forces.len() >= pairs
             && self.entries.len() >= 2 * pairs
             && u32::try_from(2 * pairs).is_ok()
     }
 
-    /// Indexes the first `listed` pairs by bead, for `n` beads (each
-    /// slot's entries in list order). Call only when
-    /// [`holds`](Self::holds).
-    pub(super) fn index(&mut self, listed: usize, n: usize) {
-        let ends = self.entries_end.get_mut(..n).unwrap_or(&mut []);
+    /// Marks the shared slots of the first `listed` pairs (`background`
+    /// background pairs first) cut by `cut`, and indexes their pairs (each
+    /// slot's entries in list order). Returns how many slots are shared.
+    /// Call only when [`holds`](Self::holds).
+    pub(super) fn index(&mut self, background: usize, listed: usize, cut: Cut) -> usize {
+        let n = cut.n;
+        let shared = self.shared.get_mut(..n).unwrap_or(&mut []);
         let pairs = self.pairs.get(..listed).unwrap_or(&[]);
-        ends.fill(0);
+        let (ours, others) = pairs.split_at(background.min(pairs.len()));
+        shared.fill(false);
+        // A bead is shared unless every pair it is in lies in the stretch
+        // of the job that owns it.
+        let mut mark = |b: u16, own: &Range<usize>| {
+            if !own.contains(&(b as usize))
+                && let Some(s) = shared.get_mut(b as usize)
+            {
+                *s = true;
+            }
+        };
+        for k in 0..cut.cuts {
+            let own = cut.slots(k);
+            for &[i, j] in ours.get(cut.pairs(k, ours)).unwrap_or(&[]) {
+                mark(i, &own);
+                mark(j, &own);
+            }
+        }
+        for &[i, j] in others {
+            mark(i, &(0..0));
+            mark(j, &(0..0));
+        }
+        // Each shared slot's count, then its start, then each entry
+        // advances the start to the slot's end.
+        let mut count = 0;
+        for (slot, _) in shared.iter().enumerate().filter(|(_, s)| **s) {
+            if let (Some(s), Some(e)) = (
+                self.shared_slots.get_mut(count),
+                self.entries_end.get_mut(slot),
+            ) {
+                *s = slot as u16;
+                *e = 0;
+            }
+            count += 1;
+        }
+        let ends = self.entries_end.get_mut(..n).unwrap_or(&mut []);
         for &[i, j] in pairs {
             for b in [i, j] {
-                if let Some(e) = ends.get_mut(b as usize) {
+                if shared.get(b as usize) == Some(&true)
+                    && let Some(e) = ends.get_mut(b as usize)
+                {
                     *e += 1;
                 }
             }
         }
-        // Counts into starts, then each entry advances its slot's start to
-        // the slot's end.
         let mut total = 0;
-        for e in ends.iter_mut() {
-            (*e, total) = (total, total + *e);
+        for &slot in self.shared_slots.get(..count).unwrap_or(&[]) {
+            if let Some(e) = ends.get_mut(slot as usize) {
+                (*e, total) = (total, total + *e);
+            }
         }
         for (k, &[i, j]) in pairs.iter().enumerate() {
             let k = k as u32;
             for (b, entry) in [(i, 2 * k), (j, 2 * k + 1)] {
-                if let Some(e) = ends.get_mut(b as usize) {
+                if shared.get(b as usize) == Some(&true)
+                    && let Some(e) = ends.get_mut(b as usize)
+                {
                     if let Some(slot) = self.entries.get_mut(*e as usize) {
                         *slot = entry;
                     }
@@ -70,29 +156,45 @@ impl<S: Scalar> ListParts<'_, S> {
                 }
             }
         }
+        // Compact: the end of the `k`-th shared slot at `entries_end[k]`
+        // (slots ascend, so `k <= slot` and nothing is read after it is
+        // overwritten).
+        for k in 0..count {
+            let slot = self.shared_slots.get(k).copied().unwrap_or(0) as usize;
+            let end = ends.get(slot).copied().unwrap_or(0);
+            if let Some(e) = ends.get_mut(k) {
+                *e = end;
+            }
+        }
+        count
     }
 
-    /// Marks the first `n` slots that `grid` lists at the rim.
-    pub(super) fn mark_rim<const N: usize>(&mut self, n: usize, grid: &Grid<S, N>) {
+    /// Lists the first `n` slots that `grid` has at the rim, ascending;
+    /// returns how many.
+    pub(super) fn mark_rim<const N: usize>(&mut self, n: usize, grid: &Grid<S, N>) -> usize {
         let rim = self.rim.get_mut(..n).unwrap_or(&mut []);
-        rim.fill(false);
+        let mut count = 0;
         grid.for_each_rim_bead(|i| {
-            if let Some(r) = rim.get_mut(i) {
-                *r = true;
+            if let Some(r) = rim.get_mut(count) {
+                *r = i as u16;
+                count += 1;
             }
         });
+        count
     }
 }
 
-/// A full pair list in arrays: room for `P` pairs of `N` beads, `4 + 8 +
-/// size_of::<Vec2<S>>()` bytes per pair and 5 per bead.
+/// A pair list and its index in arrays: room for `P` pairs of `N` beads,
+/// `4 + 8 + size_of::<Vec2<S>>()` bytes per pair and 9 per bead.
 #[derive(Clone, Debug)]
 pub struct ArrayMemory<S, const N: usize, const P: usize> {
     pairs: [[u16; 2]; P],
     forces: [Vec2<S>; P],
     entries: [[u32; 2]; P],
+    shared: [bool; N],
+    shared_slots: [u16; N],
     entries_end: [u32; N],
-    rim: [bool; N],
+    rim: [u16; N],
 }
 
 impl<S: Scalar, const N: usize, const P: usize> ArrayMemory<S, N, P> {
@@ -102,8 +204,10 @@ impl<S: Scalar, const N: usize, const P: usize> ArrayMemory<S, N, P> {
             pairs: [[0; 2]; P],
             forces: [Vec2::ZERO; P],
             entries: [[0; 2]; P],
+            shared: [false; N],
+            shared_slots: [0; N],
             entries_end: [0; N],
-            rim: [false; N],
+            rim: [0; N],
         }
     }
 }
@@ -120,6 +224,8 @@ impl<S: Scalar, const N: usize, const P: usize> ListMemory<S> for ArrayMemory<S,
             pairs: &mut self.pairs,
             forces: &mut self.forces,
             entries: self.entries.as_flattened_mut(),
+            shared: &mut self.shared,
+            shared_slots: &mut self.shared_slots,
             entries_end: &mut self.entries_end,
             rim: &mut self.rim,
         }

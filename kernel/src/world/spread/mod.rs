@@ -4,17 +4,22 @@
 //!
 //! How the bits stay the same: the pair list is the one
 //! [`PairListWorld`](super::PairListWorld) filters from the cell list's
-//! sweep, in the sweep's order. One phase evaluates the force of every
-//! listed pair once, each job a stretch of the list, into its own slot.
-//! Then each bead sums its own forces from a full (both-direction) index
-//! of that list, in list order, `+f` as bead `i` and `-f` as bead `j`
-//! exactly as the world's `add_contact` accumulates them, then its wall
-//! force, then its bottom friction, and takes its second half kick. The
-//! first half kick and drift is per bead too. Nothing is summed across
-//! beads except maxima, conjunctions and first/lowest indices, which do
-//! not depend on grouping. So the state, its digest and every checkpoint
-//! equal those of [`World::step`] to the bit, whichever [`Spread`] runs
-//! the jobs and in whatever order.
+//! sweep, in the sweep's order, which lists the background pairs by first
+//! slot. One phase evaluates the force of every listed pair once, each job
+//! the background pairs of a stretch of slots (one stretch on one thread,
+//! two per thread else; [`Spread::threads`]) plus one job for the pairs
+//! with a bead of another species. A bead whose pairs all lie in the job
+//! that owns its slot gets them added straight in, in list order; a bead
+//! with a pair in another job (*shared*) has its pairs' forces kept in
+//! their slots, and then sums them from an index of the list, in list
+//! order. Either way `+f` as bead `i` and `-f` as bead `j`, exactly as the
+//! world's `add_contact` accumulates them; then its wall force, then its
+//! bottom friction, and its second half kick. The first half kick and
+//! drift is per bead too. Nothing is summed across jobs except maxima,
+//! conjunctions and first/lowest indices, which do not depend on grouping.
+//! So the state, its digest and every checkpoint equal those of
+//! [`World::step`] to the bit, whichever [`Spread`] runs the jobs, in
+//! whatever order and for however many threads.
 //!
 //! Serial parts: the cell-list rebuild (when a bead may have left its
 //! cell's reach), the pair list and its index (rebuilt when a bead may
@@ -26,7 +31,8 @@ use super::pair_list::stale_skin;
 use super::step::{add_contact, clear};
 use crate::{Scalar, StepError};
 use core::ops::Deref;
-use jobs::{BeadForces, BeadLaws, BeadShared, JOBS, KickDrift, PairForces, stretch};
+use jobs::{BeadForces, BeadLaws, BeadShared, JOBS, KickDrift, PairForces, jobs_for, stretch};
+use memory::Cut;
 
 mod jobs;
 mod memory;
@@ -67,6 +73,11 @@ pub struct SpreadWorld<S, const N: usize, M> {
     /// The world's drift bound when the list was built; `None` when the
     /// list is stale (never built, the world changed, or no room).
     built_at: Option<S>,
+    /// How the list was cut into pair jobs when it was indexed, and how
+    /// many slots are shared and at the rim.
+    cut: Cut,
+    shared: usize,
+    rim: usize,
 }
 
 impl<S: Scalar + Send + Sync, const N: usize, M: ListMemory<S>> SpreadWorld<S, N, M> {
@@ -78,6 +89,9 @@ impl<S: Scalar + Send + Sync, const N: usize, M: ListMemory<S>> SpreadWorld<S, N
             background: 0,
             other: 0,
             built_at: None,
+            cut: Cut { cuts: 1, n: 0 },
+            shared: 0,
+            rim: 0,
         }
     }
 
@@ -128,7 +142,7 @@ impl<S: Scalar + Send + Sync, const N: usize, M: ListMemory<S>> SpreadWorld<S, N
                 drive,
                 ..
             } = &mut self.world;
-            let size = stretch(n);
+            let size = stretch(n, jobs_for(spread.threads()));
             let g = drive.acceleration();
             let mut jobs = heapless::Vec::<_, JOBS>::new();
             let beads = pos.get_mut(..n).unwrap_or(&mut []).chunks_mut(size);
@@ -178,9 +192,13 @@ impl<S: Scalar + Send + Sync, const N: usize, M: ListMemory<S>> SpreadWorld<S, N
             background,
             other,
             built_at,
+            cut,
+            shared,
+            rim,
         } = self;
         let mut parts = memory.parts();
         let n = world.len;
+        let jobs = jobs_for(spread.threads());
         let (contacts, force, rebuilt) = world.contacts_rebuilt();
         let mut indexed = false;
         if let Some(skin) = stale_skin(contacts.drift(), *built_at, rebuilt) {
@@ -188,7 +206,8 @@ impl<S: Scalar + Send + Sync, const N: usize, M: ListMemory<S>> SpreadWorld<S, N
             if parts.holds(n)
                 && let Some((b, o)) = contacts.build_pairs(skin, parts.pairs)
             {
-                parts.index(b + o, n);
+                *cut = Cut { cuts: jobs, n };
+                *shared = parts.index(b, b + o, *cut);
                 (*background, *other) = (b, o);
                 *built_at = Some(contacts.drift().0);
                 indexed = true;
@@ -203,26 +222,46 @@ impl<S: Scalar + Send + Sync, const N: usize, M: ListMemory<S>> SpreadWorld<S, N
             found = contacts.for_each(|i, partner, f| add_contact(force, i, partner, f));
         } else {
             let pairs = parts.pairs.get(..listed).unwrap_or(&[]);
-            let out = parts.forces.get_mut(..listed).unwrap_or(&mut []);
-            let size = stretch(listed);
+            let (ours, others) = pairs.split_at((*background).min(pairs.len()));
+            let mut out = parts.forces.get_mut(..listed).unwrap_or(&mut []);
+            let mut own = force;
             let mut jobs = heapless::Vec::<_, JOBS>::new();
-            for (k, (pairs, out)) in pairs.chunks(size).zip(out.chunks_mut(size)).enumerate() {
+            for k in 0..cut.cuts {
+                let (slots, range) = (cut.slots(k), cut.pairs(k, ours));
+                let (mine, rest) = own.split_at_mut(slots.len().min(own.len()));
+                let (slot_out, rest_out) = out.split_at_mut(range.len().min(out.len()));
+                (own, out) = (rest, rest_out);
                 let job = PairForces {
                     contacts: &contacts,
-                    pairs,
-                    background: background.saturating_sub(k * size),
-                    out,
+                    pairs: ours.get(range.clone()).unwrap_or(&[]),
+                    background: range.len(),
+                    out: slot_out,
+                    shared: parts.shared,
+                    own: mine,
+                    first: slots.start,
                     through: None,
                 };
                 let _ = jobs.push(job);
             }
+            // The pairs with a bead of another species: both beads shared.
+            let job = PairForces {
+                contacts: &contacts,
+                pairs: others,
+                background: 0,
+                out,
+                shared: parts.shared,
+                own: &mut [],
+                first: n,
+                through: None,
+            };
+            let _ = jobs.push(job);
             spread.run(&mut jobs);
             pair_through = jobs.iter().find_map(|job| job.through);
         }
         if built_at.is_none() {
             world.add_bottom_friction();
         } else if indexed {
-            parts.mark_rim(n, &world.grid);
+            *rim = parts.mark_rim(n, &world.grid);
         }
         let gather = built_at.is_some();
         let World {
@@ -253,10 +292,11 @@ impl<S: Scalar + Send + Sync, const N: usize, M: ListMemory<S>> SpreadWorld<S, N
             },
             forces: parts.forces,
             entries: parts.entries,
-            entries_end: parts.entries_end,
-            rim: parts.rim,
+            shared_slots: parts.shared_slots.get(..*shared).unwrap_or(&[]),
+            entries_end: parts.entries_end.get(..*shared).unwrap_or(&[]),
+            rim: parts.rim.get(..*rim).unwrap_or(&[]),
         };
-        let size = stretch(n);
+        let size = stretch(n, jobs);
         let mut jobs = heapless::Vec::<_, JOBS>::new();
         let vels = vel.get_mut(..n).unwrap_or(&mut []).chunks_mut(size);
         let forces = force.get_mut(..n).unwrap_or(&mut []).chunks_mut(size);

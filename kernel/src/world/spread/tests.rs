@@ -24,6 +24,10 @@ impl Spread for Threads {
             }
         });
     }
+
+    fn threads(&self) -> usize {
+        self.0
+    }
 }
 
 /// The jobs on this thread in the order `t` threads taking every `t`-th
@@ -46,6 +50,10 @@ impl Spread for Strided {
         for k in order {
             jobs[k].run();
         }
+    }
+
+    fn threads(&self) -> usize {
+        self.t
     }
 }
 
