@@ -278,25 +278,7 @@ mod tests {
     /// friction on.
     #[test]
     fn dense_plate_is_bit_exact_every_step() {
-        let p = Params {
-            mu_b: 2.0,
-            ..Params::default()
-        };
-        let mut rng = golden::SplitMix64::new(7);
-        let big = crate::IntruderAt {
-            radius: 0.95,
-            mass: 3.0,
-            distance: 1.5,
-            angle: 0.0,
-        };
-        let placed = World::<f32, 376>::place(&p, 375, &[big], &mut rng).unwrap();
-        let mut plain = placed
-            .launched(|| {
-                use rand_core::Rng;
-                let mut u = || (rng.next_u32() as f64 / u32::MAX as f64 - 0.5) * 20.0;
-                [u(), u()]
-            })
-            .unwrap();
+        let mut plain = crate::world::tests::dense_plate::<f32>(7);
         let mut listed = PairListWorld::<f32, 376, 1600>::new(plain.clone());
         for step in 0..3000 {
             plain.step().unwrap();

@@ -43,7 +43,7 @@ impl<S: Scalar, const N: usize, const P: usize> PairListWorld<S, N, P> {
 mod tests {
     use super::*;
     use crate::golden::{self, CAPACITY, STEPS};
-    use crate::{Bead, IntruderAt, Params, World};
+    use crate::{Bead, Params, World};
 
     /// The golden scene, in every scalar: the listed ledger step gives the
     /// committed digest, the plain ledger step's state and totals at every
@@ -88,25 +88,7 @@ mod tests {
     /// step only records).
     #[test]
     fn dense_plate_matches_plain_steps_and_the_plain_ledger() {
-        let p = Params {
-            mu_b: 2.0,
-            ..Params::default()
-        };
-        let mut rng = golden::SplitMix64::new(11);
-        let big = IntruderAt {
-            radius: 0.95,
-            mass: 3.0,
-            distance: 1.5,
-            angle: 0.0,
-        };
-        let placed = World::<f32, 376>::place(&p, 375, &[big], &mut rng).unwrap();
-        let mut bare = placed
-            .launched(|| {
-                use rand_core::Rng;
-                let mut u = || (rng.next_u32() as f64 / u32::MAX as f64 - 0.5) * 20.0;
-                [u(), u()]
-            })
-            .unwrap();
+        let mut bare = crate::world::tests::dense_plate::<f32>(11);
         bare.step().unwrap();
         let mut plain = bare.clone();
         let mut listed = PairListWorld::<f32, 376, 1600>::new(bare.clone());

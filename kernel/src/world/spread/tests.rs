@@ -5,7 +5,7 @@ extern crate std;
 
 use super::*;
 use crate::golden::{self, CAPACITY, STEPS};
-use crate::{Bead, IntruderAt, Params};
+use crate::{Bead, Params};
 
 /// The jobs on `.0` scoped threads, job `k` on thread `k % threads`.
 struct Threads(usize);
@@ -98,28 +98,9 @@ fn golden_digests_hold_in_any_job_order() {
     golden_digest::<crate::Q16_48>();
 }
 
-/// 375 beads at 71 % cover with a heavy intruder that crosses cells,
-/// bottom friction on and random launch velocities.
+/// The shared dense plate (`world::tests::dense_plate`) in scalar `S`.
 fn dense<S: Scalar>() -> World<S, 376> {
-    let p = Params {
-        mu_b: 2.0,
-        ..Params::default()
-    };
-    let mut rng = golden::SplitMix64::new(7);
-    let big = IntruderAt {
-        radius: 0.95,
-        mass: 3.0,
-        distance: 1.5,
-        angle: 0.0,
-    };
-    let placed = World::<S, 376>::place(&p, 375, &[big], &mut rng).unwrap();
-    placed
-        .launched(|| {
-            use rand_core::Rng;
-            let mut u = || (rng.next_u32() as f64 / u32::MAX as f64 - 0.5) * 20.0;
-            [u(), u()]
-        })
-        .unwrap()
+    crate::world::tests::dense_plate(7)
 }
 
 #[test]
