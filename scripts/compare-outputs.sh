@@ -42,8 +42,10 @@
 # so yourself).
 #
 # Exit 0 if everything matches (allowed differences named), 1 with a diff
-# of what does not. Environment: TARGET_DIR (shared cargo target
-# directory, default target/compare-outputs), JOBS (worker threads of
+# of what does not. Environment: TARGET_DIR (cargo target directories,
+# TARGET_DIR/old and TARGET_DIR/new, default target/compare-outputs: one
+# directory for both trees would let cargo take the first tree's build of
+# a path crate as fresh for the second), JOBS (worker threads of
 # sweep and reproduce, default 2; the outputs do not depend on it),
 # OLD_BIN / NEW_BIN (a `swirl` already built from that revision: used
 # instead of building it; any profile will do, the kernel's results are
@@ -83,7 +85,7 @@ build() {
     sed -i -E "s/^const MIN_CELL_SIDE: f64 = [0-9.]+;/const MIN_CELL_SIDE: f64 = $CELL_SIDE;/" "$tree/kernel/src/world/mod.rs"
     grep -q "^const MIN_CELL_SIDE: f64 = $CELL_SIDE;" "$tree/kernel/src/world/mod.rs" || { echo "cannot set MIN_CELL_SIDE" >&2; exit 2; }
   fi
-  (cd "$tree" && cargo build --release --locked --quiet --bin swirl --target-dir "$target")
+  (cd "$tree" && cargo build --release --locked --quiet --bin swirl --target-dir "$target/$name")
   mkdir -p "$work/$name"
   cp "$target/release/swirl" "$work/$name/swirl"
   echo "built $name: $(git -C "$repo" rev-parse --short "$rev")"
