@@ -1,8 +1,10 @@
 //! Shared helpers of the physics and integration tests in `tests/tests/`:
 //! a seeded RNG, uniform draws, angle wrapping and linear interpolation of
 //! zero crossings between two time steps; [`tree`], the repository's own
-//! files for the tests of rules over the tree.
+//! files for the tests of rules over the tree; [`quoted`], the numbers a
+//! doc quotes read against the data files they come from.
 
+pub mod quoted;
 pub mod tree;
 
 use rand_core::{Rng, SeedableRng};

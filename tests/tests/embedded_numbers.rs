@@ -8,73 +8,7 @@
 //! but not in its file, or the other way round, fails here.
 
 use serde_json::Value;
-use swirl_tests::tree;
-
-fn read(path: &str) -> String {
-    std::fs::read_to_string(tree::root().join(path)).unwrap_or_else(|e| panic!("{path}: {e}"))
-}
-
-fn json(path: &str) -> Value {
-    serde_json::from_str(&read(path)).unwrap_or_else(|e| panic!("{path}: {e}"))
-}
-
-/// The number at `at` of a JSON file (a `/`-separated path of keys).
-fn at(data: &Value, path: &str) -> f64 {
-    data.pointer(&format!("/{path}"))
-        .and_then(Value::as_f64)
-        .unwrap_or_else(|| panic!("no number at {path}"))
-}
-
-/// The first `count` numbers of `text`, each with half the unit of its
-/// last printed digit: digits in groups of three separated by single
-/// spaces (`1 048`), an optional decimal part. An integer's last printed
-/// digit is its last non-zero one (`104 000`: the thousands).
-fn numbers(text: &str, count: usize) -> Vec<(f64, f64)> {
-    let b = text.as_bytes();
-    let digits = |i: usize| b[i..].iter().take_while(|c| c.is_ascii_digit()).count();
-    let (mut out, mut i) = (Vec::new(), 0);
-    while out.len() < count && i < b.len() {
-        let word_start = i == 0 || !(b[i - 1].is_ascii_alphanumeric() || b[i - 1] == b'_');
-        if !b[i].is_ascii_digit() || !word_start {
-            i += 1;
-            continue;
-        }
-        let mut whole = String::new();
-        let mut n = digits(i);
-        loop {
-            whole.push_str(&text[i..i + n]);
-            i += n;
-            // A further group: a space and exactly three digits.
-            if b.get(i) == Some(&b' ') && i + 1 < b.len() && digits(i + 1) == 3 {
-                let end = i + 4;
-                if b.get(end)
-                    .is_none_or(|c| !c.is_ascii_alphanumeric() && *c != b'.')
-                {
-                    i += 1;
-                    n = 3;
-                    continue;
-                }
-            }
-            break;
-        }
-        let mut half = 0.5 * 10f64.powi((whole.len() - whole.trim_end_matches('0').len()) as i32);
-        if b.get(i) == Some(&b'.') && i + 1 < b.len() && digits(i + 1) > 0 {
-            let d = digits(i + 1);
-            whole.push_str(&text[i..i + 1 + d]);
-            i += 1 + d;
-            half = 0.5 * 10f64.powi(-(d as i32));
-        }
-        // Letters and underscores glued on make it a name (`Q16_48`, `M3`).
-        if b.get(i)
-            .is_some_and(|c| c.is_ascii_alphabetic() || *c == b'_')
-        {
-            i += digits(i).max(1);
-            continue;
-        }
-        out.push((whole.parse().expect("digits"), half));
-    }
-    out
-}
+use swirl_tests::quoted::{after_once, at, json, numbers, read, rounds_to};
 
 /// One line per quoted number of `doc` that is not its value in the files.
 fn mismatches(doc: &str, firmware: &Value, golden: &Value) -> Vec<String> {
@@ -176,17 +110,18 @@ fn mismatches(doc: &str, firmware: &Value, golden: &Value) -> Vec<String> {
     ];
     let mut out = Vec::new();
     for (anchor, values) in checks {
-        let found = doc.matches(anchor).count();
-        if found != 1 {
-            out.push(format!("{anchor:?} is in the doc {found} times, not once"));
-            continue;
-        }
-        let after = &doc[doc.find(anchor).expect("found") + anchor.len()..];
+        let after = match after_once(doc, anchor) {
+            Ok(after) => after,
+            Err(e) => {
+                out.push(e);
+                continue;
+            }
+        };
         let quoted = numbers(after, values.len());
         for (k, &value) in values.iter().enumerate() {
             match quoted.get(k) {
                 // The doc's number is the value rounded to its last digit.
-                Some(&(q, half)) if (q - value).abs() <= half * (1.0 + 1e-9) => {}
+                Some(&(q, half)) if rounds_to(q, half, value) => {}
                 Some(&(q, _)) => out.push(format!(
                     "{anchor:?} #{k}: the doc says {q}, the file {value}"
                 )),
@@ -242,24 +177,4 @@ fn a_changed_number_is_caught() {
     let bad = mismatches(&changed, &firmware, &golden);
     assert_eq!(bad.len(), 1, "{bad:?}");
     assert!(bad[0].contains("#0"), "{bad:?}");
-}
-
-#[test]
-fn numbers_are_read_as_printed() {
-    let text = "| Cortex-M3, Q16_48 | 104 000 | 1 048 | ≤ 1 610 | 54.6 KiB, 1/63, 2 232 B";
-    let got = numbers(text, 7);
-    let want = [
-        (104_000.0, 500.0),
-        (1048.0, 0.5),
-        (1610.0, 5.0),
-        (54.6, 0.05),
-        (1.0, 0.5),
-        (63.0, 0.5),
-        (2232.0, 0.5),
-    ];
-    assert_eq!(got.len(), want.len(), "{got:?}");
-    for ((g, gh), (w, wh)) in got.iter().zip(want) {
-        assert!((g - w).abs() < 1e-12 && (gh - wh).abs() < 1e-12, "{got:?}");
-    }
-    assert_eq!(numbers("1000 steps", 1), [(1000.0, 500.0)]);
 }

@@ -7,44 +7,17 @@
 //! round, fails here.
 
 use std::path::PathBuf;
+use swirl_tests::quoted::{self, Table, as_written, block, numbers_as_written as numbers};
 use swirl_tests::tree;
 
 /// The doc's text.
 fn doc() -> String {
-    std::fs::read_to_string(tree::root().join("docs/reproduction.md")).unwrap()
+    quoted::read("docs/reproduction.md")
 }
 
 /// `docs/data/reproduce/NAME`.
 fn data(name: &str) -> PathBuf {
     tree::root().join("docs/data/reproduce").join(name)
-}
-
-/// A CSV table: its header and rows, as numbers (text cells, such as a
-/// section's name or a date, as NaN) and as written.
-struct Table {
-    head: Vec<String>,
-    rows: Vec<Vec<f64>>,
-    text: Vec<Vec<String>>,
-}
-
-fn table(name: &str) -> Table {
-    let path = data(&format!("{name}.csv"));
-    let body = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path:?}: {e}"));
-    let mut lines = body.lines();
-    let head = lines
-        .next()
-        .unwrap()
-        .split(',')
-        .map(str::to_owned)
-        .collect();
-    let text: Vec<Vec<String>> = lines
-        .map(|l| l.split(',').map(str::to_owned).collect())
-        .collect();
-    let rows = text
-        .iter()
-        .map(|r| r.iter().map(|v| v.parse().unwrap_or(f64::NAN)).collect())
-        .collect();
-    Table { head, rows, text }
 }
 
 /// A number of `summary.json`-like JSON: the value after `"key":`.
@@ -56,6 +29,11 @@ fn json_number(name: &str, key: &str) -> f64 {
     let rest = text[at + key.len() + 3..].trim_start();
     let end = rest.find([',', '\n', '}']).unwrap();
     rest[..end].trim().parse().unwrap()
+}
+
+/// `docs/data/reproduce/NAME.csv`.
+fn table(name: &str) -> Table {
+    quoted::table(&format!("docs/data/reproduce/{name}.csv"))
 }
 
 /// Where a quoted value comes from.
@@ -153,95 +131,6 @@ impl Source {
             }
         }
     }
-}
-
-/// The numbers in `text` in order, as written (`−` as `-`, no `+`).
-fn numbers(text: &str) -> Vec<String> {
-    let chars: Vec<char> = text.chars().collect();
-    let mut out = Vec::new();
-    let mut i = 0;
-    while i < chars.len() {
-        let signed = matches!(chars[i], '-' | '−' | '+')
-            && chars.get(i + 1).is_some_and(char::is_ascii_digit)
-            && (i == 0 || !chars[i - 1].is_alphanumeric());
-        if !(signed || chars[i].is_ascii_digit()) {
-            i += 1;
-            continue;
-        }
-        // Digits inside a word (w1, a2, fig45) are no numbers.
-        if !signed && i > 0 && (chars[i - 1].is_alphabetic() || chars[i - 1] == '_') {
-            while i < chars.len() && (chars[i].is_alphanumeric() || chars[i] == '_') {
-                i += 1;
-            }
-            continue;
-        }
-        let mut s = String::new();
-        if signed {
-            if chars[i] != '+' {
-                s.push('-');
-            }
-            i += 1;
-        }
-        while i < chars.len()
-            && (chars[i].is_ascii_digit()
-                || (chars[i] == '.' && chars.get(i + 1).is_some_and(char::is_ascii_digit)))
-        {
-            s.push(chars[i]);
-            i += 1;
-        }
-        // An exponent: 1.05e10, 2e-3.
-        let exp_digit = |j: usize| chars.get(j).is_some_and(char::is_ascii_digit);
-        if chars.get(i) == Some(&'e')
-            && (exp_digit(i + 1) || (chars.get(i + 1) == Some(&'-') && exp_digit(i + 2)))
-        {
-            s.push('e');
-            i += 1;
-            if chars[i] == '-' {
-                s.push('-');
-                i += 1;
-            }
-            while i < chars.len() && chars[i].is_ascii_digit() {
-                s.push(chars[i]);
-                i += 1;
-            }
-        }
-        // A unit's numerator (1/s, 1/period) is no number.
-        if s == "1"
-            && chars.get(i) == Some(&'/')
-            && chars.get(i + 1).is_some_and(|c| c.is_alphabetic())
-        {
-            continue;
-        }
-        out.push(s);
-    }
-    out
-}
-
-/// `value` as the doc prints `written`: the same number of decimals (of
-/// the mantissa, for `1.05e10`).
-fn as_written(value: f64, written: &str) -> String {
-    if let Some((mantissa, _)) = written.split_once('e') {
-        let decimals = mantissa.split_once('.').map_or(0, |(_, f)| f.len());
-        return format!("{value:.decimals$e}");
-    }
-    let decimals = written.split_once('.').map_or(0, |(_, f)| f.len());
-    let s = format!("{value:.decimals$}");
-    // -0.00 prints as 0.00 in the doc.
-    if s.trim_start_matches('-')
-        .chars()
-        .all(|c| c == '0' || c == '.')
-    {
-        s.trim_start_matches('-').to_owned()
-    } else {
-        s
-    }
-}
-
-/// The text after `anchor` (its first occurrence) up to the end of its
-/// paragraph or table (the next blank line).
-fn block<'a>(doc: &'a str, anchor: &str) -> Option<&'a str> {
-    let at = doc.find(anchor)?;
-    doc[at + anchor.len()..].split("\n\n").next()
 }
 
 /// Every number after `anchor` (its first occurrence) up to the end of

@@ -1,0 +1,234 @@
+//! The numbers a doc quotes and the data files they come from, for the
+//! tests that check a doc against the files the tools wrote
+//! (`embedded_numbers.rs`, `reproduction_numbers.rs`,
+//! `performance_numbers.rs`): reading the files of the tree (text, JSON,
+//! CSV), finding an anchor in a doc, and reading the numbers after it as
+//! printed, each with the precision it is printed at.
+
+use crate::tree;
+use serde_json::Value;
+
+/// The text of the file at `path` (from the repository root).
+pub fn read(path: &str) -> String {
+    std::fs::read_to_string(tree::root().join(path)).unwrap_or_else(|e| panic!("{path}: {e}"))
+}
+
+/// The JSON file at `path` (from the repository root).
+pub fn json(path: &str) -> Value {
+    serde_json::from_str(&read(path)).unwrap_or_else(|e| panic!("{path}: {e}"))
+}
+
+/// The number at `at` of a JSON file (a `/`-separated path of keys).
+pub fn at(data: &Value, path: &str) -> f64 {
+    data.pointer(&format!("/{path}"))
+        .and_then(Value::as_f64)
+        .unwrap_or_else(|| panic!("no number at {path}"))
+}
+
+/// The text of `doc` after `anchor`, which must be in it exactly once.
+pub fn after_once<'a>(doc: &'a str, anchor: &str) -> Result<&'a str, String> {
+    match doc.matches(anchor).count() {
+        1 => Ok(&doc[doc.find(anchor).expect("found") + anchor.len()..]),
+        found => Err(format!("{anchor:?} is in the doc {found} times, not once")),
+    }
+}
+
+/// `true` when the doc's `quoted` number, printed to within `half` (half
+/// the unit of its last digit, from [`numbers`]), is `value` rounded to
+/// that digit.
+pub fn rounds_to(quoted: f64, half: f64, value: f64) -> bool {
+    (quoted - value).abs() <= half * (1.0 + 1e-9)
+}
+
+/// The first `count` numbers of `text`, each with half the unit of its
+/// last printed digit: digits in groups of three separated by single
+/// spaces (`1 048`), an optional decimal part. An integer's last printed
+/// digit is its last non-zero one (`104 000`: the thousands).
+pub fn numbers(text: &str, count: usize) -> Vec<(f64, f64)> {
+    let b = text.as_bytes();
+    let digits = |i: usize| b[i..].iter().take_while(|c| c.is_ascii_digit()).count();
+    let (mut out, mut i) = (Vec::new(), 0);
+    while out.len() < count && i < b.len() {
+        let word_start = i == 0 || !(b[i - 1].is_ascii_alphanumeric() || b[i - 1] == b'_');
+        if !b[i].is_ascii_digit() || !word_start {
+            i += 1;
+            continue;
+        }
+        let mut whole = String::new();
+        let mut n = digits(i);
+        loop {
+            whole.push_str(&text[i..i + n]);
+            i += n;
+            // A further group: a space and exactly three digits.
+            if b.get(i) == Some(&b' ') && i + 1 < b.len() && digits(i + 1) == 3 {
+                let end = i + 4;
+                if b.get(end)
+                    .is_none_or(|c| !c.is_ascii_alphanumeric() && *c != b'.')
+                {
+                    i += 1;
+                    n = 3;
+                    continue;
+                }
+            }
+            break;
+        }
+        let mut half = 0.5 * 10f64.powi((whole.len() - whole.trim_end_matches('0').len()) as i32);
+        if b.get(i) == Some(&b'.') && i + 1 < b.len() && digits(i + 1) > 0 {
+            let d = digits(i + 1);
+            whole.push_str(&text[i..i + 1 + d]);
+            i += 1 + d;
+            half = 0.5 * 10f64.powi(-(d as i32));
+        }
+        // Letters and underscores glued on make it a name (`Q16_48`, `M3`).
+        if b.get(i)
+            .is_some_and(|c| c.is_ascii_alphabetic() || *c == b'_')
+        {
+            i += digits(i).max(1);
+            continue;
+        }
+        out.push((whole.parse().expect("digits"), half));
+    }
+    out
+}
+
+/// The numbers in `text` in order, as written (`−` as `-`, no `+`).
+pub fn numbers_as_written(text: &str) -> Vec<String> {
+    let chars: Vec<char> = text.chars().collect();
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < chars.len() {
+        let signed = matches!(chars[i], '-' | '−' | '+')
+            && chars.get(i + 1).is_some_and(char::is_ascii_digit)
+            && (i == 0 || !chars[i - 1].is_alphanumeric());
+        if !(signed || chars[i].is_ascii_digit()) {
+            i += 1;
+            continue;
+        }
+        // Digits inside a word (w1, a2, fig45) are no numbers.
+        if !signed && i > 0 && (chars[i - 1].is_alphabetic() || chars[i - 1] == '_') {
+            while i < chars.len() && (chars[i].is_alphanumeric() || chars[i] == '_') {
+                i += 1;
+            }
+            continue;
+        }
+        let mut s = String::new();
+        if signed {
+            if chars[i] != '+' {
+                s.push('-');
+            }
+            i += 1;
+        }
+        while i < chars.len()
+            && (chars[i].is_ascii_digit()
+                || (chars[i] == '.' && chars.get(i + 1).is_some_and(char::is_ascii_digit)))
+        {
+            s.push(chars[i]);
+            i += 1;
+        }
+        // An exponent: 1.05e10, 2e-3.
+        let exp_digit = |j: usize| chars.get(j).is_some_and(char::is_ascii_digit);
+        if chars.get(i) == Some(&'e')
+            && (exp_digit(i + 1) || (chars.get(i + 1) == Some(&'-') && exp_digit(i + 2)))
+        {
+            s.push('e');
+            i += 1;
+            if chars[i] == '-' {
+                s.push('-');
+                i += 1;
+            }
+            while i < chars.len() && chars[i].is_ascii_digit() {
+                s.push(chars[i]);
+                i += 1;
+            }
+        }
+        // A unit's numerator (1/s, 1/period) is no number.
+        if s == "1"
+            && chars.get(i) == Some(&'/')
+            && chars.get(i + 1).is_some_and(|c| c.is_alphabetic())
+        {
+            continue;
+        }
+        out.push(s);
+    }
+    out
+}
+
+/// `value` as the doc prints `written`: the same number of decimals (of
+/// the mantissa, for `1.05e10`).
+pub fn as_written(value: f64, written: &str) -> String {
+    if let Some((mantissa, _)) = written.split_once('e') {
+        let decimals = mantissa.split_once('.').map_or(0, |(_, f)| f.len());
+        return format!("{value:.decimals$e}");
+    }
+    let decimals = written.split_once('.').map_or(0, |(_, f)| f.len());
+    let s = format!("{value:.decimals$}");
+    // -0.00 prints as 0.00 in the doc.
+    if s.trim_start_matches('-')
+        .chars()
+        .all(|c| c == '0' || c == '.')
+    {
+        s.trim_start_matches('-').to_owned()
+    } else {
+        s
+    }
+}
+
+/// The text after `anchor` (its first occurrence) up to the end of its
+/// paragraph or table (the next blank line).
+pub fn block<'a>(doc: &'a str, anchor: &str) -> Option<&'a str> {
+    let at = doc.find(anchor)?;
+    doc[at + anchor.len()..].split("\n\n").next()
+}
+
+/// A CSV table: its header and rows, as numbers (text cells, such as a
+/// section's name or a date, as NaN) and as written.
+pub struct Table {
+    pub head: Vec<String>,
+    pub rows: Vec<Vec<f64>>,
+    pub text: Vec<Vec<String>>,
+}
+
+/// The CSV file at `path` (from the repository root).
+pub fn table(path: &str) -> Table {
+    let body = read(path);
+    let mut lines = body.lines();
+    let head = lines
+        .next()
+        .unwrap_or_else(|| panic!("{path}: empty"))
+        .split(',')
+        .map(str::to_owned)
+        .collect();
+    let text: Vec<Vec<String>> = lines
+        .map(|l| l.split(',').map(str::to_owned).collect())
+        .collect();
+    let rows = text
+        .iter()
+        .map(|r| r.iter().map(|v| v.parse().unwrap_or(f64::NAN)).collect())
+        .collect();
+    Table { head, rows, text }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_are_read_as_printed() {
+        let text = "| Cortex-M3, Q16_48 | 104 000 | 1 048 | ≤ 1 610 | 54.6 KiB, 1/63, 2 232 B";
+        let got = numbers(text, 7);
+        let want = [
+            (104_000.0, 500.0),
+            (1048.0, 0.5),
+            (1610.0, 5.0),
+            (54.6, 0.05),
+            (1.0, 0.5),
+            (63.0, 0.5),
+            (2232.0, 0.5),
+        ];
+        assert_eq!(got.len(), want.len(), "{got:?}");
+        for ((g, gh), (w, wh)) in got.iter().zip(want) {
+            assert!((g - w).abs() < 1e-12 && (gh - wh).abs() < 1e-12, "{got:?}");
+        }
+        assert_eq!(numbers("1000 steps", 1), [(1000.0, 500.0)]);
+    }
+}
