@@ -87,7 +87,7 @@ build() {
   fi
   (cd "$tree" && cargo build --release --locked --quiet --bin swirl --target-dir "$target/$name")
   mkdir -p "$work/$name"
-  cp "$target/release/swirl" "$work/$name/swirl"
+  cp "$target/$name/release/swirl" "$work/$name/swirl"
   echo "built $name: $(git -C "$repo" rev-parse --short "$rev")"
 }
 
