@@ -1,18 +1,21 @@
 //! The bench numbers `docs/performance.md` and the README's numbers row
 //! quote are those of the files `swirl-bench` wrote into `docs/data/`
 //! (`bench-speed.csv`, `bench-ratios.csv`, `bench-scaling.csv`,
-//! `bench-cores.csv`, `bench.md`; the doc names the commands). Each check
+//! `bench-cores.csv`, `bench.md`; the doc names the commands), and the
+//! instruction counts those of `instructions.csv`
+//! (`scripts/count-instructions.sh`). Each check
 //! names an anchor in the doc (found once) and the values the numbers
 //! after it, up to the end of their paragraph or table, must equal at the
 //! precision they are printed with: `3.5×` to the tenth, `13.55` to the
 //! hundredth, `1.8e-10` to a tenth of its mantissa; a label or a goal in
 //! between (`N = 5000`, `1.8×`) is passed over. Not checked here: the
-//! instruction counts (callgrind), the sizes of `--memory` and the
-//! negative controls of the physics check, which are in no data file.
+//! sizes of `--memory`, the negative controls of the physics check and
+//! the split of a count into parts (from callgrind's annotations), which
+//! are in no data file.
 //! A number changed in the doc but not in its file, or the other way
 //! round, fails here.
 
-use swirl_tests::quoted::{Table, after_once, numbers_as_written, read, rounds_to, table};
+use swirl_tests::quoted::{Table, after_once, json, numbers_as_written, read, rounds_to, table};
 
 /// The data files the docs quote.
 struct Data {
@@ -20,6 +23,8 @@ struct Data {
     ratios: Table,
     scaling: Table,
     cores: Table,
+    /// Callgrind's counts.
+    instructions: Table,
     /// `bench.md`, the whole report.
     report: String,
 }
@@ -47,6 +52,7 @@ impl Data {
             ratios: table("docs/data/bench-ratios.csv"),
             scaling: table("docs/data/bench-scaling.csv"),
             cores: table("docs/data/bench-cores.csv"),
+            instructions: table("docs/data/instructions.csv"),
             report: read("docs/data/bench.md"),
         }
     }
@@ -94,6 +100,13 @@ impl Data {
     fn cores_wall(&self, beads: &str, a: (&str, &str), b: (&str, &str)) -> f64 {
         let wall = |(w, t): (&str, &str)| self.cores(beads, w, t, "wall_ns_per_bead_step");
         wall(a) / wall(b)
+    }
+
+    /// Instructions per bead-step of `run` (`worker`, `cores-steps`).
+    fn ins(&self, run: &str, world: &str, scalar: &str) -> f64 {
+        let keys = [("run", run), ("world", world), ("scalar", scalar)];
+        let t = &self.instructions;
+        cell(t, "instructions.csv", &keys, "instructions_per_bead_step")
     }
 
     /// The CPU time of the threaded world on 2 threads over that on 1.
@@ -186,6 +199,7 @@ fn check(doc: &str, anchor: &str, values: &[Option<f64>]) -> Vec<String> {
 fn performance(d: &Data) -> Vec<(String, Vec<Option<f64>>)> {
     let cpu = |side: &str| Some(d.cpu(side));
     let ratio = |r: &str| Some(d.ratio(r, "cpu"));
+    let ins = |world: &str, scalar: &str| Some(d.ins("worker", world, scalar));
     let check_dr = |side: &str| Some(d.speed(side, "check_max_dr_d"));
     let rel = |n: &str, w: &str| Some(d.scaling(n, w, "relative_to_n185"));
     let (f32_worst, f32_worst_n) = d.scaling_max("f32-pairs", "relative_to_n185");
@@ -312,6 +326,50 @@ fn performance(d: &Data) -> Vec<(String, Vec<Option<f64>>)> {
             ],
         ),
         (
+            "per bead. Callgrind counts ",
+            vec![
+                ins("pairs", "f32"),
+                ins("plain", "f32"),
+                ins("pairs", "f64"),
+                ins("plain", "f64"),
+                ins("pairs", "fixed"),
+                ins("plain", "fixed"),
+                // The command's seed, warm-up and steps.
+                None,
+                None,
+                None,
+                None,
+                ins("pairs", "f32"),
+            ],
+        ),
+        (
+            "would allow 1.81×. On one thread the threaded world takes ",
+            vec![
+                Some(d.ins("cores-steps", "threads", "f32")),
+                None,
+                Some(d.ins("cores-steps", "pairs", "f32")),
+            ],
+        ),
+        (
+            "| swirl375, instructions per bead-step (x86_64) | f32 | f64 | I16F48 |\n| --- | --- | --- | --- |\n| `World` | ",
+            vec![
+                ins("plain", "f32"),
+                ins("plain", "f64"),
+                ins("plain", "fixed"),
+                ins("pairs", "f32"),
+                ins("pairs", "f64"),
+                ins("pairs", "fixed"),
+            ],
+        ),
+        (
+            "The f32 step runs at about ",
+            vec![
+                Some(d.ins("worker", "plain", "f32") / d.cpu("swirl f32")),
+                // I16F48 over f32, `World`.
+                Some(d.ins("worker", "plain", "fixed") / d.ins("worker", "plain", "f32")),
+            ],
+        ),
+        (
             "(f64 against f64 with the list: ",
             vec![check_dr("swirl f64-pairs")],
         ),
@@ -423,7 +481,18 @@ fn performance(d: &Data) -> Vec<(String, Vec<Option<f64>>)> {
         ),
         (
             "Why the first is not met: 10× LAMMPS's `fix gravity` deck is about ",
-            vec![Some(d.cpu("LAMMPS gravity") / 10.0), cpu("swirl f32-pairs")],
+            vec![
+                Some(d.cpu("LAMMPS gravity") / 10.0),
+                cpu("swirl f32-pairs"),
+                ins("pairs", "f32"),
+                cpu("swirl f32-pairs"),
+                // The instructions that fit 10× LAMMPS at that rate.
+                Some(
+                    d.ins("worker", "pairs", "f32") * d.cpu("LAMMPS gravity")
+                        / 10.0
+                        / d.cpu("swirl f32-pairs"),
+                ),
+            ],
         ),
     ])
 }
@@ -571,4 +640,26 @@ fn a_planted_digit_is_caught() {
     assert_eq!(bad.len(), 1, "{bad:?}");
     assert!(bad[0].contains("#0"), "{bad:?}");
     assert!(!check(&doc, "no such anchor in the doc", &[None]).is_empty());
+}
+
+/// Every data file quoted here has its units sidecar, naming each of its
+/// columns with a unit.
+#[test]
+fn every_quoted_file_has_its_units() {
+    for stem in [
+        "bench-speed",
+        "bench-ratios",
+        "bench-scaling",
+        "bench-cores",
+        "instructions",
+    ] {
+        let t = table(&format!("docs/data/{stem}.csv"));
+        let units = json(&format!("docs/data/{stem}.units.json"));
+        let columns = units["columns"].as_array().expect("columns");
+        for column in &t.head {
+            let entry = columns.iter().find(|c| c["name"] == column.as_str());
+            let unit = entry.and_then(|c| c["unit"].as_str());
+            assert!(unit.is_some(), "{stem}.units.json: no unit for {column}");
+        }
+    }
 }
