@@ -8,7 +8,7 @@ use crate::scenario::WorldKind;
 use swirl_kernel::{EnergyLedger, PairListWorld, Scalar, SpreadWorld, StepError, World};
 
 /// Room of the pair list: 4 pairs per bead of the largest world validate
-/// takes (16 KB; the dense scenes list about 1.3 pairs per bead).
+/// takes (16 KB; the dense scenes list about 1.65 pairs per bead).
 const PAIRS: usize = 4 * MAX_VALIDATE_BEADS;
 
 /// A kernel world stepped as the scenario's `world` key says.

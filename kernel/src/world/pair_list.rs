@@ -55,9 +55,8 @@ pub(super) fn stale_skin<S: Scalar>(
 /// and so does each wall candidate (a bead of the cell list's rim closer
 /// than the skin to touching the wall, whose wall contact the step then
 /// tests instead of every rim bead's): `P = 4 N` adds 16 bytes per bead
-/// (the dense swirl-plate scenes list about 1.3 pairs per bead within the
-/// skin of 0.043 d). Read the world
-/// through [`Deref`] or [`world`](Self::world); change it only through
+/// (swirl375, 71 % covered, lists about 1.65 pairs per bead within the
+/// skin of 0.043 d; `docs/performance.md`). Read the world through [`Deref`] or [`world`](Self::world); change it only through
 /// [`world_mut`](Self::world_mut), which drops the list.
 ///
 /// ```
