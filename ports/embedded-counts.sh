@@ -5,16 +5,24 @@
 #   Cortex-M4F (thumbv7em-none-eabihf, mps2-an386), release and debug;
 #   Cortex-M3 (thumbv7m-none-eabi, lm3s6965evb), release.
 # Every run must reproduce the golden digests, or nothing is written.
+# Also writes there the flash sizes of the release firmware (llvm-size's
+# text, and the code reachable from each scalar's step and scene,
+# ports/check-no-float.py --sizes) for those two targets and
+# thumbv6m-none-eabi (Cortex-M0, built only), and size_of::<World<S, N>>()
+# on the host (kernel/examples/world_bytes.rs).
 # Usage: bash ports/embedded-counts.sh [LOG_DIR]  (keeps the firmware's
-# output in LOG_DIR as m4f-release.txt, m4f-debug.txt, m3-release.txt).
-# Needs qemu-system-arm (apt-get install qemu-system-arm). About 2 minutes
-# of QEMU after the builds.
+# output in LOG_DIR as m4f-release.txt, m4f-debug.txt, m3-release.txt, the
+# sizes as flash-TARGET.txt and host-ram.txt).
+# Needs qemu-system-arm (apt-get install qemu-system-arm) and llvm-tools
+# (rustup component add llvm-tools). About 2 minutes of QEMU after the
+# builds.
 set -euo pipefail
 ports="$(cd "$(dirname "$0")" && pwd)"
 root="$(dirname "$ports")"
 log="${1:-$(mktemp -d)}"
 mkdir -p "$log"
-rustup target add thumbv7m-none-eabi thumbv7em-none-eabihf >/dev/null
+rustup target add thumbv6m-none-eabi thumbv7m-none-eabi thumbv7em-none-eabihf >/dev/null
+bin="$(rustc --print sysroot)/lib/rustlib/$(rustc -vV | sed -n 's/^host: //p')/bin"
 
 # Builds and runs the firmware for target $1 in profile $2 into $log/$3.txt.
 run() {
@@ -28,7 +36,20 @@ run() {
 run thumbv7em-none-eabihf release m4f-release
 run thumbv7em-none-eabihf dev m4f-debug
 run thumbv7m-none-eabi release m3-release
+(cd "$ports/cortex-m" && cargo build -q --release --target thumbv6m-none-eabi)
+flash=()
+for t in thumbv7em-none-eabihf thumbv7m-none-eabi thumbv6m-none-eabi; do
+  elf="$ports/cortex-m/target/$t/release/swirl-cortex-m"
+  {
+    echo "flash $t text $("$bin/llvm-size" "$elf" | awk 'NR == 2 { print $1 }')"
+    python3 "$ports/check-no-float.py" --sizes "$bin/llvm-objdump" "$elf"
+  } | tee "$log/flash-$t.txt"
+  flash+=(flash="$log/flash-$t.txt")
+done
+(cd "$root" && cargo run -q -p swirl-kernel --features fixed --example world_bytes) \
+  | tee "$log/host-ram.txt"
 python3 "$ports/embedded-json.py" --qemu "$(qemu-system-arm --version | head -1)" \
   "$root/docs/data/embedded.json" \
-  release="$log/m4f-release.txt" debug="$log/m4f-debug.txt" release="$log/m3-release.txt"
+  release="$log/m4f-release.txt" debug="$log/m4f-debug.txt" release="$log/m3-release.txt" \
+  "${flash[@]}" host="$log/host-ram.txt"
 echo "wrote docs/data/embedded.json"

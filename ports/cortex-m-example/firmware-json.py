@@ -13,10 +13,13 @@ nothing is written (exit 1). Written atomically (a temporary file renamed
 over OUT).
 """
 
-import json
 import os
 import re
 import sys
+
+sys.dont_write_bytecode = True  # no __pycache__ in ports/
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from datafile import write_json  # noqa: E402 (ports/datafile.py)
 
 FIRMWARE = {
     "m4f-text": ("thumbv7em-none-eabihf", "Cortex-M4F (single-precision FPU)", "text"),
@@ -126,11 +129,7 @@ def main(argv):
         "firmware": firmware,
         "runs": runs,
     }
-    tmp = f"{out}.tmp-{os.getpid()}"
-    with open(tmp, "w", encoding="utf-8") as f:
-        json.dump(data, f, indent=1)
-        f.write("\n")
-    os.replace(tmp, out)
+    write_json(out, data)
     return 0
 
 
