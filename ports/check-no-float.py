@@ -40,6 +40,8 @@ SOFT_FLOAT = re.compile(
 HEADER = re.compile(r"^([0-9a-f]+) <(.+)>:$")
 BRANCH = re.compile(r"^\s*[0-9a-f]+:\s+(bl|blx|b|b\.w|b\.n|b[a-z]{2}(?:\.[wn])?|cbn?z)\s+(?:r\d+,\s*)?0x([0-9a-f]+)\b")
 INDIRECT = re.compile(r"^\s*[0-9a-f]+:\s+blx\s+r\d+")
+INSTRUCTION = re.compile(r"^\s*[0-9a-f]+:\s+\S")
+CONDITIONAL = re.compile(r"^(?:cbn?z|b(?!lx?$)[a-z]{2}(?:\.[wn])?)$")
 
 
 def disassemble(objdump, elf):
@@ -49,18 +51,28 @@ def disassemble(objdump, elf):
     ).stdout
     starts, names, calls, indirect = [], [], {}, set()
     current = None
+    # A conditional branch counts once an instruction follows it in its
+    # function: as a function's last instruction it would fall through
+    # into the next function, so it is padding decoded as code (the 2 bytes
+    # after a tail call `b.w`, before a 4-byte aligned start).
+    held = None
     for line in out.splitlines():
         h = HEADER.match(line)
         if h:
-            current = h.group(2)
+            current, held = h.group(2), None
             starts.append(int(h.group(1), 16))
             names.append(current)
             calls.setdefault(current, set())
             continue
-        if current is None:
+        if current is None or not INSTRUCTION.match(line):
             continue
+        if held is not None:
+            calls[current].add(held)
+            held = None
         b = BRANCH.match(line)
-        if b:
+        if b and CONDITIONAL.match(b.group(1)):
+            held = int(b.group(2), 16)
+        elif b:
             calls[current].add(int(b.group(2), 16))
         elif INDIRECT.match(line):
             indirect.add(current)
