@@ -177,6 +177,13 @@ fn mismatches(doc: &str, firmware: &Value, golden: &Value) -> Vec<String> {
             (lo.min(x), hi.max(x))
         });
     let background = run(m4f, "beads") - 1.0;
+    let m3_observe: Vec<f64> = runs
+        .iter()
+        .filter(|r| r.starts_with("m3-"))
+        .map(|r| run(r, "observe_instructions"))
+        .collect();
+    let m3_lo = m3_observe.iter().copied().fold(f64::INFINITY, f64::min);
+    let m3_hi = m3_observe.iter().copied().fold(0.0, f64::max);
     let (v7em, v7m) = ("thumbv7em-none-eabihf", "thumbv7m-none-eabi");
     let ram = |scalar: &str, world_run: &str| {
         let (per_bead, fixed) = files.per_bead_and_fixed(scalar);
@@ -289,6 +296,12 @@ fn mismatches(doc: &str, firmware: &Value, golden: &Value) -> Vec<String> {
         (
             "One `observe` costs",
             vec![lo / 1e6, hi / 1e6, lo / background, hi / background],
+        ),
+        // The M3's observe and step beside the micromath costs.
+        ("0.1 million of its", vec![m3_lo / 1e6, m3_hi / 1e6]),
+        (
+            "while a single step costs",
+            vec![run(m3, "instructions_per_step") / 1e6],
         ),
         (
             "(single-precision FPU) | `f32` |",
