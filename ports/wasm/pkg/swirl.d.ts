@@ -6,6 +6,21 @@ export type Scalar = "f32" | "f64" | "I16F48" | "I32F32";
 
 export declare const SCALARS: readonly Scalar[];
 
+/** The kernel world that steps a world: "pairs" (the pair-list world, the
+ * default and the faster) or "plain" (the cell list alone). Both give the
+ * same bits: the same digest for the same scenario, seed and steps. */
+export type WorldKind = "pairs" | "plain";
+
+/** Options of create() and trial(). */
+export interface CreateOptions {
+  /** Placement seed, 0 ..= 2^63 - 1 (default 1). */
+  seed?: number | bigint;
+  /** Default "f32". */
+  scalar?: Scalar;
+  /** Default "pairs"; another name throws SwirlError("usage") at key "world". */
+  world?: WorldKind;
+}
+
 /** An intruder: radius D (cm), mass M (g), starting distance r0 from the
  * plate centre (cm) and direction angle_deg (degrees from +x, default 0). */
 export interface Intruder {
@@ -93,6 +108,8 @@ export declare class World {
   readonly scenario: Scenario & { intruders: Intruder[] };
   readonly seed: number | bigint;
   readonly scalar: Scalar;
+  /** The kernel world that steps it. */
+  readonly world: WorldKind;
   /** Beads, intruders first. */
   readonly length: number;
   readonly intruders: number;
@@ -133,6 +150,8 @@ export declare class Swirl {
   readonly maxIntruders: number;
   /** Scalars this build has. */
   readonly scalars: Scalar[];
+  /** The kernel worlds, from the module: ["pairs", "plain"], the default first. */
+  readonly worlds: readonly WorldKind[];
   /** Scenario keys the module takes, and each intruder's keys (from the module). */
   readonly keys: string[];
   readonly intruderKeys: string[];
@@ -143,10 +162,11 @@ export declare class Swirl {
   readonly presets: Readonly<Record<string, Readonly<Scenario & { intruders: Intruder[] }>>>;
   /** Checks a scenario as create() would (keys, the kernel's rules, the
    * placement) without keeping a world; throws SwirlError with its key. */
-  trial(scenario?: Scenario, options?: { seed?: number | bigint; scalar?: Scalar }): { length: number; dt: number; stiffness: number; contactTime: number };
+  trial(scenario?: Scenario, options?: CreateOptions): { length: number; dt: number; stiffness: number; contactTime: number };
   /** A world; its beads placed from `seed` (0 ..= 2^63 - 1) as `swirl run
-   * --seed` places them. Throws SwirlError; at most 4 worlds at once. */
-  create(scenario?: Scenario, options?: { seed?: number | bigint; scalar?: Scalar }): World;
+   * --seed` places them, stepped in `scalar` by the kernel world `world`.
+   * Throws SwirlError; at most 4 worlds at once. */
+  create(scenario?: Scenario, options?: CreateOptions): World;
   /** The golden-digest scene in every scalar of this build. */
   golden(): GoldenRun[];
   /** The module's last error message. */

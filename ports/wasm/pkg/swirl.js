@@ -9,7 +9,7 @@
 export const SCALARS = ["f32", "f64", "I16F48", "I32F32"];
 
 /** The input layout this file writes (src/input.rs VERSION). */
-const INPUT_VERSION = 1;
+const INPUT_VERSION = 2;
 
 /** Status codes of src/exports.rs. */
 const STATUS = { 1: "setup", 2: "step", 3: "usage" };
@@ -17,8 +17,9 @@ const STATUS = { 1: "setup", 2: "step", 3: "usage" };
 /** Keys of a pair of which a scenario gives one: the other is cleared. */
 const ALTERNATIVE = { f: "w", w: "f", k: "max_overlap", max_overlap: "k", dt: "steps_per_contact", steps_per_contact: "dt" };
 
-/** Keys that are the module's bookkeeping, not scenario keys. */
-const INTERNAL = new Set(["version", "intruders", "seed"]);
+/** Keys that are the module's bookkeeping or create()'s options, not
+ * scenario keys. */
+const INTERNAL = new Set(["version", "intruders", "seed", "world"]);
 
 /** An error of the kernel (its one-line message) or of the call. */
 export class SwirlError extends Error {
@@ -103,13 +104,17 @@ export class Swirl {
     const names = (t) => Array.from({ length: x.swirl_name_count(t) }, (_, i) => this.#text(x.swirl_name_ptr(t, i), x.swirl_name_len(t, i)));
     this.#keys = new Map(names(0).map((name, i) => {
       const k = x.swirl_key(i);
-      return [name, { offset: k & 0xffff, kind: ["f64", "u32", "u64"][(k >> 16) & 3], intruder: !!(k & (1 << 18)) }];
+      return [name, { offset: k & 0xffff, kind: ["f64", "u32", "u64", "name"][(k >> 16) & 3], intruder: !!(k & (1 << 18)) }];
     }));
     this.#obs = new Map(names(1).map((name, i) => [name, i]));
     /** Scenario keys the module takes (intruder keys under `intruders`). */
     this.keys = [...this.#keys].filter(([k, v]) => !INTERNAL.has(k) && !v.intruder).map(([k]) => k);
     /** Keys of each intruder. */
     this.intruderKeys = [...this.#keys].filter(([, v]) => v.intruder).map(([k]) => k);
+    /** The kernel worlds create() steps with, by name; the first is the
+     * default ("pairs": the pair-list world, the faster; "plain": the cell
+     * list alone). Both give the same bits. */
+    this.worlds = Object.freeze(names(3));
     this.check(x.swirl_input_defaults());
     /** The defaults: the paper's Fig. 1 plate without its intruder (kernel scenes). */
     this.defaults = Object.freeze(this.#read());
@@ -136,14 +141,15 @@ export class Swirl {
   #get(name, j) {
     const { offset, kind } = this.#at(name, j);
     const v = this.#view();
-    return kind === "f64" ? v.getFloat64(offset, true) : kind === "u32" ? v.getUint32(offset, true) : v.getBigUint64(offset, true);
+    if (kind === "f64") return v.getFloat64(offset, true);
+    return kind === "u64" ? v.getBigUint64(offset, true) : v.getUint32(offset, true);
   }
 
   #set(name, value, j) {
     const { offset, kind } = this.#at(name, j);
     const v = this.#view();
     if (kind === "f64") v.setFloat64(offset, value, true);
-    else if (kind === "u32") v.setUint32(offset, value, true);
+    else if (kind === "u32" || kind === "name") v.setUint32(offset, value, true);
     else v.setBigUint64(offset, BigInt(value), true);
   }
 
@@ -173,8 +179,9 @@ export class Swirl {
     }
   }
 
-  /** Writes `scenario` (missing keys from the defaults) into the input by name. */
-  #write(scenario, seed) {
+  /** Writes `scenario` (missing keys from the defaults), the seed and the
+   * world's code into the input by name. */
+  #write(scenario, seed, world) {
     const x = this.#x;
     const number = (key, v) => {
       if (typeof v !== "number") throw new SwirlError(`${key} must be a number, not ${v === "" ? "empty" : typeof v}`, "usage", key);
@@ -209,6 +216,7 @@ export class Swirl {
       if (k in ALTERNATIVE) this.#set(ALTERNATIVE[k], NaN);
     }
     this.#set("seed", seed);
+    this.#set("world", world);
     this.#set("intruders", intruders.length);
     intruders.forEach((b, j) => {
       for (const k of Object.keys(b)) {
@@ -230,11 +238,23 @@ export class Swirl {
     return code;
   }
 
+  #world(world) {
+    const code = this.worlds.indexOf(world);
+    if (code < 0) {
+      const shown = typeof world === "string" ? `"${world}"` : String(world);
+      throw new SwirlError(`world ${shown} is not one of ${this.worlds.join(", ")}`, "usage", "world");
+    }
+    return code;
+  }
+
   /** A world from scenario keys (missing ones from `defaults`), its beads
-   * placed from `seed` as `swirl run --seed` places them. */
-  create(scenario = {}, { seed = 1, scalar = "f32" } = {}) {
+   * placed from `seed` as `swirl run --seed` places them, stepped in
+   * `scalar` by the kernel world `world` (one of `worlds`: "pairs", the
+   * default and the faster, or "plain"; the same bits either way). */
+  create(scenario = {}, { seed = 1, scalar = "f32", world = this.worlds[0] } = {}) {
     const code = this.#scalar(scalar);
-    this.#write(scenario, seed);
+    const kind = this.#world(world);
+    this.#write(scenario, seed, kind);
     const s = this.#read();
     const slot = this.#free.pop();
     if (slot === undefined) throw new SwirlError("every world slot is in use: free() a world first", "usage");
@@ -244,7 +264,7 @@ export class Swirl {
       this.#free.push(slot);
       throw e;
     }
-    return new World(this, this.#x, slot, this.#obs, { scenario: s, seed, scalar }, () => this.#free.push(slot));
+    return new World(this, this.#x, slot, this.#obs, { scenario: s, seed, scalar, world }, () => this.#free.push(slot));
   }
 
   /** Checks a scenario as create() would (every key, the kernel's rules,

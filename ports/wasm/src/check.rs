@@ -3,8 +3,8 @@
 //! as the user wrote it (`N`, `intruders[0].r0`) and says why with the
 //! numbers and units (`r0 + D = 7.17 cm exceeds R = 6.9 cm`).
 
-use crate::input::{Input, IntruderInput, VERSION, unit_of};
-use crate::slots::{CAPACITY, MAX_INTRUDERS};
+use crate::input::{Input, IntruderInput, VERSION, WORLDS, unit_of};
+use crate::slots::{CAPACITY, MAX_INTRUDERS, WorldCode};
 use core::f64::consts::PI;
 use core::fmt;
 use swirl_kernel::params::contact_time;
@@ -16,6 +16,11 @@ pub enum InputError {
     /// The writer used another layout version.
     Version {
         /// Version written.
+        got: u32,
+    },
+    /// `world` holds no world's code.
+    World {
+        /// Code written.
         got: u32,
     },
     /// `N` is 0.
@@ -87,6 +92,7 @@ impl InputError {
     pub fn key(&self) -> (&'static str, Option<usize>) {
         match *self {
             InputError::Version { .. } => ("version", None),
+            InputError::World { .. } => ("world", None),
             InputError::NoBeads | InputError::Capacity { .. } => ("N", None),
             InputError::TooManyIntruders { .. } => ("intruders", None),
             InputError::OneOf { key, .. } => (key, None),
@@ -106,6 +112,14 @@ impl fmt::Display for InputError {
                 f,
                 "input layout version {got}: this module reads version {VERSION} (load the swirl.js built with it)"
             ),
+            InputError::World { got } => {
+                write!(f, "world code {got} names no world: give ")?;
+                for (i, name) in WORLDS.iter().enumerate() {
+                    let sep = if i == 0 { "" } else { ", " };
+                    write!(f, "{sep}{i} ({name})")?;
+                }
+                Ok(())
+            }
             InputError::NoBeads => write!(f, "N = 0: the plate needs at least 1 background bead"),
             InputError::TooManyIntruders { requested } => write!(
                 f,
@@ -161,6 +175,8 @@ pub struct Checked {
     pub background: usize,
     /// Placement seed.
     pub seed: u64,
+    /// The kernel world that steps it.
+    pub world: WorldCode,
 }
 
 fn value(
@@ -245,6 +261,7 @@ pub fn check(input: &Input) -> Result<Checked, InputError> {
     if input.version != VERSION {
         return Err(InputError::Version { got: input.version });
     }
+    let world = WorldCode::from_code(input.world).ok_or(InputError::World { got: input.world })?;
     let k = input.intruders as usize;
     if k > MAX_INTRUDERS {
         return Err(InputError::TooManyIntruders {
@@ -307,6 +324,7 @@ pub fn check(input: &Input) -> Result<Checked, InputError> {
         intruders: k,
         background: input.n as usize,
         seed: input.seed,
+        world,
     })
 }
 
@@ -417,6 +435,14 @@ mod tests {
         assert_eq!(e.key(), ("N", None));
         let (e, _) = refused(|i| i.version = 0);
         assert_eq!(e.key(), ("version", None));
+        let (e, t) = refused(|i| i.world = 2);
+        assert_eq!(
+            (e.key(), t.as_str()),
+            (
+                ("world", None),
+                "world code 2 names no world: give 0 (pairs), 1 (plain)"
+            )
+        );
         let (e, _) = refused(|i| i.mu_b = 1e9);
         assert_eq!(e.key(), ("mu_b", None));
     }

@@ -3,12 +3,13 @@
 //! message (and the key it is about) in [`crate::message`]. No export
 //! traps.
 
-use crate::check::{check, placement_key};
+use crate::check::{InputError, check, placement_key};
+use crate::input::WORLDS as WORLD_NAMES;
 use crate::input::{DEFAULTS, INPUT, INTRUDER_OFFSET, INTRUDER_STRIDE, Input, KEYS, VERSION};
 use crate::message;
 use crate::slots::{
     AnyWorld, CAPACITY, MAX_INTRUDERS, OBS_LEN, OBSERVABLES, SLOTS, ScalarCode, Slot, VIEWS, Views,
-    WORLDS,
+    WORLDS, WorldCode,
 };
 use core::mem::{offset_of, size_of};
 use swirl_kernel::scenes::SCENES;
@@ -72,7 +73,8 @@ pub extern "C" fn swirl_create(slot: u32, scalar: u32) -> u32 {
         Err(e) => {
             let (key, intruder) = e.key();
             message::set_at(e, key, intruder);
-            return if key == "version" { USAGE } else { SETUP };
+            let usage = matches!(e, InputError::Version { .. } | InputError::World { .. });
+            return if usage { USAGE } else { SETUP };
         }
     };
     // Set up in place in the slot, which JavaScript hands over free: the
@@ -80,8 +82,8 @@ pub extern "C" fn swirl_create(slot: u32, scalar: u32) -> u32 {
     // succeeds.
     let placed = WORLDS.with(|worlds| {
         let cell = worlds.get_mut(slot as usize)?;
-        *cell = Slot::World(AnyWorld::empty(code));
-        let Slot::World(world) = cell else {
+        *cell = Slot::World(AnyWorld::empty(code), c.world);
+        let Slot::World(world, _) = cell else {
             return None;
         };
         let result = world.place(
@@ -117,11 +119,12 @@ pub extern "C" fn swirl_free(slot: u32) {
     });
 }
 
-/// Runs `f` on the world in `slot`; `None` if the slot is empty or absent.
-fn with_world<R>(slot: u32, f: impl FnOnce(&mut AnyWorld) -> R) -> Option<R> {
+/// Runs `f` on the world in `slot` and the kernel world that steps it;
+/// `None` if the slot is empty or absent.
+fn with_world<R>(slot: u32, f: impl FnOnce(&mut AnyWorld, WorldCode) -> R) -> Option<R> {
     WORLDS
         .with(|worlds| match worlds.get_mut(slot as usize)? {
-            Slot::World(w) => Some(f(w)),
+            Slot::World(w, kind) => Some(f(w, *kind)),
             Slot::Empty => None,
         })
         .flatten()
@@ -129,7 +132,7 @@ fn with_world<R>(slot: u32, f: impl FnOnce(&mut AnyWorld) -> R) -> Option<R> {
 
 /// Rewrites `slot`'s views from its world.
 fn refresh(slot: u32) -> u32 {
-    let shown = with_world(slot, |w| {
+    let shown = with_world(slot, |w, _| {
         VIEWS.with(|views| views.get_mut(slot as usize).map(|v| w.show(v)))
     });
     match shown {
@@ -142,7 +145,7 @@ fn refresh(slot: u32) -> u32 {
 /// after a failed step: they show the state the kernel stopped in).
 #[unsafe(no_mangle)]
 pub extern "C" fn swirl_step(slot: u32, steps: u32) -> u32 {
-    let Some(result) = with_world(slot, |w| w.run(u64::from(steps))) else {
+    let Some(result) = with_world(slot, |w, kind| w.run(u64::from(steps), kind)) else {
         return usage("no world in that slot");
     };
     let shown = refresh(slot);
@@ -158,13 +161,13 @@ pub extern "C" fn swirl_step(slot: u32, steps: u32) -> u32 {
 /// Beads in `slot`'s world (0 if empty).
 #[unsafe(no_mangle)]
 pub extern "C" fn swirl_len(slot: u32) -> u32 {
-    with_world(slot, |w| w.len() as u32).unwrap_or(0)
+    with_world(slot, |w, _| w.len() as u32).unwrap_or(0)
 }
 
 /// State digest of `slot`'s world (0 if empty).
 #[unsafe(no_mangle)]
 pub extern "C" fn swirl_digest(slot: u32) -> u64 {
-    with_world(slot, |w| w.digest()).unwrap_or(0)
+    with_world(slot, |w, _| w.digest()).unwrap_or(0)
 }
 
 /// Address of field `offset` of `slot`'s views (0 past the last slot).
@@ -212,7 +215,8 @@ pub extern "C" fn swirl_input_version() -> u32 {
     VERSION
 }
 
-/// Input keys, observables and scenes (presets), by `table` 0, 1, 2.
+/// Input keys, observables, scenes (presets) and the `world` key's names,
+/// by `table` 0, 1, 2, 3.
 fn names(table: u32) -> &'static [&'static str] {
     const KEY_NAMES: [&str; KEYS.len()] = {
         let mut n = [""; KEYS.len()];
@@ -236,11 +240,13 @@ fn names(table: u32) -> &'static [&'static str] {
         0 => &KEY_NAMES,
         1 => &OBSERVABLES,
         2 => &SCENE_NAMES,
+        3 => &WORLD_NAMES,
         _ => &[],
     }
 }
 
-/// Entries of `table` (0 input keys, 1 observables, 2 scenes).
+/// Entries of `table` (0 input keys, 1 observables, 2 scenes, 3 the
+/// `world` key's names, by code).
 #[unsafe(no_mangle)]
 pub extern "C" fn swirl_name_count(table: u32) -> u32 {
     names(table).len() as u32
@@ -262,7 +268,8 @@ pub extern "C" fn swirl_name_len(table: u32, i: u32) -> u32 {
 
 /// Input key `i`: its byte offset (in the input, or in each intruder for
 /// the intruder keys) in the low 16 bits, its type in bits 16-17 (0 f64,
-/// 1 u32, 2 u64) and bit 18 set for an intruder key.
+/// 1 u32, 2 u64, 3 a name: a `u32` index into table 3) and bit 18 set for
+/// an intruder key.
 #[unsafe(no_mangle)]
 pub extern "C" fn swirl_key(i: u32) -> u32 {
     KEYS.get(i as usize).map_or(u32::MAX, |k| {

@@ -5,7 +5,7 @@
 //! [`swirl_kernel::scenes`].
 
 use crate::local::Local;
-use crate::slots::MAX_INTRUDERS;
+use crate::slots::{MAX_INTRUDERS, WorldCode};
 use core::f64::consts::PI;
 use core::mem::{offset_of, size_of};
 use swirl_kernel::scenes::{self, Frequency, Scene};
@@ -14,7 +14,7 @@ use swirl_kernel::{IntruderAt, Stiffness, TimeStep};
 /// Layout version: bumped whenever a field moves or changes meaning.
 /// JavaScript writes the version it was written for into
 /// [`Input::version`]; a create refuses any other.
-pub const VERSION: u32 = 1;
+pub const VERSION: u32 = 2;
 
 /// One intruder, in the scenario files' keys and units.
 #[repr(C)]
@@ -42,6 +42,10 @@ pub struct Input {
     pub n: u32,
     /// Intruders used, `0..=MAX_INTRUDERS`.
     pub intruders: u32,
+    /// `world`: the kernel world that steps it, by its index in
+    /// [`WORLDS`] (0 `pairs`, the default; 1 `plain`). Same bits either
+    /// way.
+    pub world: u32,
     /// `seed` of the placement (`0 ..= 2^63 - 1`, as `swirl run --seed`).
     pub seed: u64,
     /// `d`: background bead radius (cm).
@@ -121,6 +125,7 @@ impl Input {
             version: VERSION,
             n: scene.beads as u32,
             intruders: i as u32,
+            world: WorldCode::Pairs as u32,
             seed: 1,
             d: p.bead_radius,
             m: p.bead_mass,
@@ -157,6 +162,9 @@ pub enum Kind {
     U32 = 1,
     /// `u64`.
     U64 = 2,
+    /// A name: a `u32` index into the key's list of names ([`WORLDS`]
+    /// for `world`, the one such key).
+    Name = 3,
 }
 
 /// A key of the input: its name (the scenario files'), unit, type, byte
@@ -196,10 +204,11 @@ const fn intruder_key(name: &'static str, unit: &'static str, offset: usize) -> 
 }
 
 /// Every key, in the order of `swirl presets --show`.
-pub const KEYS: [Key; 22] = [
+pub const KEYS: [Key; 23] = [
     key("version", "", Kind::U32, offset_of!(Input, version)),
     key("N", "beads", Kind::U32, offset_of!(Input, n)),
     key("intruders", "", Kind::U32, offset_of!(Input, intruders)),
+    key("world", "", Kind::Name, offset_of!(Input, world)),
     key("seed", "", Kind::U64, offset_of!(Input, seed)),
     key("d", "cm", Kind::F64, offset_of!(Input, d)),
     key("m", "g", Kind::F64, offset_of!(Input, m)),
@@ -236,3 +245,8 @@ pub const INTRUDER_STRIDE: usize = size_of::<IntruderInput>();
 pub fn unit_of(name: &str) -> &'static str {
     KEYS.iter().find(|k| k.name == name).map_or("", |k| k.unit)
 }
+
+/// The names of `world`'s values, by the code [`Input::world`] holds
+/// (the host's `world` key: `pairs` is `PairListWorld`, `plain` the cell
+/// list alone; the host's `threads` has no counterpart in one thread).
+pub const WORLDS: [&str; 2] = ["pairs", "plain"];

@@ -87,6 +87,30 @@ impl ScalarCode {
     }
 }
 
+/// The kernel world that steps a slot's world, by the code the input's
+/// `world` key holds ([`crate::input::WORLDS`] names them). Both step to
+/// the same bits: a slot always holds a [`Listed`] world, and `Plain`
+/// steps its inner [`World`] without the list.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(u32)]
+pub enum WorldCode {
+    /// `pairs`, code 0: [`PairListWorld`], the faster (docs/web.md, Speed).
+    Pairs = 0,
+    /// `plain`, code 1: the plain [`World`] (the cell list alone).
+    Plain = 1,
+}
+
+impl WorldCode {
+    /// The world of `code`, if there is one.
+    pub const fn from_code(code: u32) -> Option<Self> {
+        match code {
+            0 => Some(Self::Pairs),
+            1 => Some(Self::Plain),
+            _ => None,
+        }
+    }
+}
+
 /// A world in one of the compiled scalars.
 // The variants are tens of kilobytes each, and all live in statics.
 #[allow(clippy::large_enum_variant)]
@@ -147,8 +171,8 @@ const EMPTY_VIEWS: Views = Views {
 pub enum Slot {
     /// No world.
     Empty = 0,
-    /// A world.
-    World(AnyWorld),
+    /// A world, and the kernel world that steps it.
+    World(AnyWorld, WorldCode),
 }
 
 /// The worlds.
@@ -184,9 +208,13 @@ impl AnyWorld {
         each!(self, w => w.world_mut().place_into(params, background, intruders, rng))
     }
 
-    /// Steps `steps` times, stopping at the first error.
-    pub fn run(&mut self, steps: u64) -> Result<(), StepError> {
-        each!(self, w => run(w, steps))
+    /// Steps `steps` times with the world `kind`, stopping at the first
+    /// error.
+    pub fn run(&mut self, steps: u64, kind: WorldCode) -> Result<(), StepError> {
+        match kind {
+            WorldCode::Pairs => each!(self, w => run(w, steps)),
+            WorldCode::Plain => each!(self, w => run_plain(w.world_mut(), steps)),
+        }
     }
 
     /// Beads in the world.
@@ -219,6 +247,15 @@ fn run<S: Scalar>(w: &mut Listed<S>, steps: u64) -> Result<(), StepError> {
             Ok(()) | Err(StepError::PairListFull { .. }) => {}
             Err(e) => return Err(e),
         }
+    }
+    Ok(())
+}
+
+/// Steps the plain world `steps` times (the list beside it is never
+/// built).
+fn run_plain<S: Scalar, const N: usize>(w: &mut World<S, N>, steps: u64) -> Result<(), StepError> {
+    for _ in 0..steps {
+        w.step()?;
     }
     Ok(())
 }
@@ -263,5 +300,27 @@ fn show<S: Scalar, const N: usize>(w: &World<S, N>, v: &mut Views) {
     rest.fill(f64::NAN);
     for (slot, (_, r)) in rest.iter_mut().zip(w.intruder_distances(&o)) {
         *slot = r;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::check::check;
+    use crate::input::Input;
+    use swirl_kernel::scenes;
+
+    /// Fig. 1's dense plate stepped by either world ends on the same bits.
+    #[test]
+    fn pairs_and_plain_step_to_the_same_digest() {
+        let c = check(&Input::of(&scenes::FIG1)).unwrap();
+        let digest = |kind| {
+            let mut w = Box::new(AnyWorld::empty(ScalarCode::F32));
+            let at = c.at.get(..c.intruders).unwrap();
+            w.place(&c.params, c.background, at, 4).unwrap();
+            w.run(2000, kind).unwrap();
+            w.digest()
+        };
+        assert_eq!(digest(WorldCode::Pairs), digest(WorldCode::Plain));
     }
 }

@@ -96,6 +96,27 @@ held.forEach((h) => h.free());
 check(swirl.create({ N: 10 }).length === 10, "free() releases slots");
 check(throws(() => { w.free(); w.step(1); }, "usage", "freed").includes("freed"), "a freed world refuses to step");
 
+// The world key: "pairs" (the default) and "plain" step to the same bits,
+// by name, in every scalar; another name is a usage error at key "world".
+check(swirl.worlds.join() === "pairs,plain" && w.world === "pairs", `worlds from the module: ${swirl.worlds.join(", ")}; default ${w.world}`);
+for (const scalar of swirl.scalars) {
+  // Fig. 1's dense plate (many contacts, the list rebuilt as beads drift).
+  const steps = scalar === "f32" || scalar === "f64" ? 3000 : 600;
+  const [pairs, plain] = swirl.worlds.map((world) => swirl.create(fig1, { seed: 5, scalar, world }));
+  check(pairs.digest() === plain.digest(), `${scalar}: pairs and plain place the same beads (${pairs.digest()})`);
+  pairs.step(steps);
+  plain.step(steps);
+  check(pairs.world === "pairs" && plain.world === "plain" && pairs.digest() === plain.digest() && pairs.observe().steps === steps,
+    `${scalar}: pairs and plain give the same digest after ${steps} steps of Fig. 1 (${plain.digest()})`);
+  pairs.free();
+  plain.free();
+}
+for (const [what, world] of [["a misspelt world", "pair"], ["the host's threads world", "threads"], ["a world given as a code", 1]]) {
+  const r = throws(() => swirl.create({}, { world }), "usage", "is not one of pairs, plain", "world");
+  check(r.includes("is not one of"), `${what}: SwirlError(usage) "${r}"`);
+}
+check(throws(() => swirl.trial({}, { world: "" }), "usage", 'world "" is not one of pairs, plain', "world").startsWith("world"), "trial() refuses a bad world too");
+
 // Every scalar gives its own deterministic world.
 for (const scalar of swirl.scalars) {
   const a = swirl.create({ N: 50, R: 3 }, { scalar, seed: 3 }).step(500);

@@ -118,6 +118,34 @@ for (const [name, value, says] of bad) {
   const marked = await page.evaluate(() => document.querySelectorAll(".invalid").length);
   check(!(await page.isVisible("#error")) && marked === 0, "a valid value after refusals applies; no mark or message remains");
 }
+// The world control: "plain" makes a new world stepped by the plain world,
+// which runs on; back to "pairs" likewise. In the browser's engine both
+// worlds give the same digest for Fig. 1 after the same steps.
+{
+  const options = await page.evaluate(() => [...document.querySelector("[name=world]").options].map((o) => o.value).join());
+  check(options === "pairs,plain" && (await page.inputValue("[name=world]")) === "pairs", `world control: ${options}, pairs first and chosen`);
+  for (const kind of ["plain", "pairs"]) {
+    const before = await state();
+    await page.selectOption("[name=world]", kind);
+    await page.waitForFunction((n) => swirlPage.created > n, before.created, { timeout: 10000 });
+    const t1 = (await state()).time;
+    await page.waitForTimeout(500);
+    const after = await state();
+    const info = await page.evaluate(() => swirlPage.info);
+    check(info.world === kind && after.time > t1 && !(await page.isVisible("#error")), `world = ${kind}: a new world stepped by ${info.world} runs (t ${t1.toFixed(3)} -> ${after.time.toFixed(3)} s)`);
+  }
+  const digests = await page.evaluate(async () => {
+    const { load } = await import("/pkg/swirl.js");
+    const swirl = await load(new URL("/pkg/swirl.wasm", location.href));
+    return swirl.worlds.map((world) => {
+      const w = swirl.create(swirl.presets.fig1, { seed: 3, world }).step(2000);
+      const d = w.digest();
+      w.free();
+      return d;
+    });
+  });
+  check(digests.length === 2 && digests[0] === digests[1], `Chromium: pairs and plain give the same Fig. 1 digest after 2000 steps (${digests.join(", ")})`);
+}
 // The prediction names the running world, and the pending one while typed.
 {
   await page.fill("[name=M]", "0.39");

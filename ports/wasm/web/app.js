@@ -47,6 +47,7 @@ worker.onmessage = ({ data }) => {
   switch (data.type) {
     case "ready":
       form.scalar.replaceChildren(...swirl.scalars.map((s) => new Option(s, s)));
+      form.world.replaceChildren(...swirl.worlds.map((w) => new Option(w === "pairs" ? "pairs (faster)" : w, w)));
       applyPreset("fig1");
       break;
     case "created":
@@ -118,7 +119,7 @@ function read(name) {
   return { value: v };
 }
 
-/** The form as { scenario, seed, scalar } or { error, field }. */
+/** The form as { scenario, seed, scalar, world } or { error, field }. */
 function pending() {
   const s = {};
   const names = [...PLATE, ...(form.intruder.checked ? INTRUDER : []), "seed"];
@@ -132,9 +133,9 @@ function pending() {
   s.intruders = form.intruder.checked ? [{ D: s.D, M: s.M, r0: s.r0 }] : [];
   for (const k of INTRUDER) delete s[k];
   if (s.A > s.R) return { error: `A = ${s.A} cm exceeds R = ${s.R} cm: the page keeps the drive circle inside the plate`, field: form.A };
-  const want = { scenario: s, seed, scalar: form.scalar.value };
+  const want = { scenario: s, seed, scalar: form.scalar.value, world: form.world.value };
   try {
-    const t = swirl.trial(s, { seed, scalar: form.scalar.value });
+    const t = swirl.trial(s, { seed, scalar: want.scalar, world: want.world });
     if (t.dt < MIN_DT) {
       return { error: `this drive needs dt = ${t.dt.toExponential(2)} s, below the page's ${MIN_DT.toExponential(0)} s: a simulated second would take ${Math.round(1 / t.dt).toLocaleString("en")} steps`, field: form.f };
     }
@@ -153,6 +154,7 @@ function putBack() {
   if (s.intruders.length) for (const k of INTRUDER) form[k].value = s.intruders[0][k];
   form.seed.value = running.seed;
   form.scalar.value = running.scalar;
+  form.world.value = running.world;
   syncIntruder();
 }
 

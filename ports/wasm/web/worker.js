@@ -25,7 +25,7 @@ const WINDOW_MS = 1000;
 function info(w) {
   return {
     length: w.length, radii: w.radii.slice(), species: w.species.slice(),
-    dt: w.dt, scenario: w.scenario, scalar: w.scalar, seed: w.seed, intruders: w.intruders,
+    dt: w.dt, scenario: w.scenario, scalar: w.scalar, world: w.world, seed: w.seed, intruders: w.intruders,
   };
 }
 
@@ -38,10 +38,10 @@ function restartMeter() {
   measured = { achieved: NaN, max: NaN };
 }
 
-function create({ scenario, seed, scalar }) {
+function create({ scenario, seed, scalar, world: kind }) {
   let next;
   try {
-    next = swirl.create(scenario, { seed, scalar });
+    next = swirl.create(scenario, { seed, scalar, world: kind });
   } catch (e) {
     postMessage({ type: "error", during: "create", message: e.message, key: e.key ?? "" });
     return;
