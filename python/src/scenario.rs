@@ -7,7 +7,7 @@ use crate::error::fail;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
 use swirl_host::scenario::presets::{PRESETS, unknown};
-use swirl_host::scenario::{KEYS, Scenario, apply_override, parse_table};
+use swirl_host::scenario::{KEYS, KeyDefault, Scenario, apply_override, parse_table};
 use toml::{Table, Value};
 
 /// Where a scenario came from: the checkpoint's label, preset and file.
@@ -169,7 +169,7 @@ impl NativeScenario {
 
     /// Scalar numbers of the scenario, in its units: `N`, beads with the
     /// intruders, `periods`, `sample_every`, `period` (time), `dt`
-    /// (time), `k` (force/length), `seed`, `scalar`.
+    /// (time), `k` (force/length), `seed`, `scalar`, `world`.
     fn summary<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let s = &self.inner;
         let r = s.resolved().map_err(fail)?;
@@ -185,12 +185,26 @@ impl NativeScenario {
         d.set_item("contact_time", r.contact_time)?;
         d.set_item("seed", s.run.seed)?;
         d.set_item("scalar", s.run.scalar.name())?;
+        d.set_item("world", world_of(s)?)?;
         d.set_item("name", s.name.clone())?;
         Ok(d)
     }
 
     fn __eq__(&self, other: &Self) -> bool {
         self.inner == other.inner
+    }
+}
+
+/// The scenario's `world` key: as its TOML writes it, which leaves the
+/// default out, else the default from the host's key table.
+fn world_of(s: &Scenario) -> PyResult<String> {
+    let table = parse_table(&s.to_toml()).map_err(fail)?;
+    if let Some(w) = table.get("world").and_then(Value::as_str) {
+        return Ok(w.to_owned());
+    }
+    match KEYS.iter().find(|k| k.key == "world").map(|k| k.default) {
+        Some(KeyDefault::Text(w)) => Ok(w.to_owned()),
+        _ => Err(fail("the host's key table has no default world")),
     }
 }
 

@@ -161,6 +161,13 @@ class Scenario:
         return str(self._summary()["scalar"])
 
     @property
+    def world(self) -> str:
+        """The kernel world that steps it (``world``): ``"pairs"`` (the
+        default, the faster), ``"plain"`` or ``"threads"``; every world
+        gives the same bits and checkpoints."""
+        return str(self._summary()["world"])
+
+    @property
     def name(self) -> Optional[str]:
         """The scenario's ``name``, if any."""
         return self._summary()["name"]
@@ -222,6 +229,9 @@ class World:
         scalar: ``"f32"``, ``"f64"`` or ``"fixed"`` (I16F48); default: the
             scenario's ``scalar`` key.
         seed: placement seed; default: the scenario's ``seed`` key.
+        world: the kernel world that steps it, ``"pairs"`` (faster),
+            ``"plain"`` or ``"threads"``; default: the scenario's ``world``
+            key (``"pairs"``). The same bits whichever.
 
     The bead arrays (:attr:`positions`, :attr:`velocities`, :attr:`radii`,
     :attr:`masses`, :attr:`species`) are **copies**, made at each access and
@@ -239,6 +249,7 @@ class World:
         scenario: Union[Scenario, str],
         scalar: Optional[str] = None,
         seed: Optional[int] = None,
+        world: Optional[str] = None,
     ) -> None:
         if isinstance(scenario, str):
             scenario = Scenario(scenario)
@@ -251,6 +262,8 @@ class World:
             overrides["scalar"] = scalar
         if seed is not None:
             overrides["seed"] = seed
+        if world is not None:
+            overrides["world"] = world
         if overrides:
             scenario = scenario.with_(**overrides)
         self._native = _swirl.NativeWorld(scenario._native)

@@ -96,6 +96,23 @@ def test_scalars_and_run_periods():
     assert swirl.World(small(), seed=2).state_digest() == a.state_digest()
 
 
+@pytest.mark.parametrize("scalar", ["f32", "f64", "fixed"])
+def test_every_world_gives_the_same_digest(scalar):
+    """The world key (pairs, the default; plain; threads) reaches the
+    kernel and changes nothing in the bits: Fig. 1's dense plate, the
+    same digest after the same steps."""
+    s = swirl.Scenario("fig1", scalar=scalar, seed=4)
+    assert s.world == "pairs"
+    digests = {}
+    for world in ("pairs", "plain", "threads"):
+        w = swirl.World(s, world=world)
+        assert w.scenario.world == world
+        w.step(1500)
+        digests[world] = w.state_digest()
+    assert len(set(digests.values())) == 1, digests
+    assert swirl.Scenario("fig1", world="plain").world == "plain"
+
+
 def test_step_in_pieces_equals_one_step():
     a, b = swirl.World(small()), swirl.World(small())
     a.step(300)

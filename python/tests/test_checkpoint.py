@@ -15,6 +15,23 @@ def digest_of(out):
     return summary(out)["state_digest"]
 
 
+def test_a_plain_world_checkpoint_continues_a_pairs_run(cli, tmp_path):
+    """A world stepped and saved by the plain world, continued by the CLI
+    from that checkpoint, ends where one uninterrupted run of the default
+    pair-list world ends: the checkpoint does not depend on the world."""
+    whole = tmp_path / "whole"
+    cli("run", "--preset", "fig45", "--periods", 0.2, "--seed", 5, "--out", whole, "--quiet")
+    w = swirl.World(swirl.Scenario("fig45", periods=0.2, seed=5), world="plain")
+    w.step(900)
+    saved = tmp_path / "plain.bin"
+    w.save(saved)
+    assert swirl.World.load(saved).scenario.world == "plain"
+    out = tmp_path / "continued"
+    cli("run", "--from-checkpoint", saved, "--out", out, "--quiet")
+    assert digest_of(out) == digest_of(whole)
+    assert summary(out)["steps"] == summary(whole)["steps"]
+
+
 def test_cli_checkpoint_loads_in_python_and_continues(cli, tmp_path):
     short, long = tmp_path / "short", tmp_path / "long"
     cli("run", "--preset", "fig45", "--periods", 0.1, "--out", short, "--quiet")
