@@ -60,7 +60,7 @@ tables() {
     speed) echo speed speed_trends ;;
     large) echo large ;;
     ring) echo ring ;;
-    energy) echo energy ;;
+    energy) echo energy energy_summary ;;
     *) echo "refresh-reproduce-data: unknown section $1" >&2; return 2 ;;
   esac
 }

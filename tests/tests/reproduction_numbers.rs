@@ -55,11 +55,93 @@ enum Source {
     ),
     /// The same for the ratio of two columns.
     RatioExtreme(&'static str, &'static str, &'static str, bool),
+    /// A value computed from a table's rows (a count, a share, the N of
+    /// a maximum), rounded to `digits` significant digits when given (an
+    /// alt text's `120` for 118.3).
+    Calc(&'static str, RowsFn, Option<i32>),
     /// A number of the text that is no measurement (a label, a window's
     /// bounds): passed over.
     Skip,
 }
-use Source::{Cell, Extreme, Json, Named, RatioExtreme, Skip};
+use Source::{Calc, Cell, Extreme, Json, Named, RatioExtreme, Skip};
+
+/// A value of a table's rows.
+type RowsFn = Box<dyn Fn(&[Row]) -> f64>;
+
+/// One row of a table, its cells by column name.
+struct Row<'a> {
+    head: &'a [String],
+    cells: &'a [f64],
+}
+
+impl Row<'_> {
+    fn get(&self, column: &str) -> f64 {
+        let i = self.head.iter().position(|h| h == column);
+        self.cells[i.unwrap_or_else(|| panic!("no column {column}"))]
+    }
+}
+
+/// `f` of `file`'s rows.
+fn calc(file: &'static str, f: impl Fn(&[Row]) -> f64 + 'static) -> Source {
+    Calc(file, Box::new(f), None)
+}
+
+/// The same, rounded to `digits` significant digits.
+fn approx(file: &'static str, digits: i32, f: impl Fn(&[Row]) -> f64 + 'static) -> Source {
+    Calc(file, Box::new(f), Some(digits))
+}
+
+/// How many of `rows` satisfy `keep`.
+fn count(rows: &[Row], keep: impl Fn(&Row) -> bool) -> f64 {
+    rows.iter().filter(|r| keep(r)).count() as f64
+}
+
+/// The smallest and largest of `f` over the rows that `keep`.
+fn range(rows: &[Row], keep: impl Fn(&Row) -> bool, f: impl Fn(&Row) -> f64) -> (f64, f64) {
+    rows.iter()
+        .filter(|r| keep(r))
+        .map(f)
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), x| {
+            (l.min(x), h.max(x))
+        })
+}
+
+/// `column` at the row that `keep`s where `by` is largest.
+fn at_max(
+    rows: &[Row],
+    keep: impl Fn(&Row) -> bool,
+    by: impl Fn(&Row) -> f64,
+    column: &str,
+) -> f64 {
+    let best = rows
+        .iter()
+        .filter(|r| keep(r))
+        .max_by(|a, b| by(a).total_cmp(&by(b)));
+    best.map_or(f64::NAN, |r| r.get(column))
+}
+
+/// The smallest and the largest of `f` over the rows of `file` that
+/// `keep`, each to `digits` significant digits when given.
+fn span<K, F>(file: &'static str, digits: Option<i32>, keep: K, f: F) -> [Source; 2]
+where
+    K: Fn(&Row) -> bool + Clone + 'static,
+    F: Fn(&Row) -> f64 + Clone + 'static,
+{
+    let (k, g) = (keep.clone(), f.clone());
+    [
+        Calc(file, Box::new(move |r| range(r, &keep, &f).0), digits),
+        Calc(file, Box::new(move |r| range(r, &k, &g).1), digits),
+    ]
+}
+
+/// `x` to `digits` significant digits.
+fn round_to(x: f64, digits: i32) -> f64 {
+    if x == 0.0 || !x.is_finite() {
+        return x;
+    }
+    let scale = 10f64.powi(digits - 1 - x.abs().log10().floor() as i32);
+    (x * scale).round() / scale
+}
 
 /// A value in the file's own unit.
 fn cell(file: &'static str, at: &[(&'static str, f64)], column: &'static str) -> Source {
@@ -70,6 +152,19 @@ impl Source {
     fn value(&self) -> Option<f64> {
         match self {
             Skip => None,
+            Calc(file, f, digits) => {
+                let t = table(file);
+                let rows: Vec<Row> = t
+                    .rows
+                    .iter()
+                    .map(|r| Row {
+                        head: &t.head,
+                        cells: r,
+                    })
+                    .collect();
+                let x = f(&rows);
+                Some(digits.map_or(x, |d| round_to(x, d)))
+            }
             Json(file, key) => Some(json_number(file, key)),
             RatioExtreme(file, num, den, max) => {
                 let t = table(file);
@@ -244,6 +339,7 @@ fn quotes() -> Vec<(&'static str, Vec<Source>)> {
     // beads locked on the drive (w1 within 1 % of w = 7.54 1/s).
     let beads = [0.0, 47.0, 94.0, 141.0, 188.0, 235.0, 282.0, 329.0];
     let locked = Some(("w1", 7.54 * 0.99, 7.54 * 1.01));
+    let w1_locked = |r: &Row| (r.get("w1") / 7.54 - 1.0).abs() <= 0.01;
     q.push((
         "| bead | w1 | w2 | \\|a1\\| | \\|a2\\| | rel. RMS |",
         rows(
@@ -264,8 +360,10 @@ fn quotes() -> Vec<(&'static str, Vec<Source>)> {
     ));
     let best = |c| cell("fig2_fits", &[("bead", 235.0)], c);
     q.push((
-        "beads give w1 at the drive's w = ",
+        "Of these beads, ",
         vec![
+            calc("fig2_fits", move |r| count(r, w1_locked)),
+            calc("fig2_fits", |r| r.len() as f64),
             cell("fig2_summary", &[], "w"),
             Skip,
             hi("fig2_fits", "w2", locked),
@@ -278,7 +376,7 @@ fn quotes() -> Vec<(&'static str, Vec<Source>)> {
             cell("fig2_summary", &[], "w_s"),
             lo("fig2_fits", "R_minus_rho_eff", locked),
             hi("fig2_fits", "R_minus_rho_eff", locked),
-            Skip,
+            calc("fig2_fits", move |r| count(r, w1_locked)),
             cell("fig2_summary", &[], "R_minus_rho"),
         ],
     ));
@@ -428,6 +526,19 @@ fn quotes() -> Vec<(&'static str, Vec<Source>)> {
             &[&["N"], &["exponent", "exponent_ci"]],
         ),
     ));
+    // "8 of 10 are consistent with 2 (not: N = 20, ..., and N = 120)".
+    let off_two = |r: &Row| (r.get("exponent") - 2.0).abs() > r.get("exponent_ci");
+    let [first, last] = span("omega_energy", None, off_two, |r| r.get("N"));
+    q.push((
+        "Every x is above 0 beyond its interval; ",
+        vec![
+            calc("omega_energy", move |r| count(r, |x| !off_two(x))),
+            calc("omega_energy", |r| r.len() as f64),
+            Skip,
+            first,
+            last,
+        ],
+    ));
     q.push((
         "That curve is ",
         vec![
@@ -466,6 +577,23 @@ fn quotes() -> Vec<(&'static str, Vec<Source>)> {
         ],
     ));
     q.push(("`speed_trends.csv`.\n\n", t));
+    // The direction against sign(1 - p), by the interval's sign.
+    let agrees = |r: &Row| {
+        let (v, h) = (r.get("speed_cm_per_period"), r.get("speed_ci95"));
+        sign(v, h) == (r.get("p") - 1.0).signum()
+    };
+    q.push((
+        "**Direction: ",
+        vec![
+            calc("speed", move |r| count(r, agrees)),
+            calc("speed", |r| r.len() as f64),
+            // "sign(1 − p)".
+            Skip,
+            calc("speed", move |r| {
+                at_max(r, |x| !agrees(x), |x| x.get("p"), "p")
+            }),
+        ],
+    ));
     let tr = |c| cell("speed_trends", &[], c);
     q.push((
         "line through the three points has slope ",
@@ -674,6 +802,8 @@ fn quotes() -> Vec<(&'static str, Vec<Source>)> {
         "[`energy.summary.json`](data/reproduce/energy.summary.json):\n",
         vec![Json(e, "runs"), Json(e, "bead_steps")],
     ));
+    q.extend(energy());
+    q.extend(alt_texts());
     // Figs. 7 and 8: the fits to both mean paths.
     let o = |c| cell("fig7_fits", &[("case", 0.0)], c);
     q.push((
@@ -784,6 +914,287 @@ fn quotes() -> Vec<(&'static str, Vec<Source>)> {
         "| rim − R/2 (cm) | verdict |\n|---|---|---|---|---|---|---|---|\n",
         t,
     ));
+    q
+}
+
+/// The `k`-th value of `column` (from 0) over the rows that `keep`, NaN
+/// if there are fewer.
+fn nth(
+    file: &'static str,
+    k: usize,
+    keep: impl Fn(&Row) -> bool + 'static,
+    column: &'static str,
+) -> Source {
+    calc(file, move |r| {
+        let mut kept = r.iter().filter(|x| keep(x));
+        kept.nth(k).map_or(f64::NAN, |x| x.get(column))
+    })
+}
+
+/// The numbers of the charts' alt texts (those of `energy` are with its
+/// section), each from the table the chart draws.
+fn alt_texts() -> Vec<(&'static str, Vec<Source>)> {
+    let mut q: Vec<(&'static str, Vec<Source>)> = Vec::new();
+    // Fig. 6: the drift's sign against p.
+    let f6 = |p: f64| cell("fig6", &[("p", p)], "drift_cm_per_s");
+    let s6 = |r: &Row| sign(r.get("drift_cm_per_s"), r.get("ci95"));
+    let heavy = |r: &Row| r.get("p") < 1.0;
+    let mut t = vec![f6(0.2), cell("fig6", &[("p", 0.2)], "p")];
+    t.extend((0..4).map(|k| nth("fig6", k, move |r| heavy(r) && s6(r) == 0.0, "p")));
+    let outward = move |r: &Row| heavy(r) && s6(r) > 0.0;
+    t.extend(span("fig6", None, outward, |r| r.get("drift_cm_per_s")));
+    t.push(Skip);
+    t.extend((0..3).map(|k| nth("fig6", k, outward, "p")));
+    t.extend(span(
+        "fig6",
+        None,
+        move |r| !heavy(r),
+        |r| r.get("drift_cm_per_s"),
+    ));
+    q.push((
+        "![Fig. 6: the intruder's radial drift against p, ensemble means with 95 % intervals; ",
+        t,
+    ));
+    // Wall friction: the slopes with and without it.
+    let w = |p: f64, off: f64| cell("wall", &[("p", p), ("friction_off", off)], "drift_cm_per_s");
+    q.push((
+        "ensemble means with 95 % intervals: at p = 0.12 and 0.2 the 12-period slope is ",
+        vec![
+            w(0.12, 0.0),
+            w(0.2, 0.0),
+            w(0.12, 1.0),
+            w(0.2, 1.0),
+            Skip,
+            w(1.9, 0.0),
+            w(1.9, 1.0),
+        ],
+    ));
+    // Migration speed and beta against p.
+    let sp = |p: f64, c| cell("speed", &[("p", p)], c);
+    let mut t: Vec<Source> = [0.3, 0.5, 0.75]
+        .map(|p| sp(p, "speed_cm_per_period"))
+        .into();
+    t.extend([Skip, Skip, Skip]);
+    t.extend([1.25, 1.6, 2.0].map(|p| sp(p, "speed_cm_per_period")));
+    // "p = 1.25, 1.6, 2", "p = 1", "(1 - beta t)", "p = 0.3, 0.5, 0.75",
+    // "95 %".
+    t.extend((0..9).map(|_| Skip));
+    let beta = |p: f64, end: f64| {
+        calc("speed", move |r| {
+            let x = r.iter().find(|x| x.get("p") == p).expect("p in speed.csv");
+            x.get("beta_jackknife_per_period") + end * x.get("beta_ci95")
+        })
+    };
+    t.extend([
+        beta(0.3, 0.0),
+        Skip,
+        beta(0.3, -1.0),
+        beta(0.3, 1.0),
+        beta(0.5, 0.0),
+        beta(0.75, 0.0),
+    ]);
+    q.push((
+        "in cm per drive period, ensemble means with 95 % intervals; ",
+        t,
+    ));
+    // Bottom friction: drift, spin and lag against mu_b.
+    let b = |mu: f64, c| cell("bottom", &[("mu_b", mu)], c);
+    let upto3 = |r: &Row| r.get("mu_b") <= 3.0;
+    let mut t: Vec<Source> = (0..5).map(|_| Skip).collect();
+    t.push(b(0.0, "drift_runs"));
+    t.extend(span("bottom", None, upto3, |r| r.get("drift")));
+    t.push(approx("bottom", 1, move |r| {
+        let kept: Vec<f64> = r
+            .iter()
+            .filter(|x| upto3(x))
+            .map(|x| x.get("drift_ci"))
+            .collect();
+        kept.iter().sum::<f64>() / kept.len() as f64
+    }));
+    t.extend([Skip, Skip, b(10.0, "drift"), b(10.0, "drift_ci"), Skip]);
+    t.extend([
+        b(0.0, "w_s"),
+        Skip,
+        b(0.3, "w_s"),
+        Skip,
+        b(1.0, "w_s"),
+        Skip,
+    ]);
+    let [_, still] = span(
+        "bottom",
+        None,
+        |r| r.get("mu_b") >= 3.0,
+        |r| r.get("w_s").abs(),
+    );
+    t.extend([still, Skip, Skip]);
+    t.extend([b(0.0, "theta"), Skip]);
+    t.extend([0.3, 1.0, 3.0, 10.0].map(|mu| b(mu, "theta")));
+    q.push(("![The steel intruder's drift against mu_b = ", t));
+    // The ring scan: the final distances against coverage at p = 0.5.
+    let r = |c: f64, col| cell("ring", &[("scan", 1.0), ("coverage", c)], col);
+    let mut t = vec![
+        r(0.4, "end_half_cm"),
+        r(0.4, "end_rim_cm"),
+        Skip,
+        r(0.7, "end_half_cm"),
+        r(0.7, "end_rim_cm"),
+        // "70 %", "R/2".
+        Skip,
+        Skip,
+    ];
+    t.extend(
+        span(
+            "ring",
+            None,
+            |r| r.get("scan") == 1.0,
+            |r| r.get("end_half_cm_ci95").min(r.get("end_rim_cm_ci95")),
+        )
+        .into_iter()
+        .take(1),
+    );
+    t.extend(
+        span(
+            "ring",
+            None,
+            |r| r.get("scan") == 1.0,
+            |r| r.get("end_half_cm_ci95").max(r.get("end_rim_cm_ci95")),
+        )
+        .into_iter()
+        .skip(1),
+    );
+    q.push(("8 runs each with 95 % intervals: both rise from about ", t));
+    q
+}
+
+/// The energy section's analysis: its charts' alt texts, the steady
+/// state, the channels, the scaling and E_CM, from `energy.csv` (per
+/// point) and `energy_summary.csv` (the fits over the sweep).
+fn energy() -> Vec<(&'static str, Vec<Source>)> {
+    const E: &str = "energy";
+    let es = |c| cell("energy_summary", &[], c);
+    let n_in = |lo: f64, hi: f64| move |r: &Row| (lo..=hi).contains(&r.get("N"));
+    let amp = |a: f64| move |r: &Row| r.get("A") == a;
+    // A channel's share of the dissipation, in %.
+    let share = |c: &'static str| {
+        move |r: &Row| {
+            let d: f64 = [
+                "bead_dashpot",
+                "wall_dashpot",
+                "wall_friction",
+                "bottom_friction",
+            ]
+            .iter()
+            .map(|k| r.get(&format!("d_{k}")))
+            .sum();
+            100.0 * r.get(c) / d
+        }
+    };
+    let amplitudes = [1.0, 1.5, 2.0];
+    let peak = |a: f64| calc(E, move |r| range(r, amp(a), |x| x.get("p_drive")).1);
+    let peak_n = |max: bool| {
+        calc(E, move |r| {
+            let ns = [1.0, 1.5, 2.0].map(|a| at_max(r, amp(a), |x| x.get("p_drive"), "N"));
+            let (lo, hi) = ns
+                .iter()
+                .fold((f64::INFINITY, 0.0f64), |(l, h), &n| (l.min(n), h.max(n)));
+            if max { hi } else { lo }
+        })
+    };
+    let balance = |r: &Row| r.get("e_balance_over_e_cm");
+    let mut q = Vec::new();
+    let mut t: Vec<Source> = span(E, None, n_in(5.0, 5.0), |r| r.get("p_drive")).into();
+    t.push(Skip);
+    t.extend(amplitudes.map(peak));
+    t.extend([peak_n(false), peak_n(true)]);
+    t.extend(amplitudes.map(|a| cell(E, &[("A", a), ("N", 160.0)], "p_drive")));
+    t.push(Skip);
+    t.extend(span(E, None, n_in(40.0, 160.0), balance));
+    t.push(Skip);
+    t.extend(span(E, None, n_in(5.0, 30.0), balance));
+    t.extend([
+        RatioExtreme(E, "e_paper", "e_cm", false),
+        RatioExtreme(E, "e_paper", "e_cm", true),
+    ]);
+    q.push((
+        "![Injected power against N, log scale, for A = 1, 1.5 and 2 cm: it rises from ",
+        t,
+    ));
+    let imbalance = |r: &Row| r.get("imbalance").abs();
+    q.push((
+        "**Steady state.** Injected and dissipated power agree to within ",
+        vec![
+            calc(E, move |r| 100.0 * range(r, n_in(20.0, 160.0), imbalance).1),
+            Skip,
+            Cell("energy_summary", vec![], "worst_imbalance", 100.0),
+            calc(E, move |r| at_max(r, |_| true, imbalance, "N")),
+            calc(E, move |r| at_max(r, |_| true, imbalance, "A")),
+        ],
+    ));
+    let mut t = vec![hi(E, "d_bottom_friction", None)];
+    t.extend(span(E, None, n_in(5.0, 50.0), share("d_wall_friction")));
+    t.extend([Skip, es("dominant_points"), es("points")]);
+    t.extend(span(E, None, n_in(120.0, 160.0), share("d_bead_dashpot")));
+    t.extend([Skip, Skip]);
+    t.extend(span(E, None, n_in(5.0, 5.0), share("d_wall_dashpot")));
+    let [_, wall_dashpot_160] = span(E, None, n_in(160.0, 160.0), share("d_wall_dashpot"));
+    t.extend([Skip, wall_dashpot_160]);
+    q.push(("**Where it goes.** Bottom friction is off (`mu_b = ", t));
+    // How far P falls from its maximum to N = 160, over the amplitudes.
+    let fall = move |max: bool| {
+        calc(E, move |r| {
+            let f = [1.0, 1.5, 2.0].map(|a| {
+                let end = at_max(r, amp(a), |x| x.get("N"), "p_drive");
+                100.0 * (1.0 - end / range(r, amp(a), |x| x.get("p_drive")).1)
+            });
+            let (lo, hi) = f
+                .iter()
+                .fold((f64::INFINITY, 0.0f64), |(l, h), &x| (l.min(x), h.max(x)));
+            if max { hi } else { lo }
+        })
+    };
+    // The N of E_CM's maximum, the same at every amplitude.
+    let e_cm_peak = calc(E, move |r| {
+        let ns = [1.0, 1.5, 2.0].map(|a| at_max(r, amp(a), |x| x.get("e_cm"), "N"));
+        if ns.iter().all(|&n| n == ns[0]) {
+            ns[0]
+        } else {
+            f64::NAN
+        }
+    });
+    let mut t = vec![peak_n(false), peak_n(true)];
+    t.extend(amplitudes.map(peak));
+    t.extend([Skip, Skip, Skip, fall(false), fall(true), Skip, e_cm_peak]);
+    for a in ["1", "1.5", "2"] {
+        let x: &'static str = format!("n_exponent_A{a}").leak();
+        let se: &'static str = format!("n_exponent_A{a}_2se").leak();
+        t.extend([es(x), es(se)]);
+    }
+    t.extend([es("a_exponent_min"), es("a_exponent_max")]);
+    q.push((
+        "**Scaling.** P is not a power law in N. It rises to a maximum near N = ",
+        t,
+    ));
+    // The locked points from N = 40 on that are beyond 10 % of 1.
+    let beyond = move |r: &Row| r.get("N") >= 40.0 && (balance(r) - 1.0).abs() > 0.1;
+    let mut t = vec![
+        Skip,
+        RatioExtreme(E, "e_cm", "e_paper", false),
+        RatioExtreme(E, "e_cm", "e_paper", true),
+        Skip,
+    ];
+    t.extend(span(E, None, n_in(40.0, 160.0), balance));
+    let [locked_from_40, _] = span(E, None, n_in(40.0, 160.0), |r| r.get("theta_resultant"));
+    t.extend([Skip, locked_from_40, Skip]);
+    t.extend(span(E, None, n_in(5.0, 30.0), balance));
+    t.extend([Skip, Skip, Skip]);
+    t.extend(span(E, None, beyond, balance));
+    t.extend(span(E, None, beyond, |r| r.get("N")));
+    t.extend(span(E, None, |_| true, |r| r.get("d_over_d_paper")));
+    t.extend([
+        RatioExtreme(E, "e_cm", "e_paper", false),
+        RatioExtreme(E, "e_cm", "e_paper", true),
+    ]);
+    q.push(("**E_CM: the power balance explains it from N = ", t));
     q
 }
 

@@ -206,6 +206,17 @@ pub struct Analysis {
     pub verdict: Verdict,
 }
 
+impl Analysis {
+    /// The smallest and largest exponent of `P ∝ A^y` over the N.
+    pub fn a_exponent_range(&self) -> (f64, f64) {
+        self.a_exponent
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), (_, y)| {
+                (l.min(*y), h.max(*y))
+            })
+    }
+}
+
 /// The analysis of the sweep's runs.
 pub fn analyse(results: &[JobResult]) -> Result<Analysis, PaperError> {
     let (d, m, r, w) = fig45::setup(results, "energy")?;

@@ -82,6 +82,7 @@ pub fn render(
         })
         .collect();
     write_csv(dir, "energy.csv", &header, &rows)?;
+    summary(a, dir)?;
 
     let mut power = Chart::new("Injected power against N", "N", "P_drive (erg/s)").log_y();
     let mut ratio = Chart::new(
@@ -203,12 +204,7 @@ pub fn render(
             None => format!("A = {amp} cm: too few locked points"),
         })
         .collect();
-    let (alo, ahi) = a
-        .a_exponent
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), (_, y)| {
-            (l.min(*y), h.max(*y))
-        });
+    let (alo, ahi) = a.a_exponent_range();
     let _ = writeln!(
         md,
         "- **Scaling.** Over the phase-locked points (resultant ≥ {LOCKED}) the injected power goes as {}; at fixed N it goes as A^{alo:.2} to A^{ahi:.2} (three amplitudes per N).",
@@ -231,4 +227,48 @@ pub fn render(
         "- **E_CM.** The measured E_CM is {plo:.2} to {phi:.2} of the paper's ½ N m (R - rho)² w². From the ledger, {verdict}. The paper's formula would need the cluster to dissipate D_paper; it dissipates D / D_paper of that (last column), and E_CM / E_paper ≈ (D / D_paper)² where the balance holds: the CM sits where the power it takes from the drive at its lag equals what its contacts and frictions dissipate, not at R - rho."
     );
     Ok(md)
+}
+
+/// Writes `energy_summary.csv`: the sweep-wide numbers of the analysis
+/// (one row), which `energy.csv`'s points do not hold.
+fn summary(a: &Analysis, dir: &Path) -> Result<(), PaperError> {
+    let mut header = vec![
+        col("points", "1", "(A, N) points of the sweep"),
+        col(
+            "dominant_points",
+            "1",
+            "points where the channel dominating the summed dissipation dominates",
+        ),
+        col(
+            "worst_imbalance",
+            "1",
+            "largest |p_drive - dissipation| / p_drive over the sweep",
+        ),
+        col("a_exponent_min", "1", "smallest y of P ~ A^y at fixed N"),
+        col("a_exponent_max", "1", "largest y of P ~ A^y at fixed N"),
+    ];
+    let mut row = vec![
+        a.points.len() as f64,
+        a.dominant.1 as f64,
+        a.worst_imbalance,
+    ];
+    let (alo, ahi) = a.a_exponent_range();
+    row.extend([alo, ahi]);
+    for (amp, e) in &a.n_exponent {
+        header.push(col(
+            format!("n_exponent_A{amp}"),
+            "1",
+            format!(
+                "x of P ~ N^x over the phase-locked points at A = {amp} cm (log-log least squares)"
+            ),
+        ));
+        header.push(col(
+            format!("n_exponent_A{amp}_2se"),
+            "1",
+            format!("2 standard errors of n_exponent_A{amp}"),
+        ));
+        let (x, se) = e.unwrap_or((f64::NAN, f64::NAN));
+        row.extend([x, 2.0 * se]);
+    }
+    write_csv(dir, "energy_summary.csv", &header, &[row])
 }
