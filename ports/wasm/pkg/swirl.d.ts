@@ -129,10 +129,21 @@ export declare class World {
   /** Steps for `seconds` of simulated time, rounded to whole steps. */
   advance(seconds: number): this;
   observe(): Observables;
+  /** A checkpoint of this world: the kernel state (a copy, the same bytes
+   * whichever world steps it) and what the world was made from. */
+  save(): Checkpoint;
   /** The kernel's state digest ("0x" and 16 hex digits): equal states, equal digests. */
   digest(): string;
   /** Releases the slot. */
   free(): void;
+}
+
+/** What World.save() returns and Swirl.restore() takes. */
+export interface Checkpoint {
+  state: Uint8Array;
+  scenario: Scenario & { intruders: Intruder[] };
+  seed: number | bigint;
+  scalar: Scalar;
 }
 
 export interface GoldenRun {
@@ -167,6 +178,10 @@ export declare class Swirl {
    * --seed` places them, stepped in `scalar` by the kernel world `world`.
    * Throws SwirlError; at most 4 worlds at once. */
   create(scenario?: Scenario, options?: CreateOptions): World;
+  /** The world of a checkpoint, bit for bit, stepped by `world` (default
+   * "pairs"; any world restores any world's checkpoint). Throws
+   * SwirlError ("setup") for a damaged state. */
+  restore(checkpoint: Checkpoint, options?: { world?: WorldKind }): World;
   /** The golden-digest scene in every scalar of this build. */
   golden(): GoldenRun[];
   /** The module's last error message. */

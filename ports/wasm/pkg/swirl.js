@@ -267,6 +267,29 @@ export class Swirl {
     return new World(this, this.#x, slot, this.#obs, { scenario: s, seed, scalar, world }, () => this.#free.push(slot));
   }
 
+  /** The world of a checkpoint that World.save() returned, bit for bit,
+   * stepped by the kernel world `world` (any of `worlds`, whichever saved
+   * it: the state is the same bytes). Throws SwirlError ("setup") for a
+   * damaged state. */
+  restore(checkpoint, { world = this.worlds[0] } = {}) {
+    const { state, scenario, seed, scalar } = checkpoint ?? {};
+    if (!(state instanceof Uint8Array)) throw new SwirlError("restore: give the object World.save() returned", "usage");
+    const code = this.#scalar(scalar);
+    const kind = this.#world(world);
+    const x = this.#x;
+    if (state.length > x.swirl_state_capacity()) throw new SwirlError(`restore: a state of ${state.length} bytes exceeds the module's ${x.swirl_state_capacity()}`, "setup");
+    new Uint8Array(x.memory.buffer, x.swirl_state_ptr(), state.length).set(state);
+    const slot = this.#free.pop();
+    if (slot === undefined) throw new SwirlError("every world slot is in use: free() a world first", "usage");
+    try {
+      this.check(x.swirl_restore(slot, code, kind, state.length));
+    } catch (e) {
+      this.#free.push(slot);
+      throw e;
+    }
+    return new World(this, x, slot, this.#obs, { scenario, seed, scalar, world }, () => this.#free.push(slot));
+  }
+
   /** Checks a scenario as create() would (every key, the kernel's rules,
    * the placement) without keeping a world: `{ length, dt, stiffness,
    * contactTime }` of the world it would make, or a SwirlError. Needs a
@@ -360,6 +383,18 @@ export class World {
       drive: [g("drive_x"), g("drive_y")],
       intruderDistances: Array.from(o.subarray(first, first + this.intruders)),
     };
+  }
+
+  /** A checkpoint: `{ state, scenario, seed, scalar }`, the kernel state
+   * as bytes (a copy; the same bytes whichever world steps it) with what
+   * the world was made from. Swirl.restore() continues it bit for bit. */
+  save() {
+    this.#live();
+    const x = this.#x;
+    const n = x.swirl_save(this.#slot);
+    if (n === 0) throw new SwirlError(this.#swirl.message(), "step");
+    const state = new Uint8Array(x.memory.buffer, x.swirl_state_ptr(), n).slice();
+    return { state, scenario: this.scenario, seed: this.seed, scalar: this.scalar };
   }
 
   /** The kernel's state digest, as a 0x-hex string. */

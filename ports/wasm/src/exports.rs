@@ -6,10 +6,11 @@
 use crate::check::{InputError, check, placement_key};
 use crate::input::WORLDS as WORLD_NAMES;
 use crate::input::{DEFAULTS, INPUT, INTRUDER_OFFSET, INTRUDER_STRIDE, Input, KEYS, VERSION};
+use crate::local::Local;
 use crate::message;
 use crate::slots::{
-    AnyWorld, CAPACITY, MAX_INTRUDERS, OBS_LEN, OBSERVABLES, SLOTS, ScalarCode, Slot, VIEWS, Views,
-    WORLDS, WorldCode,
+    AnyWorld, CAPACITY, MAX_INTRUDERS, OBS_LEN, OBSERVABLES, SLOTS, STATE_BYTES, ScalarCode, Slot,
+    VIEWS, Views, WORLDS, WorldCode,
 };
 use core::mem::{offset_of, size_of};
 use swirl_kernel::scenes::SCENES;
@@ -107,6 +108,82 @@ pub extern "C" fn swirl_create(slot: u32, scalar: u32) -> u32 {
         _ => return usage("no such slot"),
     }
     refresh(slot)
+}
+
+/// The checkpoint buffer: [`swirl_save`] writes a world's kernel state
+/// here, [`swirl_restore`] reads one (all zero at start: `.bss`).
+pub static STATE: Local<[u8; STATE_BYTES]> = Local::new([0; STATE_BYTES]);
+
+/// Address of the checkpoint buffer.
+#[unsafe(no_mangle)]
+pub extern "C" fn swirl_state_ptr() -> u32 {
+    STATE.as_ptr() as u32
+}
+
+/// Bytes in the checkpoint buffer.
+#[unsafe(no_mangle)]
+pub extern "C" fn swirl_state_capacity() -> u32 {
+    STATE_BYTES as u32
+}
+
+/// Writes the kernel state of `slot`'s world (the same bytes whichever
+/// world steps it) into the checkpoint buffer; its length, or 0 with the
+/// message set.
+#[unsafe(no_mangle)]
+pub extern "C" fn swirl_save(slot: u32) -> u32 {
+    let saved = with_world(slot, |w, _| STATE.with(|buf| w.save(buf)));
+    match saved {
+        Some(Some(Ok(n))) => n as u32,
+        Some(Some(Err(e))) => {
+            message::set(e);
+            0
+        }
+        Some(None) => {
+            usage("the module is busy");
+            0
+        }
+        None => {
+            usage("no world in that slot");
+            0
+        }
+    }
+}
+
+/// Builds a world in `slot` in scalar `scalar`, stepped by the world
+/// `world` (a code of the input's `world` key), from the first `len`
+/// bytes of the checkpoint buffer. On a refusal the slot is left empty.
+#[unsafe(no_mangle)]
+pub extern "C" fn swirl_restore(slot: u32, scalar: u32, world: u32, len: u32) -> u32 {
+    let Some(code) = ScalarCode::from_code(scalar) else {
+        return usage("this module was built without that scalar");
+    };
+    let Some(kind) = WorldCode::from_code(world) else {
+        message::set_at(InputError::World { got: world }, "world", None);
+        return USAGE;
+    };
+    let read = STATE.with(|buf| {
+        let bytes = buf.get(..len as usize)?;
+        WORLDS.with(|worlds| {
+            let cell = worlds.get_mut(slot as usize)?;
+            *cell = Slot::World(AnyWorld::empty(code), kind);
+            let Slot::World(w, _) = cell else {
+                return None;
+            };
+            let result = w.restore(bytes);
+            if result.is_err() {
+                *cell = Slot::Empty;
+            }
+            Some(result)
+        })
+    });
+    match read {
+        Some(Some(Some(Ok(())))) => refresh(slot),
+        Some(Some(Some(Err(e)))) => {
+            message::set(e);
+            SETUP
+        }
+        _ => usage("no such slot, or a state longer than the checkpoint buffer"),
+    }
 }
 
 /// Empties `slot`.

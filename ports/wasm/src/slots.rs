@@ -9,6 +9,7 @@
 use crate::local::Local;
 use rand_core::SeedableRng;
 use rand_pcg::Pcg64Mcg;
+use swirl_kernel::snapshot::SnapshotError;
 use swirl_kernel::{Error, IntruderAt, PairListWorld, Params, Scalar, StepError, World};
 
 /// Beads per world, intruders included.
@@ -20,6 +21,9 @@ pub const MAX_INTRUDERS: usize = 4;
 /// Room in a world's pair list: 4 pairs per bead (the dense plates list
 /// about 2.6).
 pub const PAIRS: usize = 4 * CAPACITY;
+/// Room for one world's kernel state (`World::write_state`'s bytes): the
+/// state of [`CAPACITY`] beads, whatever the scalar.
+pub const STATE_BYTES: usize = World::<f64, CAPACITY>::MAX_STATE_LEN;
 
 /// A slot's world: the kernel's world with a pair list, which steps to the
 /// same bits as the plain world and faster (docs/web.md, Speed).
@@ -215,6 +219,18 @@ impl AnyWorld {
             WorldCode::Pairs => each!(self, w => run(w, steps)),
             WorldCode::Plain => each!(self, w => run_plain(w.world_mut(), steps)),
         }
+    }
+
+    /// Writes the kernel state (a checkpoint: the same bytes whichever
+    /// world steps it) into `out`; its length.
+    pub fn save(&self, out: &mut [u8]) -> Result<usize, SnapshotError> {
+        each!(self, w => w.write_state(out))
+    }
+
+    /// Reads the kernel state `bytes` into this world (of the scalar the
+    /// state was written in); on error the world is unusable.
+    pub fn restore(&mut self, bytes: &[u8]) -> Result<(), SnapshotError> {
+        each!(self, w => w.world_mut().read_state_into(bytes))
     }
 
     /// Beads in the world.

@@ -111,6 +111,33 @@ for (const scalar of swirl.scalars) {
   pairs.free();
   plain.free();
 }
+// Checkpoints: a state saved by one world restores in either, bit for bit,
+// and both continue to the digest of the world never saved.
+for (const scalar of swirl.scalars) {
+  const steps = scalar === "f32" || scalar === "f64" ? 800 : 300;
+  for (const [from, to] of [["pairs", "plain"], ["plain", "pairs"]]) {
+    const whole = swirl.create(fig1, { seed: 6, scalar, world: from }).step(steps);
+    const saved = whole.save();
+    const back = swirl.restore(saved, { world: to });
+    const same = back.digest() === whole.digest() && back.world === to && back.observe().steps === steps;
+    whole.step(steps);
+    back.step(steps);
+    check(same && back.digest() === whole.digest() && saved.state.length > 0,
+      `${scalar}: a checkpoint of ${from} (${saved.state.length} B) restores in ${to} and continues to the same digest (${back.digest()})`);
+    whole.free();
+    back.free();
+  }
+}
+{
+  const small = swirl.create({ N: 50, R: 3 }).step(10);
+  const saved = small.save();
+  small.free();
+  const cut = { ...saved, state: saved.state.slice(0, saved.state.length - 1) };
+  const r = throws(() => swirl.restore(cut), "setup", "");
+  check(r.includes("at key"), `a cut checkpoint: SwirlError(setup) "${r}"`);
+  const other = throws(() => swirl.restore({ ...saved, scalar: "f64" }), "setup", "");
+  check(other.includes("at key"), `an f32 checkpoint restored as f64: SwirlError(setup) "${other}"`);
+}
 for (const [what, world] of [["a misspelt world", "pair"], ["the host's threads world", "threads"], ["a world given as a code", 1]]) {
   const r = throws(() => swirl.create({}, { world }), "usage", "is not one of pairs, plain", "world");
   check(r.includes("is not one of"), `${what}: SwirlError(usage) "${r}"`);
