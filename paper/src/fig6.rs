@@ -11,6 +11,7 @@ use super::report::{col, interval, pm, table, write_csv};
 use super::{JobKey, Sizes};
 use crate::PaperError;
 use crate::claims::Verdict;
+use crate::columns;
 use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::fmt::Write as _;
@@ -238,7 +239,7 @@ pub fn render(a: &Analysis, sizes: &Sizes, dir: &Path) -> Result<String, PaperEr
             col("p", "1", "p = (1 + D/d) / (1 + M/m)"),
             col("D_over_d", "1", "intruder diameter over bead diameter"),
             col("M_over_m", "1", "intruder mass over bead mass"),
-            col("runs", "1", "runs in the ensemble"),
+            columns::runs(),
             col(
                 "drift_cm_per_s",
                 "cm/s",

@@ -11,6 +11,7 @@
 //! (`swirl_host::shard`, with [`Reproduction`] as the definition).
 
 mod claims;
+mod columns;
 mod energy;
 pub mod ensemble;
 pub mod error;

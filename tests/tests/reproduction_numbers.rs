@@ -65,6 +65,21 @@ enum Source {
 }
 use Source::{Calc, Cell, Extreme, Json, Named, RatioExtreme, Skip};
 
+/// The index of `file`'s column `c`.
+fn column_index(t: &Table, file: &str, c: &str) -> usize {
+    let i = t.head.iter().position(|h| h == c);
+    i.unwrap_or_else(|| panic!("{file}: no column {c}"))
+}
+
+/// The largest (`max`) or smallest of `values`.
+fn extreme(values: impl Iterator<Item = f64>, max: bool) -> f64 {
+    if max {
+        values.fold(f64::NEG_INFINITY, f64::max)
+    } else {
+        values.fold(f64::INFINITY, f64::min)
+    }
+}
+
 /// A value of a table's rows.
 type RowsFn = Box<dyn Fn(&[Row]) -> f64>;
 
@@ -168,18 +183,14 @@ impl Source {
             Json(file, key) => Some(json_number(file, key)),
             RatioExtreme(file, num, den, max) => {
                 let t = table(file);
-                let index = |c: &str| t.head.iter().position(|h| h == c).unwrap();
+                let index = |c: &str| column_index(&t, file, c);
                 let (n, d) = (index(num), index(den));
                 let values = t.rows.iter().map(|r| r[n] / r[d]);
-                Some(if *max {
-                    values.fold(f64::NEG_INFINITY, f64::max)
-                } else {
-                    values.fold(f64::INFINITY, f64::min)
-                })
+                Some(extreme(values, *max))
             }
             Named(file, key, name, column) => {
                 let t = table(file);
-                let index = |c: &str| t.head.iter().position(|h| h == c).unwrap();
+                let index = |c: &str| column_index(&t, file, c);
                 let (k, c) = (index(key), index(column));
                 let row = t.text.iter().position(|r| r[k] == *name);
                 let row = row.unwrap_or_else(|| panic!("{file}: no {key} {name}"));
@@ -187,32 +198,18 @@ impl Source {
             }
             Extreme(file, column, filter, max) => {
                 let t = table(file);
-                let index = |c: &str| {
-                    t.head
-                        .iter()
-                        .position(|h| h == c)
-                        .unwrap_or_else(|| panic!("{file}: no column {c}"))
-                };
+                let index = |c: &str| column_index(&t, file, c);
                 let c = index(column);
                 let values = t
                     .rows
                     .iter()
                     .filter(|r| filter.is_none_or(|(f, lo, hi)| (lo..=hi).contains(&r[index(f)])));
                 let values = values.map(|r| r[c]);
-                Some(if *max {
-                    values.fold(f64::NEG_INFINITY, f64::max)
-                } else {
-                    values.fold(f64::INFINITY, f64::min)
-                })
+                Some(extreme(values, *max))
             }
             Cell(file, at, column, factor) => {
                 let t = table(file);
-                let index = |c: &str| {
-                    t.head
-                        .iter()
-                        .position(|h| h == c)
-                        .unwrap_or_else(|| panic!("{file}: no column {c}"))
-                };
+                let index = |c: &str| column_index(&t, file, c);
                 let keys: Vec<(usize, f64)> = at.iter().map(|(c, v)| (index(c), *v)).collect();
                 let rows: Vec<&Vec<f64>> = t
                     .rows
@@ -1237,7 +1234,7 @@ fn row_cells(text: &str, label: &str) -> Vec<String> {
 fn the_doc_verdicts_follow_the_data_files() {
     let doc = doc();
     let t = table("fig6");
-    let index = |c: &str| t.head.iter().position(|h| h == c).unwrap();
+    let index = |c: &str| column_index(&t, "fig6", c);
     let (p, m, h) = (index("p"), index("drift_cm_per_s"), index("ci95"));
     for (anchor, label, ps) in [
         ("Heavy intruders (`fig6.csv`):\n\n", "| vs inward |", &HEAVY),
@@ -1266,7 +1263,7 @@ fn the_doc_verdicts_follow_the_data_files() {
     }
     // The large intruders: each case's direction over the whole run.
     let t = table("large");
-    let index = |c: &str| t.head.iter().position(|h| h == c).unwrap();
+    let index = |c: &str| column_index(&t, "large", c);
     let (m, h) = (index("drift_cm_per_period"), index("drift_ci95"));
     let want: Vec<&str> = t
         .rows

@@ -13,6 +13,7 @@
 use super::Verdict;
 use super::rim::{self, Arrival, Summary};
 use crate::PaperError;
+use crate::columns;
 use crate::ensemble::{Job, JobResult};
 use crate::fig6;
 use crate::report::{LEVEL, col, interval, pm, table, window_mean, write_csv};
@@ -287,20 +288,22 @@ pub fn render(a: &Analysis, sizes: &Sizes, dir: &Path) -> Result<String, PaperEr
         dir,
         "wall.csv",
         &[
-            col("p", "1", "p = (1 + D/d) / (1 + M/m)"),
-            col("D_over_d", "1", "intruder size over bead size"),
-            col("M_over_m", "1", "intruder mass over bead mass"),
-            col("friction_off", "1", "1 if wall friction is off, 0 if on"),
-            col("runs", "1", "runs in the ensemble"),
-            col(
-                "drift_cm_per_s",
-                "cm/s",
-                "mean radial drift velocity of the intruder relative to the centre of mass",
-            ),
-            col("drift_ci", "cm/s", "95 % interval half-width of the drift"),
-            col("w_s", "1/s", "mean cluster spin about the centre of mass"),
-            col("w_s_ci", "1/s", "95 % interval half-width of w_s"),
-        ],
+            vec![
+                col("p", "1", "p = (1 + D/d) / (1 + M/m)"),
+                col("D_over_d", "1", "intruder size over bead size"),
+                col("M_over_m", "1", "intruder mass over bead mass"),
+                col("friction_off", "1", "1 if wall friction is off, 0 if on"),
+                columns::runs(),
+                col(
+                    "drift_cm_per_s",
+                    "cm/s",
+                    "mean radial drift velocity of the intruder relative to the centre of mass",
+                ),
+                col("drift_ci", "cm/s", "95 % interval half-width of the drift"),
+            ],
+            columns::spin().into(),
+        ]
+        .concat(),
         &rows,
     )?;
     super::wall_data::write(a, dir)?;

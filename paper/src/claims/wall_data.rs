@@ -4,6 +4,7 @@
 
 use super::wall::{Analysis, FRICTION};
 use crate::PaperError;
+use crate::columns;
 use crate::report::{LEVEL, col, write_csv};
 use std::path::Path;
 use swirl_host::stats::welch;
@@ -71,7 +72,7 @@ pub fn write(a: &Analysis, dir: &Path) -> Result<(), PaperError> {
         &[
             col("p", "1", "p = (1 + D/d) / (1 + M/m)"),
             col("friction_off", "1", "1 if wall friction is off, 0 if on"),
-            col("runs", "1", "runs in the ensemble"),
+            columns::runs(),
             col("reached", "1", "runs reaching the rim distance R - D - 2 d"),
             col(
                 "periods_to_rim",

@@ -4,6 +4,7 @@
 use super::{Analysis, Case, Sign};
 use crate::PaperError;
 use crate::Sizes;
+use crate::columns;
 use crate::report::{col, count, pm, t95, write_csv};
 use std::fmt::Write as _;
 use std::path::Path;
@@ -62,7 +63,7 @@ fn write_fits(a: &Analysis, dir: &Path) -> Result<(), PaperError> {
         &[
             col("case", "1", "0: outward, 1: inward"),
             col("p", "1", "the intruder's p"),
-            col("runs", "1", "runs in the ensemble"),
+            columns::runs(),
             col(
                 "start_d",
                 "d",

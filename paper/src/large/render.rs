@@ -4,6 +4,7 @@
 use super::{Analysis, Case, windows};
 use crate::PaperError;
 use crate::Sizes;
+use crate::columns;
 use crate::report::{col, count, pm, table, write_csv};
 use std::fmt::Write as _;
 use std::path::Path;
@@ -63,8 +64,8 @@ pub fn render(a: &Analysis, sizes: &Sizes, dir: &Path) -> Result<String, PaperEr
                 "1",
                 "area fraction of the plate covered by beads",
             ),
-            col("N", "1", "number of background beads"),
-            col("runs", "1", "runs in the ensemble"),
+            columns::beads(),
+            columns::runs(),
             col(
                 "drift_cm_per_period",
                 "cm/period",

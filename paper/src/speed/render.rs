@@ -5,6 +5,7 @@ use super::{Analysis, D, mass_ratio};
 use crate::PaperError;
 use crate::Sizes;
 use crate::claims::Verdict;
+use crate::columns;
 use crate::report::{col, count, pm, table, write_csv};
 use std::fmt::Write as _;
 use std::path::Path;
@@ -87,7 +88,7 @@ pub fn render(a: &Analysis, sizes: &Sizes, dir: &Path) -> Result<String, PaperEr
         &[
             col("p", "1", "p = (1 + D/d) / (1 + M/m)"),
             col("M_over_m", "1", "intruder mass over bead mass"),
-            col("runs", "1", "runs in the ensemble"),
+            columns::runs(),
             col(
                 "r0_cm",
                 "cm",

@@ -6,6 +6,7 @@ use super::{A, Analysis, COLOURS, W_PAPER};
 use crate::PaperError;
 use crate::Sizes;
 use crate::claims::Verdict;
+use crate::columns;
 use crate::fig45::{LOCKED, Point, STILL, rho};
 use crate::report::{col, pm, table, write_csv};
 use std::fmt::Write as _;
@@ -44,43 +45,30 @@ pub fn render(a: &Analysis, sizes: &Sizes, dir: &Path) -> Result<String, PaperEr
         dir,
         "omega.csv",
         &[
-            col("w", "1/s", "drive angular frequency"),
-            col("N", "1", "number of background beads"),
-            col("runs", "1", "runs in the ensemble"),
-            col(
+            vec![
+                col("w", "1/s", "drive angular frequency"),
+                columns::beads(),
+                columns::runs(),
+            ],
+            columns::with_ci(
                 "theta_resultant",
                 "1",
                 "resultant length of e^(i theta), 1 = phase-locked",
-            ),
-            col(
-                "theta_resultant_ci",
-                "1",
-                "95 % interval half-width of theta_resultant",
-            ),
-            col(
-                "v_cm_r_rms",
-                "cm/s",
-                "RMS radial velocity of the centre of mass",
-            ),
-            col(
-                "v_cm_r_rms_ci",
-                "cm/s",
-                "95 % interval half-width of v_cm_r_rms",
-            ),
-            col(
+            )
+            .into(),
+            columns::cm_radial().into(),
+            vec![col(
                 "v_cm_r_rms_over_Aw",
                 "1",
                 "v_cm_r_rms over the drive speed A w",
-            ),
-            col("e_cm", "erg", "kinetic energy of the centre-of-mass motion"),
-            col("e_cm_ci", "erg", "95 % interval half-width of e_cm"),
-            col("e_cm_over_w2", "erg s^2", "e_cm over w^2"),
-            col(
-                "e_disk",
-                "erg",
-                "1/2 N m (R - rho)^2 w^2: a rigid disk circling at the rim",
-            ),
-        ],
+            )],
+            columns::cm_energy().into(),
+            vec![
+                col("e_cm_over_w2", "erg s^2", "e_cm over w^2"),
+                columns::disk_energy(),
+            ],
+        ]
+        .concat(),
         &rows,
     )?;
     let num = |x: Option<usize>| x.map_or(f64::NAN, |n| n as f64);

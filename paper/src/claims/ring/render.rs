@@ -4,6 +4,7 @@
 use super::{Analysis, CENTRE, Onset, P_COVERAGE, Point, RESOLUTION, Ring, SCAN_P};
 use crate::PaperError;
 use crate::Sizes;
+use crate::columns;
 use crate::large::Outcome;
 use crate::report::{col, count, pm, table, write_csv};
 use std::fmt::Write as _;
@@ -59,7 +60,7 @@ fn header() -> Vec<swirl_host::units::Column> {
             "1",
             "area fraction of the plate covered by beads",
         ),
-        col("N", "1", "number of background beads"),
+        columns::beads(),
         col("runs_half", "1", "finished runs started at R/2"),
         col("runs_rim", "1", "finished runs started at the rim"),
     ];

@@ -4,6 +4,7 @@
 use super::{Analysis, Trend};
 use crate::PaperError;
 use crate::Sizes;
+use crate::columns::{self, with_ci};
 use crate::fig45::{AMPLITUDES, LOCKED, Point, STILL};
 use crate::report::{col, pm, significant, table, write_csv};
 use std::fmt::Write as _;
@@ -73,56 +74,32 @@ pub fn render(an: &Analysis, sizes: &Sizes, dir: &Path) -> Result<String, PaperE
         dir,
         "fig4.csv",
         &[
-            col("A", "cm", "drive amplitude"),
-            col("N", "1", "number of background beads"),
-            col("runs", "1", "runs in the ensemble"),
-            col("v_r", "cm/s", "mean radial velocity of the beads"),
-            col("v_r_ci", "cm/s", "95 % interval half-width of v_r"),
-            col("v_r_abs", "cm/s", "mean |radial velocity| of the beads"),
-            col("v_r_abs_ci", "cm/s", "95 % interval half-width of v_r_abs"),
-            col(
+            vec![columns::amplitude(), columns::beads(), columns::runs()],
+            with_ci("v_r", "cm/s", "mean radial velocity of the beads").into(),
+            with_ci("v_r_abs", "cm/s", "mean |radial velocity| of the beads").into(),
+            with_ci(
                 "v_rel_abs",
                 "cm/s",
                 "mean |bead velocity relative to the centre of mass|",
-            ),
-            col(
-                "v_rel_abs_ci",
-                "cm/s",
-                "95 % interval half-width of v_rel_abs",
-            ),
-            col(
-                "v_cm_r_rms",
-                "cm/s",
-                "RMS radial velocity of the centre of mass",
-            ),
-            col(
-                "v_cm_r_rms_ci",
-                "cm/s",
-                "95 % interval half-width of v_cm_r_rms",
-            ),
-            col("e_cm", "erg", "kinetic energy of the centre-of-mass motion"),
-            col("e_cm_ci", "erg", "95 % interval half-width of e_cm"),
-            col(
-                "e_disk",
-                "erg",
-                "1/2 N m (R - rho)^2 w^2: a rigid disk circling at the rim",
-            ),
-            col(
-                "theta_resultant",
-                "1",
-                "resultant length of e^(i theta), 1 = phase-locked",
-            ),
-            col(
-                "r_cm",
-                "cm",
-                "mean distance of the centre of mass from the plate centre",
-            ),
-            col(
-                "R_minus_rho",
-                "cm",
-                "plate radius minus the close-packed cluster radius",
-            ),
-        ],
+            )
+            .into(),
+            columns::cm_radial().into(),
+            columns::cm_energy().into(),
+            vec![columns::disk_energy(), columns::resultant()],
+            vec![
+                col(
+                    "r_cm",
+                    "cm",
+                    "mean distance of the centre of mass from the plate centre",
+                ),
+                col(
+                    "R_minus_rho",
+                    "cm",
+                    "plate radius minus the close-packed cluster radius",
+                ),
+            ],
+        ]
+        .concat(),
         &rows,
     )?;
     super::data::write(an, dir)?;

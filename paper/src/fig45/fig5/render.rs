@@ -2,6 +2,7 @@
 //! charts) and its markdown, from its [`Analysis`].
 
 use super::{AT_THRESHOLD_DEG, Agreement, Analysis, Downward, FAR_N, Fits, ThetaCheck};
+use crate::columns;
 use crate::fig45::Point;
 use crate::fig45::crossing::Crossing;
 use crate::report::{col, pm, table, write_csv};
@@ -35,23 +36,28 @@ pub fn render(an: &Analysis, sizes: &Sizes, dir: &Path) -> Result<String, PaperE
         dir,
         "fig5.csv",
         &[
-            col("A", "cm", "drive amplitude"),
-            col("N", "1", "number of background beads"),
-            col(
-                "theta_deg",
-                "deg",
-                "mean phase lag of the CM behind the drive",
-            ),
-            col("theta_ci", "deg", "95 % interval half-width of theta_deg"),
-            col(
-                "theta_eq4_deg",
-                "deg",
-                "the paper's Eq. (4); NaN below its threshold",
-            ),
-            col("w_s", "1/s", "mean cluster spin about the centre of mass"),
-            col("w_s_ci", "1/s", "95 % interval half-width of w_s"),
-            col("w_s_eq3_5_paper", "1/s", "spin of the paper's Eqs. (3)-(5)"),
-        ],
+            vec![columns::amplitude(), columns::beads()],
+            vec![
+                col(
+                    "theta_deg",
+                    "deg",
+                    "mean phase lag of the CM behind the drive",
+                ),
+                col("theta_ci", "deg", "95 % interval half-width of theta_deg"),
+                col(
+                    "theta_eq4_deg",
+                    "deg",
+                    "the paper's Eq. (4); NaN below its threshold",
+                ),
+            ],
+            columns::spin().into(),
+            vec![col(
+                "w_s_eq3_5_paper",
+                "1/s",
+                "spin of the paper's Eqs. (3)-(5)",
+            )],
+        ]
+        .concat(),
         &rows,
     )?;
     super::data::write(an, dir)?;
