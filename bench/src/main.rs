@@ -92,14 +92,16 @@ struct Cli {
     /// N = 5000 and 50 000 (with `--data`: `bench-cores.csv`).
     #[arg(long)]
     cores: bool,
-    /// Also report `size_of::<World<S, N>>()` and the bytes per bead.
+    /// Also report `size_of::<World<S, N>>()` and the bytes per bead (with
+    /// `--data`: `bench-memory.csv`).
     #[arg(long)]
     memory: bool,
     /// Also write the markdown to this file (written only when all is done).
     #[arg(long)]
     markdown: Option<PathBuf>,
     /// Also write the comparison's numbers as `bench-speed.csv` and
-    /// `bench-ratios.csv` (and with `--scaling` `bench-scaling.csv`) into
+    /// `bench-ratios.csv` (and with `--scaling` `bench-scaling.csv`, with
+    /// `--cores` `bench-cores.csv`, with `--memory` `bench-memory.csv`) into
     /// this directory (the docs quote `docs/data/`), when all is done.
     #[arg(long)]
     data: Option<PathBuf>,
@@ -363,9 +365,9 @@ fn sections(
         out.push(cores::measure(cli.runs, cli.bead_steps, cli.seed, data)?);
     }
     if cli.memory {
+        let table = memory::table(cli.data.as_deref())?;
         out.push(format!(
-            "### Memory of a world\n\n`size_of::<World<S, N>>()` (all state is inline: no heap)\n\n{}",
-            memory::table()
+            "### Memory of a world\n\n`size_of::<World<S, N>>()` (all state is inline: no heap)\n\n{table}"
         ));
     }
     Ok(Sections {

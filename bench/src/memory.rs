@@ -1,6 +1,8 @@
 //! RAM of a `World<S, N>`: `size_of` at a few capacities, and the straight
 //! line `overhead + per_bead * N` through them. The world holds everything
-//! inline (no heap), so this is all the memory the kernel uses.
+//! inline (no heap), so this is all the memory the kernel uses. With
+//! `--data DIR` the sizes and the fit go to `DIR/bench-memory.csv` (units
+//! sidecar beside it).
 
 use crate::table::Table;
 use core::mem::size_of;
@@ -55,8 +57,30 @@ pub fn fit(points: &[(usize, usize)]) -> Fit {
     }
 }
 
-/// The memory table: size per capacity for `f32` and `f64`, and the fit.
-pub fn table() -> String {
+/// Columns of `bench-memory.csv`: name, unit, meaning.
+const COLUMNS: [(&str, &str, &str); 5] = [
+    ("scalar", "1", "the world's scalar type"),
+    ("capacity", "1", "bead capacity N of World<S, N>"),
+    (
+        "world_bytes",
+        "B",
+        "size_of::<World<S, N>>() on this target (x86_64)",
+    ),
+    (
+        "fit_bytes_per_bead",
+        "B",
+        "slope of the least-squares line through this scalar's sizes",
+    ),
+    (
+        "fit_fixed_bytes",
+        "B",
+        "intercept of that line: bytes independent of the capacity",
+    ),
+];
+
+/// The memory table: size per capacity for `f32` and `f64`, and the fit;
+/// with `data`, also written to `bench-memory.csv` there.
+pub fn table(data: Option<&std::path::Path>) -> Result<String, String> {
     let columns = [("f32", sizes::<f32>()), ("f64", sizes::<f64>())];
     let mut t = Table::new([
         "capacity N",
@@ -77,6 +101,15 @@ pub fn table() -> String {
                 .collect::<Vec<_>>())
         })
         .collect();
+    if let Some(dir) = data {
+        let mut csv = format!("{}\n", COLUMNS.map(|c| c.0).join(","));
+        for ((scalar, s), f) in columns.iter().zip(&fits) {
+            for (n, bytes) in CAPACITIES.iter().zip(s) {
+                csv += &format!("{scalar},{n},{bytes},{:.4},{:.2}\n", f.per_bead, f.overhead);
+            }
+        }
+        crate::cores::write_with_units(dir, "bench-memory.csv", &csv, &COLUMNS)?;
+    }
     let cells = |f: fn(&Fit) -> String| fits.iter().map(f).collect::<Vec<_>>();
     let per_bead = cells(|f| format!("{:.2}", f.per_bead));
     let overhead = cells(|f| format!("{:.0}", f.overhead));
@@ -96,7 +129,7 @@ pub fn table() -> String {
         residual[0].clone(),
         residual[1].clone(),
     ]);
-    t.render()
+    Ok(t.render())
 }
 
 #[cfg(test)]

@@ -1,7 +1,8 @@
 //! The bench numbers `docs/performance.md` and the README's numbers row
 //! quote are those of the files `swirl-bench` wrote into `docs/data/`
 //! (`bench-speed.csv`, `bench-ratios.csv`, `bench-scaling.csv`,
-//! `bench-cores.csv`, `bench.md`; the doc names the commands), and the
+//! `bench-cores.csv`, `bench-memory.csv`, `bench.md`; the doc names the
+//! commands), and the
 //! instruction counts those of `instructions.csv`
 //! (`scripts/count-instructions.sh`). Each check
 //! names an anchor in the doc (found once) and the values the numbers
@@ -9,7 +10,7 @@
 //! precision they are printed with: `3.5×` to the tenth, `13.55` to the
 //! hundredth, `1.8e-10` to a tenth of its mantissa; a label or a goal in
 //! between (`N = 5000`, `1.8×`) is passed over. Not checked here: the
-//! sizes of `--memory`, the negative controls of the physics check and
+//! negative controls of the physics check and
 //! the split of a count into parts (from callgrind's annotations), which
 //! are in no data file.
 //! A number changed in the doc but not in its file, or the other way
@@ -23,6 +24,8 @@ struct Data {
     ratios: Table,
     scaling: Table,
     cores: Table,
+    /// `size_of` of the worlds (`--memory`).
+    memory: Table,
     /// Callgrind's counts.
     instructions: Table,
     /// `bench.md`, the whole report.
@@ -52,6 +55,7 @@ impl Data {
             ratios: table("docs/data/bench-ratios.csv"),
             scaling: table("docs/data/bench-scaling.csv"),
             cores: table("docs/data/bench-cores.csv"),
+            memory: table("docs/data/bench-memory.csv"),
             instructions: table("docs/data/instructions.csv"),
             report: read("docs/data/bench.md"),
         }
@@ -100,6 +104,26 @@ impl Data {
     fn cores_wall(&self, beads: &str, a: (&str, &str), b: (&str, &str)) -> f64 {
         let wall = |(w, t): (&str, &str)| self.cores(beads, w, t, "wall_ns_per_bead_step");
         wall(a) / wall(b)
+    }
+
+    /// `column` of `World<scalar, capacity>` in `bench-memory.csv`.
+    fn memory(&self, scalar: &str, capacity: &str, column: &str) -> f64 {
+        let keys = [("scalar", scalar), ("capacity", capacity)];
+        cell(&self.memory, "bench-memory.csv", &keys, column)
+    }
+
+    /// A memory table row: the sizes at every capacity, then the fit's
+    /// bytes per bead and fixed bytes.
+    fn memory_row(&self, scalar: &str) -> Vec<Option<f64>> {
+        let mut row: Vec<Option<f64>> = self
+            .column(&self.memory, "capacity")
+            .iter()
+            .map(|n| Some(self.memory(scalar, &format!("{n}"), "world_bytes")))
+            .collect();
+        for fit in ["fit_bytes_per_bead", "fit_fixed_bytes"] {
+            row.push(Some(self.memory(scalar, "64", fit)));
+        }
+        row
     }
 
     /// Instructions per bead-step of `run` (`worker`, `cores-steps`).
@@ -471,6 +495,16 @@ fn performance(d: &Data) -> Vec<(String, Vec<Option<f64>>)> {
                 worst_n,
             ],
         ),
+        ("| `World<f32, N>` (bytes) | ", d.memory_row("f32")),
+        ("| `World<f64, N>` (bytes) | ", d.memory_row("f64")),
+        (
+            "harness, 16 bytes per bead, so the pair-list world takes ",
+            vec![
+                Some(d.memory("f32", "64", "fit_bytes_per_bead") + 16.0),
+                Some(d.memory("f64", "64", "fit_bytes_per_bead") + 16.0),
+                Some(d.memory("f32", "64", "fit_bytes_per_bead")),
+            ],
+        ),
         (
             "| one world ≥ 1.8× faster on 2 cores at N = 50 000 | ",
             vec![speedup("50000"), speedup("5000")],
@@ -651,6 +685,7 @@ fn every_quoted_file_has_its_units() {
         "bench-ratios",
         "bench-scaling",
         "bench-cores",
+        "bench-memory",
         "instructions",
     ] {
         let t = table(&format!("docs/data/{stem}.csv"));
