@@ -5,12 +5,7 @@
 //! in groups of three), so a size changed in a doc but not in the file, or
 //! the other way round, fails here.
 
-use serde_json::Value;
-use swirl_tests::tree;
-
-fn read(path: &str) -> String {
-    std::fs::read_to_string(tree::root().join(path)).unwrap_or_else(|e| panic!("{path}: {e}"))
-}
+use swirl_tests::quoted::{json, read};
 
 /// `n` as the docs print it: groups of three digits split by spaces.
 fn grouped(n: u64) -> String {
@@ -35,7 +30,7 @@ fn grouping_is_the_docs() {
 
 #[test]
 fn module_sizes_in_the_docs_are_the_data_files() {
-    let data: Value = serde_json::from_str(&read("docs/data/web-size.json")).expect("JSON");
+    let data = json("docs/data/web-size.json");
     let modules = data["modules"].as_array().expect("modules");
     assert_eq!(modules.len(), 2, "swirl-f32.wasm and swirl.wasm");
     for doc in ["docs/web.md", "ports/wasm/pkg/README.md"] {
