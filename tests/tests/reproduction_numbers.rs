@@ -862,12 +862,7 @@ fn quotes() -> Vec<(&'static str, Vec<Source>)> {
     let b = "bottom.summary.json";
     q.push((
         "`swirl reproduce bottom --runs 23` (seed 1; [`",
-        vec![
-            Json(b, "runs"),
-            Skip,
-            Json(b, "bead_steps"),
-            Json(b, "wall_s"),
-        ],
+        vec![Json(b, "runs"), Skip, Json(b, "bead_steps")],
     ));
     let r = "ring.summary.json";
     q.push((
