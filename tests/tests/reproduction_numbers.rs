@@ -989,6 +989,34 @@ fn alt_texts() -> Vec<(&'static str, Vec<Source>)> {
         "in cm per drive period, ensemble means with 95 % intervals; ",
         t,
     ));
+    // Figs. 7 and 8: each case's mean path and the spread of its runs at
+    // the end.
+    let mut t = Vec::new();
+    for (case, file) in [(0.0, "fig7_outward"), (1.0, "fig7_inward")] {
+        let fit = |c| cell("fig7_fits", &[("case", case)], c);
+        let last_runs = move |max: bool| {
+            calc(file, move |r| {
+                let end = r.last().expect("a path");
+                let runs = end.head.iter().zip(end.cells);
+                let runs = runs.filter(|(h, _)| h.starts_with("run_")).map(|(_, v)| *v);
+                extreme(runs, max)
+            })
+        };
+        // "Figs. 7 and 8".
+        if case == 1.0 {
+            t.extend([Skip, Skip]);
+        }
+        t.extend([
+            fit("p"),
+            fit("runs"),
+            calc(file, |r| r[0].get("mean_d")),
+            last_runs(false),
+            last_runs(true),
+            calc(file, |r| r[r.len() - 1].get("t")),
+            calc(file, |r| r[r.len() - 1].get("mean_d")),
+        ]);
+    }
+    q.push(("![Figs. 7 and 8, outward case (p = ", t));
     // Bottom friction: drift, spin and lag against mu_b.
     let b = |mu: f64, c| cell("bottom", &[("mu_b", mu)], c);
     let upto3 = |r: &Row| r.get("mu_b") <= 3.0;
