@@ -867,7 +867,7 @@ fn quotes() -> Vec<(&'static str, Vec<Source>)> {
     let r = "ring.summary.json";
     q.push((
         "`swirl reproduce ring` (seed 1; [`",
-        vec![Json(r, "runs"), Json(r, "bead_steps"), Json(r, "wall_s")],
+        vec![Json(r, "runs"), Json(r, "bead_steps")],
     ));
     // The ring scan: one row per point.
     let points = [
