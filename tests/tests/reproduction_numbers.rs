@@ -989,6 +989,36 @@ fn alt_texts() -> Vec<(&'static str, Vec<Source>)> {
         "in cm per drive period, ensemble means with 95 % intervals; ",
         t,
     ));
+    // Fig. 4: E_CM at the ends of the sweep and at its maximum, to 2
+    // significant digits, and the compact disk's maximum.
+    let n_is = |n: f64| move |r: &Row| r.get("N") == n;
+    let e_cm = |r: &Row| r.get("e_cm");
+    let peak = move |max: bool| {
+        approx("fig4", 2, move |r| {
+            let peaks = [1.0, 1.5, 2.0].map(|a| range(r, |x| x.get("A") == a, e_cm).1);
+            extreme(peaks.into_iter(), max)
+        })
+    };
+    let peak_n = calc("fig4", move |r| {
+        let ns = [1.0, 1.5, 2.0].map(|a| at_max(r, |x| x.get("A") == a, e_cm, "N"));
+        if ns.iter().all(|&n| n == ns[0]) {
+            ns[0]
+        } else {
+            f64::NAN
+        }
+    });
+    let mut t: Vec<Source> = span("fig4", Some(2), n_is(5.0), e_cm).into();
+    t.extend([Skip, peak(false), peak(true), peak_n]);
+    t.extend(span("fig4", Some(2), n_is(160.0), e_cm));
+    t.extend([
+        Skip,
+        approx("fig4", 2, |r| range(r, |_| true, |x| x.get("e_disk")).1),
+        calc("fig4", |r| at_max(r, |_| true, |x| x.get("e_disk"), "N")),
+    ]);
+    q.push((
+        "![Fig. 4: E_CM against N for A = 1, 1.5 and 2 cm; the measured points rise from ",
+        t,
+    ));
     // Figs. 7 and 8: each case's mean path and the spread of its runs at
     // the end.
     let mut t = Vec::new();
