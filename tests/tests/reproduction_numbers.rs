@@ -1019,6 +1019,61 @@ fn alt_texts() -> Vec<(&'static str, Vec<Source>)> {
         "![Fig. 4: E_CM against N for A = 1, 1.5 and 2 cm; the measured points rise from ",
         t,
     ));
+    // The drive frequency: E_CM / w², the lock, the CM's radial motion.
+    let om = "omega";
+    let per_w2 = |r: &Row| r.get("e_cm_over_w2");
+    let peaks = move |max: bool| {
+        calc(om, move |r| {
+            let ws = [3.77, 7.54, 11.31, 15.08];
+            let p = ws.map(|w| range(r, |x| (x.get("w") - w).abs() < 0.005, per_w2).1);
+            extreme(p.into_iter(), max)
+        })
+    };
+    let peak_n = calc(om, move |r| {
+        let ns = [3.77, 7.54, 11.31, 15.08]
+            .map(|w| at_max(r, |x| (x.get("w") - w).abs() < 0.005, per_w2, "N"));
+        if ns.iter().all(|&n| n == ns[0]) {
+            ns[0]
+        } else {
+            f64::NAN
+        }
+    });
+    // The same value at every w, NaN otherwise.
+    let same = |column: &'static str| {
+        calc("omega_nc", move |r| {
+            let (lo, hi) = range(r, |_| true, |x| x.get(column));
+            if lo == hi { lo } else { f64::NAN }
+        })
+    };
+    let disk = |r: &Row| r.get("e_disk") / (r.get("w") * r.get("w"));
+    let mut t: Vec<Source> = (0..4).map(|_| Skip).collect();
+    t.extend(span(om, None, |r| r.get("N") == 5.0, per_w2));
+    t.extend([Skip, peaks(false), peaks(true), peak_n]);
+    t.extend(span(om, None, |r| r.get("N") == 160.0, per_w2));
+    t.extend([
+        Skip,
+        calc(om, move |r| range(r, |_| true, disk).1),
+        calc(om, move |r| at_max(r, |_| true, disk, "N")),
+        // "below 0.9 at N = 5-15".
+        Skip,
+        Skip,
+        Skip,
+        lo("omega_nc", "nc_lock", None),
+        hi("omega_nc", "nc_lock", None),
+    ]);
+    let over_aw = |r: &Row| r.get("v_cm_r_rms_over_Aw");
+    t.extend(span(om, None, |r| r.get("N") == 5.0, over_aw));
+    let [_, at_160] = span(om, None, |r| r.get("N") == 160.0, over_aw);
+    t.extend([
+        Skip,
+        at_160,
+        Skip,
+        Skip,
+        same("nc_cm0.1"),
+        Skip,
+        same("nc_cm0.05"),
+    ]);
+    q.push(("![E_CM divided by w² against N for w = ", t));
     // Figs. 7 and 8: each case's mean path and the spread of its runs at
     // the end.
     let mut t = Vec::new();
