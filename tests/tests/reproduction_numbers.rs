@@ -1074,6 +1074,40 @@ fn alt_texts() -> Vec<(&'static str, Vec<Source>)> {
         same("nc_cm0.05"),
     ]);
     q.push(("![E_CM divided by w² against N for w = ", t));
+    // Fig. 5: theta per amplitude over N = 20-120 and at N = 160, Eq. (4)'s
+    // thresholds and values there; w_s at small N and at N = 160, the
+    // model's downward zeros.
+    let f5 = "fig5";
+    let theta = |r: &Row| r.get("theta_deg");
+    let mut t = Vec::new();
+    for a in [1.0, 1.5, 2.0] {
+        let mid = move |r: &Row| r.get("A") == a && (20.0..=120.0).contains(&r.get("N"));
+        t.extend(span(f5, None, mid, theta));
+        t.push(Skip);
+    }
+    let at_160 = |r: &Row| r.get("N") == 160.0;
+    // "from N = 20 to 120".
+    t.extend([Skip, Skip]);
+    t.extend(span(f5, None, at_160, theta));
+    // "N = 160", "Eq. (4)", "180 degrees".
+    t.extend([Skip, Skip, Skip]);
+    t.extend([2.0, 1.5, 1.0].map(|a| cell("fig5_crossings", &[("A", a)], "eq4_threshold_N")));
+    t.extend([Skip, Skip, Skip]);
+    t.extend(span(f5, None, at_160, |r| r.get("theta_eq4_deg")));
+    // "N = 160", "N = 110-140", "Fig. 5".
+    t.extend([Skip, Skip, Skip, Skip]);
+    t.extend(span(f5, None, |r| r.get("N") <= 30.0, |r| r.get("w_s")));
+    t.extend([Skip, Skip]);
+    let [low, high] = span(f5, None, at_160, |r| r.get("w_s"));
+    // "N = 160", "Eqs. 3 and 5", "Eq. (4)", "A = 2 cm".
+    t.extend([high, low, Skip, Skip, Skip, Skip, Skip]);
+    t.extend(span(
+        "fig5_crossings",
+        None,
+        |_| true,
+        |r| r.get("model_down_N"),
+    ));
+    q.push(("![Fig. 5: the measured phase lag theta against N: ", t));
     // Figs. 7 and 8: each case's mean path and the spread of its runs at
     // the end.
     let mut t = Vec::new();
