@@ -1014,7 +1014,27 @@ fn alt_texts() -> Vec<(&'static str, Vec<Source>)> {
         Skip,
         approx("fig4", 2, |r| range(r, |_| true, |x| x.get("e_disk")).1),
         calc("fig4", |r| at_max(r, |_| true, |x| x.get("e_disk"), "N")),
+        // "Fig. 4".
+        Skip,
     ]);
+    // The radial speeds at N = 5 and 160: relative to the CM, of the CM
+    // (and where it stays below 0.05 A w), about the plate centre.
+    let speed = |c: &'static str| move |r: &Row| r.get(c);
+    t.extend(span("fig4", None, n_is(5.0), speed("v_rel_abs")));
+    t.push(Skip);
+    t.extend(span("fig4", None, n_is(160.0), speed("v_rel_abs")));
+    // "N = 160", "0.05 A w".
+    t.extend([Skip, Skip]);
+    t.extend(span("fig4", None, n_is(5.0), speed("v_cm_r_rms")));
+    t.extend(span("fig4", None, n_is(160.0), speed("v_cm_r_rms")));
+    t.extend([
+        lo("fig4_nc", "nc_cm_still_lo", None),
+        hi("fig4_nc", "nc_cm_still_lo", None),
+        Skip,
+    ]);
+    t.extend(span("fig4", None, n_is(5.0), speed("v_r_abs")));
+    t.push(Skip);
+    t.extend(span("fig4", None, n_is(160.0), speed("v_r_abs")));
     q.push((
         "![Fig. 4: E_CM against N for A = 1, 1.5 and 2 cm; the measured points rise from ",
         t,
