@@ -1156,6 +1156,28 @@ fn alt_texts() -> Vec<(&'static str, Vec<Source>)> {
         ]);
     }
     q.push(("![Figs. 7 and 8, outward case (p = ", t));
+    // The large intruders: each case's distance at the first window edge
+    // and at the end, the base case's and the rim start's drift per third.
+    let lc = |k: f64, c| cell("large", &[("case", k)], c);
+    q.push((
+        "![Large intruders: the mean distance to the CM against time for the four cases; ",
+        vec![
+            lc(0.0, "start_dist_cm"),
+            lc(0.0, "end_dist_cm"),
+            lc(1.0, "start_dist_cm"),
+            lc(1.0, "end_dist_cm"),
+            Cell("large", vec![("case", 2.0)], "coverage", 100.0),
+            lc(2.0, "start_dist_cm"),
+            lc(2.0, "end_dist_cm"),
+            lc(3.0, "start_dist_cm"),
+            lc(3.0, "end_dist_cm"),
+            // "95 % intervals".
+            Skip,
+            lc(0.0, "window1_drift"),
+            lc(0.0, "window3_drift"),
+            lc(1.0, "window1_drift"),
+        ],
+    ));
     // Bottom friction: drift, spin and lag against mu_b.
     let b = |mu: f64, c| cell("bottom", &[("mu_b", mu)], c);
     let upto3 = |r: &Row| r.get("mu_b") <= 3.0;
