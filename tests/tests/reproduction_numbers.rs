@@ -927,6 +927,25 @@ fn nth(
 /// section), each from the table the chart draws.
 fn alt_texts() -> Vec<(&'static str, Vec<Source>)> {
     let mut q: Vec<(&'static str, Vec<Source>)> = Vec::new();
+    // Fig. 1: the distance after the first period and at the end, the
+    // fit's slope; Fig. 2: the best bead and its fast circle.
+    let f1 = |c| cell("fig1_summary", &[], c);
+    q.push((
+        "![Fig. 1: the intruder's distance to the centre of mass against time, ",
+        vec![
+            f1("distance_start_cm"),
+            f1("distance_end_cm"),
+            f1("drift_cm_per_s"),
+        ],
+    ));
+    // The best bead, as `fig2_summary.csv` names it (235, the table's).
+    q.push((
+        "![Fig. 2: bead ",
+        vec![
+            cell("fig2_summary", &[], "best_bead"),
+            cell("fig2_fits", &[("bead", 235.0)], "R_minus_rho_eff"),
+        ],
+    ));
     // Fig. 6: the drift's sign against p.
     let f6 = |p: f64| cell("fig6", &[("p", p)], "drift_cm_per_s");
     let s6 = |r: &Row| sign(r.get("drift_cm_per_s"), r.get("ci95"));
