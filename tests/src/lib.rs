@@ -2,10 +2,12 @@
 //! a seeded RNG, uniform draws, angle wrapping and linear interpolation of
 //! zero crossings between two time steps; [`tree`], the repository's own
 //! files for the tests of rules over the tree; [`quoted`], the numbers a
-//! doc quotes read against the data files they come from.
+//! doc quotes read against the data files they come from; [`written`], the
+//! data files the ignored generators write.
 
 pub mod quoted;
 pub mod tree;
+pub mod written;
 
 use rand_core::{Rng, SeedableRng};
 pub use rand_pcg::Pcg64Mcg;

@@ -1,7 +1,7 @@
 //! The numbers a doc quotes and the data files they come from, for the
 //! tests that check a doc against the files the tools wrote
 //! (`embedded_numbers.rs`, `reproduction_numbers.rs`,
-//! `performance_numbers.rs`): reading the files of the tree (text, JSON,
+//! `performance_numbers.rs`, `integrator_numbers.rs`): reading the files of the tree (text, JSON,
 //! CSV), finding an anchor in a doc, and reading the numbers after it as
 //! printed, each with the precision it is printed at.
 
@@ -173,6 +173,47 @@ pub fn as_written(value: f64, written: &str) -> String {
     }
 }
 
+/// `true` when the doc's `written` number (as [`numbers_as_written`]
+/// gives it) is `value` rounded to its last printed digit (of the
+/// mantissa, for `1.8e-10`).
+pub fn agrees(written: &str, value: f64) -> bool {
+    let Ok(quoted) = written.parse::<f64>() else {
+        return false;
+    };
+    let (mantissa, exponent) = match written.split_once('e') {
+        Some((m, e)) => match e.parse::<i32>() {
+            Ok(e) => (m, e),
+            Err(_) => return false,
+        },
+        None => (written, 0),
+    };
+    let decimals = mantissa.split_once('.').map_or(0, |(_, f)| f.len()) as i32;
+    rounds_to(quoted, 0.5 * 10f64.powi(exponent - decimals), value)
+}
+
+/// Every number after `anchor` (found once), up to the next blank line,
+/// as [`numbers_as_written`] reads them, equals its value at the precision
+/// it is printed with (`None`: passed over), in order. The mismatches.
+pub fn mismatches(doc: &str, anchor: &str, values: &[Option<f64>]) -> Vec<String> {
+    let after = match after_once(doc, anchor) {
+        Ok(after) => after,
+        Err(e) => return vec![e],
+    };
+    let found = numbers_as_written(after.split("\n\n").next().unwrap_or(""));
+    let mut bad = Vec::new();
+    for (k, value) in values.iter().enumerate() {
+        match (found.get(k), value) {
+            (None, _) => bad.push(format!("{anchor:?} #{k}: no number in the doc")),
+            (Some(_), None) => {}
+            (Some(w), Some(v)) if agrees(w, *v) => {}
+            (Some(w), Some(v)) => {
+                bad.push(format!("{anchor:?} #{k}: the doc says {w}, the files {v}"))
+            }
+        }
+    }
+    bad
+}
+
 /// The text after `anchor` (its first occurrence) up to the end of its
 /// paragraph or table (the next blank line).
 pub fn block<'a>(doc: &'a str, anchor: &str) -> Option<&'a str> {
@@ -230,5 +271,20 @@ mod tests {
             assert!((g - w).abs() < 1e-12 && (gh - wh).abs() < 1e-12, "{got:?}");
         }
         assert_eq!(numbers("1000 steps", 1), [(1000.0, 500.0)]);
+    }
+
+    #[test]
+    fn agrees_at_the_printed_digit() {
+        assert!(agrees("6.57e-4", 6.568e-4));
+        assert!(!agrees("6.58e-4", 6.568e-4));
+        assert!(agrees("-2.26e-5", -2.259e-5));
+        assert!(!agrees("2.26e-5", -2.259e-5));
+        assert!(agrees("0.415", 0.4149));
+        assert!(agrees("8485", 8485.0) && !agrees("8486", 8485.0));
+        let doc = "A | 1.0e-3 | 2 |\n\nB 7";
+        assert!(mismatches(doc, "A", &[Some(1.04e-3), Some(2.0)]).is_empty());
+        assert_eq!(mismatches(doc, "A", &[Some(1.06e-3), None]).len(), 1);
+        // The paragraph ends at the blank line.
+        assert_eq!(mismatches(doc, "A", &[None, None, Some(7.0)]).len(), 1);
     }
 }

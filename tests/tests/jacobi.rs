@@ -17,8 +17,8 @@
 //! `w = 7.54 1/s`, soft contacts (stiffness from a 10 % overlap at `A w`
 //! instead of the default 1 %) at 200 steps per contact, which gives
 //! ~34 000 steps per period. The accuracy is set mostly by the steps per contact,
-//! not by the stiffness: at 100 steps per contact the largest deviation is
-//! 1.07e-4 with 10 % overlap and 1.13e-4 with 2.5 %. The beads start on the
+//! less by the stiffness (the ignored [`jacobi_drift_table`] measures both,
+//! into `docs/data/integrator-jacobi.csv`). The beads start on the
 //! placement lattice with random velocities up to `A w / 2` so that contacts
 //! start at once.
 
@@ -115,6 +115,8 @@ struct Drift {
     /// Bead-bead contacts begun.
     collisions: usize,
     steps_per_period: u64,
+    /// The sum of `|terms|` of `J(0)` (erg).
+    scale: f64,
 }
 
 /// Runs the set-up above for 10 periods with the stiffness from an overlap
@@ -183,6 +185,7 @@ fn measure(overlap: f64, steps_per_contact: f64) -> Drift {
         worst: worst / scale,
         collisions,
         steps_per_period: per_period,
+        scale,
     }
 }
 
@@ -206,10 +209,13 @@ fn jacobi_integral_is_conserved() {
     );
 }
 
-/// Prints the Jacobi rows of `docs/integrator.md`. Run with
-/// `cargo test -p swirl-tests --test jacobi -- --ignored --nocapture`.
+/// Writes the Jacobi rows of `docs/integrator.md` to
+/// `docs/data/integrator-jacobi.csv` (and its units sidecar): the table's
+/// runs at 10 % and 1 % overlap, then those the text quotes at 5 % and
+/// 2.5 %. Run with
+/// `cargo test --release -p swirl-tests --test jacobi -- --ignored`.
 #[test]
-#[ignore = "prints the Jacobi table of docs/integrator.md (about a minute)"]
+#[ignore = "writes the Jacobi table of docs/integrator.md (docs/data/integrator-jacobi.csv, about 20 s in release)"]
 fn jacobi_drift_table() {
     let runs = [
         (0.1, 50.0),
@@ -217,22 +223,57 @@ fn jacobi_drift_table() {
         (0.1, 200.0),
         (0.1, 500.0),
         (0.01, 50.0),
+        (0.05, 50.0),
+        (0.05, 100.0),
+        (0.05, 200.0),
+        (0.025, 100.0),
     ];
-    let rows: Vec<String> = runs
+    let rows: Vec<Vec<String>> = runs
         .iter()
         .map(|&(overlap, spc)| {
             let d = measure(overlap, spc);
-            format!(
-                "| {overlap} | {spc} | {} | {} | {:.2e} | {:.2e} |",
-                d.steps_per_period, d.collisions, d.end, d.worst
-            )
+            vec![
+                format!("{overlap}"),
+                format!("{spc}"),
+                format!("{}", d.steps_per_period),
+                format!("{}", d.collisions),
+                format!("{:e}", d.end),
+                format!("{:e}", d.worst),
+                format!("{:e}", d.scale),
+            ]
         })
         .collect();
-    println!(
-        "| overlap at A w / d | steps per contact | steps per period | contacts | J(end) - J(0) | largest abs(J - J(0)) |"
+    swirl_tests::written::write_table(
+        "integrator-jacobi",
+        &[
+            (
+                "overlap",
+                "1",
+                "overlap at A w, units of d, that sets k = m (A w / (overlap d))^2",
+            ),
+            ("steps_per_contact", "1", "t_c / dt of a bead-bead contact"),
+            ("steps_per_period", "1", "time steps per drive period"),
+            (
+                "contacts",
+                "1",
+                "bead-bead contacts begun in 10 periods (sampled every 25 steps)",
+            ),
+            (
+                "j_end_minus_j0",
+                "1",
+                "J(end) - J(0) over the sum of the absolute values of J(0)'s terms",
+            ),
+            (
+                "largest_abs_j_minus_j0",
+                "1",
+                "largest abs(J - J(0)) over the samples (every 200 steps), same scale",
+            ),
+            (
+                "j0_scale_erg",
+                "erg",
+                "the scale: sum of the absolute values of J(0)'s terms",
+            ),
+        ],
+        &rows,
     );
-    println!("| --- | --- | --- | --- | --- | --- |");
-    for row in rows {
-        println!("{row}");
-    }
 }

@@ -30,7 +30,8 @@
 //! rebound within 1 % of `eps`, and within the bound predicted from their
 //! resolution of what `f64` measures in the same set-up (the error
 //! analysis is in `docs/fixed-point.md`). Run with `--nocapture` to see the
-//! measured numbers.
+//! measured numbers; the ignored [`integrator_accuracy_table`] writes the
+//! table `docs/integrator.md` quotes.
 
 use core::f64::consts::PI;
 use swirl_kernel::{Bead, Params, Q16_48, Q32_32, Scalar, Stiffness, TimeStep, Vec2, World};
@@ -250,32 +251,66 @@ fn bead_wall_rebound_at_default_resolution() {
     check("bead-wall", bead_wall::<f64>, &[0.96, 1.0], 50.0);
 }
 
-/// Prints the table of `docs/integrator.md`: worst-case relative errors of
-/// restitution and contact duration against steps per contact. Run with
-/// `cargo test -p swirl-tests --test restitution -- --ignored --nocapture`.
+/// Steps per contact of the accuracy table.
+const TABLE_STEPS: [f64; 4] = [50.0, 100.0, 200.0, 500.0];
+
+/// Writes the accuracy table of `docs/integrator.md` to
+/// `docs/data/integrator-restitution.csv` (and its units sidecar): the
+/// worst-case relative errors of restitution and contact duration over the
+/// entry phases, per contact, `eps` and steps per contact. Run with
+/// `cargo test --release -p swirl-tests --test restitution -- --ignored`.
 #[test]
-#[ignore = "prints the accuracy table of docs/integrator.md"]
+#[ignore = "writes the accuracy table of docs/integrator.md (docs/data/integrator-restitution.csv)"]
 fn integrator_accuracy_table() {
+    let mut rows = Vec::new();
     for (name, case) in [
         ("bead-bead", bead_bead::<f64> as Contact),
         ("bead-wall", bead_wall::<f64>),
     ] {
-        println!(
-            "\n{name}: worst restitution error / worst duration error over {PHASES} entry phases\n"
-        );
-        println!("| eps | 50 | 100 | 200 | 500 |");
-        println!("| --- | --- | --- | --- | --- |");
         for eps in EPS_ALL {
-            let cells: Vec<String> = [50.0, 100.0, 200.0, 500.0]
-                .iter()
-                .map(|&s| {
-                    let (e, t) = worst(case, eps, s);
-                    format!("{:.2e} / {:.2e}", e, t)
-                })
-                .collect();
-            println!("| {eps} | {} |", cells.join(" | "));
+            for steps in TABLE_STEPS {
+                let (e, t) = worst(case, eps, steps);
+                println!("{name} eps={eps} steps={steps}: {e:.3e} / {t:.3e}");
+                rows.push(vec![
+                    name.to_owned(),
+                    format!("{eps}"),
+                    format!("{steps}"),
+                    format!("{PHASES}"),
+                    format!("{e:e}"),
+                    format!("{t:e}"),
+                ]);
+            }
         }
     }
+    let phases = format!("entry phases (i + 0.04) / {PHASES} of a step, the worst taken");
+    swirl_tests::written::write_table(
+        "integrator-restitution",
+        &[
+            (
+                "contact",
+                "1",
+                "bead-bead (m_eff = m / 2) or bead-wall (m_eff = m), head-on at 10 cm/s",
+            ),
+            ("eps", "1", "coefficient of restitution set"),
+            (
+                "steps_per_contact",
+                "1",
+                "t_c / dt of the contact under test (t_c = pi / w_d)",
+            ),
+            ("phases", "1", &phases),
+            (
+                "restitution_error",
+                "1",
+                "worst |e / eps - 1| over the phases, e = -v_n(after) / v_n(before)",
+            ),
+            (
+                "duration_error",
+                "1",
+                "worst |duration / t_c - 1| over the phases (zero crossings of the overlap)",
+            ),
+        ],
+        &rows,
+    );
 }
 
 /// Over the entry phases, for one scalar: the worst relative error

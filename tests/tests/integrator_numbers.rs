@@ -1,0 +1,311 @@
+//! The measured numbers `docs/integrator.md` quotes are those of the files
+//! the ignored generators wrote into `docs/data/`:
+//! `integrator-restitution.csv` (`restitution.rs`,
+//! `integrator_accuracy_table`) and `integrator-jacobi.csv` (`jacobi.rs`,
+//! `jacobi_drift_table`); the doc names the command that refreshes each
+//! next to its table. Each check names an anchor in the doc (found once)
+//! and the values the numbers after it, up to the end of their paragraph
+//! or table, must equal at the precision they are printed with (`4.27e-2`
+//! to a hundredth of its mantissa, `0.163` % to the thousandth); a label in
+//! between (`10 %` overlap, `eps = 0.3`) is passed over. The doc's claims
+//! read off the tables (which cases meet a tolerance, which runs stay
+//! within 1e-4) are checked against the files too. Not checked here,
+//! being in no data file: the mean restitution error over 1000 phases,
+//! the brute-force force comparison and the run without the drive.
+//! A number changed in the doc but not in its file, or the other way
+//! round, fails here.
+
+use swirl_tests::quoted::{Table, mismatches, read, table};
+
+const DOC: &str = "docs/integrator.md";
+const RESTITUTION: &str = "docs/data/integrator-restitution.csv";
+const JACOBI: &str = "docs/data/integrator-jacobi.csv";
+
+/// The value of `column` in the one row of `t` whose cells read `keys`.
+fn cell(t: &Table, keys: &[(&str, &str)], column: &str) -> f64 {
+    let index = |c: &str| {
+        t.head
+            .iter()
+            .position(|h| h == c)
+            .unwrap_or_else(|| panic!("no column {c}"))
+    };
+    let keys: Vec<(usize, &str)> = keys.iter().map(|(c, v)| (index(c), *v)).collect();
+    let rows: Vec<usize> = (0..t.text.len())
+        .filter(|&r| keys.iter().all(|(i, v)| t.text[r][*i] == *v))
+        .collect();
+    assert_eq!(rows.len(), 1, "rows at {keys:?}");
+    t.rows[rows[0]][index(column)]
+}
+
+/// The distinct cells of `column`, in file order, as written.
+fn distinct(t: &Table, column: &str) -> Vec<String> {
+    let i = t.head.iter().position(|h| h == column).expect("column");
+    let mut out: Vec<String> = Vec::new();
+    for r in &t.text {
+        if !out.contains(&r[i]) {
+            out.push(r[i].clone());
+        }
+    }
+    out
+}
+
+/// The one value of `column` over all rows: NaN when the rows differ, so
+/// that the doc's one number fails.
+fn same_in_every_row(t: &Table, column: &str) -> f64 {
+    let i = t.head.iter().position(|h| h == column).expect("column");
+    let first = t.rows[0][i];
+    if t.rows.iter().all(|r| r[i] == first) {
+        first
+    } else {
+        f64::NAN
+    }
+}
+
+/// `(restitution error, duration error)` of `contact` at `eps`, `steps`.
+fn errors(t: &Table, contact: &str, eps: &str, steps: &str) -> (f64, f64) {
+    let keys = [
+        ("contact", contact),
+        ("eps", eps),
+        ("steps_per_contact", steps),
+    ];
+    (
+        cell(t, &keys, "restitution_error"),
+        cell(t, &keys, "duration_error"),
+    )
+}
+
+/// The anchors of the restitution section and the values after each.
+fn restitution(t: &Table) -> Vec<(String, Vec<Option<f64>>)> {
+    let (eps_all, steps_all) = (distinct(t, "eps"), distinct(t, "steps_per_contact"));
+    let num = |s: &str| Some(s.parse::<f64>().expect("a number"));
+    let phases = Some(same_in_every_row(t, "phases"));
+    let mut out = Vec::new();
+    // The table, against bead-bead and against bead-wall: the doc says
+    // they agree to the digits shown.
+    for contact in ["bead-bead", "bead-wall"] {
+        let mut values: Vec<Option<f64>> = steps_all.iter().map(|s| num(s)).collect();
+        for eps in &eps_all {
+            values.push(num(eps));
+            for steps in &steps_all {
+                let (e, d) = errors(t, contact, eps, steps);
+                values.extend([Some(e), Some(d)]);
+            }
+        }
+        out.push(("| eps | ".to_owned(), values));
+    }
+    let (e96, d96) = errors(t, "bead-bead", "0.96", "50");
+    // The fewest of the table's steps per contact at which `eps`'s worst
+    // restitution error is within 0.5 %, for both contacts.
+    let fewest = |eps: &str| {
+        let ok = |s: &String| {
+            ["bead-bead", "bead-wall"]
+                .iter()
+                .all(|c| errors(t, c, eps, s).0 <= 0.005)
+        };
+        steps_all.iter().find(|s| ok(s)).and_then(|s| num(s))
+    };
+    // The worst restitution error at 500 steps, in per cent, and its eps.
+    let (worst500, worst_eps) = t
+        .rows
+        .iter()
+        .zip(&t.text)
+        .filter(|(_, text)| text[2] == "500")
+        .map(|(r, _)| (r[4], r[1]))
+        .fold(
+            (f64::NEG_INFINITY, f64::NAN),
+            |a, b| if b.0 > a.0 { b } else { a },
+        );
+    out.extend([
+        (
+            "each cell is the **worst case over ".to_owned(),
+            vec![phases, None, phases],
+        ),
+        (
+            "`-2 ln(eps) / steps` (".to_owned(),
+            vec![None, None, Some(-2.0 * 0.96f64.ln() / 50.0), Some(e96)],
+        ),
+        (
+            "`eps = 0.96`, the restitution is within ".to_owned(),
+            vec![Some(100.0 * e96), Some(100.0 * d96)],
+        ),
+        (
+            "(worst ".to_owned(),
+            vec![Some(100.0 * worst500), Some(worst_eps)],
+        ),
+        (
+            "accuracy `eps = 0.6` needs ".to_owned(),
+            vec![fewest("0.6"), None, fewest("0.3")],
+        ),
+        (
+            "at the default 50 steps per contact: restitution within".to_owned(),
+            vec![Some(100.0 * e96), Some(100.0 * d96)],
+        ),
+    ]);
+    out
+}
+
+/// The largest `abs(J - J(0))` of the run at `overlap`, `steps`.
+fn worst(t: &Table, overlap: &str, steps: &str) -> f64 {
+    jacobi_cell(t, overlap, steps, "largest_abs_j_minus_j0")
+}
+
+fn jacobi_cell(t: &Table, overlap: &str, steps: &str, column: &str) -> f64 {
+    let keys = [("overlap", overlap), ("steps_per_contact", steps)];
+    cell(t, &keys, column)
+}
+
+/// The anchors of the Jacobi section and the values after each.
+fn jacobi(t: &Table) -> Vec<(String, Vec<Option<f64>>)> {
+    let w = |o: &str, s: &str| Some(worst(t, o, s));
+    let per_period = |o: &str| Some(jacobi_cell(t, o, "50", "steps_per_period"));
+    let mut table = Vec::new();
+    for (o, s) in [
+        ("0.1", "50"),
+        ("0.1", "100"),
+        ("0.1", "200"),
+        ("0.1", "500"),
+        ("0.01", "50"),
+    ] {
+        table.extend([o.parse().ok(), s.parse().ok()]);
+        for c in [
+            "steps_per_period",
+            "contacts",
+            "j_end_minus_j0",
+            "largest_abs_j_minus_j0",
+        ] {
+            table.push(Some(jacobi_cell(t, o, s, c)));
+        }
+    }
+    vec![
+        (
+            "at the\nstart (".to_owned(),
+            vec![Some(same_in_every_row(t, "j0_scale_erg"))],
+        ),
+        (
+            "| largest abs(J - J(0)) |\n| --- | --- | --- | --- | --- | --- |\n".to_owned(),
+            table,
+        ),
+        (
+            "(With overlap ".to_owned(),
+            vec![
+                Some(0.05),
+                w("0.05", "50"),
+                w("0.05", "100"),
+                w("0.05", "200"),
+                Some(50.0),
+                Some(100.0),
+                Some(200.0),
+                Some(0.025),
+                Some(100.0),
+                w("0.025", "100"),
+            ],
+        ),
+        (
+            "contact at 10 % overlap it falls from ".to_owned(),
+            vec![
+                w("0.1", "50"),
+                w("0.1", "500"),
+                // 50 steps per contact; 10 %, 5 % and 1 %.
+                None,
+                None,
+                None,
+                None,
+                per_period("0.1"),
+                per_period("0.05"),
+                per_period("0.01"),
+                w("0.1", "50"),
+                w("0.05", "50"),
+                w("0.01", "50"),
+            ],
+        ),
+        (
+            "wanders by up to **".to_owned(),
+            // 10 periods, a bound of 1e-4, 100 and 200 steps, 10 %.
+            vec![
+                w("0.01", "50"),
+                None,
+                None,
+                None,
+                w("0.1", "100"),
+                None,
+                None,
+                w("0.1", "200"),
+            ],
+        ),
+        (
+            "the default 50 keeps `J` only to ".to_owned(),
+            vec![w("0.01", "50"), None, w("0.1", "50"), w("0.05", "50")],
+        ),
+    ]
+}
+
+#[test]
+fn integrator_doc_quotes_its_data_files() {
+    let doc = read(DOC);
+    let (r, j) = (table(RESTITUTION), table(JACOBI));
+    let mut bad = Vec::new();
+    for (anchor, values) in restitution(&r).into_iter().chain(jacobi(&j)) {
+        bad.extend(mismatches(&doc, &anchor, &values));
+    }
+    assert!(bad.is_empty(), "{DOC}:\n{}", bad.join("\n"));
+}
+
+/// The claims read off the tables: the restitution test's tolerance (0.5 %
+/// / 2 %) is met at 50 steps for `eps >= 0.9` only and at 500 steps for
+/// every `eps`; the Jacobi bound 1e-4 is missed at the default (1 %, 50
+/// steps) and at 100 steps (10 %), and met at 200 steps (10 %).
+#[test]
+fn integrator_doc_claims_hold_in_its_data_files() {
+    let r = table(RESTITUTION);
+    for contact in ["bead-bead", "bead-wall"] {
+        for eps in distinct(&r, "eps") {
+            let within = |steps| {
+                let (e, d) = errors(&r, contact, &eps, steps);
+                e <= 0.005 && d <= 0.02
+            };
+            let high = eps.parse::<f64>().expect("eps") >= 0.9;
+            assert_eq!(within("50"), high, "{contact} eps {eps} at 50 steps");
+            assert!(within("500"), "{contact} eps {eps} at 500 steps");
+        }
+    }
+    let j = table(JACOBI);
+    assert!(worst(&j, "0.01", "50") > 1e-4);
+    assert!(worst(&j, "0.1", "100") > 1e-4);
+    assert!(worst(&j, "0.1", "200") <= 1e-4);
+}
+
+/// Each file's generator is named next to its table by the command that
+/// runs it, and that command is the one the generator's comment gives.
+#[test]
+fn integrator_doc_names_the_commands_that_write_its_files() {
+    let doc = read(DOC);
+    for (file, test) in [
+        ("integrator-restitution.csv", "restitution"),
+        ("integrator-jacobi.csv", "jacobi"),
+    ] {
+        let command = format!("cargo test --release -p swirl-tests --test {test} -- --ignored");
+        let at = doc
+            .find(&format!("`docs/data/{file}`"))
+            .unwrap_or_else(|| panic!("{DOC} does not name {file}"));
+        let next = doc[at..].find("```sh\n").map(|i| at + i + 6);
+        assert!(
+            next.is_some_and(|i| doc[i..].starts_with(&command)),
+            "{DOC}: {file} is not followed by `{command}`"
+        );
+        let source = read(&format!("tests/tests/{test}.rs"));
+        assert!(
+            source.contains(&command) && source.contains(file),
+            "tests/tests/{test}.rs does not name `{command}` and {file}"
+        );
+        let units = read(&format!(
+            "docs/data/{}",
+            file.replace(".csv", ".units.json")
+        ));
+        for column in table(&format!("docs/data/{file}")).head {
+            assert!(
+                units.contains(&format!("\"name\": \"{column}\"")),
+                "{file}: no unit for {column}"
+            );
+        }
+    }
+}
