@@ -229,6 +229,39 @@ pub struct Table {
     pub text: Vec<Vec<String>>,
 }
 
+impl Table {
+    /// The index of `column`.
+    pub fn index(&self, column: &str) -> usize {
+        self.head
+            .iter()
+            .position(|h| h == column)
+            .unwrap_or_else(|| panic!("no column {column}"))
+    }
+
+    /// The value of `column` in the one row whose cells read `keys`
+    /// (`(column, cell as written)`).
+    pub fn cell(&self, keys: &[(&str, &str)], column: &str) -> f64 {
+        let keys: Vec<(usize, &str)> = keys.iter().map(|(c, v)| (self.index(c), *v)).collect();
+        let rows: Vec<usize> = (0..self.text.len())
+            .filter(|&r| keys.iter().all(|(i, v)| self.text[r][*i] == *v))
+            .collect();
+        assert_eq!(rows.len(), 1, "rows at {keys:?}");
+        self.rows[rows[0]][self.index(column)]
+    }
+
+    /// The distinct cells of `column`, in file order, as written.
+    pub fn distinct(&self, column: &str) -> Vec<String> {
+        let i = self.index(column);
+        let mut out: Vec<String> = Vec::new();
+        for r in &self.text {
+            if !out.contains(&r[i]) {
+                out.push(r[i].clone());
+            }
+        }
+        out
+    }
+}
+
 /// The CSV file at `path` (from the repository root).
 pub fn table(path: &str) -> Table {
     let body = read(path);

@@ -21,38 +21,10 @@ const DOC: &str = "docs/integrator.md";
 const RESTITUTION: &str = "docs/data/integrator-restitution.csv";
 const JACOBI: &str = "docs/data/integrator-jacobi.csv";
 
-/// The value of `column` in the one row of `t` whose cells read `keys`.
-fn cell(t: &Table, keys: &[(&str, &str)], column: &str) -> f64 {
-    let index = |c: &str| {
-        t.head
-            .iter()
-            .position(|h| h == c)
-            .unwrap_or_else(|| panic!("no column {c}"))
-    };
-    let keys: Vec<(usize, &str)> = keys.iter().map(|(c, v)| (index(c), *v)).collect();
-    let rows: Vec<usize> = (0..t.text.len())
-        .filter(|&r| keys.iter().all(|(i, v)| t.text[r][*i] == *v))
-        .collect();
-    assert_eq!(rows.len(), 1, "rows at {keys:?}");
-    t.rows[rows[0]][index(column)]
-}
-
-/// The distinct cells of `column`, in file order, as written.
-fn distinct(t: &Table, column: &str) -> Vec<String> {
-    let i = t.head.iter().position(|h| h == column).expect("column");
-    let mut out: Vec<String> = Vec::new();
-    for r in &t.text {
-        if !out.contains(&r[i]) {
-            out.push(r[i].clone());
-        }
-    }
-    out
-}
-
 /// The one value of `column` over all rows: NaN when the rows differ, so
 /// that the doc's one number fails.
 fn same_in_every_row(t: &Table, column: &str) -> f64 {
-    let i = t.head.iter().position(|h| h == column).expect("column");
+    let i = t.index(column);
     let first = t.rows[0][i];
     if t.rows.iter().all(|r| r[i] == first) {
         first
@@ -69,14 +41,14 @@ fn errors(t: &Table, contact: &str, eps: &str, steps: &str) -> (f64, f64) {
         ("steps_per_contact", steps),
     ];
     (
-        cell(t, &keys, "restitution_error"),
-        cell(t, &keys, "duration_error"),
+        t.cell(&keys, "restitution_error"),
+        t.cell(&keys, "duration_error"),
     )
 }
 
 /// The anchors of the restitution section and the values after each.
 fn restitution(t: &Table) -> Vec<(String, Vec<Option<f64>>)> {
-    let (eps_all, steps_all) = (distinct(t, "eps"), distinct(t, "steps_per_contact"));
+    let (eps_all, steps_all) = (t.distinct("eps"), t.distinct("steps_per_contact"));
     let num = |s: &str| Some(s.parse::<f64>().expect("a number"));
     let phases = Some(same_in_every_row(t, "phases"));
     let mut out = Vec::new();
@@ -151,7 +123,7 @@ fn worst(t: &Table, overlap: &str, steps: &str) -> f64 {
 
 fn jacobi_cell(t: &Table, overlap: &str, steps: &str, column: &str) -> f64 {
     let keys = [("overlap", overlap), ("steps_per_contact", steps)];
-    cell(t, &keys, column)
+    t.cell(&keys, column)
 }
 
 /// The anchors of the Jacobi section and the values after each.
@@ -258,7 +230,7 @@ fn integrator_doc_quotes_its_data_files() {
 fn integrator_doc_claims_hold_in_its_data_files() {
     let r = table(RESTITUTION);
     for contact in ["bead-bead", "bead-wall"] {
-        for eps in distinct(&r, "eps") {
+        for eps in r.distinct("eps") {
             let within = |steps| {
                 let (e, d) = errors(&r, contact, &eps, steps);
                 e <= 0.005 && d <= 0.02

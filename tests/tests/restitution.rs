@@ -30,8 +30,9 @@
 //! rebound within 1 % of `eps`, and within the bound predicted from their
 //! resolution of what `f64` measures in the same set-up (the error
 //! analysis is in `docs/fixed-point.md`). Run with `--nocapture` to see the
-//! measured numbers; the ignored [`integrator_accuracy_table`] writes the
-//! table `docs/integrator.md` quotes.
+//! measured numbers; the ignored [`integrator_accuracy_table`] and
+//! [`fixed_point_rebound_table`] write the tables `docs/integrator.md` and
+//! `docs/fixed-point.md` quote.
 
 use core::f64::consts::PI;
 use swirl_kernel::{Bead, Params, Q16_48, Q32_32, Scalar, Stiffness, TimeStep, Vec2, World};
@@ -381,9 +382,28 @@ const FIXED_CASES: [(f64, f64); 5] = [
     (1.0, 50.0),
 ];
 
-/// docs/physics.md §1 in scalar `S`: within 1 % of `eps`, and within the
-/// rounding bounds of `f64`'s rebound in the same set-up.
-fn check_against_f64<S: Scalar>() {
+/// One fixed-point case against `f64`, over the entry phases.
+struct AgainstF64 {
+    contact: &'static str,
+    eps: f64,
+    steps: f64,
+    /// Worst `|e / eps - 1|`.
+    rel: f64,
+    /// Worst `|e / e_f64 - 1|` where the contact lasted as many steps as in
+    /// `f64`, and its bound.
+    same: f64,
+    bound: f64,
+    /// The same where it lasted one step more or less, its bound, and in
+    /// how many phases.
+    shifted: f64,
+    step_bound: f64,
+    n_shifted: usize,
+}
+
+/// docs/physics.md §1 in scalar `S`, every case of [`FIXED_CASES`] at
+/// both contacts, measured against `eps` and against `f64`.
+fn against_f64<S: Scalar>() -> Vec<AgainstF64> {
+    let mut out = Vec::new();
     for (eps, steps) in FIXED_CASES {
         let contacts: [(&str, Contact, Contact, f64, f64); 2] = [
             (
@@ -395,31 +415,141 @@ fn check_against_f64<S: Scalar>() {
             ),
             ("bead-wall", bead_wall::<S>, bead_wall::<f64>, M, V0),
         ];
-        for (label, case, reference, m_eff, speed) in contacts {
+        for (contact, case, reference, m_eff, speed) in contacts {
             let (rel, same, shifted, n_shifted) = worst_against_f64(case, reference, eps, steps);
             let v = speed * contact_duration(m_eff, K, eps) / steps / D;
             let bound = rounding_bound(resolution::<S>(), steps, v);
             let step_bound = bound + one_step_bound(eps, steps);
             println!(
-                "{} {label} eps {eps} at {steps} steps/contact: worst |e/eps - 1| = {rel:.2e}; \
+                "{} {contact} eps {eps} at {steps} steps/contact: worst |e/eps - 1| = {rel:.2e}; \
                  |e/e_f64 - 1| <= {same:.2e} (bound {bound:.1e}), and {shifted:.2e} \
                  (bound {step_bound:.1e}) in {n_shifted} of {PHASES} phases where the contact \
                  lasted one step more or less",
                 S::NAME
             );
-            assert!(rel < 0.01, "{} {label} eps {eps}: off by {rel}", S::NAME);
-            assert!(
-                same < bound,
-                "{} {label} eps {eps}: {same} from f64",
-                S::NAME
-            );
-            assert!(
-                shifted < step_bound,
-                "{} {label} eps {eps}: {shifted}",
-                S::NAME
-            );
+            out.push(AgainstF64 {
+                contact,
+                eps,
+                steps,
+                rel,
+                same,
+                bound,
+                shifted,
+                step_bound,
+                n_shifted,
+            });
         }
     }
+    out
+}
+
+/// docs/physics.md §1 in scalar `S`: within 1 % of `eps`, and within the
+/// rounding bounds of `f64`'s rebound in the same set-up.
+fn check_against_f64<S: Scalar>() {
+    for c in against_f64::<S>() {
+        let (label, eps) = (c.contact, c.eps);
+        assert!(
+            c.rel < 0.01,
+            "{} {label} eps {eps}: off by {}",
+            S::NAME,
+            c.rel
+        );
+        assert!(
+            c.same < c.bound,
+            "{} {label} eps {eps}: {} from f64",
+            S::NAME,
+            c.same
+        );
+        assert!(
+            c.shifted < c.step_bound,
+            "{} {label} eps {eps}: {}",
+            S::NAME,
+            c.shifted
+        );
+    }
+}
+
+/// Writes the rebound table of `docs/fixed-point.md` to
+/// `docs/data/fixed-point-restitution.csv` (and its units sidecar): what
+/// [`rebound_in_i16f48`] and [`rebound_in_i32f32`] measure and check. Run
+/// with `cargo test --release -p swirl-tests --test restitution -- --ignored`.
+#[test]
+#[ignore = "writes the rebound table of docs/fixed-point.md (docs/data/fixed-point-restitution.csv)"]
+fn fixed_point_rebound_table() {
+    let mut rows = Vec::new();
+    for (scalar, cases) in [
+        (Q16_48::NAME, against_f64::<Q16_48>()),
+        (Q32_32::NAME, against_f64::<Q32_32>()),
+    ] {
+        for c in cases {
+            rows.push(vec![
+                scalar.to_owned(),
+                c.contact.to_owned(),
+                format!("{}", c.eps),
+                format!("{}", c.steps),
+                format!("{PHASES}"),
+                format!("{:e}", c.rel),
+                format!("{:e}", c.same),
+                format!("{:e}", c.bound),
+                format!("{:e}", c.shifted),
+                format!("{:e}", c.step_bound),
+                format!("{}", c.n_shifted),
+            ]);
+        }
+    }
+    swirl_tests::written::write_table(
+        "fixed-point-restitution",
+        &[
+            (
+                "scalar",
+                "1",
+                "the fixed-point format (the reference is f64)",
+            ),
+            (
+                "contact",
+                "1",
+                "bead-bead (m_eff = m / 2) or bead-wall (m_eff = m), head-on at 10 cm/s",
+            ),
+            ("eps", "1", "coefficient of restitution set"),
+            (
+                "steps_per_contact",
+                "1",
+                "t_c / dt of the contact under test (t_c = pi / w_d)",
+            ),
+            ("phases", "1", "entry phases (i + 0.04) / phases of a step"),
+            (
+                "restitution_error",
+                "1",
+                "worst |e / eps - 1| over the phases in this format",
+            ),
+            (
+                "diff_same_steps",
+                "1",
+                "worst |e / e_f64 - 1| over the phases whose contact lasted as many steps as in f64",
+            ),
+            (
+                "bound_same_steps",
+                "1",
+                "predicted bound on it, 4 sqrt(2 steps) q / v",
+            ),
+            (
+                "diff_shifted",
+                "1",
+                "worst |e / e_f64 - 1| over the phases whose contact lasted one step more or less (0 if none)",
+            ),
+            (
+                "bound_shifted",
+                "1",
+                "predicted bound on it, the one above plus -2 ln(eps) / steps",
+            ),
+            (
+                "shifted_phases",
+                "1",
+                "phases whose contact lasted one step more or less than in f64",
+            ),
+        ],
+        &rows,
+    );
 }
 
 /// docs/physics.md §1 in I16F48, against `eps` and `f64`.
