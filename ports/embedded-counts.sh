@@ -11,8 +11,9 @@
 # thumbv6m-none-eabi (Cortex-M0, built only), and size_of::<World<S, N>>()
 # on the host (kernel/examples/world_bytes.rs).
 # Usage: bash ports/embedded-counts.sh [LOG_DIR]  (keeps the firmware's
-# output in LOG_DIR as m4f-release.txt, m4f-debug.txt, m3-release.txt, the
-# sizes as flash-TARGET.txt and host-ram.txt).
+# output in LOG_DIR as m4f-release.txt, m4f-debug.txt, m3-release.txt, and
+# the sizes as flash-TARGET.sizes and host-ram.sizes: not .txt, which
+# ports/run-all.sh reads as digest logs).
 # Needs qemu-system-arm (apt-get install qemu-system-arm) and llvm-tools
 # (rustup component add llvm-tools). About 2 minutes of QEMU after the
 # builds.
@@ -43,13 +44,13 @@ for t in thumbv7em-none-eabihf thumbv7m-none-eabi thumbv6m-none-eabi; do
   {
     echo "flash $t text $("$bin/llvm-size" "$elf" | awk 'NR == 2 { print $1 }')"
     python3 "$ports/check-no-float.py" --sizes "$bin/llvm-objdump" "$elf"
-  } | tee "$log/flash-$t.txt"
-  flash+=(flash="$log/flash-$t.txt")
+  } | tee "$log/flash-$t.sizes"
+  flash+=(flash="$log/flash-$t.sizes")
 done
 (cd "$root" && cargo run -q -p swirl-kernel --features fixed --example world_bytes) \
-  | tee "$log/host-ram.txt"
+  | tee "$log/host-ram.sizes"
 python3 "$ports/embedded-json.py" --qemu "$(qemu-system-arm --version | head -1)" \
   "$root/docs/data/embedded.json" \
   release="$log/m4f-release.txt" debug="$log/m4f-debug.txt" release="$log/m3-release.txt" \
-  "${flash[@]}" host="$log/host-ram.txt"
+  "${flash[@]}" host="$log/host-ram.sizes"
 echo "wrote docs/data/embedded.json"
