@@ -10,7 +10,7 @@
 //!
 //! The rebound restitution in fixed point is checked with the other
 //! contacts in `restitution.rs`. Run with `--nocapture` to see the measured
-//! numbers quoted in the doc.
+//! numbers; the ignored [`fixed_point_tables`] writes those the doc quotes.
 
 use core::f64::consts::PI;
 use swirl_kernel::{Bead, Error, Params, Q16_48, Q32_32, Scalar, StepError, World};
@@ -101,12 +101,24 @@ fn lag_shift<S: Scalar>(amplitude: f64) -> (f64, f64) {
     ((-e * gain).to_degrees(), (e_max * gain).to_degrees())
 }
 
-/// The lag in `S` must be within 1° of §2(b) (the criterion) and
-/// differ from `f64` by the shift predicted from the drive's rounding,
-/// within a tenth of the largest such shift (what is left: the products'
-/// rounding, unbiased but not perfectly so, about 0.02 of a last place per
-/// kick in I32F32) plus 1e-5° (the lag's averaging).
-fn check_lag<S: Scalar>() {
+/// One lag measurement of scalar `S` at `amplitude` (cm), degrees.
+struct LagCase {
+    amplitude: f64,
+    /// §2(b)'s formula.
+    want: f64,
+    got: f64,
+    /// The same run in `f64`.
+    reference: f64,
+    /// The shift predicted from the drive's rounding, and the largest one.
+    shift: f64,
+    shift_max: f64,
+    /// Distance from `f64`'s position after one period, in `d`.
+    drift: f64,
+}
+
+/// The lag of §2(b) in `S` at the amplitudes 2.5 and 4 cm.
+fn measure_lag<S: Scalar>() -> Vec<LagCase> {
+    let mut out = Vec::new();
     for amplitude in [2.5, 4.0] {
         let want = predicted_lag(amplitude);
         let (got, p) = steady_lag::<S>(amplitude);
@@ -120,6 +132,27 @@ fn check_lag<S: Scalar>() {
             S::NAME,
             got - reference
         );
+        out.push(LagCase {
+            amplitude,
+            want,
+            got,
+            reference,
+            shift,
+            shift_max,
+            drift,
+        });
+    }
+    out
+}
+
+/// The lag in `S` must be within 1° of §2(b) (the criterion) and
+/// differ from `f64` by the shift predicted from the drive's rounding,
+/// within a tenth of the largest such shift (what is left: the products'
+/// rounding, unbiased but not perfectly so, about 0.02 of a last place per
+/// kick in I32F32) plus 1e-5° (the lag's averaging).
+fn check_lag<S: Scalar>() {
+    for c in measure_lag::<S>() {
+        let (got, want, reference, shift) = (c.got, c.want, c.reference, c.shift);
         assert!(
             (got - want).abs() < 1.0,
             "{}: lag {got}, formula {want}",
@@ -127,7 +160,7 @@ fn check_lag<S: Scalar>() {
         );
         let residual = got - reference - shift;
         assert!(
-            residual.abs() < 0.1 * shift_max + 1e-5,
+            residual.abs() < 0.1 * c.shift_max + 1e-5,
             "{}: lag {got}, f64 {reference}, predicted shift {shift}",
             S::NAME
         );
@@ -147,8 +180,9 @@ fn coulomb_lag_i32f32() {
 }
 
 /// Phase error of the drive direction after `periods` periods at the
-/// default parameters (84 900 steps per period), radians.
-fn drive_phase_error<S: Scalar>(periods: u64) -> f64 {
+/// default parameters (84 900 steps per period), radians, and the steps
+/// run.
+fn drive_phase_error<S: Scalar>(periods: u64) -> (f64, u64) {
     let p = Params::default();
     let mut w = World::<S, 1>::new(&p).expect("params");
     let w_dt = p.omega * w.resolved().dt;
@@ -156,7 +190,26 @@ fn drive_phase_error<S: Scalar>(periods: u64) -> f64 {
     w.run(steps).expect("steps");
     let [ux, uy] = w.drive_direction();
     let phase = w_dt * steps as f64;
-    (uy * phase.cos() - ux * phase.sin()).atan2(ux * phase.cos() + uy * phase.sin())
+    let err = (uy * phase.cos() - ux * phase.sin()).atan2(ux * phase.cos() + uy * phase.sin());
+    (err, steps)
+}
+
+/// Steps per period the drive phase bound is computed for.
+const BOUND_STEPS: f64 = 84_900.0;
+
+/// The drive phase error after one period of I16F48, I32F32 and f32:
+/// `(name, error, bound, steps)`.
+fn drive_phases() -> [(&'static str, f64, f64, u64); 3] {
+    let one = |name, q: f64, (err, steps): (f64, u64)| {
+        let bound = 2.5 * q * BOUND_STEPS;
+        println!("{name}: drive phase error after one period {err:.2e} rad (bound {bound:.2e})");
+        (name, err, bound, steps)
+    };
+    [
+        one("I16F48", 2f64.powi(-48), drive_phase_error::<Q16_48>(1)),
+        one("I32F32", 2f64.powi(-32), drive_phase_error::<Q32_32>(1)),
+        one("f32", 2f64.powi(-24), drive_phase_error::<f32>(1)),
+    ]
 }
 
 /// The predicted bound per period: quantising `sin(w dt)` to the format's
@@ -166,16 +219,110 @@ fn drive_phase_error<S: Scalar>(periods: u64) -> f64 {
 /// as the square root; see docs/fixed-point.md).
 #[test]
 fn drive_phase_error_per_period() {
-    let steps = 84_900.0;
-    for (name, q, err) in [
-        ("I16F48", 2f64.powi(-48), drive_phase_error::<Q16_48>(1)),
-        ("I32F32", 2f64.powi(-32), drive_phase_error::<Q32_32>(1)),
-        ("f32", 2f64.powi(-24), drive_phase_error::<f32>(1)),
-    ] {
-        let bound = 2.5 * q * steps;
-        println!("{name}: drive phase error after one period {err:.2e} rad (bound {bound:.2e})");
+    for (name, err, bound, _) in drive_phases() {
         assert!(err.abs() < bound, "{name}: {err} rad");
     }
+}
+
+/// Writes the drive phase and Coulomb lag tables of `docs/fixed-point.md`
+/// to `docs/data/fixed-point-drive.csv` and `docs/data/fixed-point-lag.csv`
+/// (and their units sidecars): what [`drive_phase_error_per_period`],
+/// [`coulomb_lag_i16f48`] and [`coulomb_lag_i32f32`] measure and check.
+/// Run with `cargo test --release -p swirl-tests --test fixed_point -- --ignored`.
+#[test]
+#[ignore = "writes the drive phase and lag tables of docs/fixed-point.md (docs/data/fixed-point-drive.csv, fixed-point-lag.csv)"]
+fn fixed_point_tables() {
+    let rows: Vec<Vec<String>> = drive_phases()
+        .iter()
+        .map(|(name, err, bound, steps)| {
+            vec![
+                (*name).to_owned(),
+                format!("{steps}"),
+                format!("{bound:e}"),
+                format!("{err:e}"),
+            ]
+        })
+        .collect();
+    swirl_tests::written::write_table(
+        "fixed-point-drive",
+        &[
+            ("scalar", "1", "the format the drive direction is turned in"),
+            (
+                "steps",
+                "1",
+                "steps of one drive period at the default parameters",
+            ),
+            (
+                "bound_rad",
+                "rad",
+                "predicted bound 2.5 q per step, times 84 900 steps",
+            ),
+            (
+                "phase_error_rad",
+                "rad",
+                "phase of the drive direction after one period minus the exact phase",
+            ),
+        ],
+        &rows,
+    );
+    let mut rows = Vec::new();
+    for (scalar, cases) in [
+        (Q16_48::NAME, measure_lag::<Q16_48>()),
+        (Q32_32::NAME, measure_lag::<Q32_32>()),
+    ] {
+        for c in cases {
+            rows.push(vec![
+                scalar.to_owned(),
+                format!("{}", c.amplitude),
+                format!("{:e}", c.want),
+                format!("{:e}", c.reference),
+                format!("{:e}", c.got),
+                format!("{:e}", c.got - c.reference),
+                format!("{:e}", c.shift),
+                format!("{:e}", c.shift_max),
+                format!("{:e}", c.drift),
+            ]);
+        }
+    }
+    swirl_tests::written::write_table(
+        "fixed-point-lag",
+        &[
+            (
+                "scalar",
+                "1",
+                "the fixed-point format (the reference is f64)",
+            ),
+            ("amplitude_cm", "cm", "drive amplitude A"),
+            (
+                "formula_deg",
+                "deg",
+                "the stable steady lag of physics.md 2(b)",
+            ),
+            (
+                "f64_deg",
+                "deg",
+                "mean lag over 3 periods after 5 of settling, in f64",
+            ),
+            ("lag_deg", "deg", "the same in this format"),
+            ("diff_deg", "deg", "lag_deg - f64_deg"),
+            (
+                "predicted_deg",
+                "deg",
+                "the shift predicted from the rounding of the drive acceleration",
+            ),
+            (
+                "largest_deg",
+                "deg",
+                "the largest such shift, |e| = q / (2 a)",
+            ),
+            (
+                "drift_d",
+                "1",
+                "distance from f64's position after one period, in bead radii d",
+            ),
+        ],
+        &rows,
+    );
 }
 
 /// Saturation is reported as an error, never silent (in debug and release

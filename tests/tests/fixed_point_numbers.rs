@@ -1,20 +1,114 @@
-//! The rebound numbers `docs/fixed-point.md` quotes are those of
-//! `docs/data/fixed-point-restitution.csv`, which the ignored
-//! `fixed_point_rebound_table` of `restitution.rs` writes (its `f64`
-//! column those of `integrator-restitution.csv`); the doc names the
-//! command next to the table. As in `integrator_numbers.rs`, each check
+//! The measured numbers `docs/fixed-point.md` quotes are those of the
+//! files ignored tests write: `docs/data/fixed-point-restitution.csv`
+//! (`fixed_point_rebound_table` of `restitution.rs`; its `f64` column from
+//! `integrator-restitution.csv`), `fixed-point-drive.csv` and
+//! `fixed-point-lag.csv` (`fixed_point_tables` of `fixed_point.rs`); the
+//! doc names the command next to each table. As in `integrator_numbers.rs`, each check
 //! names an anchor (found once) and the values of the numbers after it at
 //! their printed precision; the claims read off the table (every case
 //! within its bounds, I16F48's contacts never a step longer or shorter)
-//! are checked against the file. The drive phase and Coulomb lag tables
-//! are printed by the tests of `fixed_point.rs`, not written to a file,
-//! and are not checked here.
+//! are checked against the file. Not checked, being in no file: the
+//! rounding alternatives not kept (truncation, ties up), the `l Δθ`
+//! estimates of the position differences and the one-off cluster runs.
 
 use swirl_tests::quoted::{Table, mismatches, read, table};
 
 const DOC: &str = "docs/fixed-point.md";
 const FIXED: &str = "docs/data/fixed-point-restitution.csv";
 const F64: &str = "docs/data/integrator-restitution.csv";
+const DRIVE: &str = "docs/data/fixed-point-drive.csv";
+const LAG: &str = "docs/data/fixed-point-lag.csv";
+
+/// The drive phase and lag anchors and the values after each.
+fn drive_and_lag() -> Vec<(&'static str, Vec<Option<f64>>)> {
+    let (drive, lag) = (table(DRIVE), table(LAG));
+    let d = |scalar: &str, c: &str| Some(drive.cell(&[("scalar", scalar)], c));
+    let l = |scalar: &str, a: &str, c: &str| {
+        Some(lag.cell(&[("scalar", scalar), ("amplitude_cm", a)], c))
+    };
+    let mut lag_rows = Vec::new();
+    for a in ["2.5", "4"] {
+        lag_rows.extend([
+            a.parse().ok(),
+            l("I16F48", a, "formula_deg"),
+            l("I16F48", a, "f64_deg"),
+        ]);
+        for (scalar, columns) in [
+            ("I16F48", &["lag_deg", "diff_deg", "predicted_deg"][..]),
+            (
+                "I32F32",
+                &["lag_deg", "diff_deg", "predicted_deg", "largest_deg"][..],
+            ),
+        ] {
+            lag_rows.extend(columns.iter().map(|c| l(scalar, a, c)));
+        }
+    }
+    // Both scalars' runs share the formula and the f64 run.
+    for a in ["2.5", "4"] {
+        for c in ["formula_deg", "f64_deg"] {
+            assert_eq!(l("I16F48", a, c), l("I32F32", a, c), "{c} at {a}");
+        }
+    }
+    let max_abs = |scalar: &str, c: &str| {
+        Some(
+            ["2.5", "4"]
+                .iter()
+                .map(|a| l(scalar, a, c).expect("cell").abs())
+                .fold(0.0, f64::max),
+        )
+    };
+    let steps = drive.distinct("steps");
+    let steps = Some(if steps.len() == 1 {
+        steps[0].parse().expect("steps")
+    } else {
+        f64::NAN
+    });
+    vec![
+        (
+            "| | bound after 1 period | measured |\n| --- | --- | --- |\n",
+            vec![
+                d("I16F48", "bound_rad"),
+                d("I16F48", "phase_error_rad"),
+                d("I32F32", "bound_rad"),
+                d("I32F32", "phase_error_rad"),
+                d("f32", "phase_error_rad"),
+            ],
+        ),
+        ("so after one period (", vec![steps]),
+        (
+            "| I32F32 (diff., predicted, largest possible) |\n| --- | --- | --- | --- | --- |\n",
+            lag_rows,
+        ),
+        (
+            "The bead's position after one period differs from `f64` by ",
+            vec![
+                max_abs("I16F48", "drift_d"),
+                None,
+                l("I32F32", "2.5", "drift_d"),
+                l("I32F32", "4", "drift_d"),
+            ],
+        ),
+        (
+            "the single-bead Coulomb lag to ",
+            vec![max_abs("I16F48", "diff_deg")],
+        ),
+        (
+            "shifts\nthe lag by up to ",
+            vec![max_abs("I32F32", "largest_deg")],
+        ),
+        (
+            "| to nearest, ties to even (kept) | ",
+            vec![
+                l("I32F32", "2.5", "lag_deg"),
+                l("I32F32", "2.5", "diff_deg"),
+            ],
+        ),
+        (
+            "lag at `A = 2.5 cm`, f64: ",
+            vec![l("I32F32", "2.5", "f64_deg")],
+        ),
+    ]
+}
 
 /// `column` of `scalar`'s `contact` at `eps`, `steps`.
 fn value(t: &Table, scalar: &str, contact: &str, eps: &str, steps: &str, column: &str) -> f64 {
@@ -90,7 +184,7 @@ fn fixed_point_doc_quotes_its_data_file() {
             .map(|(r, _)| r[t.index(c)])
             .fold(0.0, f64::max)
     };
-    let checks: [(&str, Vec<Option<f64>>); 3] = [
+    let mut checks: Vec<(&str, Vec<Option<f64>>)> = vec![
         ("`\\|e/e_f64 - 1\\|` (bound), phases of ", rows),
         ("radial bead-wall at 10 cm/s, ", vec![Some(phases)]),
         (
@@ -98,6 +192,7 @@ fn fixed_point_doc_quotes_its_data_file() {
             vec![Some(i16("diff_same_steps").max(i16("diff_shifted")))],
         ),
     ];
+    checks.extend(drive_and_lag());
     let mut bad = Vec::new();
     for (anchor, values) in checks {
         bad.extend(mismatches(&doc, anchor, &values));
@@ -121,6 +216,14 @@ fn fixed_point_doc_claims_hold_in_its_data_file() {
             "{diff}"
         );
     }
+    let drive = table(DRIVE);
+    for (r, text) in drive.rows.iter().zip(&drive.text) {
+        let (err, bound) = (
+            r[drive.index("phase_error_rad")],
+            r[drive.index("bound_rad")],
+        );
+        assert!(err.abs() < bound, "{text:?}");
+    }
     let (s, n) = (t.index("scalar"), t.index("shifted_phases"));
     for (r, text) in t.rows.iter().zip(&t.text) {
         if text[s] == "I16F48" {
@@ -129,24 +232,39 @@ fn fixed_point_doc_claims_hold_in_its_data_file() {
     }
 }
 
-/// The file's command follows its name in the doc, and is the one the
-/// generator's comment gives.
+/// Each file's command follows its name in the doc, and is the one the
+/// generator's comment gives; every column has its unit.
 #[test]
-fn fixed_point_doc_names_the_command_that_writes_its_file() {
+fn fixed_point_doc_names_the_commands_that_write_its_files() {
     let doc = read(DOC);
-    let command = "cargo test --release -p swirl-tests --test restitution -- --ignored";
-    let at = doc
-        .find("`docs/data/fixed-point-restitution.csv`")
-        .expect("the doc names its file");
-    let next = doc[at..].find("```sh\n").map(|i| at + i + 6);
-    assert!(next.is_some_and(|i| doc[i..].starts_with(command)));
-    let source = read("tests/tests/restitution.rs");
-    assert!(source.contains(command) && source.contains("fixed-point-restitution.csv"));
-    let units = read("docs/data/fixed-point-restitution.units.json");
-    for column in table(FIXED).head {
+    for (file, test) in [
+        ("fixed-point-restitution.csv", "restitution"),
+        ("fixed-point-drive.csv", "fixed_point"),
+        ("fixed-point-lag.csv", "fixed_point"),
+    ] {
+        let command = format!("cargo test --release -p swirl-tests --test {test} -- --ignored");
+        let at = doc
+            .find(&format!("`docs/data/{file}`"))
+            .unwrap_or_else(|| panic!("{DOC} does not name {file}"));
+        let next = doc[at..].find("```sh\n").map(|i| at + i + 6);
         assert!(
-            units.contains(&format!("\"name\": \"{column}\"")),
-            "no unit for {column}"
+            next.is_some_and(|i| doc[i..].starts_with(&command)),
+            "{DOC}: {file} is not followed by `{command}`"
         );
+        let source = read(&format!("tests/tests/{test}.rs"));
+        assert!(
+            source.contains(&command) && source.contains(file.trim_end_matches(".csv")),
+            "tests/tests/{test}.rs does not name `{command}` and {file}"
+        );
+        let units = read(&format!(
+            "docs/data/{}",
+            file.replace(".csv", ".units.json")
+        ));
+        for column in table(&format!("docs/data/{file}")).head {
+            assert!(
+                units.contains(&format!("\"name\": \"{column}\"")),
+                "{file}: no unit for {column}"
+            );
+        }
     }
 }
