@@ -1,7 +1,7 @@
 //! The measured numbers `docs/integrator.md` quotes are those of the files
 //! the ignored generators wrote into `docs/data/`:
-//! `integrator-restitution.csv` (`restitution.rs`,
-//! `integrator_accuracy_table`) and `integrator-jacobi.csv` (`jacobi.rs`,
+//! `integrator-restitution.csv` and `integrator-restitution-mean.csv`
+//! (`restitution.rs`, `integrator_accuracy_table`) and `integrator-jacobi.csv` (`jacobi.rs`,
 //! `jacobi_drift_table`); the doc names the command that refreshes each
 //! next to its table. Each check names an anchor in the doc (found once)
 //! and the values the numbers after it, up to the end of their paragraph
@@ -10,8 +10,8 @@
 //! between (`10 %` overlap, `eps = 0.3`) is passed over. The doc's claims
 //! read off the tables (which cases meet a tolerance, which runs stay
 //! within 1e-4) are checked against the files too. Not checked here,
-//! being in no data file: the mean restitution error over 1000 phases,
-//! the brute-force force comparison and the run without the drive.
+//! being in no data file: the brute-force force comparison and the run
+//! without the drive.
 //! A number changed in the doc but not in its file, or the other way
 //! round, fails here.
 
@@ -20,6 +20,7 @@ use swirl_tests::quoted::{Table, mismatches, read, table};
 const DOC: &str = "docs/integrator.md";
 const RESTITUTION: &str = "docs/data/integrator-restitution.csv";
 const JACOBI: &str = "docs/data/integrator-jacobi.csv";
+const MEAN: &str = "docs/data/integrator-restitution-mean.csv";
 
 /// The one value of `column` over all rows: NaN when the rows differ, so
 /// that the doc's one number fails.
@@ -66,6 +67,20 @@ fn restitution(t: &Table) -> Vec<(String, Vec<Option<f64>>)> {
         out.push(("| eps | ".to_owned(), values));
     }
     let (e96, d96) = errors(t, "bead-bead", "0.96", "50");
+    // The mean signed error at eps = 1, the same for both contacts at the
+    // printed digits (NaN if not: the doc gives one number for both).
+    let mean = table(MEAN);
+    let mean_both = {
+        let (bb, bw) = (
+            mean.cell(&[("contact", "bead-bead")], "mean_restitution_error"),
+            mean.cell(&[("contact", "bead-wall")], "mean_restitution_error"),
+        );
+        if format!("{bb:.1e}") == format!("{bw:.1e}") {
+            bb
+        } else {
+            f64::NAN
+        }
+    };
     // The fewest of the table's steps per contact at which `eps`'s worst
     // restitution error is within 0.5 %, for both contacts.
     let fewest = |eps: &str| {
@@ -103,6 +118,15 @@ fn restitution(t: &Table) -> Vec<(String, Vec<Option<f64>>)> {
         (
             "(worst ".to_owned(),
             vec![Some(100.0 * worst500), Some(worst_eps)],
+        ),
+        (
+            "measured mean over ".to_owned(),
+            vec![
+                Some(mean.cell(&[("contact", "bead-bead")], "phases")),
+                Some(mean.cell(&[("contact", "bead-bead")], "steps_per_contact")),
+                Some(mean_both),
+                Some(errors(t, "bead-bead", "1", "50").0),
+            ],
         ),
         (
             "accuracy `eps = 0.6` needs ".to_owned(),
@@ -251,6 +275,16 @@ fn integrator_doc_claims_hold_in_its_data_files() {
 #[test]
 fn integrator_doc_names_the_commands_that_write_its_files() {
     let doc = read(DOC);
+    // The mean's file, written by the restitution command too.
+    let units = read("docs/data/integrator-restitution-mean.units.json");
+    for column in table(MEAN).head {
+        assert!(
+            units.contains(&format!("\"name\": \"{column}\"")),
+            "{MEAN}: no unit for {column}"
+        );
+    }
+    let source = read("tests/tests/restitution.rs");
+    assert!(source.contains("integrator-restitution-mean") && doc.contains(&format!("`{MEAN}`")));
     for (file, test) in [
         ("integrator-restitution.csv", "restitution"),
         ("integrator-jacobi.csv", "jacobi"),

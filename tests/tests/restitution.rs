@@ -252,13 +252,19 @@ fn bead_wall_rebound_at_default_resolution() {
     check("bead-wall", bead_wall::<f64>, &[0.96, 1.0], 50.0);
 }
 
+/// Entry phases of the mean error at `eps = 1` in the accuracy table's
+/// generator.
+const MEAN_PHASES: usize = 1000;
+
 /// Steps per contact of the accuracy table.
 const TABLE_STEPS: [f64; 4] = [50.0, 100.0, 200.0, 500.0];
 
 /// Writes the accuracy table of `docs/integrator.md` to
 /// `docs/data/integrator-restitution.csv` (and its units sidecar): the
 /// worst-case relative errors of restitution and contact duration over the
-/// entry phases, per contact, `eps` and steps per contact. Run with
+/// entry phases, per contact, `eps` and steps per contact; and the mean
+/// signed error at `eps = 1` over 1000 phases to
+/// `docs/data/integrator-restitution-mean.csv`. Run with
 /// `cargo test --release -p swirl-tests --test restitution -- --ignored`.
 #[test]
 #[ignore = "writes the accuracy table of docs/integrator.md (docs/data/integrator-restitution.csv)"]
@@ -283,6 +289,57 @@ fn integrator_accuracy_table() {
             }
         }
     }
+    // The mean signed error over many phases at eps = 1 (no dashpot):
+    // the error has either sign, with mean zero.
+    let mut means = Vec::new();
+    for (name, case) in [
+        ("bead-bead", bead_bead::<f64> as Contact),
+        ("bead-wall", bead_wall::<f64>),
+    ] {
+        let n = MEAN_PHASES;
+        let mean = (0..n)
+            .map(|i| {
+                let (r, _) = case(1.0, 50.0, (i as f64 + 0.04) / n as f64);
+                r.restitution - 1.0
+            })
+            .sum::<f64>()
+            / n as f64;
+        println!("{name} eps=1 steps=50: mean restitution error over {n} phases {mean:.2e}");
+        means.push(vec![
+            name.to_owned(),
+            "1".to_owned(),
+            "50".to_owned(),
+            format!("{n}"),
+            format!("{mean:e}"),
+        ]);
+    }
+    swirl_tests::written::write_table(
+        "integrator-restitution-mean",
+        &[
+            (
+                "contact",
+                "1",
+                "bead-bead (m_eff = m / 2) or bead-wall (m_eff = m), head-on at 10 cm/s",
+            ),
+            ("eps", "1", "coefficient of restitution set"),
+            (
+                "steps_per_contact",
+                "1",
+                "t_c / dt of the contact under test",
+            ),
+            (
+                "phases",
+                "1",
+                "entry phases (i + 0.04) / phases of a step, i = 0..phases",
+            ),
+            (
+                "mean_restitution_error",
+                "1",
+                "mean of e / eps - 1 over the phases (signed)",
+            ),
+        ],
+        &means,
+    );
     let phases = format!("entry phases (i + 0.04) / {PHASES} of a step, the worst taken");
     swirl_tests::written::write_table(
         "integrator-restitution",
