@@ -145,15 +145,41 @@ fn worst(t: &Table, overlap: &str, steps: &str) -> f64 {
     jacobi_cell(t, overlap, steps, "largest_abs_j_minus_j0")
 }
 
+/// `column` of the driven run (`A = 1.8 cm`) at `overlap`, `steps`.
 fn jacobi_cell(t: &Table, overlap: &str, steps: &str, column: &str) -> f64 {
-    let keys = [("overlap", overlap), ("steps_per_contact", steps)];
+    let keys = [
+        ("amplitude_cm", "1.8"),
+        ("overlap", overlap),
+        ("steps_per_contact", steps),
+    ];
     t.cell(&keys, column)
+}
+
+/// The largest `abs(J - J(0))` of the run without the drive at `overlap`,
+/// 50 steps per contact.
+fn undriven(t: &Table, overlap: &str) -> f64 {
+    let keys = [
+        ("amplitude_cm", "1e-6"),
+        ("overlap", overlap),
+        ("steps_per_contact", "50"),
+    ];
+    t.cell(&keys, "largest_abs_j_minus_j0")
 }
 
 /// The anchors of the Jacobi section and the values after each.
 fn jacobi(t: &Table) -> Vec<(String, Vec<Option<f64>>)> {
     let w = |o: &str, s: &str| Some(worst(t, o, s));
     let per_period = |o: &str| Some(jacobi_cell(t, o, "50", "steps_per_period"));
+    // The driven runs share one start, so one scale.
+    let a = t.index("amplitude_cm");
+    let driven = Table {
+        head: t.head.clone(),
+        rows: (0..t.rows.len())
+            .filter(|&r| t.text[r][a] == "1.8")
+            .map(|r| t.rows[r].clone())
+            .collect(),
+        text: Vec::new(),
+    };
     let mut table = Vec::new();
     for (o, s) in [
         ("0.1", "50"),
@@ -175,7 +201,11 @@ fn jacobi(t: &Table) -> Vec<(String, Vec<Option<f64>>)> {
     vec![
         (
             "at the\nstart (".to_owned(),
-            vec![Some(same_in_every_row(t, "j0_scale_erg"))],
+            vec![Some(same_in_every_row(&driven, "j0_scale_erg"))],
+        ),
+        (
+            "the same 120 beads at 50 steps per contact stay\n  within ".to_owned(),
+            vec![Some(undriven(t, "0.01")), None, Some(undriven(t, "0.1"))],
         ),
         (
             "| largest abs(J - J(0)) |\n| --- | --- | --- | --- | --- | --- |\n".to_owned(),

@@ -122,7 +122,14 @@ struct Drift {
 /// Runs the set-up above for 10 periods with the stiffness from an overlap
 /// of `overlap` `d` at `A w`, at `steps_per_contact`.
 fn measure(overlap: f64, steps_per_contact: f64) -> Drift {
-    let params = Params {
+    measure_run(overlap, steps_per_contact, true)
+}
+
+/// [`measure`], with the drive (`A = 1.8 cm`) or without it (`A = 1e-6
+/// cm`, the same stiffness, time step, lattice and start velocities as
+/// with the drive).
+fn measure_run(overlap: f64, steps_per_contact: f64, driven: bool) -> Drift {
+    let driven_params = Params {
         plate_radius: 4.5,
         amplitude: 1.8,
         omega: 7.54,
@@ -133,10 +140,22 @@ fn measure(overlap: f64, steps_per_contact: f64) -> Drift {
         time_step: TimeStep::PerContact(steps_per_contact),
         ..Params::default()
     };
+    let params = if driven {
+        driven_params
+    } else {
+        let w = World::<f64, 1>::new(&driven_params).expect("params");
+        Params {
+            amplitude: 1e-6,
+            stiffness: Stiffness::Direct(w.resolved().stiffness),
+            time_step: TimeStep::Direct(w.resolved().dt),
+            ..driven_params
+        }
+    };
     let mut r = rng(0x5eed_0002);
-    let lattice = World::<f64, BEADS>::place(&params, BEADS, &[], &mut r).expect("placement");
+    let lattice =
+        World::<f64, BEADS>::place(&driven_params, BEADS, &[], &mut r).expect("placement");
     let mut world = World::<f64, BEADS>::new(&params).expect("params");
-    let v_max = 0.5 * params.amplitude * params.omega;
+    let v_max = 0.5 * driven_params.amplitude * driven_params.omega;
     for i in 0..lattice.len() {
         let [x, y] = lattice.bead(i).expect("bead").position;
         let (vx, vy) = (
@@ -212,7 +231,7 @@ fn jacobi_integral_is_conserved() {
 /// Writes the Jacobi rows of `docs/integrator.md` to
 /// `docs/data/integrator-jacobi.csv` (and its units sidecar): the table's
 /// runs at 10 % and 1 % overlap, then those the text quotes at 5 % and
-/// 2.5 %. Run with
+/// 2.5 % and the two without the drive. Run with
 /// `cargo test --release -p swirl-tests --test jacobi -- --ignored`.
 #[test]
 #[ignore = "writes the Jacobi table of docs/integrator.md (docs/data/integrator-jacobi.csv, about 20 s in release)"]
@@ -228,11 +247,16 @@ fn jacobi_drift_table() {
         (0.05, 200.0),
         (0.025, 100.0),
     ];
-    let rows: Vec<Vec<String>> = runs
+    // The table's runs, then at 10 % and 1 % without the drive.
+    let all = runs
         .iter()
-        .map(|&(overlap, spc)| {
-            let d = measure(overlap, spc);
+        .map(|&(o, s)| (o, s, true))
+        .chain([(0.1, 50.0, false), (0.01, 50.0, false)]);
+    let rows: Vec<Vec<String>> = all
+        .map(|(overlap, spc, driven)| {
+            let d = measure_run(overlap, spc, driven);
             vec![
+                (if driven { "1.8" } else { "1e-6" }).to_owned(),
                 format!("{overlap}"),
                 format!("{spc}"),
                 format!("{}", d.steps_per_period),
@@ -247,9 +271,14 @@ fn jacobi_drift_table() {
         "integrator-jacobi",
         &[
             (
+                "amplitude_cm",
+                "cm",
+                "drive amplitude A (1e-6: no drive, with the stiffness, dt and start of A = 1.8)",
+            ),
+            (
                 "overlap",
                 "1",
-                "overlap at A w, units of d, that sets k = m (A w / (overlap d))^2",
+                "overlap at A w (A = 1.8 cm), units of d, that sets k = m (A w / (overlap d))^2",
             ),
             ("steps_per_contact", "1", "t_c / dt of a bead-bead contact"),
             ("steps_per_period", "1", "time steps per drive period"),
