@@ -12,6 +12,7 @@
 #   swirl375-f64-quick swirl375-f32-quick swirl375-fixed-quick
 #   fig7-f64-quick fig7-f32-quick          (1-3 CPU minutes each)
 #   fig7-f64-full                          (about 2 CPU minutes)
+#   fig7-f64-full-16                       (16 + 16 seeds, about 4 CPU minutes)
 #   swirl375-f64-full                      (about 13 CPU minutes)
 # The f64 quick runs also redraw docs/img/validation-divergence-PRESET.svg
 # (`--plot`). Each run is niced under /usr/bin/time and writes to a
@@ -27,21 +28,22 @@ swirl=${SWIRL:-$repo/target/release/swirl}
 data=$repo/docs/data/validation
 img=$repo/docs/img
 all=(swirl375-f64-quick swirl375-f32-quick swirl375-fixed-quick
-     fig7-f64-quick fig7-f32-quick fig7-f64-full swirl375-f64-full)
-case ${1:-} in -h|--help) sed -n '2,21p' "$0"; exit 0 ;; esac
+     fig7-f64-quick fig7-f32-quick fig7-f64-full fig7-f64-full-16 swirl375-f64-full)
+case ${1:-} in -h|--help) sed -n '2,22p' "$0"; exit 0 ;; esac
 [[ -x $swirl ]] || { echo "refresh-validation-data: $swirl not found (cargo build --release -p swirl-cli)" >&2; exit 2; }
 [[ $# -gt 0 ]] || set -- "${all[@]}"
 mkdir -p "$data"
 
 run() {
-  local name=$1 preset scalar mode
-  IFS=- read -r preset scalar mode <<<"$name"
-  case $preset-$scalar-$mode in
-    swirl375-f64-quick|swirl375-f32-quick|swirl375-fixed-quick|fig7-f64-quick|fig7-f32-quick|fig7-f64-full|swirl375-f64-full) ;;
+  local name=$1 preset scalar mode seeds
+  IFS=- read -r preset scalar mode seeds <<<"$name"
+  case $name in
+    swirl375-f64-quick|swirl375-f32-quick|swirl375-fixed-quick|fig7-f64-quick|fig7-f32-quick|fig7-f64-full|fig7-f64-full-16|swirl375-f64-full) ;;
     *) echo "refresh-validation-data: unknown run $name (one of: ${all[*]})" >&2; return 2 ;;
   esac
   local args=(validate --preset "$preset" --scalar "$scalar" --quiet)
   [[ $mode == quick ]] && args+=(--quick)
+  [[ -n $seeds ]] && args+=(--seeds "$seeds")
   local tmp=$data/.$name.$$
   # The command as the time file records it: the final paths.
   local shown="swirl ${args[*]} --json docs/data/validation/$name.json"

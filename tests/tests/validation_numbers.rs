@@ -17,13 +17,14 @@ use swirl_host::scenario::Scenario;
 use swirl_tests::quoted::{after_once, json, numbers_as_written, read, rounds_to};
 
 /// The runs the section quotes, as the script names their files.
-const RUNS: [&str; 7] = [
+const RUNS: [&str; 8] = [
     "swirl375-f64-quick",
     "swirl375-f32-quick",
     "swirl375-fixed-quick",
     "fig7-f64-quick",
     "fig7-f32-quick",
     "fig7-f64-full",
+    "fig7-f64-full-16",
     "swirl375-f64-full",
 ];
 
@@ -382,6 +383,24 @@ fn quotes(d: &Data) -> Vec<Quote> {
         vec![s(99.0), s(d.time("fig7-f64-full", "exit"))],
         None,
     ));
+    // The same run with twice the seeds: every difference and its
+    // interval, then r_cm's difference at 8 and at 16 seeds.
+    let (eight, sixteen) = ("fig7-f64-full", "fig7-f64-full-16");
+    let diff = |run: &str, obs: &str| d.compared(run, obs)["difference"]["diff"].as_f64();
+    let mut doubled = vec![
+        s(d.num(sixteen, "ensembles/seeds")),
+        s(d.num(sixteen, "ensembles/seeds")),
+        s(d.num(eight, "ensembles/seeds")),
+    ];
+    for (obs, _) in OBSERVABLES {
+        let c = &d.compared(sixteen, obs)["difference"];
+        doubled.extend([c["diff"].as_f64(), c["half_width"].as_f64()]);
+    }
+    doubled.extend([diff(eight, "r_cm"), diff(sixteen, "r_cm")]);
+    // "about 4 %" (the level's consequence, above), "the 8-seed failure"
+    // and the run's name: not numbers of the files.
+    doubled.extend([None, None, None]);
+    out.push(quote("With twice the seeds (", "", doubled, None));
     let quick_table = "| scenario | scalar | r_cm (cm) | theta (°) |";
     for (p, sc, name) in QUICK {
         let run = quick(p, sc);
