@@ -29,7 +29,7 @@ data=$repo/docs/data/validation
 img=$repo/docs/img
 all=(swirl375-f64-quick swirl375-f32-quick swirl375-fixed-quick
      fig7-f64-quick fig7-f32-quick fig7-f64-full fig7-f64-full-16 swirl375-f64-full)
-case ${1:-} in -h|--help) sed -n '2,22p' "$0"; exit 0 ;; esac
+case ${1:-} in -h|--help) sed -n '2,23p' "$0"; exit 0 ;; esac
 [[ -x $swirl ]] || { echo "refresh-validation-data: $swirl not found (cargo build --release -p swirl-cli)" >&2; exit 2; }
 [[ $# -gt 0 ]] || set -- "${all[@]}"
 mkdir -p "$data"
