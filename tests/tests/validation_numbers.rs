@@ -624,3 +624,65 @@ fn a_planted_digit_is_caught() {
     let missing = [quote("no such anchor in the doc", "", vec![None], None)];
     assert!(!mismatches(&doc, &missing).is_empty());
 }
+
+/// The "Findings" quote today's force errors of the quick reports: f32's
+/// worst (swirl375, fig7; fig7's is at the wall), f64's worst, its margin
+/// against the 1e-12 tolerance, and f64's bead-bead error. The numbers
+/// from before the compensated overlaps (1.7e-4, 7.9e-13) are history and
+/// are passed over.
+#[test]
+fn the_findings_quote_todays_force_errors() {
+    let d = Data::load();
+    let err = |run: &str, k: &str| d.num(run, &format!("forces/{k}"));
+    let f64_worst = err("swirl375-f64-quick", "max_force_error");
+    let f64_tol = d.tolerance("swirl375-f64-quick", "forces: contact force")[0];
+    let doc = read("docs/validation.md");
+    let findings = after_once(&doc, "\n## Findings\n").expect("Findings");
+    let checks: [(&str, Vec<Option<f64>>); 4] = [
+        (
+            "(measured ",
+            vec![
+                None,
+                Some(err("swirl375-f32-quick", "max_force_error")),
+                Some(err("fig7-f32-quick", "max_force_error")),
+            ],
+        ),
+        (
+            "The worst f32 error left is bead-wall on fig7 (",
+            vec![Some(err("fig7-f32-quick", "max_wall_error"))],
+        ),
+        (
+            "**The f64 margin is ",
+            vec![Some(f64_tol / f64_worst), Some(f64_worst), Some(f64_tol)],
+        ),
+        (
+            "purpose (short and readable); bead-bead contacts away from the wall:\n  ",
+            vec![Some(err("swirl375-f64-quick", "max_bead_error"))],
+        ),
+    ];
+    let mut bad = Vec::new();
+    for (anchor, values) in checks {
+        let text = match after_once(findings, anchor) {
+            Ok(t) => t,
+            Err(e) => {
+                bad.push(e);
+                continue;
+            }
+        };
+        let found = numbers_as_written(text);
+        for (k, v) in values.iter().enumerate() {
+            match (found.get(k), v) {
+                (Some(w), Some(v)) if !agrees(w, *v) => {
+                    bad.push(format!("{anchor:?} #{k}: the doc says {w}, the files {v}"))
+                }
+                (None, _) => bad.push(format!("{anchor:?} #{k}: no number")),
+                _ => {}
+            }
+        }
+    }
+    assert!(
+        bad.is_empty(),
+        "docs/validation.md Findings:\n{}",
+        bad.join("\n")
+    );
+}
