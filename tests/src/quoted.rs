@@ -282,6 +282,39 @@ pub fn table(path: &str) -> Table {
     Table { head, rows, text }
 }
 
+/// Checks that `doc` (read from `doc_path`) names `docs/data/{file}` and
+/// follows it with the command that runs the ignored generators of
+/// `tests/tests/{test}.rs` (in the next `sh` block), that the generator's
+/// source names that command and `name` (the file it writes), and that
+/// every column of the file has a unit in its sidecar. Panics naming what
+/// is missing.
+pub fn assert_generated_by(doc_path: &str, doc: &str, file: &str, test: &str, name: &str) {
+    let command = format!("cargo test --release -p swirl-tests --test {test} -- --ignored");
+    let at = doc
+        .find(&format!("`docs/data/{file}`"))
+        .unwrap_or_else(|| panic!("{doc_path} does not name {file}"));
+    let next = doc[at..].find("```sh\n").map(|i| at + i + 6);
+    assert!(
+        next.is_some_and(|i| doc[i..].starts_with(&command)),
+        "{doc_path}: {file} is not followed by `{command}`"
+    );
+    let source = read(&format!("tests/tests/{test}.rs"));
+    assert!(
+        source.contains(&command) && source.contains(name),
+        "tests/tests/{test}.rs does not name `{command}` and {name}"
+    );
+    let units = read(&format!(
+        "docs/data/{}",
+        file.replace(".csv", ".units.json")
+    ));
+    for column in table(&format!("docs/data/{file}")).head {
+        assert!(
+            units.contains(&format!("\"name\": \"{column}\"")),
+            "{file}: no unit for {column}"
+        );
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -11,7 +11,7 @@
 //! rounding alternatives not kept (truncation, ties up), the `l Δθ`
 //! estimates of the position differences and the one-off cluster runs.
 
-use swirl_tests::quoted::{Table, mismatches, read, table};
+use swirl_tests::quoted::{Table, assert_generated_by, mismatches, read, table};
 
 const DOC: &str = "docs/fixed-point.md";
 const FIXED: &str = "docs/data/fixed-point-restitution.csv";
@@ -242,29 +242,6 @@ fn fixed_point_doc_names_the_commands_that_write_its_files() {
         ("fixed-point-drive.csv", "fixed_point"),
         ("fixed-point-lag.csv", "fixed_point"),
     ] {
-        let command = format!("cargo test --release -p swirl-tests --test {test} -- --ignored");
-        let at = doc
-            .find(&format!("`docs/data/{file}`"))
-            .unwrap_or_else(|| panic!("{DOC} does not name {file}"));
-        let next = doc[at..].find("```sh\n").map(|i| at + i + 6);
-        assert!(
-            next.is_some_and(|i| doc[i..].starts_with(&command)),
-            "{DOC}: {file} is not followed by `{command}`"
-        );
-        let source = read(&format!("tests/tests/{test}.rs"));
-        assert!(
-            source.contains(&command) && source.contains(file.trim_end_matches(".csv")),
-            "tests/tests/{test}.rs does not name `{command}` and {file}"
-        );
-        let units = read(&format!(
-            "docs/data/{}",
-            file.replace(".csv", ".units.json")
-        ));
-        for column in table(&format!("docs/data/{file}")).head {
-            assert!(
-                units.contains(&format!("\"name\": \"{column}\"")),
-                "{file}: no unit for {column}"
-            );
-        }
+        assert_generated_by(DOC, &doc, file, test, file.trim_end_matches(".csv"));
     }
 }

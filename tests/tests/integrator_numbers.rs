@@ -15,7 +15,7 @@
 //! A number changed in the doc but not in its file, or the other way
 //! round, fails here.
 
-use swirl_tests::quoted::{Table, mismatches, read, table};
+use swirl_tests::quoted::{Table, assert_generated_by, mismatches, read, table};
 
 const DOC: &str = "docs/integrator.md";
 const RESTITUTION: &str = "docs/data/integrator-restitution.csv";
@@ -319,29 +319,6 @@ fn integrator_doc_names_the_commands_that_write_its_files() {
         ("integrator-restitution.csv", "restitution"),
         ("integrator-jacobi.csv", "jacobi"),
     ] {
-        let command = format!("cargo test --release -p swirl-tests --test {test} -- --ignored");
-        let at = doc
-            .find(&format!("`docs/data/{file}`"))
-            .unwrap_or_else(|| panic!("{DOC} does not name {file}"));
-        let next = doc[at..].find("```sh\n").map(|i| at + i + 6);
-        assert!(
-            next.is_some_and(|i| doc[i..].starts_with(&command)),
-            "{DOC}: {file} is not followed by `{command}`"
-        );
-        let source = read(&format!("tests/tests/{test}.rs"));
-        assert!(
-            source.contains(&command) && source.contains(file),
-            "tests/tests/{test}.rs does not name `{command}` and {file}"
-        );
-        let units = read(&format!(
-            "docs/data/{}",
-            file.replace(".csv", ".units.json")
-        ));
-        for column in table(&format!("docs/data/{file}")).head {
-            assert!(
-                units.contains(&format!("\"name\": \"{column}\"")),
-                "{file}: no unit for {column}"
-            );
-        }
+        assert_generated_by(DOC, &doc, file, test, file);
     }
 }

@@ -16,7 +16,7 @@
 //! A number changed in the doc but not in its file, or the other way
 //! round, fails here.
 
-use swirl_tests::quoted::{Table, after_once, json, numbers_as_written, read, rounds_to, table};
+use swirl_tests::quoted::{self, Table, after_once, agrees, json, numbers_as_written, read, table};
 
 /// The data files the docs quote.
 struct Data {
@@ -183,40 +183,6 @@ impl Data {
         let after = after_once(&self.report, "load average ").expect("bench.md: a load average");
         numbers_as_written(after)[0].parse().expect("a number")
     }
-}
-
-/// `true` when the doc's `written` number is `value` rounded to its last
-/// printed digit (of the mantissa, for `1.8e-10`).
-fn agrees(written: &str, value: f64) -> bool {
-    let quoted: f64 = written.parse().expect("a number");
-    let (mantissa, exponent) = written
-        .split_once('e')
-        .map_or((written, 0), |(m, e)| (m, e.parse().expect("an exponent")));
-    let decimals = mantissa.split_once('.').map_or(0, |(_, f)| f.len()) as i32;
-    rounds_to(quoted, 0.5 * 10f64.powi(exponent - decimals), value)
-}
-
-/// Every number after `anchor` (found once), up to the next blank line,
-/// equals its value (`None`: passed over), in order. The mismatches.
-fn check(doc: &str, anchor: &str, values: &[Option<f64>]) -> Vec<String> {
-    let after = match after_once(doc, anchor) {
-        Ok(after) => after,
-        Err(e) => return vec![e],
-    };
-    let text = after.split("\n\n").next().unwrap_or("");
-    let found = numbers_as_written(text);
-    let mut bad = Vec::new();
-    for (k, value) in values.iter().enumerate() {
-        match (found.get(k), value) {
-            (None, _) => bad.push(format!("{anchor:?} #{k}: no number in the doc")),
-            (Some(_), None) => {}
-            (Some(w), Some(v)) if agrees(w, *v) => {}
-            (Some(w), Some(v)) => {
-                bad.push(format!("{anchor:?} #{k}: the doc says {w}, the files {v}"))
-            }
-        }
-    }
-    bad
 }
 
 /// The anchors of `docs/performance.md` and the values after each.
@@ -556,7 +522,7 @@ fn readme(d: &Data) -> Vec<(String, Vec<Option<f64>>)> {
 fn mismatches(doc: &str, checks: &[(String, Vec<Option<f64>>)]) -> Vec<String> {
     checks
         .iter()
-        .flat_map(|(anchor, values)| check(doc, anchor, values))
+        .flat_map(|(anchor, values)| quoted::mismatches(doc, anchor, values))
         .collect()
 }
 
@@ -582,7 +548,11 @@ fn the_goals_verdicts_follow_the_data_files() {
     let verdict = |goal: &str| {
         let row = doc
             .lines()
-            .find(|l| l.starts_with(&format!("| {goal} |")))
+            .find(|l| {
+                l.strip_prefix("| ")
+                    .and_then(|l| l.strip_prefix(goal))
+                    .is_some_and(|rest| rest.starts_with(" |"))
+            })
             .unwrap_or_else(|| panic!("no goal {goal:?}"));
         row.trim_end_matches('|')
             .rsplit('|')
@@ -673,7 +643,7 @@ fn a_planted_digit_is_caught() {
     let bad = mismatches(&planted, &checks);
     assert_eq!(bad.len(), 1, "{bad:?}");
     assert!(bad[0].contains("#0"), "{bad:?}");
-    assert!(!check(&doc, "no such anchor in the doc", &[None]).is_empty());
+    assert!(!quoted::mismatches(&doc, "no such anchor in the doc", &[None]).is_empty());
 }
 
 /// Every data file quoted here has its units sidecar, naming each of its

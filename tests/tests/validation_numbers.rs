@@ -14,7 +14,7 @@
 use serde_json::Value;
 use std::collections::BTreeMap;
 use swirl_host::scenario::Scenario;
-use swirl_tests::quoted::{after_once, json, numbers_as_written, read, rounds_to};
+use swirl_tests::quoted::{after_once, agrees, json, numbers_as_written, read};
 
 /// The runs the section quotes, as the script names their files.
 const RUNS: [&str; 8] = [
@@ -149,17 +149,6 @@ fn quote(block: &'static str, row: &str, values: Vec<Option<f64>>, verdict: Opti
         values,
         verdict,
     }
-}
-
-/// `true` when the doc's `written` number is `value` rounded to its last
-/// printed digit (of the mantissa, for `6.5e-13`).
-fn agrees(written: &str, value: f64) -> bool {
-    let quoted: f64 = written.parse().expect("a number");
-    let (mantissa, exponent) = written
-        .split_once('e')
-        .map_or((written, 0), |(m, e)| (m, e.parse().expect("an exponent")));
-    let decimals = mantissa.split_once('.').map_or(0, |(_, f)| f.len()) as i32;
-    rounds_to(quoted, 0.5 * 10f64.powi(exponent - decimals), value)
 }
 
 /// The "Results" section of the doc.
