@@ -19,9 +19,9 @@ pub enum Kind {
 /// centre).
 ///
 /// ```
-/// use swirl_kernel::{Bead, Kind};
-/// let b = Bead::intruder(1.0, 0.0, swirl_kernel::scenes::STEEL.radius, swirl_kernel::scenes::STEEL.mass).moving(0.0, 2.0);
-/// assert_eq!(b.kind, Kind::Intruder { radius: 0.67, mass: 10.04 });
+/// use swirl_kernel::{Bead, Kind, scenes::STEEL};
+/// let b = Bead::intruder(1.0, 0.0, STEEL.radius, STEEL.mass).moving(0.0, 2.0);
+/// assert_eq!(b.kind, Kind::Intruder { radius: STEEL.radius, mass: STEEL.mass });
 /// assert_eq!(b.velocity, [0.0, 2.0]);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
