@@ -149,15 +149,18 @@ pub fn command(args: ReproduceArgs) -> Result<(), CliError> {
 /// The outputs of one job run alone: `job.csv`, `summary.json`.
 fn write_one(out: &Path, index: usize, r: &JobResult, force: bool) -> Result<(), CliError> {
     let fail = |e: String| CliError::failure(format!("cannot write {}: {e}", out.display()));
+    let header = r
+        .columns
+        .iter()
+        .map(|c| {
+            swirl_paper::ensemble::job_column(c)
+                .ok_or_else(|| CliError::failure(format!("job.csv: no unit known for column {c}")))
+        })
+        .collect::<Result<Vec<_>, _>>()?;
     let staging = Staging::create(out).map_err(|e| match e {
         StagingError::Held(held) => CliError::bad_input(held.to_string()),
         e => fail(e.to_string()),
     })?;
-    let header: Vec<_> = r
-        .columns
-        .iter()
-        .map(|c| swirl_paper::ensemble::job_column(c))
-        .collect();
     swirl_paper::report::write_csv(&staging.path(""), "job.csv", &header, &r.rows)
         .map_err(|e| fail(e.to_string()))?;
     let meta = serde_json::json!({

@@ -165,8 +165,12 @@ impl JobResult {
     }
 }
 
-/// The unit and meaning of a job table's column `name` (`job.csv`).
-pub fn job_column(name: &str) -> swirl_host::units::Column {
+/// The unit and meaning of a job table's column `name` (`job.csv`):
+/// one of [`COLUMNS`], of the energy section's ledger columns, or an
+/// indexed column (`dist_k` per intruder, `x_i` and `y_i` per tracked
+/// bead). `None` for any other name: a column without a known unit is
+/// never written.
+pub fn job_column(name: &str) -> Option<swirl_host::units::Column> {
     let (unit, meaning) = match name {
         "t" => ("s", "simulated time".to_owned()),
         "cm_x" | "cm_y" => (
@@ -182,22 +186,32 @@ pub fn job_column(name: &str) -> swirl_host::units::Column {
             "phase lag of the centre of mass behind the drive".into(),
         ),
         "w_s" => ("1/s", "cluster spin about the centre of mass".into()),
-        "e_cm" | "kinetic_energy" => ("erg", format!("{name}: kinetic energy")),
+        "e_cm" => ("erg", format!("{name}: kinetic energy")),
         "v_cm_r" => ("cm/s", "radial velocity of the centre of mass".into()),
+        "v_r" | "v_r_abs" | "v_r_rms" | "v_rel_abs" => {
+            ("cm/s", format!("{name}: bead-averaged velocity"))
+        }
         "ke_plate" => ("erg", "kinetic energy in the plate frame (ledger)".into()),
         "u_elastic" => ("erg", "elastic energy of every contact (ledger)".into()),
-        n if n.starts_with("w_") => ("erg", format!("{n}: work since the start (ledger)")),
-        n if n.starts_with("v_") => ("cm/s", format!("{n}: bead-averaged velocity")),
-        n if n.starts_with("dist_") => (
+        n if crate::energy::LEDGER_COLUMNS.contains(&n) => {
+            ("erg", format!("{n}: work since the start (ledger)"))
+        }
+        n if indexed(n, "dist_") => (
             "cm",
             format!("{n}: intruder distance from the centre of mass"),
         ),
-        n if n.starts_with("x_") || n.starts_with("y_") => {
+        n if indexed(n, "x_") || indexed(n, "y_") => {
             ("cm", format!("{n}: tracked bead position, plate frame"))
         }
-        n => ("1", n.to_owned()),
+        _ => return None,
     };
-    crate::report::col(name, unit, meaning)
+    Some(crate::report::col(name, unit, meaning))
+}
+
+/// Whether `name` is `prefix` and a bead or intruder index.
+fn indexed(name: &str, prefix: &str) -> bool {
+    name.strip_prefix(prefix)
+        .is_some_and(|k| !k.is_empty() && k.bytes().all(|b| b.is_ascii_digit()))
 }
 
 /// A job's row of `sim` at sample `s`.
@@ -380,4 +394,27 @@ pub fn run_all(
         // Every failure of a job is the command's runtime failure.
         run_job(j, path.as_ref().map(|(e, p)| (*e, p.as_path())), tick)
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every column a job's table can hold has its unit; a name the table
+    /// never holds has none, so it cannot be written with a guessed one.
+    #[test]
+    fn every_job_column_has_a_unit_and_no_other_does() {
+        let indexed = ["dist_0", "dist_12", "x_0", "y_374"];
+        let known = COLUMNS
+            .iter()
+            .chain(crate::energy::LEDGER_COLUMNS.iter())
+            .chain(indexed.iter());
+        for name in known {
+            assert!(job_column(name).is_some(), "{name}");
+        }
+        for name in ["v_bogus", "dist_", "x_a", "w_", "kinetic_energy", "T"] {
+            assert!(job_column(name).is_none(), "{name}");
+        }
+        assert_eq!(job_column("x_3").map(|c| c.name), Some("x_3".to_owned()));
+    }
 }
