@@ -367,7 +367,7 @@ fn sections(
     if cli.memory {
         let table = memory::table(cli.data.as_deref())?;
         out.push(format!(
-            "### Memory of a world\n\n`size_of::<World<S, N>>()` (all state is inline: no heap)\n\n{table}"
+            "### Memory of a world\n\n`size_of::<World<S, N>>()` and of `PairListWorld<S, N, 4 N>` (all state is inline: no heap)\n\n{table}"
         ));
     }
     Ok(Sections {

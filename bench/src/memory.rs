@@ -1,12 +1,13 @@
-//! RAM of a `World<S, N>`: `size_of` at a few capacities, and the straight
-//! line `overhead + per_bead * N` through them. The world holds everything
-//! inline (no heap), so this is all the memory the kernel uses. With
+//! RAM of a `World<S, N>` and of a `PairListWorld<S, N, 4 N>`: `size_of`
+//! at a few capacities, and the straight line `overhead + per_bead * N`
+//! through them. The worlds hold everything inline (no heap), so this is
+//! all the memory the kernel uses. With
 //! `--data DIR` the sizes and the fit go to `DIR/bench-memory.csv` (units
 //! sidecar beside it).
 
 use crate::table::Table;
 use core::mem::size_of;
-use swirl_kernel::World;
+use swirl_kernel::{PairListWorld, World};
 
 /// Capacities at which the size is taken.
 pub const CAPACITIES: [usize; 6] = [64, 185, 375, 1000, 2000, 5000];
@@ -22,6 +23,22 @@ fn sizes<S>() -> [usize; 6] {
         size_of::<World<S, 5000>>(),
     ]
 }
+
+/// `size_of::<PairListWorld<S, N, { 4 * N }>>()` (room for 4 pairs per
+/// bead, as the harness and the host) at each of [`CAPACITIES`].
+fn pair_sizes<S>() -> [usize; 6] {
+    [
+        size_of::<PairListWorld<S, 64, 256>>(),
+        size_of::<PairListWorld<S, 185, 740>>(),
+        size_of::<PairListWorld<S, 375, 1500>>(),
+        size_of::<PairListWorld<S, 1000, 4000>>(),
+        size_of::<PairListWorld<S, 2000, 8000>>(),
+        size_of::<PairListWorld<S, 5000, 20000>>(),
+    ]
+}
+
+/// How one row of the fits is printed.
+type Format = fn(&Fit) -> String;
 
 /// Least-squares line `bytes = overhead + per_bead * N`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -59,12 +76,16 @@ pub fn fit(points: &[(usize, usize)]) -> Fit {
 
 /// Columns of `bench-memory.csv`: name, unit, meaning.
 const COLUMNS: [(&str, &str, &str); 5] = [
-    ("scalar", "1", "the world's scalar type"),
-    ("capacity", "1", "bead capacity N of World<S, N>"),
+    (
+        "scalar",
+        "1",
+        "the world's scalar type S; with -pairs: PairListWorld<S, N, 4 N>, else World<S, N>",
+    ),
+    ("capacity", "1", "bead capacity N of the world"),
     (
         "world_bytes",
         "B",
-        "size_of::<World<S, N>>() on this target (x86_64)",
+        "size_of the world on this target (x86_64)",
     ),
     (
         "fit_bytes_per_bead",
@@ -78,18 +99,33 @@ const COLUMNS: [(&str, &str, &str); 5] = [
     ),
 ];
 
-/// The memory table: size per capacity for `f32` and `f64`, and the fit;
-/// with `data`, also written to `bench-memory.csv` there.
+/// The memory table: size per capacity of both worlds in `f32` and
+/// `f64`, and the fit; with `data`, also written to `bench-memory.csv`
+/// there.
 pub fn table(data: Option<&std::path::Path>) -> Result<String, String> {
-    let columns = [("f32", sizes::<f32>()), ("f64", sizes::<f64>())];
+    let columns = [
+        ("f32", sizes::<f32>()),
+        ("f64", sizes::<f64>()),
+        ("f32-pairs", pair_sizes::<f32>()),
+        ("f64-pairs", pair_sizes::<f64>()),
+    ];
     let mut t = Table::new([
         "capacity N",
         "`World<f32, N>` (bytes)",
         "`World<f64, N>` (bytes)",
+        "`PairListWorld<f32, N, 4 N>` (bytes)",
+        "`PairListWorld<f64, N, 4 N>` (bytes)",
     ]);
     for (i, n) in CAPACITIES.iter().enumerate() {
         let cell = |s: &[usize; 6]| s.get(i).map_or(String::new(), usize::to_string);
-        t.row([n.to_string(), cell(&columns[0].1), cell(&columns[1].1)]);
+        let [a, b, c, d] = &columns;
+        t.row([
+            n.to_string(),
+            cell(&a.1),
+            cell(&b.1),
+            cell(&c.1),
+            cell(&d.1),
+        ]);
     }
     let fits: Vec<Fit> = columns
         .iter()
@@ -111,24 +147,18 @@ pub fn table(data: Option<&std::path::Path>) -> Result<String, String> {
         crate::cores::write_with_units(dir, "bench-memory.csv", &csv, &COLUMNS)?;
     }
     let cells = |f: fn(&Fit) -> String| fits.iter().map(f).collect::<Vec<_>>();
-    let per_bead = cells(|f| format!("{:.2}", f.per_bead));
-    let overhead = cells(|f| format!("{:.0}", f.overhead));
-    let residual = cells(|f| format!("{:.1}", f.max_residual));
-    t.row([
-        "**bytes per bead (fit)**".to_string(),
-        per_bead[0].clone(),
-        per_bead[1].clone(),
-    ]);
-    t.row([
-        "**fixed overhead (fit)**".to_string(),
-        overhead[0].clone(),
-        overhead[1].clone(),
-    ]);
-    t.row([
-        "max residual of the fit".to_string(),
-        residual[0].clone(),
-        residual[1].clone(),
-    ]);
+    let rows: [(&str, Format); 3] = [
+        ("**bytes per bead (fit)**", |f| format!("{:.2}", f.per_bead)),
+        ("**fixed overhead (fit)**", |f| format!("{:.0}", f.overhead)),
+        ("max residual of the fit", |f| {
+            format!("{:.1}", f.max_residual)
+        }),
+    ];
+    for (name, format) in rows {
+        let c = cells(format);
+        let cell = |k: usize| c.get(k).cloned().unwrap_or_default();
+        t.row([name.to_string(), cell(0), cell(1), cell(2), cell(3)]);
+    }
     Ok(t.render())
 }
 
@@ -150,5 +180,7 @@ mod tests {
         let s64 = sizes::<f64>();
         assert!(s32.windows(2).all(|w| w[0] < w[1]));
         assert!(s32.iter().zip(&s64).all(|(a, b)| a < b));
+        // The list adds to the world it wraps.
+        assert!(pair_sizes::<f32>().iter().zip(&s32).all(|(p, w)| p > w));
     }
 }

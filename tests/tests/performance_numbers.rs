@@ -193,6 +193,9 @@ fn performance(d: &Data) -> Vec<(String, Vec<Option<f64>>)> {
     let check_dr = |side: &str| Some(d.speed(side, "check_max_dr_d"));
     let rel = |n: &str, w: &str| Some(d.scaling(n, w, "relative_to_n185"));
     let (f32_worst, f32_worst_n) = d.scaling_max("f32-pairs", "relative_to_n185");
+    // What the pair list adds per bead at `P = 4 N` (the fits' difference).
+    let list_per_bead = d.memory("f32-pairs", "64", "fit_bytes_per_bead")
+        - d.memory("f32", "64", "fit_bytes_per_bead");
     let (f64_worst, f64_worst_n) = d.scaling_max("f64-pairs", "relative_to_n185");
     // The worst size, when both worlds have the same one.
     let worst_n = Some(if f32_worst_n == f64_worst_n {
@@ -464,11 +467,30 @@ fn performance(d: &Data) -> Vec<(String, Vec<Option<f64>>)> {
         ("| `World<f32, N>` (bytes) | ", d.memory_row("f32")),
         ("| `World<f64, N>` (bytes) | ", d.memory_row("f64")),
         (
-            "harness, 16 bytes per bead, so the pair-list world takes ",
+            "| `PairListWorld<f32, N, 4 N>` (bytes) | ",
+            d.memory_row("f32-pairs"),
+        ),
+        (
+            "| `PairListWorld<f64, N, 4 N>` (bytes) | ",
+            d.memory_row("f64-pairs"),
+        ),
+        (
+            "adds `4 P` bytes and its counts: with `P = 4 N`,",
             vec![
-                Some(d.memory("f32", "64", "fit_bytes_per_bead") + 16.0),
-                Some(d.memory("f64", "64", "fit_bytes_per_bead") + 16.0),
+                Some(list_per_bead),
+                Some(d.memory("f32-pairs", "64", "fit_bytes_per_bead")),
+                Some(d.memory("f64-pairs", "64", "fit_bytes_per_bead")),
                 Some(d.memory("f32", "64", "fit_bytes_per_bead")),
+            ],
+        ),
+        (
+            "the pair list's room at 4 pairs per bead (from the memory table below):",
+            vec![
+                Some(d.memory("f32", "64", "fit_bytes_per_bead")),
+                Some(d.memory("f64", "64", "fit_bytes_per_bead")),
+                Some(list_per_bead),
+                Some(d.memory("f32-pairs", "64", "fit_bytes_per_bead")),
+                Some(d.memory("f64-pairs", "64", "fit_bytes_per_bead")),
             ],
         ),
         (
