@@ -11,7 +11,7 @@ use crate::worker::placed;
 use std::time::Instant;
 use swirl_host::run::threads::{Pool, empty};
 use swirl_host::units::{Column, Dim, UnitSystem, sidecar, sidecar_name};
-use swirl_kernel::{Bead, InOrder, PairListWorld, World};
+use swirl_kernel::{Bead, InOrder, Job, PairListWorld, Spread, World};
 
 /// The sizes measured (`swirl375` grown at its coverage).
 pub const CORES_BEADS: [usize; 2] = [5000, 50_000];
@@ -176,6 +176,23 @@ pub struct StepsArgs {
     /// Placement and kick seed.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
+    /// The threaded world's jobs cut as for this many threads (still run
+    /// in order on the calling thread; the bits do not depend on it).
+    #[arg(long, default_value_t = 1)]
+    pub threads: usize,
+}
+
+/// Every job in order on the calling thread, cut as for `.0` threads.
+struct CutFor(usize);
+
+impl Spread for CutFor {
+    fn run<J: Job>(&self, jobs: &mut [J]) {
+        InOrder.run(jobs);
+    }
+
+    fn threads(&self) -> usize {
+        self.0
+    }
 }
 
 /// `cores-steps`: prints the end state's digest.
@@ -198,8 +215,9 @@ pub fn steps(args: &StepsArgs) -> Result<(), String> {
         "threads" => {
             let mut w = empty::<f32, CAP>();
             *w.world_mut() = *from;
-            w.step(&InOrder).map_err(|e| e.to_string())?;
-            counted(args.steps, || w.step(&InOrder))?;
+            let spread = CutFor(args.threads);
+            w.step(&spread).map_err(|e| e.to_string())?;
+            counted(args.steps, || w.step(&spread))?;
             w.state_digest()
         }
         other => return Err(format!("world: pairs or threads, got `{other}`")),

@@ -336,7 +336,7 @@ fn performance(d: &Data) -> Vec<(String, Vec<Option<f64>>)> {
             ],
         ),
         (
-            "would allow 1.81×. On one thread the threaded world takes ",
+            "1.99× at N = 50 000. On one thread the threaded world takes ",
             vec![
                 Some(d.ins("cores-steps", "threads", "f32")),
                 None,

@@ -59,13 +59,16 @@ impl<S: Scalar, const N: usize> Grid<S, N> {
         reach_cells: &[u8],
         visit: impl FnMut(usize, Range<usize>, bool),
     ) {
-        self.for_each_run_with(pos, species, reach_cells, 0, visit);
+        self.for_each_run_with(pos, species, reach_cells, 0, 0..usize::MAX, visit);
     }
 
     /// [`for_each_run`](Self::for_each_run) with every bead of another
     /// species than the background searching `extra_cells` more cells on
-    /// each side (for a pair list with a skin). The runs of each bead still
-    /// come in ascending slot order.
+    /// each side (for a pair list with a skin), and only the runs of the
+    /// slots `i` in `slots`. The slots come in ascending order (the cells
+    /// row by row, then the bucket of the other species), so the runs of
+    /// consecutive stretches of slots, one after the other, are those of
+    /// all slots; the runs of each bead come in ascending slot order.
     #[inline]
     pub(crate) fn for_each_run_with(
         &self,
@@ -73,6 +76,7 @@ impl<S: Scalar, const N: usize> Grid<S, N> {
         species: &[u8],
         reach_cells: &[u8],
         extra_cells: usize,
+        slots: Range<usize>,
         mut visit: impl FnMut(usize, Range<usize>, bool),
     ) {
         let dims = self.dims;
@@ -80,6 +84,15 @@ impl<S: Scalar, const N: usize> Grid<S, N> {
         let Some(starts) = self.start.get(..=cells) else {
             return;
         };
+        // The rows whose cells may hold a slot of `slots`: from the row of
+        // the last cell starting at or before `slots.start` to that of the
+        // last cell starting before `slots.end`.
+        let (a, b) = (slots.start, slots.end);
+        let row_of = |c: usize| c.saturating_sub(1) / dims.max(1);
+        let rows = row_of(starts.partition_point(|&s| (s as usize) <= a))
+            ..row_of(starts.partition_point(|&s| (s as usize) < b)) + 1;
+        // A cell's slots within `slots`.
+        let clip = |first: u16, last: u16| (first as usize).max(a)..(last as usize).min(b);
         // Cells are stored row by row, so a cell and its right neighbour,
         // and the three cells above, are each one contiguous range of slots.
         //
@@ -102,7 +115,7 @@ impl<S: Scalar, const N: usize> Grid<S, N> {
         } else {
             dims + 2
         };
-        for cy in 0..wrapped {
+        for cy in rows.start..wrapped.min(rows.end) {
             let base = cy * dims;
             // Cell `cx` of the row: its first slot `here[cx]`, its end
             // `next[cx]`, the end of its right neighbour `right[cx]`; the
@@ -121,16 +134,17 @@ impl<S: Scalar, const N: usize> Grid<S, N> {
             for ((((&first, &last), &right_end), &lo), &hi) in row {
                 // About a third of the cells lie outside the plate or are
                 // empty: skip their neighbour runs.
-                if first == last {
+                let mine = clip(first, last);
+                if mine.is_empty() {
                     continue;
                 }
-                for i in first as usize..last as usize {
+                for i in mine {
                     visit(i, i + 1..right_end as usize, true);
                     visit(i, lo as usize..hi as usize, true);
                 }
             }
         }
-        for cy in wrapped..dims {
+        for cy in wrapped.max(rows.start)..dims.min(rows.end) {
             // The first slots of this row's cells and of the next row's
             // (none above the top row), each closed by the next row's first.
             let Some(row) = starts.get(cy * dims..=cy * dims + dims) else {
@@ -141,7 +155,8 @@ impl<S: Scalar, const N: usize> Grid<S, N> {
                 let (Some(&first), Some(&last)) = (row.get(cx), row.get(cx + 1)) else {
                     break;
                 };
-                if first == last {
+                let mine = clip(first, last);
+                if mine.is_empty() {
                     continue;
                 }
                 let right_end = row.get(cx + 2).copied().unwrap_or(last) as usize;
@@ -156,14 +171,14 @@ impl<S: Scalar, const N: usize> Grid<S, N> {
                     };
                     lo as usize..hi as usize
                 });
-                for i in first as usize..last as usize {
+                for i in mine {
                     visit(i, i + 1..right_end, true);
                     visit(i, above.clone(), true);
                 }
             }
         }
         let large = self.bucket_slots(cells);
-        for i in large.clone() {
+        for i in large.start.max(a)..large.end.min(b) {
             let (Some(&p), Some(&s)) = (pos.get(i), species.get(i)) else {
                 continue;
             };

@@ -1,5 +1,7 @@
 //! Tests of the cell list against brute force.
 
+extern crate std;
+
 use super::*;
 
 /// A small deterministic generator for test positions.
@@ -192,4 +194,44 @@ fn a_rebuild_stores_the_beads_in_bucket_order_whatever_order_they_were_in() {
     }
     assert_eq!(layouts[0], layouts[1]);
     assert!(g.bucket_of(N) == 0 && g.slot(N + 5) == N + 5);
+}
+
+/// The runs of consecutive stretches of slots, one after the other, are
+/// the runs of all slots in the same order, for stretches of any length
+/// (cutting cells and rows anywhere, and the bucket of the other species).
+#[test]
+fn runs_of_stretches_of_slots_are_the_whole_sweeps() {
+    const N: usize = 300;
+    let mut s = 11u64;
+    let mut pos = [Vec2::<f64>::ZERO; N];
+    let mut species = [BACKGROUND; N];
+    for (i, p) in pos.iter_mut().enumerate() {
+        *p = Vec2::new(
+            (lcg(&mut s) * 2.0 - 1.0) * 20.5,
+            (lcg(&mut s) * 2.0 - 1.0) * 20.5,
+        );
+        if i % 37 == 0 {
+            species[i] = 1;
+        }
+    }
+    // 10 cells per side: both the unclamped rows and the top two.
+    let mut g = Grid::<f64, { N + 1 }>::new(20.0, 4.0);
+    assert_eq!(g.dims(), 10);
+    g.rebuild(&mut pos, &mut species, |_, _| {});
+    let reach = [1u8, 2];
+    let runs = |slots: Range<usize>| {
+        let mut out = std::vec::Vec::new();
+        g.for_each_run_with(&pos, &species, &reach, 1, slots, |i, run, b| {
+            out.push((i, run, b));
+        });
+        out
+    };
+    let whole = runs(0..usize::MAX);
+    assert!(whole.iter().any(|r| !r.2) && whole.len() > 2 * N - 10);
+    for stretch in [1, 7, 64, 150, 299, 300] {
+        let cut: std::vec::Vec<_> = (0..N.div_ceil(stretch))
+            .flat_map(|k| runs(k * stretch..(k + 1) * stretch))
+            .collect();
+        assert_eq!(cut, whole, "stretches of {stretch}");
+    }
 }

@@ -307,6 +307,17 @@ impl<S: Scalar, const N: usize> Contacts<'_, S, N> {
     /// sqrt 2)` along each axis, and the others as far within one cell of
     /// their listed search, before a contact could be missing.
     pub(super) fn build_pairs(&self, skin: S, out: &mut [[u16; 2]]) -> Option<(usize, usize)> {
+        self.build_pairs_in(skin, 0..usize::MAX, out)
+    }
+
+    /// [`build_pairs`](Self::build_pairs) of the pairs whose first slot is
+    /// in `slots`: the stretch of the whole list that they form.
+    pub(super) fn build_pairs_in(
+        &self,
+        skin: S,
+        slots: core::ops::Range<usize>,
+        out: &mut [[u16; 2]],
+    ) -> Option<(usize, usize)> {
         let pos = self.pos;
         let background = self.pair_of(BACKGROUND, BACKGROUND);
         let bb_cut = background.1.sum + skin;
@@ -322,6 +333,7 @@ impl<S: Scalar, const N: usize> Contacts<'_, S, N> {
             self.species,
             self.reach_cells,
             1,
+            slots,
             |i, run, both_background| {
                 if !both_background && background_len.is_none() {
                     background_len = Some(len);

@@ -143,14 +143,12 @@ impl<S: Scalar + Send + Sync, const N: usize> Job for PairForces<'_, '_, S, N> {
 }
 
 /// What every bead job reads: the forces of the pairs with a shared bead,
-/// the shared slots with their pairs, and the slots at the rim (see
-/// [`ListParts`](super::ListParts); each slice as long as it is filled).
+/// the entries of the shared beads, and the slots at the rim (see
+/// [`ListParts`](super::ListParts); the rim as long as it is filled).
 pub(super) struct BeadShared<'a, S, const N: usize> {
     pub(super) world: BeadLaws<'a, S, N>,
     pub(super) forces: &'a [Vec2<S>],
     pub(super) entries: &'a [u32],
-    pub(super) shared_slots: &'a [u16],
-    pub(super) entries_end: &'a [u32],
     pub(super) rim: &'a [u16],
 }
 
@@ -176,6 +174,11 @@ pub(super) struct BeadForces<'a, 'c, S, const N: usize> {
     pub(super) vel: &'c mut [Vec2<S>],
     pub(super) force: &'c mut [Vec2<S>],
     pub(super) species: &'c [u8],
+    /// The shared slots of the stretch, ascending, where each one's
+    /// entries end, and where the first one's start.
+    pub(super) shared_slots: &'c [u16],
+    pub(super) entries_end: &'c [u32],
+    pub(super) first_entry: usize,
     /// `false`: `force` holds the forces already; only the kick is left.
     pub(super) gather: bool,
     /// Lowest index (not slot) of a bead that overlaps the wall by more
@@ -202,15 +205,10 @@ impl<S: Scalar + Send + Sync, const N: usize> BeadForces<'_, '_, S, N> {
             let at = |s: usize| slots.partition_point(|&x| (x as usize) < s);
             at(first)..at(first + n)
         };
-        let mine = within(shared.shared_slots);
         // A running start: each shared slot's entries follow the previous
         // one's.
-        let before = mine.start.checked_sub(1);
-        let before = before.and_then(|s| shared.entries_end.get(s));
-        let mut at = before.map_or(0, |&e| e as usize);
-        let slots = shared.shared_slots.get(mine.clone()).unwrap_or(&[]);
-        let ends = shared.entries_end.get(mine).unwrap_or(&[]);
-        for (&slot, &end) in slots.iter().zip(ends) {
+        let mut at = self.first_entry;
+        for (&slot, &end) in self.shared_slots.iter().zip(self.entries_end) {
             let end = end as usize;
             let mut f = Vec2::ZERO;
             for &e in entries.get(at..end).unwrap_or(&[]) {

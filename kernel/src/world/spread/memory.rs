@@ -25,9 +25,11 @@ pub struct ListParts<'a, S> {
     pub entries: &'a mut [u32],
     /// Whether each slot is shared (room `N`).
     pub shared: &'a mut [bool],
-    /// The shared slots in ascending order (room `N`).
+    /// The shared slots of each pair job's stretch in ascending order,
+    /// from the stretch's first slot on (room `N`).
     pub shared_slots: &'a mut [u16],
-    /// Where each shared slot's pairs end in `entries` (room `N`).
+    /// Where each of those shared slots' pairs end in `entries`, at the
+    /// same place (room `N`).
     pub entries_end: &'a mut [u32],
     /// The slots the cell list has at the rim, ascending (room `N`).
     pub rim: &'a mut [u16],
@@ -82,91 +84,6 @@ impl<S: Scalar> ListParts<'_, S> {
             && self.forces.len() >= pairs
             && self.entries.len() >= 2 * pairs
             && u32::try_from(2 * pairs).is_ok()
-    }
-
-    /// Marks the shared slots of the first `listed` pairs (`background`
-    /// background pairs first) cut by `cut`, and indexes their pairs (each
-    /// slot's entries in list order). Returns how many slots are shared.
-    /// Call only when [`holds`](Self::holds).
-    pub(super) fn index(&mut self, background: usize, listed: usize, cut: Cut) -> usize {
-        let n = cut.n;
-        let shared = self.shared.get_mut(..n).unwrap_or(&mut []);
-        let pairs = self.pairs.get(..listed).unwrap_or(&[]);
-        let (ours, others) = pairs.split_at(background.min(pairs.len()));
-        shared.fill(false);
-        // A bead is shared unless every pair it is in lies in the stretch
-        // of the job that owns it.
-        let mut mark = |b: u16, own: &Range<usize>| {
-            if !own.contains(&(b as usize))
-                && let Some(s) = shared.get_mut(b as usize)
-            {
-                *s = true;
-            }
-        };
-        for k in 0..cut.cuts {
-            let own = cut.slots(k);
-            for &[i, j] in ours.get(cut.pairs(k, ours)).unwrap_or(&[]) {
-                mark(i, &own);
-                mark(j, &own);
-            }
-        }
-        for &[i, j] in others {
-            mark(i, &(0..0));
-            mark(j, &(0..0));
-        }
-        // Each shared slot's count, then its start, then each entry
-        // advances the start to the slot's end.
-        let mut count = 0;
-        for (slot, _) in shared.iter().enumerate().filter(|(_, s)| **s) {
-            if let (Some(s), Some(e)) = (
-                self.shared_slots.get_mut(count),
-                self.entries_end.get_mut(slot),
-            ) {
-                *s = slot as u16;
-                *e = 0;
-            }
-            count += 1;
-        }
-        let ends = self.entries_end.get_mut(..n).unwrap_or(&mut []);
-        for &[i, j] in pairs {
-            for b in [i, j] {
-                if shared.get(b as usize) == Some(&true)
-                    && let Some(e) = ends.get_mut(b as usize)
-                {
-                    *e += 1;
-                }
-            }
-        }
-        let mut total = 0;
-        for &slot in self.shared_slots.get(..count).unwrap_or(&[]) {
-            if let Some(e) = ends.get_mut(slot as usize) {
-                (*e, total) = (total, total + *e);
-            }
-        }
-        for (k, &[i, j]) in pairs.iter().enumerate() {
-            let k = k as u32;
-            for (b, entry) in [(i, 2 * k), (j, 2 * k + 1)] {
-                if shared.get(b as usize) == Some(&true)
-                    && let Some(e) = ends.get_mut(b as usize)
-                {
-                    if let Some(slot) = self.entries.get_mut(*e as usize) {
-                        *slot = entry;
-                    }
-                    *e += 1;
-                }
-            }
-        }
-        // Compact: the end of the `k`-th shared slot at `entries_end[k]`
-        // (slots ascend, so `k <= slot` and nothing is read after it is
-        // overwritten).
-        for k in 0..count {
-            let slot = self.shared_slots.get(k).copied().unwrap_or(0) as usize;
-            let end = ends.get(slot).copied().unwrap_or(0);
-            if let Some(e) = ends.get_mut(k) {
-                *e = end;
-            }
-        }
-        count
     }
 
     /// Lists the first `n` slots that `grid` has at the rim, ascending;

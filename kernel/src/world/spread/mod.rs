@@ -21,19 +21,28 @@
 //! [`World::step`] to the bit, whichever [`Spread`] runs the jobs, in
 //! whatever order and for however many threads.
 //!
+//! The list is rebuilt when a bead may have moved half its skin (every 15
+//! to 20 steps in the dense scenes), in jobs too: each pair job's stretch
+//! of slots filters its part of the sweep into its own share of the list's
+//! memory, and then indexes its own shared beads in two phases (mark and
+//! count; list their entries), between which this thread adds up where
+//! each stretch's entries start.
+//!
 //! Serial parts: the cell-list rebuild (when a bead may have left its
-//! cell's reach), the pair list and its index (rebuilt when a bead may
-//! have moved half the list's skin, about every 70 steps in the dense
-//! scenes), and the step's checks on failure.
+//! cell's reach, every few hundred steps), moving the stretches' shares of
+//! the list together, the list of slots at the rim, and the step's checks
+//! on failure.
 
 use super::World;
 use super::pair_list::stale_skin;
 use super::step::{add_contact, clear};
 use crate::{Scalar, StepError};
+use build::Stretch;
 use core::ops::Deref;
 use jobs::{BeadForces, BeadLaws, BeadShared, JOBS, KickDrift, PairForces, jobs_for, stretch};
 use memory::Cut;
 
+mod build;
 mod jobs;
 mod memory;
 #[cfg(test)]
@@ -73,10 +82,10 @@ pub struct SpreadWorld<S, const N: usize, M> {
     /// The world's drift bound when the list was built; `None` when the
     /// list is stale (never built, the world changed, or no room).
     built_at: Option<S>,
-    /// How the list was cut into pair jobs when it was indexed, and how
-    /// many slots are shared and at the rim.
+    /// How the list was cut into pair jobs when it was built, the index
+    /// of each job's stretch, and how many slots are at the rim.
     cut: Cut,
-    shared: usize,
+    index: [Stretch; JOBS],
     rim: usize,
 }
 
@@ -90,7 +99,7 @@ impl<S: Scalar + Send + Sync, const N: usize, M: ListMemory<S>> SpreadWorld<S, N
             other: 0,
             built_at: None,
             cut: Cut { cuts: 1, n: 0 },
-            shared: 0,
+            index: [Stretch::default(); JOBS],
             rim: 0,
         }
     }
@@ -193,7 +202,7 @@ impl<S: Scalar + Send + Sync, const N: usize, M: ListMemory<S>> SpreadWorld<S, N
             other,
             built_at,
             cut,
-            shared,
+            index,
             rim,
         } = self;
         let mut parts = memory.parts();
@@ -203,11 +212,13 @@ impl<S: Scalar + Send + Sync, const N: usize, M: ListMemory<S>> SpreadWorld<S, N
         let mut indexed = false;
         if let Some(skin) = stale_skin(contacts.drift(), *built_at, rebuilt) {
             *built_at = None;
+            let fresh = Cut { cuts: jobs, n };
             if parts.holds(n)
-                && let Some((b, o)) = contacts.build_pairs(skin, parts.pairs)
+                && let Some((b, o, span)) =
+                    build::pairs(&contacts, skin, parts.pairs, fresh, spread)
             {
-                *cut = Cut { cuts: jobs, n };
-                *shared = parts.index(b, b + o, *cut);
+                *cut = fresh;
+                *index = build::index(&mut parts, (b, b + o, span), *cut, spread);
                 (*background, *other) = (b, o);
                 *built_at = Some(contacts.drift().0);
                 indexed = true;
@@ -292,22 +303,32 @@ impl<S: Scalar + Send + Sync, const N: usize, M: ListMemory<S>> SpreadWorld<S, N
             },
             forces: parts.forces,
             entries: parts.entries,
-            shared_slots: parts.shared_slots.get(..*shared).unwrap_or(&[]),
-            entries_end: parts.entries_end.get(..*shared).unwrap_or(&[]),
             rim: parts.rim.get(..*rim).unwrap_or(&[]),
         };
-        let size = stretch(n, jobs);
+        // The stretches of the list's index when gathering from it.
+        let beads = if gather { *cut } else { Cut { cuts: jobs, n } };
         let mut jobs = heapless::Vec::<_, JOBS>::new();
-        let vels = vel.get_mut(..n).unwrap_or(&mut []).chunks_mut(size);
-        let forces = force.get_mut(..n).unwrap_or(&mut []).chunks_mut(size);
-        let kinds = species.get(..n).unwrap_or(&[]).chunks(size);
-        for (k, ((vel, force), species)) in vels.zip(forces).zip(kinds).enumerate() {
+        let mut vel = vel.get_mut(..n).unwrap_or(&mut []);
+        let mut force = force.get_mut(..n).unwrap_or(&mut []);
+        let mut species = species.get(..n).unwrap_or(&[]);
+        let (slots, ends) = (&*parts.shared_slots, &*parts.entries_end);
+        for (k, here) in index.iter().enumerate().take(beads.cuts) {
+            let own = beads.slots(k);
+            let len = own.len();
+            let (v, v_rest) = vel.split_at_mut(len.min(vel.len()));
+            let (f, f_rest) = force.split_at_mut(len.min(force.len()));
+            let (s, s_rest) = species.split_at(len.min(species.len()));
+            (vel, force, species) = (v_rest, f_rest, s_rest);
+            let listed = own.start..own.start + here.shared;
             let job = BeadForces {
                 shared: &shared,
-                first: k * size,
-                vel,
-                force,
-                species,
+                first: own.start,
+                vel: v,
+                force: f,
+                species: s,
+                shared_slots: slots.get(listed.clone()).unwrap_or(&[]),
+                entries_end: ends.get(listed).unwrap_or(&[]),
+                first_entry: here.first_entry,
                 gather,
                 wall_through: None,
                 bounded: true,

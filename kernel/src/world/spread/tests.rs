@@ -177,3 +177,146 @@ fn changing_the_world_drops_the_list() {
     w.step(&InOrder).unwrap();
     assert_eq!(w.pairs(), 1);
 }
+
+/// The list's skin for a fresh build.
+fn skin<S: Scalar>(contacts: &super::super::contacts::Contacts<'_, S, 376>) -> S {
+    stale_skin(contacts.drift(), None, true).unwrap()
+}
+
+/// The list built in the jobs of 1, 2, 3, 4 and 7 threads (in their
+/// orders, backwards) is the whole sweep's, and its index is the one its
+/// definition gives, at several states of the dense plate (an intruder:
+/// pairs of another species).
+#[test]
+fn the_list_and_index_built_in_jobs_are_the_sweeps() {
+    let mut w = dense::<f32>();
+    for _ in 0..4 {
+        w.run(150).unwrap();
+        let n = w.len();
+        let (contacts, _, _) = w.contacts_rebuilt();
+        // The step's skin, and one wide enough that the intruder has pairs.
+        for skin in [skin(&contacts), 0.5] {
+            let mut serial = [[0u16; 2]; 4 * 376];
+            let (b, o) = contacts.build_pairs(skin, &mut serial).unwrap();
+            let serial = &serial[..b + o];
+            assert!((o > 0 || skin < 0.5) && b > n / 2, "{b} + {o} pairs");
+            let span = serial[..b].iter().map(|&[i, j]| (j - i) as usize).max();
+            for t in [1, 2, 3, 4, 7] {
+                let spread = Strided { t, backwards: true };
+                let cut = Cut {
+                    cuts: jobs_for(t),
+                    n,
+                };
+                let mut m = memory::<f32, 376>();
+                let mut parts = m.parts();
+                let built = build::pairs(&contacts, skin, parts.pairs, cut, &spread);
+                assert_eq!(built, Some((b, o, span.unwrap())), "{t} threads");
+                assert_eq!(&parts.pairs[..b + o], serial, "{t} threads");
+                let index = build::index(&mut parts, (b, b + o, span.unwrap()), cut, &spread);
+                check(&parts, index, serial, b, cut);
+            }
+        }
+    }
+}
+
+/// Checks the index of `pairs` (`background` background pairs first) cut
+/// by `cut` against its definition: a slot is shared when a pair of it
+/// lies in another job's stretch (its first slot before the stretch) or
+/// has a bead of another species; each stretch lists its shared slots in
+/// order, each with its pairs' entries in list order, the stretches' entries
+/// one after the other.
+fn check(
+    parts: &ListParts<'_, f32>,
+    index: [build::Stretch; JOBS],
+    pairs: &[[u16; 2]],
+    background: usize,
+    cut: Cut,
+) {
+    let mut first_entry = 0;
+    for (k, here) in index.iter().enumerate().take(cut.cuts) {
+        let own = cut.slots(k);
+        assert_eq!(here.first_entry, first_entry, "stretch {k}");
+        let mut shared = std::vec::Vec::new();
+        for s in own.clone() {
+            let mut entries = std::vec::Vec::new();
+            let mut crossing = false;
+            for (p, &[i, j]) in pairs.iter().enumerate() {
+                for (b, e) in [(i, 2 * p), (j, 2 * p + 1)] {
+                    if b as usize == s {
+                        entries.push(e as u32);
+                        crossing |= p >= background || (i as usize) < own.start;
+                    }
+                }
+            }
+            assert_eq!(parts.shared[s], crossing, "slot {s}");
+            if crossing {
+                shared.push((s, entries));
+            }
+        }
+        assert_eq!(here.shared, shared.len(), "stretch {k}");
+        for (x, (s, entries)) in shared.iter().enumerate() {
+            assert_eq!(parts.shared_slots[own.start + x] as usize, *s);
+            let end = parts.entries_end[own.start + x] as usize;
+            assert_eq!(&parts.entries[first_entry..end], &entries[..], "slot {s}");
+            first_entry = end;
+        }
+    }
+    // Every shared bead of the list has its entries: two for each pair
+    // with a bead of another species at least.
+    assert!(first_entry >= 2 * (pairs.len() - background));
+}
+
+/// A list that fits only as a whole (one job's share of the room too
+/// short) is built on this thread, the same; one pair too many for the
+/// room builds none.
+#[test]
+fn a_list_too_long_for_a_share_or_the_room() {
+    let mut w = dense::<f32>();
+    w.run(300).unwrap();
+    let n = w.len();
+    let (contacts, _, _) = w.contacts_rebuilt();
+    let skin = skin(&contacts);
+    let mut serial = [[0u16; 2]; 4 * 376];
+    let (b, o) = contacts.build_pairs(skin, &mut serial).unwrap();
+    let listed = b + o;
+    let t = 7;
+    let cut = Cut {
+        cuts: jobs_for(t),
+        n,
+    };
+    // The room the list takes exactly: the shares (room / cuts) of the
+    // stretches of the list, which is denser in some than in others (the
+    // intruder's pairs all in the last), are too short for at least one.
+    let per_stretch = (0..cut.cuts).map(|k| {
+        let slots = cut.slots(k);
+        serial[..listed]
+            .iter()
+            .filter(|p| slots.contains(&(p[0] as usize)))
+            .count()
+    });
+    assert!(per_stretch.max().unwrap() > listed / cut.cuts + 1);
+    let mut room = std::vec![[0u16; 2]; listed];
+    let spread = Strided {
+        t,
+        backwards: false,
+    };
+    let built = build::pairs(&contacts, skin, &mut room, cut, &spread);
+    let span = serial[..b].iter().map(|&[i, j]| (j - i) as usize).max();
+    assert_eq!(built, Some((b, o, span.unwrap())));
+    assert_eq!(room[..], serial[..listed]);
+    let mut short = std::vec![[0u16; 2]; listed - 1];
+    for t in [1, 2, 3] {
+        let spread = Strided {
+            t,
+            backwards: false,
+        };
+        let cut = Cut {
+            cuts: jobs_for(t),
+            n,
+        };
+        assert_eq!(
+            build::pairs(&contacts, skin, &mut short, cut, &spread),
+            None
+        );
+    }
+}
