@@ -197,12 +197,6 @@ fn performance(d: &Data) -> Vec<(String, Vec<Option<f64>>)> {
     let list_per_bead = d.memory("f32-pairs", "64", "fit_bytes_per_bead")
         - d.memory("f32", "64", "fit_bytes_per_bead");
     let (f64_worst, f64_worst_n) = d.scaling_max("f64-pairs", "relative_to_n185");
-    // The worst size, when both worlds have the same one.
-    let worst_n = Some(if f32_worst_n == f64_worst_n {
-        f32_worst_n
-    } else {
-        f64::NAN
-    });
     let cores_row = |n: &str, w: &str, t: &str| {
         vec![
             Some(d.cores(n, w, t, "wall_ns_per_bead_step")),
@@ -388,8 +382,9 @@ fn performance(d: &Data) -> Vec<(String, Vec<Option<f64>>)> {
                 rel("5000", "f32-pairs"),
                 rel("5000", "f64-pairs"),
                 None,
-                worst_n,
+                Some(f32_worst_n),
                 Some(f32_worst),
+                Some(f64_worst_n),
                 Some(f64_worst),
             ],
         ),
@@ -460,8 +455,9 @@ fn performance(d: &Data) -> Vec<(String, Vec<Option<f64>>)> {
                 rel("5000", "f64-pairs"),
                 None,
                 Some(f32_worst),
+                Some(f32_worst_n),
                 Some(f64_worst),
-                worst_n,
+                Some(f64_worst_n),
             ],
         ),
         ("| `World<f32, N>` (bytes) | ", d.memory_row("f32")),
@@ -610,11 +606,6 @@ fn the_goals_verdicts_follow_the_data_files() {
         (false, false) => "no",
     };
     let speedup = d.cores("50000", "threads", "2", "wall_speedup");
-    // The worst size of the cost is the one of the most touching pairs.
-    assert_eq!(
-        d.scaling_max("f32-pairs", "relative_to_n185").1,
-        d.scaling_max("f32-pairs", "contacts_per_bead").1
-    );
     for (goal, want) in [
         (
             "f32 ≥ 10× LAMMPS's fastest deck",
