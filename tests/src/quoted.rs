@@ -33,6 +33,18 @@ pub fn after_once<'a>(doc: &'a str, anchor: &str) -> Result<&'a str, String> {
     }
 }
 
+/// `doc` with the digit right after `anchor` (its first occurrence) one
+/// more, modulo 10: a planted wrong number for a checker's own test.
+pub fn planted(doc: &str, anchor: &str) -> String {
+    let at = doc.find(anchor).unwrap_or_else(|| panic!("{anchor:?}")) + anchor.len();
+    let lead = doc[at..]
+        .chars()
+        .next()
+        .and_then(|c| c.to_digit(10))
+        .expect("a digit");
+    format!("{}{}{}", &doc[..at], (lead + 1) % 10, &doc[at + 1..])
+}
+
 /// `true` when the doc's `quoted` number, printed to within `half` (half
 /// the unit of its last digit, from [`numbers`]), is `value` rounded to
 /// that digit.

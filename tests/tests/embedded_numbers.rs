@@ -12,7 +12,7 @@
 
 use serde_json::Value;
 use swirl_kernel::World;
-use swirl_tests::quoted::{after_once, at, json, numbers, read, rounds_to};
+use swirl_tests::quoted::{after_once, at, json, numbers, planted, read, rounds_to};
 
 /// The values of one data file set: the example firmware's
 /// (`firmware.json`) and the golden scene's (`embedded.json`).
@@ -446,17 +446,6 @@ fn the_ports_doc_quotes_the_data_files() {
         &json("docs/data/embedded.json"),
     );
     assert!(bad.is_empty(), "docs/ports.md:\n{}", bad.join("\n"));
-}
-
-/// `doc` with the digit right after `row` one more (modulo 10).
-fn planted(doc: &str, row: &str) -> String {
-    let at = doc.find(row).unwrap_or_else(|| panic!("{row:?}")) + row.len();
-    let lead = doc[at..]
-        .chars()
-        .next()
-        .and_then(|c| c.to_digit(10))
-        .expect("a digit");
-    format!("{}{}{}", &doc[..at], (lead + 1) % 10, &doc[at + 1..])
 }
 
 #[test]

@@ -644,16 +644,11 @@ fn a_planted_digit_is_caught() {
     let checks = performance(&d);
     let doc = read("docs/performance.md");
     assert!(mismatches(&doc, &checks).is_empty());
-    let anchor = "| swirl375 | 375 | `World` | ";
-    let at = doc.find(anchor).expect("the World row") + anchor.len();
     // f32's ns per bead-step, one more in its leading digit.
-    let lead = doc[at..]
-        .chars()
-        .next()
-        .and_then(|c| c.to_digit(10))
-        .expect("a digit");
-    let planted = format!("{}{}{}", &doc[..at], (lead + 1) % 10, &doc[at + 1..]);
-    let bad = mismatches(&planted, &checks);
+    let bad = mismatches(
+        &quoted::planted(&doc, "| swirl375 | 375 | `World` | "),
+        &checks,
+    );
     assert_eq!(bad.len(), 1, "{bad:?}");
     assert!(bad[0].contains("#0"), "{bad:?}");
     assert!(!quoted::mismatches(&doc, "no such anchor in the doc", &[None]).is_empty());

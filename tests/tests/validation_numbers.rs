@@ -14,7 +14,7 @@
 use serde_json::Value;
 use std::collections::BTreeMap;
 use swirl_host::scenario::Scenario;
-use swirl_tests::quoted::{after_once, agrees, json, numbers_as_written, read};
+use swirl_tests::quoted::{after_once, agrees, json, numbers_as_written, planted, read};
 
 /// The runs the section quotes, as the script names their files.
 const RUNS: [&str; 8] = [
@@ -594,15 +594,7 @@ fn a_planted_digit_is_caught() {
     let doc = read("docs/validation.md");
     assert!(mismatches(&doc, &checks).is_empty());
     // swirl375 f64's contact count, one more in its leading digit.
-    let anchor = "| swirl375 | f64 | ";
-    let at = doc.find(anchor).expect("the forces row") + anchor.len();
-    let lead = doc[at..]
-        .chars()
-        .next()
-        .and_then(|c| c.to_digit(10))
-        .expect("a digit");
-    let planted = format!("{}{}{}", &doc[..at], (lead + 1) % 10, &doc[at + 1..]);
-    let bad = mismatches(&planted, &checks);
+    let bad = mismatches(&planted(&doc, "| swirl375 | f64 | "), &checks);
     assert_eq!(bad.len(), 1, "{bad:?}");
     assert!(bad[0].contains("#0"), "{bad:?}");
     // The first verdict of the section flipped.
